@@ -1,0 +1,33 @@
+cmake_minimum_required(VERSION 3.25)
+project(orbvp VERSION 0.1.0 LANGUAGES CXX)
+
+# orbvp: SystemC TLM-2.0 virtual platform of the FPGA ORB feature extractor (Fang et al. 2017).
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+add_compile_options(-Wall -Wextra)
+
+# Every dependency comes from Debian's packages (see bootstrap.sh).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SYSTEMC REQUIRED IMPORTED_TARGET systemc)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs features2d)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(Boost REQUIRED COMPONENTS unit_test_framework)
+
+# Headers are included by their path from the repository root: "modules/resize/resize_kernel.hpp".
+include_directories(${CMAKE_SOURCE_DIR})
+
+enable_testing()
+add_subdirectory(tlm)
+add_subdirectory(modules)
+add_subdirectory(sw)
+add_subdirectory(platform)
+add_subdirectory(bench)
+add_subdirectory(tests)

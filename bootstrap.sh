@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Installs what orbvp needs from Debian's packages, only what is missing, and says what it does.
+# Run as root (or with sudo available). Safe to run again.
+set -euo pipefail
+packages=(
+  build-essential cmake pkgconf        # compiler, CMake >= 3.25, pkg-config for SystemC
+  libsystemc-dev                        # SystemC 2.3.4 with TLM-2.0 and tlm_utils
+  libopencv-dev                         # image I/O and the OpenCV ORB the tests compare against
+  libeigen3-dev                         # homographies in the matching tests
+  libboost-test-dev                     # Boost.Test
+  libyaml-cpp-dev                       # scenario and technology files
+  libcli11-dev                          # command line
+  nlohmann-json3-dev                    # report.json
+  gnuplot-nox                           # the word-length plot
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "bootstrap: all ${#packages[@]} packages already installed"
+  exit 0
+fi
+echo "bootstrap: installing ${missing[*]}"
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -q
+$SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+echo "bootstrap: done"

@@ -1,0 +1,113 @@
+#include "modules/feature_detection/fast_kernel.hpp"
+
+#include <algorithm>
+
+namespace orbvp {
+namespace {
+
+// Bresenham circle of radius 3, clockwise from the top: (dx, dy). Ring order only matters for
+// contiguity, so any rotation of it gives the same corners and scores.
+constexpr int kRing[16][2] = {{0, 3},  {1, 3},   {2, 2},   {3, 1},   {3, 0},  {3, -1}, {2, -2}, {1, -3},
+                              {0, -3}, {-1, -3}, {-2, -2}, {-3, -1}, {-3, 0}, {-3, 1}, {-2, 2}, {-1, 3}};
+
+void ring_offsets(int stride, int* out) {
+    for (int k = 0; k < 25; ++k) out[k] = kRing[k % 16][0] + kRing[k % 16][1] * stride;
+}
+
+}  // namespace
+
+FastDetector::FastDetector(int threshold) : threshold_(std::clamp(threshold, 0, 255)) {
+    for (int i = -255; i <= 255; ++i)
+        class_tab_[i + 255] = std::uint8_t(i < -threshold_ ? 1 : i > threshold_ ? 2 : 0);
+}
+
+int FastDetector::corner_score(const std::uint8_t* p, const int* ofs, int threshold) {
+    // max over the 16 arcs of 9 of (min |difference| of one polarity), minus one: the largest
+    // threshold that still passes (OpenCV's cornerScore<16>, in closed form).
+    int d[25];
+    const int v = p[0];
+    for (int k = 0; k < 25; ++k) d[k] = v - p[ofs[k]];
+    int best = threshold + 1;
+    for (int k = 0; k < 16; ++k) {
+        int lo = d[k], hi = d[k];
+        for (int j = 1; j < 9; ++j) {
+            lo = std::min(lo, d[k + j]);
+            hi = std::max(hi, d[k + j]);
+        }
+        best = std::max({best, lo, -hi});
+    }
+    return best - 1;
+}
+
+void FastDetector::score_row(const GrayImage& img, int y, int* scores, FastActivity* act) const {
+    const int w = img.width;
+    std::fill(scores, scores + w, 0);
+    if (y < 3 || y >= img.height - 3) return;
+    int ofs[25];
+    ring_offsets(w, ofs);
+    const std::uint8_t* row = img.row(y);
+    const std::uint8_t* tab = class_tab_.data() + 255;
+    unsigned long long full = 0, corners = 0;
+    for (int x = 3; x < w - 3; ++x) {
+        const std::uint8_t* p = row + x;
+        const int v = p[0];
+        auto cls = [&](int k) { return int(tab[p[ofs[k]] - v]); };
+        // Any arc of 9 covers one pixel of every opposite pair: a cheap necessary condition.
+        int m = cls(0) | cls(8);
+        if (!m) continue;
+        m &= (cls(2) | cls(10)) & (cls(4) | cls(12)) & (cls(6) | cls(14));
+        if (!m) continue;
+        m &= (cls(1) | cls(9)) & (cls(3) | cls(11)) & (cls(5) | cls(13)) & (cls(7) | cls(15));
+        if (!m) continue;
+        ++full;
+        bool corner = false;
+        for (int pol = 1; pol <= 2 && !corner; ++pol) {
+            if (!(m & pol)) continue;
+            int run = 0;
+            for (int k = 0; k < 25 && !corner; ++k) {
+                run = (cls(k) == pol) ? run + 1 : 0;
+                corner = run > 8;
+            }
+        }
+        if (!corner) continue;
+        ++corners;
+        scores[x] = corner_score(p, ofs, threshold_);
+    }
+    if (act) {
+        act->pixels_tested += (unsigned long long)(w - 6);
+        act->full_tests += full;
+        act->corners += corners;
+    }
+}
+
+void FastDetector::nms_row(const int* prev, const int* cur, const int* next, int width, int y, int border,
+                           std::vector<Corner>& out) {
+    const int x0 = std::max(border, 1), x1 = std::min(width - border, width - 1);
+    for (int x = x0; x < x1; ++x) {
+        const int s = cur[x];
+        if (!s) continue;
+        if (s > cur[x - 1] && s > cur[x + 1] && s > prev[x - 1] && s > prev[x] && s > prev[x + 1] &&
+            s > next[x - 1] && s > next[x] && s > next[x + 1])
+            out.push_back({x, y, s});
+    }
+}
+
+std::vector<Corner> FastDetector::detect(const GrayImage& img, int border, FastActivity* act) const {
+    std::vector<Corner> corners;
+    const int w = img.width, h = img.height;
+    if (w < 7 || h < 7) return corners;
+    // Three score lines in a ring, as the hardware keeps them beside LB1.
+    std::vector<int> buf(3 * std::size_t(w), 0);
+    auto line = [&](int y) { return buf.data() + std::size_t(((y % 3) + 3) % 3) * w; };
+    const int y_first = std::max(border, 1), y_last = std::min(h - border, h - 1);
+    if (y_first >= y_last) return corners;
+    score_row(img, y_first - 1, line(y_first - 1), act);
+    score_row(img, y_first, line(y_first), act);
+    for (int y = y_first; y < y_last; ++y) {
+        score_row(img, y + 1, line(y + 1), act);
+        nms_row(line(y - 1), line(y), line(y + 1), w, y, border, corners);
+    }
+    return corners;
+}
+
+}  // namespace orbvp

@@ -1,0 +1,68 @@
+#include "modules/orientation/orientation_kernel.hpp"
+
+#include <cmath>
+#include <cstdlib>
+
+namespace orbvp {
+namespace {
+
+// floor(sqrt(v)) by the bit-serial method a hardware square-root unit uses.
+std::uint64_t isqrt(unsigned __int128 v) {
+    unsigned __int128 res = 0, bit = (unsigned __int128)1 << 126;
+    while (bit > v) bit >>= 2;
+    while (bit) {
+        if (v >= res + bit) {
+            v -= res + bit;
+            res = (res >> 1) + bit;
+        } else {
+            res >>= 1;
+        }
+        bit >>= 2;
+    }
+    return std::uint64_t(res);
+}
+
+int bit_length(std::uint32_t v) {
+    int n = 0;
+    while (v) {
+        ++n;
+        v >>= 1;
+    }
+    return n;
+}
+
+}  // namespace
+
+TruncatedMoments truncate_moments(std::int32_t m10, std::int32_t m01, int n) {
+    const std::uint32_t a = std::uint32_t(std::abs(m10)), b = std::uint32_t(std::abs(m01));
+    const int used = bit_length(a | b);
+    auto keep = [&](std::uint32_t mag) {
+        return used >= n ? mag >> (used - n) : mag << (n - used);
+    };
+    const std::int32_t ta = std::int32_t(keep(a)), tb = std::int32_t(keep(b));
+    return {m10 < 0 ? -ta : ta, m01 < 0 ? -tb : tb};
+}
+
+SinCos orientation(std::int32_t m10, std::int32_t m01, const OrientationConfig& cfg) {
+    const TruncatedMoments t = truncate_moments(m10, m01, cfg.word_length);
+    const std::int64_t one = std::int64_t(1) << cfg.frac_bits;
+    if (t.m10 == 0 && t.m01 == 0) return {0, std::int32_t(one)};
+    const std::int64_t a = t.m10, b = t.m01;
+    const unsigned __int128 norm2 = (unsigned __int128)(a * a + b * b) << (2 * cfg.frac_bits);
+    const std::int64_t r = std::int64_t(isqrt(norm2));  // sqrt(a^2+b^2) in Q.F
+    auto divide = [&](std::int64_t num) {
+        const std::int64_t q = ((std::llabs(num) << (2 * cfg.frac_bits)) + r / 2) / r;
+        const std::int64_t c = q > one ? one : q;
+        return std::int32_t(num < 0 ? -c : c);
+    };
+    return {divide(b), divide(a)};
+}
+
+double angle_degrees(const SinCos& sc) {
+    double deg = std::atan2(double(sc.sin_q), double(sc.cos_q)) * (180.0 / M_PI);
+    if (deg < 0) deg += 360.0;
+    if (deg >= 360.0) deg -= 360.0;
+    return deg;
+}
+
+}  // namespace orbvp

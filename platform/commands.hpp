@@ -1,0 +1,23 @@
+// The orbvp program's sub-commands. Each returns the process exit code: 0 done, 2 bad input.
+#pragma once
+#include <string>
+#include <vector>
+
+namespace orbvp {
+
+struct ExtractOptions {
+    std::string image, output;
+    std::vector<std::string> sets;
+};
+int run_extract(const ExtractOptions& o);
+
+struct WordlengthOptions {
+    std::vector<std::string> inputs;  // images or folders of images
+    std::string outdir;
+    std::vector<std::string> sets;
+};
+int run_wordlength(const WordlengthOptions& o);
+
+constexpr int kExitBadInput = 2;
+
+}  // namespace orbvp

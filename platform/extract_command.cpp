@@ -1,0 +1,61 @@
+// `orbvp extract IMAGE -o OUT.csv`: the reference model alone on one frame.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include "modules/feature_extractor/orb_extractor.hpp"
+#include "platform/atomic_output.hpp"
+#include "platform/commands.hpp"
+#include "platform/feature_csv.hpp"
+#include "platform/image_io.hpp"
+#include "platform/model_params.hpp"
+
+namespace orbvp {
+
+int run_extract(const ExtractOptions& o) {
+    try {
+        ParamSet params = model_params(o.sets);
+        const OrbConfig cfg = OrbConfig::from(params);
+        const GrayImage frame = load_gray_image(o.image);
+        try {
+            check_frame_size(frame.width, frame.height, cfg);
+        } catch (const std::invalid_argument& e) {
+            throw InputError(o.image + ": " + e.what());
+        }
+        const OrbExtractor extractor(cfg);
+        const auto t0 = std::chrono::steady_clock::now();
+        const ExtractResult r = extractor.extract(frame);
+        const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+
+        std::vector<Feature> all;
+        std::vector<double> scale;
+        nlohmann::json levels = nlohmann::json::array();
+        for (std::size_t k = 0; k < r.levels.size(); ++k) {
+            const auto& l = r.levels[k];
+            all.insert(all.end(), l.features.begin(), l.features.end());
+            scale.push_back(extractor.to_level0(int(k), 1));
+            levels.push_back({{"level", k}, {"width", l.image.width}, {"height", l.image.height},
+                              {"features", l.features.size()}, {"detected", l.detected}, {"dropped", l.dropped}});
+        }
+        // The CSV's format is fixed; the parameters in force go beside it.
+        nlohmann::json meta = {{"source", o.image}, {"levels", levels}, {"parameters", params.to_json()}};
+        const std::string meta_path = sidecar_path(o.output);
+        AtomicOutput csv(o.output), side(meta_path);
+        write_text_file(csv.staging(), feature_csv(all, scale));
+        write_text_file(side.staging(), meta.dump(2) + "\n");
+        csv.commit();
+        side.commit();
+
+        std::printf("%s: %dx%d,", o.image.c_str(), frame.width, frame.height);
+        for (std::size_t k = 0; k < r.levels.size(); ++k)
+            std::printf(" L%zu %zu", k, r.levels[k].features.size());
+        std::printf(" features, dropped %d, %.2f ms -> %s\n", r.total_dropped(), ms, o.output.c_str());
+        return 0;
+    } catch (const std::exception& e) {
+        std::cerr << "orbvp extract: " << e.what() << "\n";
+        return kExitBadInput;
+    }
+}
+
+}  // namespace orbvp

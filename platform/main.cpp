@@ -1,0 +1,36 @@
+// orbvp: the virtual platform's command-line program.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "platform/commands.hpp"
+
+int main(int argc, char** argv) {
+    CLI::App app{"orbvp - virtual platform of the FPGA ORB feature extractor (Fang et al. 2017)"};
+    app.require_subcommand(1);
+
+    orbvp::ExtractOptions ex;
+    auto* extract = app.add_subcommand("extract", "run the bit-accurate reference model on one image, write its CSV");
+    extract->add_option("IMAGE", ex.image, "input image (any format OpenCV reads; colour is converted to gray)")
+        ->required();
+    extract->add_option("-o,--output", ex.output, "feature CSV to write (parameters go to OUT.json beside it)")
+        ->required();
+    extract->add_option("--set", ex.sets, "override a parameter: key=value (repeatable)");
+
+    orbvp::WordlengthOptions wl;
+    auto* wordlength = app.add_subcommand("wordlength", "orientation word-length study (paper Fig. 5): CSV + PNG");
+    wordlength->add_option("INPUTS", wl.inputs, "images or folders of images")->required();
+    wordlength->add_option("-o,--output", wl.outdir, "output folder")->required();
+    wordlength->add_option("--set", wl.sets, "override a parameter: key=value (repeatable)");
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        app.exit(e);
+        return orbvp::kExitBadInput;
+    }
+    if (*extract) return orbvp::run_extract(ex);
+    if (*wordlength) return orbvp::run_wordlength(wl);
+    return orbvp::kExitBadInput;
+}

@@ -1,0 +1,7 @@
+# One Boost.Test executable per TLM mechanism; each one elaborates a single SystemC testbench
+# (see tlm/testing/sc_test_main.hpp).
+orbvp_add_test(test_register_bank    SOURCES test_register_bank.cpp    LIBS orbvp_tlm)
+orbvp_add_test(test_ddr_memory       SOURCES test_ddr_memory.cpp       LIBS orbvp_tlm)
+orbvp_add_test(test_axi_interconnect SOURCES test_axi_interconnect.cpp LIBS orbvp_tlm)
+orbvp_add_test(test_protocol_checker SOURCES test_protocol_checker.cpp LIBS orbvp_tlm)
+orbvp_add_test(test_energy_model     SOURCES test_energy_model.cpp     LIBS orbvp_tlm)

@@ -1,0 +1,16 @@
+# Shared TLM mechanisms: register banks, DDR, AXI interconnect, IRQ lines, protocol checker,
+# activity counters and the energy model. Blocks under modules/ and platform/ link orbvp_tlm.
+add_subdirectory(config)
+
+add_library(orbvp_tlm STATIC
+  register.cpp
+  register_bank.cpp
+  ddr_memory.cpp
+  axi_interconnect.cpp
+  protocol_checker.cpp
+  energy_table.cpp
+  energy_model.cpp
+)
+target_link_libraries(orbvp_tlm
+  PUBLIC PkgConfig::SYSTEMC nlohmann_json::nlohmann_json
+  PRIVATE yaml-cpp)

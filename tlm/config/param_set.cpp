@@ -1,0 +1,169 @@
+#include "tlm/config/param_set.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+namespace orbvp {
+namespace {
+
+std::string format_real(double v) {
+    std::ostringstream os;
+    os.precision(17);
+    os << v;
+    return os.str();
+}
+
+bool parse_int(const std::string& text, long long& out) {
+    if (text.empty()) return false;
+    char* end = nullptr;
+    errno = 0;
+    out = std::strtoll(text.c_str(), &end, 0);
+    return errno == 0 && *end == '\0';
+}
+
+bool parse_real(const std::string& text, double& out) {
+    if (text.empty()) return false;
+    char* end = nullptr;
+    errno = 0;
+    out = std::strtod(text.c_str(), &end);
+    return errno == 0 && *end == '\0' && std::isfinite(out);
+}
+
+std::string join(const std::vector<std::string>& v, const char* sep) {
+    std::string s;
+    for (const auto& x : v) s += (s.empty() ? "" : sep) + x;
+    return s;
+}
+
+}  // namespace
+
+void ParamSet::add(Spec s) {
+    if (lookup(s.key)) throw std::logic_error("parameter declared twice: " + s.key);
+    specs_.push_back(std::move(s));
+}
+
+void ParamSet::declare_int(const std::string& key, long long def, long long min, long long max,
+                           const std::string& doc) {
+    add({key, Kind::Int, doc, double(min), double(max), {}, std::to_string(def)});
+}
+
+void ParamSet::declare_real(const std::string& key, double def, double min, double max, const std::string& doc) {
+    add({key, Kind::Real, doc, min, max, {}, format_real(def)});
+}
+
+void ParamSet::declare_choice(const std::string& key, const std::string& def, std::vector<std::string> choices,
+                              const std::string& doc) {
+    add({key, Kind::Choice, doc, 0, 0, std::move(choices), def});
+}
+
+void ParamSet::declare_text(const std::string& key, const std::string& def, const std::string& doc) {
+    add({key, Kind::Text, doc, 0, 0, {}, def});
+}
+
+const ParamSet::Spec* ParamSet::lookup(const std::string& key) const {
+    for (const auto& s : specs_)
+        if (s.key == key) return &s;
+    return nullptr;
+}
+
+bool ParamSet::has(const std::string& key) const { return lookup(key) != nullptr; }
+
+const ParamSet::Spec& ParamSet::spec(const std::string& key) const {
+    if (const Spec* s = lookup(key)) return *s;
+    std::vector<std::string> keys;
+    for (const auto& s : specs_) keys.push_back(s.key);
+    throw ParamError("unknown parameter '" + key + "' (known: " + join(keys, ", ") + ")");
+}
+
+void ParamSet::set(const std::string& key, const std::string& value, const std::string& origin) {
+    Spec* s = const_cast<Spec*>(lookup(key));
+    if (!s) {
+        try {
+            spec(key);  // throws, listing the known keys
+        } catch (const ParamError& e) {
+            throw ParamError(origin + ": " + e.what());
+        }
+    }
+    auto bad = [&](const std::string& expected) {
+        return ParamError(origin + ": parameter '" + key + "' = '" + value + "': expected " + expected);
+    };
+    switch (s->kind) {
+    case Kind::Int: {
+        long long v;
+        std::ostringstream range;
+        range << "an integer in [" << (long long)s->min << ", " << (long long)s->max << "]";
+        if (!parse_int(value, v) || v < s->min || v > s->max) throw bad(range.str());
+        s->value = std::to_string(v);
+        break;
+    }
+    case Kind::Real: {
+        double v;
+        if (!parse_real(value, v) || v < s->min || v > s->max)
+            throw bad("a number in [" + format_real(s->min) + ", " + format_real(s->max) + "]");
+        s->value = format_real(v);
+        break;
+    }
+    case Kind::Choice: {
+        bool ok = false;
+        for (const auto& c : s->choices) ok = ok || c == value;
+        if (!ok) throw bad("one of " + join(s->choices, ", "));
+        s->value = value;
+        break;
+    }
+    case Kind::Text:
+        s->value = value;
+        break;
+    }
+    s->origin = origin;
+}
+
+void ParamSet::set_assignment(const std::string& assignment, const std::string& origin) {
+    auto eq = assignment.find('=');
+    if (eq == std::string::npos || eq == 0)
+        throw ParamError(origin + ": '" + assignment + "': expected key=value");
+    set(assignment.substr(0, eq), assignment.substr(eq + 1), origin);
+}
+
+long long ParamSet::get_int(const std::string& key) const {
+    const Spec& s = spec(key);
+    if (s.kind != Kind::Int) throw std::logic_error("parameter is not an integer: " + key);
+    return std::stoll(s.value);
+}
+
+double ParamSet::get_real(const std::string& key) const {
+    const Spec& s = spec(key);
+    if (s.kind == Kind::Real || s.kind == Kind::Int) return std::stod(s.value);
+    throw std::logic_error("parameter is not a number: " + key);
+}
+
+const std::string& ParamSet::get_text(const std::string& key) const { return spec(key).value; }
+
+nlohmann::json ParamSet::to_json() const {
+    nlohmann::json j = nlohmann::json::object();
+    for (const auto& s : specs_) {
+        switch (s.kind) {
+        case Kind::Int: j[s.key] = std::stoll(s.value); break;
+        case Kind::Real: j[s.key] = std::stod(s.value); break;
+        default: j[s.key] = s.value;
+        }
+    }
+    return j;
+}
+
+std::string ParamSet::to_markdown() const {
+    std::ostringstream os;
+    os << "| key | default | range | what and why |\n|---|---|---|---|\n";
+    for (const auto& s : specs_) {
+        std::string range;
+        if (s.kind == Kind::Int) range = std::to_string((long long)s.min) + " .. " + std::to_string((long long)s.max);
+        if (s.kind == Kind::Real) range = format_real(s.min) + " .. " + format_real(s.max);
+        if (s.kind == Kind::Choice) range = join(s.choices, " \\| ");
+        if (s.kind == Kind::Text) range = "text";
+        os << "| `" << s.key << "` | `" << s.value << "` | " << range << " | " << s.doc << " |\n";
+    }
+    return os.str();
+}
+
+}  // namespace orbvp

@@ -1,0 +1,62 @@
+// The platform's parameter set: every assumption is a named, documented, typed parameter with a
+// default and a range. The same dotted keys are used in scenario files, `--set key=value` and the
+// report, so a run's report says exactly what was in force. Plain C++ (no SystemC), shared by the
+// reference model and the platform.
+#pragma once
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace orbvp {
+
+// A configuration error: says which key, from where (file:line, "--set"), and what was expected.
+class ParamError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+class ParamSet {
+public:
+    enum class Kind { Int, Real, Choice, Text };
+
+    struct Spec {
+        std::string key;
+        Kind kind;
+        std::string doc;        // why this default: the reasoning an architect needs
+        double min = 0, max = 0;               // Int, Real
+        std::vector<std::string> choices;      // Choice
+        std::string value;                     // current value, canonical text
+        std::string origin = "default";        // where the value came from
+    };
+
+    void declare_int(const std::string& key, long long def, long long min, long long max, const std::string& doc);
+    void declare_real(const std::string& key, double def, double min, double max, const std::string& doc);
+    void declare_choice(const std::string& key, const std::string& def, std::vector<std::string> choices,
+                        const std::string& doc);
+    void declare_text(const std::string& key, const std::string& def, const std::string& doc);
+
+    // Sets a declared key from text; throws ParamError naming the key, the origin and what was expected.
+    void set(const std::string& key, const std::string& value, const std::string& origin);
+    // Parses "key=value" as given on the command line.
+    void set_assignment(const std::string& assignment, const std::string& origin = "--set");
+
+    bool has(const std::string& key) const;
+    long long get_int(const std::string& key) const;
+    double get_real(const std::string& key) const;
+    const std::string& get_text(const std::string& key) const;  // Choice or Text
+    const Spec& spec(const std::string& key) const;
+    const std::vector<Spec>& specs() const { return specs_; }
+
+    // {"key": value, ...} with numbers as numbers: what the report records.
+    nlohmann::json to_json() const;
+    // Markdown table of every parameter (key, default, range, doc) for the README.
+    std::string to_markdown() const;
+
+private:
+    const Spec* lookup(const std::string& key) const;
+    void add(Spec s);
+    std::vector<Spec> specs_;
+};
+
+}  // namespace orbvp

@@ -1,0 +1,105 @@
+#include "tlm/ddr_memory.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+namespace orbvp {
+
+DdrMemory::DdrMemory(sc_core::sc_module_name name, std::uint64_t size_bytes, sc_core::sc_time clock_period,
+                     unsigned read_latency_cycles, unsigned write_latency_cycles, unsigned bytes_per_cycle,
+                     unsigned dmi_reference_burst_bytes)
+    : sc_module(name),
+      socket("socket"),
+      mem_(size_bytes, 0),
+      period_(clock_period),
+      read_cycles_(read_latency_cycles),
+      write_cycles_(write_latency_cycles),
+      bytes_per_cycle_(bytes_per_cycle),
+      dmi_burst_(dmi_reference_burst_bytes) {
+    if (size_bytes == 0 || bytes_per_cycle == 0 || dmi_reference_burst_bytes == 0)
+        throw std::invalid_argument(std::string(this->name()) +
+                                    ": size, bytes_per_cycle and dmi_reference_burst_bytes must be > 0");
+    socket.register_b_transport(this, &DdrMemory::b_transport);
+    socket.register_get_direct_mem_ptr(this, &DdrMemory::get_direct_mem_ptr);
+    socket.register_transport_dbg(this, &DdrMemory::transport_dbg);
+    // Declared up front so reports list every event even when it never fired.
+    ev_reads_ = activity_.declare("reads");
+    ev_writes_ = activity_.declare("writes");
+    ev_read_bytes_ = activity_.declare("read_bytes");
+    ev_write_bytes_ = activity_.declare("write_bytes");
+    ev_transactions_ = activity_.declare("transactions");
+}
+
+sc_core::sc_time DdrMemory::access_delay(unsigned fixed_cycles, std::uint64_t len) const {
+    const std::uint64_t beats = (len + bytes_per_cycle_ - 1) / bytes_per_cycle_;
+    return period_ * double(fixed_cycles + beats);
+}
+
+sc_core::sc_time DdrMemory::read_delay(std::uint64_t len) const { return access_delay(read_cycles_, len); }
+sc_core::sc_time DdrMemory::write_delay(std::uint64_t len) const { return access_delay(write_cycles_, len); }
+sc_core::sc_time DdrMemory::dmi_read_latency() const { return read_delay(dmi_burst_) / double(dmi_burst_); }
+sc_core::sc_time DdrMemory::dmi_write_latency() const { return write_delay(dmi_burst_) / double(dmi_burst_); }
+
+void DdrMemory::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay) {
+    const std::uint64_t addr = gp.get_address();
+    const unsigned len = gp.get_data_length();
+    const unsigned sw = gp.get_streaming_width() ? gp.get_streaming_width() : len;
+    const std::uint64_t span = std::min(sw, len);  // a streaming burst revisits the same bytes
+    if (addr >= mem_.size() || span > mem_.size() - addr) {
+        gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
+        return;
+    }
+    const unsigned char* be = gp.get_byte_enable_ptr();
+    const unsigned be_len = gp.get_byte_enable_length();
+    if (be != nullptr && be_len == 0) {
+        gp.set_response_status(tlm::TLM_BYTE_ENABLE_ERROR_RESPONSE);
+        return;
+    }
+    unsigned char* ptr = gp.get_data_ptr();
+    if (gp.is_read() || gp.is_write()) {
+        const bool rd = gp.is_read();
+        for (unsigned i = 0; i < len; ++i) {
+            if (be != nullptr && be[i % be_len] != tlm::TLM_BYTE_ENABLED) continue;
+            std::uint8_t& cell = mem_[addr + i % sw];
+            if (rd) ptr[i] = cell;
+            else cell = ptr[i];
+        }
+        activity_.add(rd ? ev_reads_ : ev_writes_);
+        activity_.add(rd ? ev_read_bytes_ : ev_write_bytes_, len);
+        delay += rd ? read_delay(len) : write_delay(len);
+    }
+    activity_.add(ev_transactions_);
+    gp.set_dmi_allowed(true);
+    gp.set_response_status(tlm::TLM_OK_RESPONSE);
+}
+
+bool DdrMemory::get_direct_mem_ptr(tlm::tlm_generic_payload& gp, tlm::tlm_dmi& dmi) {
+    if (gp.get_address() >= mem_.size()) {
+        // Deny, and tell the initiator the whole hole above the memory has no DMI.
+        dmi.set_start_address(mem_.size());
+        dmi.set_end_address(~sc_dt::uint64(0));
+        dmi.set_granted_access(tlm::tlm_dmi::DMI_ACCESS_NONE);
+        return false;
+    }
+    dmi.set_dmi_ptr(mem_.data());
+    dmi.set_start_address(0);
+    dmi.set_end_address(mem_.size() - 1);
+    dmi.set_granted_access(tlm::tlm_dmi::DMI_ACCESS_READ_WRITE);
+    dmi.set_read_latency(dmi_read_latency());
+    dmi.set_write_latency(dmi_write_latency());
+    return true;
+}
+
+unsigned DdrMemory::transport_dbg(tlm::tlm_generic_payload& gp) {
+    const std::uint64_t addr = gp.get_address();
+    if (addr >= mem_.size()) return 0;
+    const unsigned n = static_cast<unsigned>(std::min<std::uint64_t>(gp.get_data_length(), mem_.size() - addr));
+    if (gp.is_read()) std::memcpy(gp.get_data_ptr(), &mem_[addr], n);
+    else if (gp.is_write()) std::memcpy(&mem_[addr], gp.get_data_ptr(), n);
+    else return 0;
+    return n;
+}
+
+}  // namespace orbvp

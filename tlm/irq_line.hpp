@@ -1,0 +1,49 @@
+#pragma once
+// A level-sensitive interrupt line between an accelerator model (raise/lower) and a CPU task
+// model SC_THREAD (wait_raised). The level is a plain bool, visible immediately to both sides;
+// edge events are delta-notified so a waiter never misses an edge raised in the same delta.
+
+#include <systemc>
+
+#include <cstdint>
+
+namespace orbvp {
+
+class IrqLine {
+public:
+    IrqLine() = default;
+    IrqLine(const IrqLine&) = delete;
+    IrqLine& operator=(const IrqLine&) = delete;
+
+    // Target (device) side.
+    void raise() {
+        if (level_) return;  // already pending: no new edge
+        level_ = true;
+        ++raises_;
+        posedge_.notify(sc_core::SC_ZERO_TIME);
+    }
+    void lower() {
+        if (!level_) return;
+        level_ = false;
+        negedge_.notify(sc_core::SC_ZERO_TIME);
+    }
+
+    // Initiator (CPU) side.
+    bool level() const { return level_; }
+    // Returns at once if the line is already high (level-sensitive), else waits for the edge.
+    // Call from an SC_THREAD.
+    void wait_raised() {
+        while (!level_) sc_core::wait(posedge_);
+    }
+    sc_core::sc_event& posedge_event() { return posedge_; }
+    sc_core::sc_event& negedge_event() { return negedge_; }
+    std::uint64_t raise_count() const { return raises_; }  // interrupts delivered, for reports
+
+private:
+    bool level_ = false;
+    std::uint64_t raises_ = 0;
+    sc_core::sc_event posedge_;
+    sc_core::sc_event negedge_;
+};
+
+}  // namespace orbvp
