@@ -1,5 +1,6 @@
 # The accelerator's blocks. Each folder is one block of the paper: its data path (plain C++,
-# the *_kernel files, library orbvp_model) beside its SystemC module.
+# the *_kernel files, library orbvp_model, no SystemC) beside its SystemC module (library
+# orbvp_modules), which calls the same kernels.
 add_library(orbvp_model STATIC
   resize/resize_kernel.cpp
   feature_detection/fast_kernel.cpp
@@ -13,3 +14,17 @@ add_library(orbvp_model STATIC
 )
 target_link_libraries(orbvp_model PUBLIC orbvp_config)
 target_compile_options(orbvp_model PRIVATE -O3)
+
+add_library(orbvp_modules STATIC
+  accelerator/accel_config.cpp
+  accelerator/orb_accelerator.cpp
+  common/accelerator_block.cpp
+  bus_interface/dma_engine.cpp
+  resize/resize_module.cpp
+  feature_detection/feature_detection_module.cpp
+  orientation/orientation_module.cpp
+  gaussian/gaussian_stage_module.cpp
+  descriptor/descriptor_module.cpp
+  control_unit/control_unit.cpp
+)
+target_link_libraries(orbvp_modules PUBLIC orbvp_model orbvp_tlm)

@@ -10,6 +10,7 @@ add_library(orbvp_tlm STATIC
   protocol_checker.cpp
   energy_table.cpp
   energy_model.cpp
+  onchip_ram.cpp
 )
 target_link_libraries(orbvp_tlm
   PUBLIC PkgConfig::SYSTEMC nlohmann_json::nlohmann_json

@@ -168,8 +168,8 @@ bool AxiInterconnect::get_direct_mem_ptr(int, tlm::tlm_generic_payload& gp, tlm:
         // Deny over the whole hole around the address, so the initiator does not ask again.
         sc_dt::uint64 lo = 0, hi = ~sc_dt::uint64(0);
         for (const AxiRegion& o : regions_) {
-            if (o.last() < global) lo = std::max(lo, o.last() + 1);
-            if (o.base > global) hi = std::min(hi, o.base - 1);
+            if (o.last() < global) lo = std::max<sc_dt::uint64>(lo, o.last() + 1);
+            if (o.base > global) hi = std::min<sc_dt::uint64>(hi, o.base - 1);
         }
         dmi.set_start_address(lo);
         dmi.set_end_address(hi);

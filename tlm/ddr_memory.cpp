@@ -61,7 +61,7 @@ void DdrMemory::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& dela
     if (gp.is_read() || gp.is_write()) {
         const bool rd = gp.is_read();
         for (unsigned i = 0; i < len; ++i) {
-            if (be != nullptr && be[i % be_len] != tlm::TLM_BYTE_ENABLED) continue;
+            if (be != nullptr && be[i % be_len] != TLM_BYTE_ENABLED) continue;
             std::uint8_t& cell = mem_[addr + i % sw];
             if (rd) ptr[i] = cell;
             else cell = ptr[i];

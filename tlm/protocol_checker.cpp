@@ -68,7 +68,7 @@ void ProtocolChecker::check_request(const char* where, const tlm::tlm_generic_pa
         if (be_len == 0) violation(where, &gp, "byte enable pointer set with byte enable length 0");
         else if (be_len > len) violation(where, &gp, "byte enable length exceeds data length");
         for (unsigned i = 0; i < be_len && i < len; ++i)
-            if (be[i] != tlm::TLM_BYTE_ENABLED && be[i] != tlm::TLM_BYTE_DISABLED) {
+            if (be[i] != TLM_BYTE_ENABLED && be[i] != TLM_BYTE_DISABLED) {
                 violation(where, &gp, "byte enable value is neither 0x00 nor 0xff");
                 break;
             }

@@ -18,9 +18,11 @@ RotatedPattern rotate_pattern(const BriefPattern& p, const SinCos& sc, int frac_
 }
 
 Descriptor describe(const GrayImage& smoothed, int x, int y, const RotatedPattern& pts, BitPolarity polarity) {
+    return describe(smoothed.row(y) + x, smoothed.width, pts, polarity);
+}
+
+Descriptor describe(const std::uint8_t* c, int stride, const RotatedPattern& pts, BitPolarity polarity) {
     Descriptor d{};
-    const std::uint8_t* c = smoothed.row(y) + x;
-    const int stride = smoothed.width;
     const std::size_t n = pts.size() / 2;
     for (std::size_t i = 0; i < n; ++i) {
         const PixelOffset a = pts[2 * i], b = pts[2 * i + 1];

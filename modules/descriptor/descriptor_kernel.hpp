@@ -38,5 +38,7 @@ RotatedPattern rotate_pattern(const BriefPattern& p, const SinCos& sc, int frac_
 
 // Needs every rotated point inside the image (the border rule guarantees it).
 Descriptor describe(const GrayImage& smoothed, int x, int y, const RotatedPattern& points, BitPolarity polarity);
+// The same on a window of lines (RB3): `centre` points at the feature, rows `stride` apart.
+Descriptor describe(const std::uint8_t* centre, int stride, const RotatedPattern& points, BitPolarity polarity);
 
 }  // namespace orbvp

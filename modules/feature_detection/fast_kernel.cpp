@@ -40,12 +40,17 @@ int FastDetector::corner_score(const std::uint8_t* p, const int* ofs, int thresh
 }
 
 void FastDetector::score_row(const GrayImage& img, int y, int* scores, FastActivity* act) const {
-    const int w = img.width;
+    if (y < 3 || y >= img.height - 3) {
+        std::fill(scores, scores + img.width, 0);
+        return;
+    }
+    score_line(img.row(y), img.width, scores, act);
+}
+
+void FastDetector::score_line(const std::uint8_t* row, int w, int* scores, FastActivity* act) const {
     std::fill(scores, scores + w, 0);
-    if (y < 3 || y >= img.height - 3) return;
     int ofs[25];
     ring_offsets(w, ofs);
-    const std::uint8_t* row = img.row(y);
     const std::uint8_t* tab = class_tab_.data() + 255;
     unsigned long long full = 0, corners = 0;
     for (int x = 3; x < w - 3; ++x) {

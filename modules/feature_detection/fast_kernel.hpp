@@ -26,6 +26,9 @@ public:
     int threshold() const { return threshold_; }
     // Corner score of every pixel of line y (0 where not a corner, and outside [3, w-4] x [3, h-4]).
     void score_row(const GrayImage& img, int y, int* scores, FastActivity* activity = nullptr) const;
+    // The same on a window of lines (LB1): `line` is the row scored, rows `width` apart, the
+    // three above and below present.
+    void score_line(const std::uint8_t* line, int width, int* scores, FastActivity* activity = nullptr) const;
     // The corners of line y that survive 3x3 NMS and lie at least `border` pixels inside the level.
     static void nms_row(const int* prev, const int* cur, const int* next, int width, int y, int border,
                         std::vector<Corner>& out);

@@ -2,9 +2,9 @@
 
 namespace orbvp {
 
-Moments disc_moments(const GrayImage& img, int x, int y) {
-    const int stride = img.width;
-    const std::uint8_t* c = img.row(y) + x;
+Moments disc_moments(const GrayImage& img, int x, int y) { return disc_moments(img.row(y) + x, img.width); }
+
+Moments disc_moments(const std::uint8_t* c, int stride) {
     std::int32_t m10 = 0, m01 = 0;
     for (int u = -kPatchRadius; u <= kPatchRadius; ++u) m10 += u * c[u];
     for (int v = 1; v <= kPatchRadius; ++v) {

@@ -20,6 +20,8 @@ struct Moments {
 
 // Needs the whole disc inside the image: x, y at least 15 pixels from every edge.
 Moments disc_moments(const GrayImage& img, int x, int y);
+// The same on a window of lines (RB1): `centre` points at the corner, rows `stride` apart.
+Moments disc_moments(const std::uint8_t* centre, int stride);
 
 // Pixels the disc covers (one multiply-accumulate each): the moments unit's activity per feature.
 int disc_pixel_count();

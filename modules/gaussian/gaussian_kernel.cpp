@@ -20,9 +20,7 @@ GaussianFilter::GaussianFilter(GaussianCoefficients c) {
 
 int GaussianFilter::source_line(int y, int j, int height) { return reflect101(y + j - kGaussianRadius, height); }
 
-void GaussianFilter::horizontal(const GrayImage& src, int y, std::uint16_t* out) const {
-    const int w = src.width;
-    const std::uint8_t* r = src.row(y);
+void GaussianFilter::horizontal(const std::uint8_t* r, int w, std::uint16_t* out) const {
     const auto& k = taps_;
     auto tap = [&](int x, int j) { return std::uint32_t(k[j]) * r[reflect101(x + j - kGaussianRadius, w)]; };
     const int inner0 = std::min(kGaussianRadius, w), inner1 = std::max(w - kGaussianRadius, inner0);

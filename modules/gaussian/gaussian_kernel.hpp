@@ -28,7 +28,8 @@ public:
     const std::array<std::uint16_t, kGaussianTaps>& taps() const { return taps_; }
 
     // Horizontal pass of source line y (Q8 sums, one per pixel).
-    void horizontal(const GrayImage& src, int y, std::uint16_t* out) const;
+    void horizontal(const GrayImage& src, int y, std::uint16_t* out) const { horizontal(src.row(y), src.width, out); }
+    void horizontal(const std::uint8_t* line, int width, std::uint16_t* out) const;
     // Vertical pass over seven horizontal lines (line y-3 .. y+3, already reflected).
     void vertical(const std::uint16_t* const lines[kGaussianTaps], int width, std::uint8_t* out) const;
     // Source line feeding tap j (0..6) of output line y, reflected at the borders.

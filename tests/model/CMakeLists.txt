@@ -1,1 +1,16 @@
-# (filled in below)
+# Reference-model tests: one Boost.Test suite per block, the `orbvp extract` command, and the
+# validation against OpenCV's ORB on real frames (test_opencv_*). All run from the repository
+# root (test data paths are relative to it).
+set(ORBVP_MODEL_TESTS resize fast moments orientation gaussian descriptor extractor param_set)
+set(ORBVP_OPENCV_TESTS opencv_resize opencv_fast opencv_orientation opencv_gaussian opencv_descriptor
+    opencv_rotation opencv_matching)
+
+foreach(t ${ORBVP_MODEL_TESTS} ${ORBVP_OPENCV_TESTS})
+  orbvp_add_test(test_${t} SOURCES test_${t}.cpp LIBS orbvp_model ${OpenCV_LIBS})
+endforeach()
+target_link_libraries(test_opencv_matching PRIVATE Eigen3::Eigen)
+
+# The command-line contract, run against the built program.
+orbvp_add_test(test_extract_cli SOURCES test_extract_cli.cpp LIBS orbvp_model ${OpenCV_LIBS})
+target_compile_definitions(test_extract_cli PRIVATE ORBVP_EXE="$<TARGET_FILE:orbvp>")
+add_dependencies(test_extract_cli orbvp)

@@ -12,9 +12,8 @@
 //     #include "tlm/testing/sc_test_main.hpp"
 //
 //     struct Bench { MyBlock dut{"dut"}; Stimulus tb{"tb"}; Bench() { tb.socket.bind(dut.socket); } };
-//     Bench& bench() { static Bench* b = new Bench; return *b; }  // built once, before sc_start;
-//                                                                  // leaked: SystemC owns teardown
-//     BOOST_TEST_GLOBAL_FIXTURE(orbvp::testing::ElaborateFixture<Bench, bench>);
+//     ORBVP_TEST_BENCH(Bench, bench)   // defines Bench& bench(); builds it and elaborates before
+//                                      // the first test case (a Boost.Test global fixture)
 //
 //     BOOST_AUTO_TEST_CASE(reads_back) { ... bench().tb.socket->b_transport(gp, delay); ... }
 //     BOOST_AUTO_TEST_CASE(waits) {
@@ -39,21 +38,17 @@
 #include <boost/test/unit_test.hpp>
 
 #include <systemc>
+#include <sysc/kernel/sc_dynamic_processes.h>  // sc_spawn, whatever order <systemc> came in
 
 #include <functional>
 #include <string>
 
 namespace orbvp::testing {
 
-// Global fixture: constructs the bench through its accessor, then completes elaboration so that
-// socket bindings are resolved before the first test case runs.
-template <class Bench, Bench& (*Accessor)()>
-struct ElaborateFixture {
-    ElaborateFixture() {
-        Accessor();
-        sc_core::sc_start(sc_core::SC_ZERO_TIME);
-    }
-};
+// Completes elaboration (binding checks, end_of_elaboration) once; later calls do nothing.
+inline void elaborate() {
+    if (sc_core::sc_get_status() == sc_core::SC_ELABORATION) sc_core::sc_start(sc_core::SC_ZERO_TIME);
+}
 
 // Starts fn as a dynamic SC_THREAD; it runs at the next run().
 inline void spawn(const std::string& name, std::function<void()> fn) {
@@ -69,6 +64,22 @@ inline sc_core::sc_time run(const sc_core::sc_time& limit = sc_core::sc_time(1, 
 }
 
 }  // namespace orbvp::testing
+
+// Defines `Type& accessor()` returning the executable's single bench (built on first use and
+// deliberately leaked: SystemC tears its objects down itself) and a global fixture that builds
+// it and elaborates before any test case runs.
+#define ORBVP_TEST_BENCH(Type, accessor)                    \
+    Type& accessor() {                                      \
+        static Type* bench_instance = new Type;             \
+        return *bench_instance;                             \
+    }                                                       \
+    struct accessor##_elaboration_fixture {                 \
+        accessor##_elaboration_fixture() {                  \
+            accessor();                                     \
+            ::orbvp::testing::elaborate();                  \
+        }                                                   \
+    };                                                      \
+    BOOST_TEST_GLOBAL_FIXTURE(accessor##_elaboration_fixture);
 
 int sc_main(int argc, char** argv) {
     return boost::unit_test::unit_test_main(&init_unit_test, argc, argv);

@@ -1,0 +1,63 @@
+#include "modules/accelerator/orb_accelerator.hpp"
+
+#include "modules/common/feature_record.hpp"
+#include "modules/control_unit/command_list.hpp"
+
+namespace orbvp {
+namespace {
+sc_core::sc_time period(const AccelConfig& c) { return sc_core::sc_time(1.0 / c.clock_hz, sc_core::SC_SEC); }
+}  // namespace
+
+OrbAccelerator::OrbAccelerator(sc_core::sc_module_name name, const AccelConfig& cfg, std::uint64_t ddr_base,
+                               std::uint64_t ddr_size)
+    : sc_core::sc_module(name),
+      imem("imem", 4 * kInstructionMemoryWords, 4, period(cfg)),
+      input_buffer("input_buffer", 2 * std::uint64_t(cfg.max_width), std::uint64_t(cfg.ram_port_bytes), period(cfg)),
+      output_buffer("output_buffer", std::uint64_t(cfg.output_buffer_records) * kFeatureRecordBytes,
+                    std::uint64_t(cfg.ram_port_bytes), period(cfg)),
+      ram1("ram1", cfg.ram1_bytes(), unsigned(cfg.ram_port_bytes), period(cfg)),
+      ram2("ram2", std::uint64_t(cfg.orb.max_per_level) * AccelConfig::kRam2EntryBytes, unsigned(cfg.ram_port_bytes),
+           period(cfg)),
+      ram3("ram3", std::uint64_t(cfg.orb.max_per_level) * AccelConfig::kRam3EntryBytes, unsigned(cfg.ram_port_bytes),
+           period(cfg)),
+      dma("dma", cfg),
+      resize("resize", cfg),
+      detection("feature_detection", cfg),
+      orientation("orientation", cfg),
+      gaussian("gaussian", cfg),
+      descriptor("descriptor", cfg),
+      cu("control_unit", cfg, irq, ddr_base, ddr_size) {
+    // Control Unit -> each block's command port, and its own Instruction Memory port.
+    cu.imem.bind(imem.ports);
+    cu.dma.bind(dma.cmd);
+    cu.resize.bind(resize.cmd);
+    cu.detect.bind(detection.cmd);
+    cu.gauss.bind(gaussian.cmd);
+    cu.descriptor.bind(descriptor.cmd);
+    // Data access part.
+    dma.input_buffer.bind(input_buffer.ports);
+    dma.ram1.bind(ram1.ports);
+    dma.output_buffer.bind(output_buffer.ports);
+    // Feature Extractor: RAM1 feeds resize, detection and the Gaussian stage.
+    resize.ram1.bind(ram1.ports);
+    detection.ram1.bind(ram1.ports);
+    detection.ram3.bind(ram3.ports);
+    detection.orientation.bind(orientation.cmd);
+    orientation.ram3.bind(ram3.ports);
+    orientation.ram2.bind(ram2.ports);
+    gaussian.ram1.bind(ram1.ports);
+    gaussian.lb3.bind(descriptor.lines);
+    descriptor.ram3.bind(ram3.ports);
+    descriptor.ram2.bind(ram2.ports);
+    descriptor.output_buffer.bind(output_buffer.ports);
+}
+
+std::vector<const AcceleratorBlock*> OrbAccelerator::blocks() const {
+    return {&dma, &resize, &detection, &orientation, &gaussian, &descriptor};
+}
+
+std::vector<const OnChipRam*> OrbAccelerator::memories() const {
+    return {&imem, &input_buffer, &output_buffer, &ram1, &ram2, &ram3};
+}
+
+}  // namespace orbvp

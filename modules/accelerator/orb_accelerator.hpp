@@ -1,0 +1,46 @@
+// The ORB accelerator of the paper's Fig. 3 (left): data access part (DMA/bus interface, Input
+// Buffer, Output Buffer) and kernel part (Instruction Memory, Control Unit, Feature Extractor:
+// resize, RAM1, LB1/RB1 + feature detection, RAM3, orientation, RAM2, LB2/RB2 + Gaussian,
+// LB3/RB3 + descriptor), wired by TLM sockets. Towards the SoC it has two bus slave ports (the
+// register bank and the Instruction Memory), one bus master port (the DMA) and an interrupt.
+#pragma once
+#include <memory>
+#include <vector>
+
+#include "modules/accelerator/accel_config.hpp"
+#include "modules/bus_interface/dma_engine.hpp"
+#include "modules/control_unit/control_unit.hpp"
+#include "modules/descriptor/descriptor_module.hpp"
+#include "modules/feature_detection/feature_detection_module.hpp"
+#include "modules/gaussian/gaussian_stage_module.hpp"
+#include "modules/orientation/orientation_module.hpp"
+#include "modules/resize/resize_module.hpp"
+#include "tlm/onchip_ram.hpp"
+
+namespace orbvp {
+
+class OrbAccelerator : public sc_core::sc_module {
+public:
+    OrbAccelerator(sc_core::sc_module_name name, const AccelConfig& cfg, std::uint64_t ddr_base, std::uint64_t ddr_size);
+
+    // Bus side.
+    tlm_utils::simple_target_socket<ControlUnit>& regs() { return cu.regs; }
+    tlm_utils::multi_passthrough_target_socket<OnChipRam>& imem_port() { return imem.ports; }
+    AcceleratorBlock::MemorySocket& dma_master() { return dma.axi; }
+    IrqLine irq;
+
+    // Every part, by its name in the paper, for statistics and tests.
+    OnChipRam imem, input_buffer, output_buffer, ram1, ram2, ram3;
+    DmaEngine dma;
+    ResizeModule resize;
+    FeatureDetectionModule detection;
+    OrientationModule orientation;
+    GaussianStageModule gaussian;
+    DescriptorModule descriptor;
+    ControlUnit cu;
+
+    std::vector<const AcceleratorBlock*> blocks() const;
+    std::vector<const OnChipRam*> memories() const;
+};
+
+}  // namespace orbvp

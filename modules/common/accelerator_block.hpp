@@ -1,0 +1,67 @@
+// What every block of the Feature Extractor shares: a `cmd` target socket on which the Control
+// Unit sends BlockCommands, busy/stall accounting in clock cycles, activity counters for the
+// energy model, and memory access through its own initiator sockets.
+#pragma once
+#include <cstdint>
+#include <systemc>
+#include <tlm>
+#include <tlm_utils/simple_initiator_socket.h>
+#include <tlm_utils/simple_target_socket.h>
+
+#include "modules/accelerator/accel_config.hpp"
+#include "modules/common/block_command.hpp"
+#include "tlm/activity_counters.hpp"
+
+namespace orbvp {
+
+class AcceleratorBlock : public sc_core::sc_module {
+public:
+    using MemorySocket = tlm_utils::simple_initiator_socket<AcceleratorBlock>;
+
+    tlm_utils::simple_target_socket<AcceleratorBlock> cmd;
+
+    AcceleratorBlock(sc_core::sc_module_name name, const AccelConfig& cfg);
+
+    std::uint64_t busy_cycles() const { return busy_cycles_; }
+    std::uint64_t stall_cycles() const { return stall_cycles_; }
+    void add_stall(std::uint64_t cycles) { stall_cycles_ += cycles; }
+    const ActivityCounters& activity() const { return activity_; }
+    // On-chip storage the block itself holds (line buffers, register banks), in bytes.
+    virtual std::uint64_t storage_bytes() const { return 0; }
+
+protected:
+    // Does the command; sets c.cycles to the cycles the block was busy. `start` is the block's
+    // local time (temporal decoupling) at which the command begins.
+    virtual void execute(BlockCommand& c, const sc_core::sc_time& start) = 0;
+
+    // One memory access; returns the cycles it occupied the port (from the target's annotated
+    // delay). A failed access sets c.error.
+    std::uint64_t access(MemorySocket& s, tlm::tlm_command command, std::uint64_t address, void* data,
+                         unsigned length, BlockCommand& c, const sc_core::sc_time& at = sc_core::SC_ZERO_TIME);
+    std::uint64_t cycles_of(const sc_core::sc_time& t) const;
+
+    const AccelConfig& cfg_;
+    sc_core::sc_time period_;
+    ActivityCounters activity_;
+
+private:
+    void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
+    std::uint64_t busy_cycles_ = 0, stall_cycles_ = 0;
+};
+
+// Sends one command to a block's cmd socket from `initiator`, advancing `local` by its cycles.
+template <class Socket>
+BlockCommand send_command(Socket& initiator, BlockCommand c, sc_core::sc_time& local) {
+    tlm::tlm_generic_payload gp;
+    gp.set_command(tlm::TLM_IGNORE_COMMAND);
+    gp.set_address(0);
+    gp.set_data_ptr(nullptr);
+    gp.set_data_length(0);
+    gp.set_extension(&c);
+    initiator->b_transport(gp, local);
+    gp.clear_extension(&c);
+    if (!gp.is_response_ok()) c.error = true;
+    return c;
+}
+
+}  // namespace orbvp

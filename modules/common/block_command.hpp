@@ -1,0 +1,41 @@
+// What the Control Unit tells a block to do, carried as a TLM extension on a generic payload
+// sent to the block's `cmd` socket. The block does the work, fills the result fields and adds
+// the cycles it was busy to the annotated delay.
+#pragma once
+#include <cstdint>
+#include <tlm>
+
+namespace orbvp {
+
+enum class BlockOp : std::uint8_t {
+    LoadFrame,      // DMA: frame lines DDR -> Input Buffer -> RAM1 level 0
+    ResizeLevel,    // resize: RAM1 level k-1 -> RAM1 level k
+    BeginLevel,     // a block prepares for level k (clears its line buffers)
+    DetectRow,      // LB1 shifts one line in; FAST + NMS + moments of row `row` -> RAM3, orientation -> RAM2
+    Orient,         // orientation: RAM3 entry `index` -> sin/cos -> RAM2 entry `index`
+    ShiftRow,       // LB2 shifts a line in, the Gaussian filters it, LB3 shifts the result in
+    Describe,       // descriptor of feature `index` from LB3/RB3 -> Output Buffer
+    StoreFeatures,  // DMA: `count` records from the Output Buffer -> DDR
+};
+
+struct BlockCommand : tlm::tlm_extension<BlockCommand> {
+    BlockOp op = BlockOp::BeginLevel;
+    int level = 0;
+    int row = 0;
+    int index = 0;
+    int count = 0;
+    std::uint64_t address = 0;          // DDR address (LoadFrame, StoreFeatures)
+    int width = 0, height = 0, stride = 0;  // geometry of the frame or level
+    int threshold = 0;                  // FAST threshold (BeginLevel)
+    int capacity = 0;                   // RAM3 features per level (BeginLevel)
+    // Results
+    int produced = 0;          // features written to RAM3 (DetectRow), records (Describe/Store)
+    int dropped = 0;           // features beyond capacity (DetectRow)
+    bool error = false;        // the block could not do it (bus error, bad address)
+    std::uint64_t cycles = 0;  // cycles the block was busy (also added to the delay)
+
+    tlm_extension_base* clone() const override { return new BlockCommand(*this); }
+    void copy_from(const tlm_extension_base& other) override { *this = static_cast<const BlockCommand&>(other); }
+};
+
+}  // namespace orbvp

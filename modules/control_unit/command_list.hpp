@@ -1,0 +1,39 @@
+// The Control Unit's command list: 32-bit words the driver writes into the Instruction Memory,
+// executed from word 0 until END. Word = opcode[31:28] | level[27:24] | 0[23:0].
+//   END          stop; BUSY clears
+//   LOAD_FRAME   DMA the frame (FRAME_* registers) from DDR into RAM1 level 0
+//   RESIZE k     build level k (1 <= k < LEVELS) in RAM1 from level k-1
+//   EXTRACT k    detect, orient, smooth and describe level k through the synchronized line
+//                buffers; records stream out to DDR at OUT_ADDR
+//   SIGNAL       set STATUS.DONE and raise the interrupt (if CTRL.IRQ_EN)
+// An unknown opcode, a level out of range or not yet built, or running past the memory without
+// END stops the frame with STATUS.ERROR and ERROR_CODE = BAD_COMMAND.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+namespace orbvp {
+
+enum class Opcode : std::uint32_t { End = 0, LoadFrame = 1, Resize = 2, Extract = 3, Signal = 4 };
+
+constexpr std::uint32_t encode_command(Opcode op, int level = 0) {
+    return std::uint32_t(op) << 28 | (std::uint32_t(level) & 0xF) << 24;
+}
+constexpr Opcode command_opcode(std::uint32_t word) { return Opcode(word >> 28); }
+constexpr int command_level(std::uint32_t word) { return int((word >> 24) & 0xF); }
+
+constexpr int kInstructionMemoryWords = 256;
+
+// The usual program: load, then for each level build it and extract it, then signal.
+inline std::vector<std::uint32_t> standard_program(int levels) {
+    std::vector<std::uint32_t> p{encode_command(Opcode::LoadFrame)};
+    for (int k = 0; k < levels; ++k) {
+        if (k > 0) p.push_back(encode_command(Opcode::Resize, k));
+        p.push_back(encode_command(Opcode::Extract, k));
+    }
+    p.push_back(encode_command(Opcode::Signal));
+    p.push_back(encode_command(Opcode::End));
+    return p;
+}
+
+}  // namespace orbvp

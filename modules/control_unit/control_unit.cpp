@@ -1,0 +1,281 @@
+#include "modules/control_unit/control_unit.hpp"
+
+#include <vector>
+
+#include "modules/common/accelerator_block.hpp"
+#include "modules/common/feature_record.hpp"
+#include "modules/control_unit/command_list.hpp"
+#include "modules/feature_detection/moments_kernel.hpp"
+
+namespace orbvp {
+
+ControlUnit::ControlUnit(sc_core::sc_module_name name, const AccelConfig& cfg, IrqLine& irq, std::uint64_t ddr_base,
+                         std::uint64_t ddr_size)
+    : sc_core::sc_module(name), regs("regs"), imem("imem"), dma("dma"), resize("resize"), detect("detect"),
+      gauss("gauss"), descriptor("descriptor"), cfg_(cfg), irq_(irq), ddr_base_(ddr_base), ddr_size_(ddr_size),
+      period_(sc_core::sc_time(1.0 / cfg.clock_hz, sc_core::SC_SEC)), bank_("regs", period_) {
+    regs.register_b_transport(this, &ControlUnit::b_transport);
+    regs.register_transport_dbg(this, &ControlUnit::transport_dbg);
+    declare_registers();
+    SC_THREAD(run);
+}
+
+void ControlUnit::declare_registers() {
+    using reg::STATUS_BUSY;
+    bank_.add("ID", reg::ID, reg::ID_VALUE, Access::ReadOnly).describe("identification, \"ORB1\"");
+    bank_.add("VERSION", reg::VERSION, reg::VERSION_VALUE, Access::ReadOnly).describe("register map version 1.0");
+    bank_.add("CTRL", reg::CTRL, 0, Access::ReadWrite, 0x7)
+        .describe("bit0 START, bit1 SOFT_RESET (both self-clearing), bit2 IRQ_EN")
+        .on_write([this](std::uint32_t, std::uint32_t v) { on_ctrl_write(v); });
+    bank_.add("STATUS", reg::STATUS, 0, Access::Write1Clear, 0xE)
+        .describe("bit0 BUSY (read-only), bit1 DONE, bit2 ERROR, bit3 OVERFLOW: write 1 to clear")
+        .on_write([this](std::uint32_t, std::uint32_t) { on_status_write(); });
+    bank_.add("ERROR_CODE", reg::ERROR_CODE, 0, Access::ReadOnly).describe("cause of STATUS.ERROR (see error codes)");
+    bank_.add("FRAME_ADDR", reg::FRAME_ADDR, 0).describe("DDR address of the frame's first pixel");
+    bank_.add("FRAME_WIDTH", reg::FRAME_WIDTH, 640, Access::ReadWrite, 0xFFFF).describe("frame width in pixels");
+    bank_.add("FRAME_HEIGHT", reg::FRAME_HEIGHT, 480, Access::ReadWrite, 0xFFFF).describe("frame height in lines");
+    bank_.add("FRAME_STRIDE", reg::FRAME_STRIDE, 640).describe("bytes from one frame line to the next");
+    bank_.add("OUT_ADDR", reg::OUT_ADDR, 0).describe("DDR address of the feature records");
+    bank_.add("OUT_CAPACITY", reg::OUT_CAPACITY, 0).describe("records (48 bytes) that fit at OUT_ADDR");
+    bank_.add("FAST_THRESHOLD", reg::FAST_THRESHOLD, std::uint32_t(cfg_.orb.fast_threshold))
+        .describe("FAST threshold, 0..255");
+    bank_.add("LEVELS", reg::LEVELS, std::uint32_t(cfg_.orb.levels)).describe("pyramid levels, 1..synthesised levels");
+    bank_.add("MAX_PER_LEVEL", reg::MAX_PER_LEVEL, std::uint32_t(cfg_.orb.max_per_level))
+        .describe("features kept per level, 1..RAM3 capacity");
+    bank_.add("WORD_LENGTH", reg::WORD_LENGTH, std::uint32_t(cfg_.orb.orientation.word_length), Access::ReadOnly)
+        .describe("orientation word length N (synthesis parameter)");
+    bank_.add("FEATURES_TOTAL", reg::FEATURES_TOTAL, 0, Access::ReadOnly).describe("records written, last frame");
+    bank_.add("DROPPED_TOTAL", reg::DROPPED_TOTAL, 0, Access::ReadOnly).describe("features dropped, last frame");
+    bank_.add("FRAME_CYCLES_LO", reg::FRAME_CYCLES_LO, 0, Access::ReadOnly).describe("clock cycles, last frame (low)");
+    bank_.add("FRAME_CYCLES_HI", reg::FRAME_CYCLES_HI, 0, Access::ReadOnly).describe("clock cycles, last frame (high)");
+    for (int k = 0; k < reg::kMaxLevelRegisters; ++k) {
+        bank_.add("FEATURES_L" + std::to_string(k), reg::FEATURES_L0 + 4 * k, 0, Access::ReadOnly)
+            .describe("records of level " + std::to_string(k));
+        bank_.add("DROPPED_L" + std::to_string(k), reg::DROPPED_L0 + 4 * k, 0, Access::ReadOnly)
+            .describe("features of level " + std::to_string(k) + " dropped (RAM3 or output full)");
+    }
+}
+
+std::uint64_t ControlUnit::cycles_of(const sc_core::sc_time& t) const { return std::uint64_t(t / period_ + 0.5); }
+
+void ControlUnit::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay) { bank_.transport(gp, delay); }
+unsigned ControlUnit::transport_dbg(tlm::tlm_generic_payload& gp) { return bank_.transport_dbg(gp); }
+
+void ControlUnit::fail(std::uint32_t code) {
+    bank_.write(reg::ERROR_CODE, code);
+    bank_.write(reg::STATUS, bank_.read(reg::STATUS) | reg::STATUS_ERROR);
+    finish_irq();
+}
+
+void ControlUnit::finish_irq() {
+    if (bank_.read(reg::CTRL) & reg::CTRL_IRQ_EN) irq_.raise();
+}
+
+void ControlUnit::on_status_write() {
+    // The interrupt stays pending until the driver clears every reason for it.
+    if (!(bank_.read(reg::STATUS) & (reg::STATUS_DONE | reg::STATUS_ERROR))) irq_.lower();
+}
+
+void ControlUnit::on_ctrl_write(std::uint32_t v) {
+    bank_.write(reg::CTRL, v & reg::CTRL_IRQ_EN);  // START and SOFT_RESET read back as 0
+    if (v & reg::CTRL_SOFT_RESET) {
+        abort_ = busy_;
+        bank_.reset();
+        if (busy_) bank_.write(reg::STATUS, reg::STATUS_BUSY);  // until the frame stops at a line boundary
+        irq_.lower();
+        return;
+    }
+    if (!(v & reg::CTRL_START)) return;
+    if (busy_) return fail(reg::ERR_START_WHILE_BUSY);  // the running frame goes on
+    Job j;
+    j.frame_addr = bank_.read(reg::FRAME_ADDR);
+    j.out_addr = bank_.read(reg::OUT_ADDR);
+    j.width = int(bank_.read(reg::FRAME_WIDTH));
+    j.height = int(bank_.read(reg::FRAME_HEIGHT));
+    j.stride = int(bank_.read(reg::FRAME_STRIDE));
+    j.out_capacity = int(bank_.read(reg::OUT_CAPACITY));
+    j.threshold = int(bank_.read(reg::FAST_THRESHOLD));
+    j.levels = int(bank_.read(reg::LEVELS));
+    j.max_per_level = int(bank_.read(reg::MAX_PER_LEVEL));
+    if (const std::uint32_t e = validate(j)) return fail(e);
+    job_ = j;
+    busy_ = true;
+    bank_.write(reg::STATUS, (bank_.read(reg::STATUS) & ~(reg::STATUS_DONE | reg::STATUS_ERROR | reg::STATUS_OVERFLOW)) |
+                                 reg::STATUS_BUSY);
+    bank_.write(reg::ERROR_CODE, reg::ERR_NONE);
+    start_.notify(sc_core::SC_ZERO_TIME);
+}
+
+std::uint32_t ControlUnit::validate(const Job& j) const {
+    if (j.width < 64 || j.height < 64 || j.width > cfg_.max_width || j.height > cfg_.max_height || j.stride < j.width)
+        return reg::ERR_BAD_GEOMETRY;
+    if (j.levels < 1 || j.levels > cfg_.orb.levels || j.threshold > 255 || j.max_per_level < 1 ||
+        j.max_per_level > cfg_.orb.max_per_level)
+        return reg::ERR_BAD_PARAMETER;
+    const std::uint64_t ddr_end = ddr_base_ + ddr_size_;
+    const std::uint64_t frame_end = j.frame_addr + std::uint64_t(j.stride) * (j.height - 1) + j.width;
+    const std::uint64_t out_end = j.out_addr + std::uint64_t(j.out_capacity) * kFeatureRecordBytes;
+    if (j.frame_addr < ddr_base_ || frame_end > ddr_end) return reg::ERR_FRAME_OUTSIDE_DDR;
+    if (j.out_capacity < 1 || j.out_addr < ddr_base_ || out_end > ddr_end) return reg::ERR_OUTPUT_OUTSIDE_DDR;
+    if (j.frame_addr < out_end && j.out_addr < frame_end) return reg::ERR_BUFFERS_OVERLAP;
+    return reg::ERR_NONE;
+}
+
+void ControlUnit::run() {
+    for (;;) {
+        sc_core::wait(start_);
+        const sc_core::sc_time t0 = sc_core::sc_time_stamp();
+        bool built[16] = {};
+        int records = 0;
+        for (int k = 0; k < reg::kMaxLevelRegisters; ++k) {
+            bank_.write(reg::FEATURES_L0 + 4 * k, 0);
+            bank_.write(reg::DROPPED_L0 + 4 * k, 0);
+        }
+        bool ok = true;
+        for (int pc = 0; ok && !abort_; ++pc) {
+            if (pc >= kInstructionMemoryWords) {
+                fail(reg::ERR_BAD_COMMAND);  // ran off the end: no END
+                break;
+            }
+            std::uint32_t word = 0;
+            sc_core::sc_time local = sc_core::SC_ZERO_TIME;
+            tlm::tlm_generic_payload gp;
+            gp.set_command(tlm::TLM_READ_COMMAND);
+            gp.set_address(std::uint64_t(pc) * 4);
+            gp.set_data_ptr(reinterpret_cast<unsigned char*>(&word));
+            gp.set_data_length(4);
+            gp.set_streaming_width(4);
+            gp.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+            imem->b_transport(gp, local);
+            ++commands_;
+            if (command_opcode(word) == Opcode::End) break;
+            ok = execute(job_, word, built, records, local);
+            sc_core::wait(local);  // sync with the rest of the system once per command
+        }
+        std::uint64_t total_dropped = 0;
+        for (int k = 0; k < reg::kMaxLevelRegisters; ++k) total_dropped += bank_.read(reg::DROPPED_L0 + 4 * k);
+        const std::uint64_t cycles = cycles_of(sc_core::sc_time_stamp() - t0);
+        busy_cycles_ += cycles;
+        bank_.write(reg::FEATURES_TOTAL, std::uint32_t(records));
+        bank_.write(reg::DROPPED_TOTAL, std::uint32_t(total_dropped));
+        bank_.write(reg::FRAME_CYCLES_LO, std::uint32_t(cycles));
+        bank_.write(reg::FRAME_CYCLES_HI, std::uint32_t(cycles >> 32));
+        std::uint32_t status = bank_.read(reg::STATUS) & ~reg::STATUS_BUSY;
+        if (total_dropped) status |= reg::STATUS_OVERFLOW;
+        bank_.write(reg::STATUS, status);
+        busy_ = false;
+        abort_ = false;
+        ++frames_;
+    }
+}
+
+bool ControlUnit::execute(const Job& j, std::uint32_t word, bool built[], int& records, sc_core::sc_time& local) {
+    const int k = command_level(word);
+    BlockCommand c;
+    c.width = j.width;
+    c.height = j.height;
+    switch (command_opcode(word)) {
+    case Opcode::LoadFrame:
+        c.op = BlockOp::LoadFrame;
+        c.address = j.frame_addr;
+        c.stride = j.stride;
+        if (send_command(dma, c, local).error) return fail(reg::ERR_BUS), false;
+        built[0] = true;
+        return true;
+    case Opcode::Resize:
+        if (k < 1 || k >= j.levels || !built[k - 1]) return fail(reg::ERR_BAD_COMMAND), false;
+        c.op = BlockOp::ResizeLevel;
+        c.level = k;
+        if (send_command(resize, c, local).error) return fail(reg::ERR_BUS), false;
+        built[k] = true;
+        return true;
+    case Opcode::Extract:
+        if (k >= j.levels || !built[k]) return fail(reg::ERR_BAD_COMMAND), false;
+        return extract_level(j, k, records, local);
+    case Opcode::Signal:
+        bank_.write(reg::STATUS, bank_.read(reg::STATUS) | reg::STATUS_DONE);
+        finish_irq();
+        return true;
+    default:
+        return fail(reg::ERR_BAD_COMMAND), false;
+    }
+}
+
+bool ControlUnit::extract_level(const Job& j, int level, int& records, sc_core::sc_time& local) {
+    const LevelSize size = pyramid_sizes(j.width, j.height, level + 1, cfg_.orb.scale)[level];
+    BlockCommand begin;
+    begin.op = BlockOp::BeginLevel;
+    begin.level = level;
+    begin.width = size.width;
+    begin.height = size.height;
+    begin.threshold = j.threshold;
+    begin.capacity = j.max_per_level;
+    for (Initiator* s : {&detect, &gauss, &descriptor}) send_command(*s, begin, local);
+
+    sc_core::sc_time t_det = local, t_sync = local, t_dma = local;
+    const sc_core::sc_time orient_latency = period_ * double(cfg_.orientation_latency_cycles);
+    std::vector<int> row_first(size.height, 0), row_count(size.height, 0);
+    int next_index = 0, level_records = 0, dropped = 0, buffered = 0;
+    const std::uint64_t level_base = j.out_addr;
+    auto drain = [&](sc_core::sc_time at) {
+        BlockCommand st;
+        st.op = BlockOp::StoreFeatures;
+        st.count = buffered;
+        st.address = level_base + std::uint64_t(records - buffered) * kFeatureRecordBytes;
+        t_dma = std::max(t_dma, at);
+        buffered = 0;
+        return !send_command(dma, st, t_dma).error;
+    };
+    bool ok = true;
+    for (int y = 0; y < size.height && ok && !abort_; ++y) {
+        BlockCommand row;
+        row.op = BlockOp::DetectRow;
+        row.row = y;
+        const BlockCommand r = send_command(detect, row, t_det);
+        const int centre = y - kPatchRadius;
+        if (centre >= 0) {
+            row_first[centre] = next_index;
+            row_count[centre] = r.produced;
+            next_index += r.produced;
+            dropped += r.dropped;
+        }
+        row.op = BlockOp::ShiftRow;  // LB2 -> Gaussian -> LB3: LB3's centre is now `centre`
+        ok = !send_command(gauss, row, t_sync).error;
+        if (centre < 0 || row_count[centre] == 0) continue;
+        // Hold the shifting buffers: wait for the row's sin/cos, then describe each feature.
+        const sc_core::sc_time ready = t_det + orient_latency;
+        if (ready > t_sync) {
+            detection_wait_cycles_ += cycles_of(ready - t_sync);
+            t_sync = ready;
+        }
+        const sc_core::sc_time hold_start = t_sync;
+        for (int i = row_first[centre]; i < row_first[centre] + row_count[centre] && ok; ++i) {
+            if (records >= j.out_capacity) {
+                ++dropped;
+                continue;
+            }
+            if (buffered == cfg_.output_buffer_records) {
+                // The Output Buffer is full: the DMA must take it before the next record.
+                t_sync = std::max(t_sync, t_dma);
+                ok = drain(t_sync);
+            }
+            BlockCommand d;
+            d.op = BlockOp::Describe;
+            d.index = i;
+            d.count = buffered;
+            ok = ok && !send_command(descriptor, d, t_sync).error;
+            ++buffered;
+            ++records;
+            ++level_records;
+        }
+        hold_cycles_ += cycles_of(t_sync - hold_start);
+    }
+    if (ok && buffered) ok = drain(t_sync);
+    if (!ok) fail(reg::ERR_BUS);
+    bank_.write(reg::FEATURES_L0 + 4 * level, std::uint32_t(level_records));
+    bank_.write(reg::DROPPED_L0 + 4 * level, std::uint32_t(dropped));
+    local = std::max({t_det, t_sync, t_dma});
+    return ok;
+}
+
+}  // namespace orbvp

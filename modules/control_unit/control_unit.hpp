@@ -1,0 +1,71 @@
+// Control Unit (SystemC): owns the register bank, checks a START against the programmed
+// buffers, then executes the command list from the Instruction Memory, driving every block
+// through its cmd socket. It synchronizes the two stages of shifting line buffers: it shifts
+// them one line per step and holds them while the descriptor module works on each feature of
+// the row at LB3's centre. Three local timelines (detection, the synchronized stages, DMA)
+// give the pipeline's overlap; the thread syncs with SystemC time after every command.
+#pragma once
+#include <cstdint>
+#include <systemc>
+#include <tlm_utils/simple_initiator_socket.h>
+#include <tlm_utils/simple_target_socket.h>
+
+#include "modules/accelerator/accel_config.hpp"
+#include "modules/common/block_command.hpp"
+#include "modules/control_unit/register_map.hpp"
+#include "tlm/irq_line.hpp"
+#include "tlm/register_bank.hpp"
+
+namespace orbvp {
+
+class ControlUnit : public sc_core::sc_module {
+public:
+    using Initiator = tlm_utils::simple_initiator_socket<ControlUnit>;
+    tlm_utils::simple_target_socket<ControlUnit> regs;  // the bus side of the register bank
+    Initiator imem, dma, resize, detect, gauss, descriptor;
+
+    // ddr_base/ddr_size: where frames and outputs may be (checked at START).
+    ControlUnit(sc_core::sc_module_name name, const AccelConfig& cfg, IrqLine& irq, std::uint64_t ddr_base,
+                std::uint64_t ddr_size);
+    SC_HAS_PROCESS(ControlUnit);
+
+    RegisterBank& bank() { return bank_; }
+    bool busy() const { return busy_; }
+    std::uint64_t frames_done() const { return frames_; }
+    std::uint64_t busy_cycles() const { return busy_cycles_; }
+    std::uint64_t commands_executed() const { return commands_; }
+    // Shifting-buffer hold cycles of the last frames (descriptor stalls, waits on detection).
+    std::uint64_t hold_cycles() const { return hold_cycles_; }
+    std::uint64_t detection_wait_cycles() const { return detection_wait_cycles_; }
+
+private:
+    struct Job {
+        std::uint64_t frame_addr, out_addr;
+        int width, height, stride, out_capacity, threshold, levels, max_per_level;
+    };
+
+    void declare_registers();
+    void on_ctrl_write(std::uint32_t value);
+    void on_status_write();
+    std::uint32_t validate(const Job& j) const;  // reg::ErrorCode
+    void fail(std::uint32_t code);
+    void finish_irq();
+    void run();
+    bool execute(const Job& j, std::uint32_t word, bool built[], int& records, sc_core::sc_time& local);
+    bool extract_level(const Job& j, int level, int& records, sc_core::sc_time& local);
+    std::uint64_t cycles_of(const sc_core::sc_time& t) const;
+    void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
+    unsigned transport_dbg(tlm::tlm_generic_payload& gp);
+
+    const AccelConfig& cfg_;
+    IrqLine& irq_;
+    std::uint64_t ddr_base_, ddr_size_;
+    sc_core::sc_time period_;
+    RegisterBank bank_;
+    sc_core::sc_event start_;
+    Job job_{};
+    bool busy_ = false, abort_ = false;
+    std::uint64_t frames_ = 0, busy_cycles_ = 0, commands_ = 0, hold_cycles_ = 0, detection_wait_cycles_ = 0;
+};
+
+}  // namespace orbvp

@@ -1,0 +1,106 @@
+#include "modules/feature_detection/feature_detection_module.hpp"
+
+#include "modules/feature_detection/moments_kernel.hpp"
+
+namespace orbvp {
+namespace {
+constexpr int kLb1Lines = 2 * kPatchRadius + 1;  // 31
+}
+
+FeatureDetectionModule::FeatureDetectionModule(sc_core::sc_module_name name, const AccelConfig& cfg)
+    : AcceleratorBlock(name, cfg), ram1("ram1"), ram3("ram3"), orientation("orientation"),
+      lb1_(kLb1Lines, cfg.max_width) {
+    ev_pixels_ = activity_.declare("pixels");
+    ev_full_tests_ = activity_.declare("segment_tests");
+    ev_corners_ = activity_.declare("corners");
+    ev_features_ = activity_.declare("features");
+    ev_dropped_ = activity_.declare("features_dropped");
+    ev_moment_px_ = activity_.declare("moment_macs");
+    ev_shifts_ = activity_.declare("lb1_shifts");
+}
+
+std::uint64_t FeatureDetectionModule::storage_bytes() const {
+    // LB1 lines + RB1 (31x31 bytes) + three score lines (8-bit scores).
+    return lb1_.storage_bytes() + std::uint64_t(kLb1Lines) * kLb1Lines + 3 * std::uint64_t(cfg_.max_width);
+}
+
+void FeatureDetectionModule::execute(BlockCommand& c, const sc_core::sc_time& start) {
+    if (c.op == BlockOp::BeginLevel) begin(c);
+    else if (c.op == BlockOp::DetectRow) detect_row(c, start);
+    else c.error = true;
+}
+
+void FeatureDetectionModule::begin(const BlockCommand& c) {
+    level_ = c.level;
+    width_ = c.width;
+    height_ = c.height;
+    capacity_ = c.capacity;
+    stored_ = 0;
+    if (!fast_ || fast_->threshold() != c.threshold) fast_ = std::make_unique<FastDetector>(c.threshold);
+    lb1_.begin(width_);
+    score_lines_.assign(3 * std::size_t(width_), 0);
+    line_.resize(width_);
+}
+
+void FeatureDetectionModule::detect_row(BlockCommand& c, const sc_core::sc_time& start) {
+    // Shift level line c.row into LB1.
+    std::uint64_t mem = access(ram1, tlm::TLM_READ_COMMAND,
+                               cfg_.ram1_offset(level_) + std::uint64_t(c.row) * width_, line_.data(),
+                               unsigned(width_), c, start);
+    lb1_.shift_in(line_.data());
+    activity_.add(ev_shifts_);
+    c.produced = c.dropped = 0;
+    std::uint64_t compute = cfg_.streaming_row_cycles(width_);
+    // Window lines: oldest = c.row - 30. Score row c.row - 14 (needs +-3 lines), then the centre
+    // row c.row - 15 has all three score rows and its whole disc: it is final.
+    const int scored = c.row - (kPatchRadius - 1), centre = c.row - kPatchRadius;
+    if (scored >= 3 && scored < height_ - 3) {
+        FastActivity before = fast_activity_;
+        fast_->score_line(lb1_.row(kPatchRadius + 1), width_, scores(scored), &fast_activity_);
+        activity_.add(ev_pixels_, fast_activity_.pixels_tested - before.pixels_tested);
+        activity_.add(ev_full_tests_, fast_activity_.full_tests - before.full_tests);
+        activity_.add(ev_corners_, fast_activity_.corners - before.corners);
+    } else if (scored >= 0 && scored < height_) {
+        std::fill(scores(scored), scores(scored) + width_, 0);
+    }
+    const int border = cfg_.orb.border;
+    if (lb1_.full() && centre >= border && centre < height_ - border) {
+        corners_.clear();
+        FastDetector::nms_row(scores(centre - 1), scores(centre), scores(centre + 1), width_, centre, border, corners_);
+        std::uint64_t moments_cycles = 0;
+        for (const Corner& k : corners_) {
+            if (stored_ >= capacity_) {
+                ++c.dropped;
+                continue;
+            }
+            const Moments m = disc_moments(lb1_.centre_row() + k.x, width_);
+            activity_.add(ev_moment_px_, std::uint64_t(disc_pixel_count()));
+            std::uint8_t entry[AccelConfig::kRam3EntryBytes] = {};
+            auto put = [&](int at, std::uint32_t v, int bytes) {
+                for (int b = 0; b < bytes; ++b) entry[at + b] = std::uint8_t(v >> (8 * b));
+            };
+            put(0, std::uint32_t(k.x), 2);
+            put(2, std::uint32_t(k.y), 2);
+            put(4, std::uint32_t(k.score), 2);
+            put(8, std::uint32_t(m.m10), 4);
+            put(12, std::uint32_t(m.m01), 4);
+            const sc_core::sc_time at = start + period_ * double(compute + moments_cycles);
+            mem += access(ram3, tlm::TLM_WRITE_COMMAND, std::uint64_t(stored_) * AccelConfig::kRam3EntryBytes, entry,
+                          sizeof entry, c, at);
+            BlockCommand orient;
+            orient.op = BlockOp::Orient;
+            orient.index = stored_;
+            sc_core::sc_time t = at;
+            send_command(orientation, orient, t);
+            moments_cycles += cfg_.moments_cycles_per_feature;
+            ++stored_;
+            ++c.produced;
+        }
+        activity_.add(ev_features_, std::uint64_t(c.produced));
+        activity_.add(ev_dropped_, std::uint64_t(c.dropped));
+        compute = std::max(compute, moments_cycles);
+    }
+    c.cycles = std::max(compute, mem);
+}
+
+}  // namespace orbvp

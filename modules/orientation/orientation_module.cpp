@@ -1,0 +1,38 @@
+#include "modules/orientation/orientation_module.hpp"
+
+#include "modules/orientation/orientation_kernel.hpp"
+
+namespace orbvp {
+
+OrientationModule::OrientationModule(sc_core::sc_module_name name, const AccelConfig& cfg)
+    : AcceleratorBlock(name, cfg), ram3("ram3"), ram2("ram2") {
+    ev_features_ = activity_.declare("features");
+    ev_multiplies_ = activity_.declare("multiplies");
+    ev_divides_ = activity_.declare("divides");
+    ev_sqrts_ = activity_.declare("square_roots");
+}
+
+void OrientationModule::execute(BlockCommand& c, const sc_core::sc_time& start) {
+    if (c.op != BlockOp::Orient) {
+        c.error = true;
+        return;
+    }
+    std::uint8_t entry[AccelConfig::kRam3EntryBytes];
+    access(ram3, tlm::TLM_READ_COMMAND, std::uint64_t(c.index) * AccelConfig::kRam3EntryBytes, entry, sizeof entry, c,
+           start);
+    auto get32 = [&](int at) {
+        return std::int32_t(std::uint32_t(entry[at]) | std::uint32_t(entry[at + 1]) << 8 |
+                            std::uint32_t(entry[at + 2]) << 16 | std::uint32_t(entry[at + 3]) << 24);
+    };
+    const SinCos sc = orientation(get32(8), get32(12), cfg_.orb.orientation);
+    std::int32_t out[2] = {sc.sin_q, sc.cos_q};
+    access(ram2, tlm::TLM_WRITE_COMMAND, std::uint64_t(c.index) * AccelConfig::kRam2EntryBytes, out, sizeof out, c,
+           start + period_ * double(cfg_.orientation_latency_cycles));
+    activity_.add(ev_features_);
+    activity_.add(ev_multiplies_, 2);
+    activity_.add(ev_divides_, 2);
+    activity_.add(ev_sqrts_);
+    c.cycles = 1;  // pipelined: a new feature every cycle
+}
+
+}  // namespace orbvp

@@ -1,0 +1,20 @@
+// Orientation module (SystemC): reads a corner's moments from RAM3, truncates them to the
+// word length, computes sin/cos (2 multipliers, 1 square root, 2 dividers, pipelined: one
+// feature per cycle after `orientation.latency_cycles`) and writes them to RAM2.
+#pragma once
+#include "modules/common/accelerator_block.hpp"
+
+namespace orbvp {
+
+class OrientationModule : public AcceleratorBlock {
+public:
+    MemorySocket ram3, ram2;
+
+    OrientationModule(sc_core::sc_module_name name, const AccelConfig& cfg);
+
+private:
+    void execute(BlockCommand& c, const sc_core::sc_time& start) override;
+    std::size_t ev_features_, ev_multiplies_, ev_divides_, ev_sqrts_;
+};
+
+}  // namespace orbvp

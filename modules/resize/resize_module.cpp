@@ -1,0 +1,56 @@
+#include "modules/resize/resize_module.hpp"
+
+#include "modules/resize/resize_kernel.hpp"
+
+namespace orbvp {
+
+ResizeModule::ResizeModule(sc_core::sc_module_name name, const AccelConfig& cfg)
+    : AcceleratorBlock(name, cfg), ram1("ram1") {
+    ev_pixels_ = activity_.declare("pixels_out");
+    ev_lines_read_ = activity_.declare("lines_read");
+}
+
+void ResizeModule::execute(BlockCommand& c, const sc_core::sc_time&) {
+    if (c.op != BlockOp::ResizeLevel || c.level < 1) {
+        c.error = true;
+        return;
+    }
+    const int k = c.level;
+    const auto sizes = pyramid_sizes(c.width, c.height, k + 1, cfg_.orb.scale);
+    const LevelSize src = sizes[k - 1], dst = sizes[k];
+    const BilinearResizer r(src.width, src.height, dst.width, dst.height, cfg_.orb.resize_rule, cfg_.orb.scale);
+    const std::uint64_t src_base = cfg_.ram1_offset(k - 1), dst_base = cfg_.ram1_offset(k);
+    struct HeldLine {
+        int line = -1;
+        std::vector<std::uint8_t> px;
+    } held[2];  // the two source line registers
+    held[0].px.resize(src.width);
+    held[1].px.resize(src.width);
+    std::vector<std::uint8_t> out(dst.width);
+    for (int dy = 0; dy < dst.height; ++dy) {
+        const ResizeTap& t = r.row_tap(dy);
+        std::uint64_t mem = 0;
+        // A line already held is not read again; a new one replaces the line no longer needed.
+        auto get = [&](int line, int keep) -> const std::uint8_t* {
+            for (auto& h : held)
+                if (h.line == line) return h.px.data();
+            HeldLine& slot = held[0].line == keep ? held[1] : held[0];
+            mem += access(ram1, tlm::TLM_READ_COMMAND, src_base + std::uint64_t(line) * src.width, slot.px.data(),
+                          unsigned(src.width), c);
+            activity_.add(ev_lines_read_);
+            slot.line = line;
+            return slot.px.data();
+        };
+        const std::uint8_t* r0 = get(t.index0, t.index1);
+        const std::uint8_t* r1 = get(t.index1, t.index0);
+        r.output_row(dy, r0, r1, out.data());
+        mem += access(ram1, tlm::TLM_WRITE_COMMAND, dst_base + std::uint64_t(dy) * dst.width, out.data(),
+                      unsigned(dst.width), c);
+        activity_.add(ev_pixels_, std::uint64_t(dst.width));
+        c.cycles += std::max<std::uint64_t>(cfg_.streaming_row_cycles(dst.width), mem);
+    }
+    c.width = dst.width;
+    c.height = dst.height;
+}
+
+}  // namespace orbvp

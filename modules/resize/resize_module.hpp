@@ -1,0 +1,22 @@
+// Resize module (SystemC): builds pyramid level k in RAM1 from level k-1, one output line at a
+// time, keeping the two source lines it interpolates between.
+#pragma once
+#include <vector>
+
+#include "modules/common/accelerator_block.hpp"
+
+namespace orbvp {
+
+class ResizeModule : public AcceleratorBlock {
+public:
+    MemorySocket ram1;
+
+    ResizeModule(sc_core::sc_module_name name, const AccelConfig& cfg);
+    std::uint64_t storage_bytes() const override { return 2 * std::uint64_t(cfg_.max_width); }
+
+private:
+    void execute(BlockCommand& c, const sc_core::sc_time& start) override;
+    std::size_t ev_pixels_, ev_lines_read_;
+};
+
+}  // namespace orbvp

@@ -1,0 +1,5 @@
+blocks:
+  ddr:
+    static_mw: 100.0
+    events:
+      reads: lots

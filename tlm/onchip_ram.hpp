@@ -1,0 +1,44 @@
+// An on-chip block RAM (RAM1-3, Input/Output Buffer, Instruction Memory): a TLM target with a
+// port width, read/write latency in clock cycles, and activity counters for the energy model.
+// Any number of ports may bind (dual-port BRAM: the bus on one side, a block on the other).
+#pragma once
+#include <cstdint>
+#include <string>
+#include <systemc>
+#include <tlm>
+#include <tlm_utils/multi_passthrough_target_socket.h>
+#include <vector>
+
+#include "tlm/activity_counters.hpp"
+
+namespace orbvp {
+
+class OnChipRam : public sc_core::sc_module {
+public:
+    tlm_utils::multi_passthrough_target_socket<OnChipRam> ports;
+
+    OnChipRam(sc_core::sc_module_name name, std::uint64_t size_bytes, unsigned port_bytes,
+              sc_core::sc_time clock_period, unsigned read_latency_cycles = 1, unsigned write_latency_cycles = 1);
+
+    std::uint64_t size() const { return mem_.size(); }
+    std::uint8_t* data() { return mem_.data(); }
+    const ActivityCounters& activity() const { return activity_; }
+    // Cycles one access of len bytes occupies the port: latency + one cycle per port word.
+    unsigned access_cycles(std::uint64_t len, bool write) const;
+    // Blocks cannot write while the owner forbids it (e.g. the Instruction Memory while busy).
+    void set_write_lock(bool locked) { write_locked_ = locked; }
+
+private:
+    void b_transport(int port, tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
+    unsigned transport_dbg(int port, tlm::tlm_generic_payload& gp);
+
+    std::vector<std::uint8_t> mem_;
+    unsigned port_bytes_;
+    sc_core::sc_time period_;
+    unsigned read_cycles_, write_cycles_;
+    bool write_locked_ = false;
+    ActivityCounters activity_;
+    std::size_t ev_read_bytes_, ev_write_bytes_, ev_reads_, ev_writes_;
+};
+
+}  // namespace orbvp
