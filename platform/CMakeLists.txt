@@ -6,8 +6,16 @@ add_library(orbvp_platform STATIC
   model_params.cpp
   extract_command.cpp
   wordlength_command.cpp
+  scenario.cpp
+  soc_config.cpp
+  soc.cpp
+  arm_core.cpp
+  frame_source.cpp
+  resource_model.cpp
+  run_report.cpp
+  run_command.cpp
 )
-target_link_libraries(orbvp_platform PUBLIC orbvp_model ${OpenCV_LIBS})
+target_link_libraries(orbvp_platform PUBLIC orbvp_modules orbvp_sw ${OpenCV_LIBS} yaml-cpp)
 
 add_executable(orbvp main.cpp)
 target_link_libraries(orbvp PRIVATE orbvp_platform CLI11::CLI11)

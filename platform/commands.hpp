@@ -18,6 +18,12 @@ struct WordlengthOptions {
 };
 int run_wordlength(const WordlengthOptions& o);
 
+struct RunOptions {
+    std::string scenario, outdir;
+    std::vector<std::string> sets;
+};
+int run_platform(const RunOptions& o);
+
 constexpr int kExitBadInput = 2;
 
 }  // namespace orbvp

@@ -1,10 +1,16 @@
 // orbvp: the virtual platform's command-line program.
 #include <CLI/CLI.hpp>
+#include <cstdlib>
 #include <iostream>
+#include <systemc>
 
 #include "platform/commands.hpp"
 
-int main(int argc, char** argv) {
+// SystemC prints a banner before sc_main runs unless told not to, before main.
+static const int kQuietSystemC = ::setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 0);
+
+// SystemC's library provides main() and calls sc_main with the arguments.
+int sc_main(int argc, char** argv) {
     CLI::App app{"orbvp - virtual platform of the FPGA ORB feature extractor (Fang et al. 2017)"};
     app.require_subcommand(1);
 
@@ -15,6 +21,12 @@ int main(int argc, char** argv) {
     extract->add_option("-o,--output", ex.output, "feature CSV to write (parameters go to OUT.json beside it)")
         ->required();
     extract->add_option("--set", ex.sets, "override a parameter: key=value (repeatable)");
+
+    orbvp::RunOptions run;
+    auto* runcmd = app.add_subcommand("run", "simulate the platform on a scenario's frames");
+    runcmd->add_option("SCENARIO", run.scenario, "scenario file (YAML), e.g. scenarios/default.yaml")->required();
+    runcmd->add_option("-o,--output", run.outdir, "output folder (default out/<scenario name>)");
+    runcmd->add_option("--set", run.sets, "override a parameter: key=value (repeatable)");
 
     orbvp::WordlengthOptions wl;
     auto* wordlength = app.add_subcommand("wordlength", "orientation word-length study (paper Fig. 5): CSV + PNG");
@@ -30,6 +42,7 @@ int main(int argc, char** argv) {
         app.exit(e);
         return orbvp::kExitBadInput;
     }
+    if (*runcmd) return orbvp::run_platform(run);
     if (*extract) return orbvp::run_extract(ex);
     if (*wordlength) return orbvp::run_wordlength(wl);
     return orbvp::kExitBadInput;

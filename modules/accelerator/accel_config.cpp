@@ -1,5 +1,7 @@
 #include "modules/accelerator/accel_config.hpp"
 
+#include <cmath>
+
 namespace orbvp {
 
 void AccelConfig::declare(ParamSet& p) {
@@ -39,6 +41,8 @@ AccelConfig AccelConfig::from(const ParamSet& p) {
     c.descriptor_latency_cycles = int(p.get_int("descriptor.latency_cycles"));
     c.output_buffer_records = int(p.get_int("output.buffer_records"));
     c.ram_port_bytes = int(p.get_int("ram.port_bytes"));
+    // A loaded pattern that reaches beyond the 15-pixel disc needs a taller LB3/RB3.
+    c.lb3_half = std::max(15, int(std::ceil(pattern_radius(c.orb.pattern))));
     return c;
 }
 

@@ -21,6 +21,7 @@ struct AccelConfig {
     int output_record_bytes = 48;
     int output_buffer_records = 64;
     int ram_port_bytes = 8;
+    int lb3_half = 15;  // LB3 holds 2*lb3_half+1 smoothed lines: the rotated pattern's reach (31 lines)
 
     static void declare(ParamSet& p);  // also declares the OrbConfig keys
     static AccelConfig from(const ParamSet& p);

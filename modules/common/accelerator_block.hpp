@@ -26,7 +26,7 @@ public:
     std::uint64_t stall_cycles() const { return stall_cycles_; }
     void add_stall(std::uint64_t cycles) { stall_cycles_ += cycles; }
     const ActivityCounters& activity() const { return activity_; }
-    // On-chip storage the block itself holds (line buffers, register banks), in bytes.
+    // Block RAM the block itself holds (line buffers), in bytes; register banks are registers.
     virtual std::uint64_t storage_bytes() const { return 0; }
 
 protected:

@@ -21,7 +21,6 @@ ControlUnit::ControlUnit(sc_core::sc_module_name name, const AccelConfig& cfg, I
 }
 
 void ControlUnit::declare_registers() {
-    using reg::STATUS_BUSY;
     bank_.add("ID", reg::ID, reg::ID_VALUE, Access::ReadOnly).describe("identification, \"ORB1\"");
     bank_.add("VERSION", reg::VERSION, reg::VERSION_VALUE, Access::ReadOnly).describe("register map version 1.0");
     bank_.add("CTRL", reg::CTRL, 0, Access::ReadWrite, 0x7)
@@ -239,9 +238,10 @@ bool ControlUnit::extract_level(const Job& j, int level, int& records, sc_core::
             next_index += r.produced;
             dropped += r.dropped;
         }
-        row.op = BlockOp::ShiftRow;  // LB2 -> Gaussian -> LB3: LB3's centre is now `centre`
+        row.op = BlockOp::ShiftRow;  // LB2 -> Gaussian -> LB3: LB3's centre is now `described`
         ok = !send_command(gauss, row, t_sync).error;
-        if (centre < 0 || row_count[centre] == 0) continue;
+        const int described = y - cfg_.lb3_half;  // detection finished this row already
+        if (described < 0 || row_count[described] == 0) continue;
         // Hold the shifting buffers: wait for the row's sin/cos, then describe each feature.
         const sc_core::sc_time ready = t_det + orient_latency;
         if (ready > t_sync) {
@@ -249,7 +249,7 @@ bool ControlUnit::extract_level(const Job& j, int level, int& records, sc_core::
             t_sync = ready;
         }
         const sc_core::sc_time hold_start = t_sync;
-        for (int i = row_first[centre]; i < row_first[centre] + row_count[centre] && ok; ++i) {
+        for (int i = row_first[described]; i < row_first[described] + row_count[described] && ok; ++i) {
             if (records >= j.out_capacity) {
                 ++dropped;
                 continue;

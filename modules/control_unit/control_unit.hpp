@@ -30,6 +30,7 @@ public:
     SC_HAS_PROCESS(ControlUnit);
 
     RegisterBank& bank() { return bank_; }
+    const RegisterBank& bank() const { return bank_; }
     bool busy() const { return busy_; }
     std::uint64_t frames_done() const { return frames_; }
     std::uint64_t busy_cycles() const { return busy_cycles_; }

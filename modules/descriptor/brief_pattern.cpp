@@ -13,17 +13,21 @@ BriefPattern gaussian_pattern(std::uint32_t seed) {
     std::mt19937 rng(seed);
     const double sigma = 31.0 / 5.0;
     auto uniform = [&] { return (double(rng()) + 0.5) / 4294967296.0; };
-    auto coordinate = [&] {
-        for (;;) {
-            const double g = std::sqrt(-2.0 * std::log(uniform())) * std::cos(2.0 * M_PI * uniform());
-            const long c = std::lround(g * sigma);
-            if (c >= -15 && c <= 15) return int(c);
-        }
+    auto gaussian = [&] {
+        return std::lround(std::sqrt(-2.0 * std::log(uniform())) * std::cos(2.0 * M_PI * uniform()) * sigma);
+    };
+    // A point inside the radius-15 disc stays inside the 31x31 patch (RB3) at any rotation.
+    auto point = [&](int& x, int& y) {
+        do {
+            x = int(gaussian());
+            y = int(gaussian());
+        } while (x * x + y * y > 15 * 15);
     };
     BriefPattern p(kDescriptorBits);
     for (auto& pair : p) {
         do {
-            pair = {coordinate(), coordinate(), coordinate(), coordinate()};
+            point(pair.x1, pair.y1);
+            point(pair.x2, pair.y2);
         } while (pair.x1 == pair.x2 && pair.y1 == pair.y2);  // a point against itself is no test
     }
     return p;

@@ -19,7 +19,7 @@ constexpr std::uint32_t kDefaultPatternSeed = 0x4F524256;  // "ORBV"
 
 // The paper's pattern: each coordinate drawn from an isotropic Gaussian with sigma = 31/5
 // (BRIEF's "G II" rule, sigma^2 = S^2/25), rounded to the nearest pixel, redrawn when outside
-// the 31x31 patch. mt19937 + Box-Muller written out here, so the table does not depend on a
+// the radius-15 disc (the paper's circular patch), so rotated points never leave RB3. mt19937 + Box-Muller written out here, so the table does not depend on a
 // standard library's distribution implementation.
 BriefPattern gaussian_pattern(std::uint32_t seed = kDefaultPatternSeed);
 

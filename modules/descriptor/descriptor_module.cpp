@@ -8,7 +8,7 @@ namespace orbvp {
 
 DescriptorModule::DescriptorModule(sc_core::sc_module_name name, const AccelConfig& cfg)
     : AcceleratorBlock(name, cfg), lines("lines"), ram3("ram3"), ram2("ram2"), output_buffer("output_buffer"),
-      lb3_(2 * kPatchRadius + 1, cfg.max_width) {
+      lb3_(2 * cfg.lb3_half + 1, cfg.max_width) {
     lines.register_b_transport(this, &DescriptorModule::line_in);
     ev_features_ = activity_.declare("features");
     ev_tests_ = activity_.declare("bit_tests");
@@ -16,10 +16,7 @@ DescriptorModule::DescriptorModule(sc_core::sc_module_name name, const AccelConf
     ev_shifts_ = activity_.declare("lb3_shifts");
 }
 
-std::uint64_t DescriptorModule::storage_bytes() const {
-    const std::uint64_t rb3 = std::uint64_t(2 * kPatchRadius + 1) * (2 * kPatchRadius + 1);
-    return lb3_.storage_bytes() + rb3;
-}
+std::uint64_t DescriptorModule::storage_bytes() const { return lb3_.storage_bytes(); }
 
 void DescriptorModule::line_in(tlm::tlm_generic_payload& gp, sc_core::sc_time&) {
     if (!gp.is_write() || int(gp.get_data_length()) != width_) {
@@ -60,7 +57,7 @@ void DescriptorModule::describe_feature(BlockCommand& c, const sc_core::sc_time&
     f.sin_q = sincos[0];
     f.cos_q = sincos[1];
     // The Control Unit holds the buffers with the feature's row at LB3's centre.
-    if (!lb3_.full() || last_row_ - kPatchRadius != f.y) {
+    if (!lb3_.full() || last_row_ - cfg_.lb3_half != f.y) {
         c.error = true;
         return;
     }

@@ -20,8 +20,8 @@ FeatureDetectionModule::FeatureDetectionModule(sc_core::sc_module_name name, con
 }
 
 std::uint64_t FeatureDetectionModule::storage_bytes() const {
-    // LB1 lines + RB1 (31x31 bytes) + three score lines (8-bit scores).
-    return lb1_.storage_bytes() + std::uint64_t(kLb1Lines) * kLb1Lines + 3 * std::uint64_t(cfg_.max_width);
+    // LB1 lines + three lines of 8-bit scores for the NMS.
+    return lb1_.storage_bytes() + 3 * std::uint64_t(cfg_.max_width);
 }
 
 void FeatureDetectionModule::execute(BlockCommand& c, const sc_core::sc_time& start) {

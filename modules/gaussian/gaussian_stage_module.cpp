@@ -9,9 +9,7 @@ GaussianStageModule::GaussianStageModule(sc_core::sc_module_name name, const Acc
     ev_shifts_ = activity_.declare("lb2_shifts");
 }
 
-std::uint64_t GaussianStageModule::storage_bytes() const {
-    return lb2_.storage_bytes() + std::uint64_t(kGaussianTaps) * kGaussianTaps;  // LB2 + RB2
-}
+std::uint64_t GaussianStageModule::storage_bytes() const { return lb2_.storage_bytes(); }
 
 void GaussianStageModule::execute(BlockCommand& c, const sc_core::sc_time& start) {
     if (c.op == BlockOp::BeginLevel) {

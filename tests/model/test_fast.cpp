@@ -1,3 +1,127 @@
+// Feature detection block: FAST-9/16 segment test, OpenCV's corner score, 3x3 NMS (strictly
+// greater), the border rule and the activity counters. Against OpenCV on real frames:
+// test_opencv_fast.
 #define BOOST_TEST_MODULE fast
 #include <boost/test/unit_test.hpp>
-BOOST_AUTO_TEST_CASE(placeholder) { BOOST_TEST(true); }
+
+#include "modules/feature_detection/fast_kernel.hpp"
+
+using namespace orbvp;
+
+namespace {
+
+// The 16-pixel Bresenham ring of radius 3, in order round the circle.
+constexpr int kRing[16][2] = {{0, 3},  {1, 3},   {2, 2},   {3, 1},   {3, 0},  {3, -1}, {2, -2}, {1, -3},
+                              {0, -3}, {-1, -3}, {-2, -2}, {-3, -1}, {-3, 0}, {-3, 1}, {-2, 2}, {-1, 3}};
+
+GrayImage ring_image(int centre, int background, int arc_value, int arc_start, int arc_len) {
+    GrayImage img(41, 41, std::uint8_t(background));
+    img.at(20, 20) = std::uint8_t(centre);
+    for (int k = 0; k < arc_len; ++k) {
+        const auto& o = kRing[(arc_start + k) % 16];
+        img.at(20 + o[0], 20 + o[1]) = std::uint8_t(arc_value);
+    }
+    return img;
+}
+
+// Score of the centre pixel (20, 20), 0 when it is no corner (arc pixels may be corners too).
+int centre_score(const GrayImage& img, int threshold) {
+    std::vector<int> row(img.width);
+    FastDetector(threshold).score_row(img, 20, row.data());
+    return row[20];
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(single_bright_pixel) {
+    GrayImage img(41, 41, 0);
+    img.at(20, 20) = 255;
+    FastActivity act;
+    const auto c = FastDetector(20).detect(img, 10, &act);
+    BOOST_REQUIRE_EQUAL(c.size(), 1u);
+    BOOST_TEST(c[0].x == 20);
+    BOOST_TEST(c[0].y == 20);
+    BOOST_TEST(c[0].score == 254);  // largest t with 255 > t
+    BOOST_TEST(act.corners == 1u);
+    BOOST_TEST(act.pixels_tested == 23u * 35u);  // lines 9..31 scored, 41-6 centres each
+    BOOST_TEST(act.full_tests >= 1u);
+}
+
+BOOST_AUTO_TEST_CASE(threshold_is_strict) {
+    // Centre 100 in a flat 120: a difference of exactly 20 on all 16 ring pixels.
+    GrayImage img(41, 41, 120);
+    img.at(20, 20) = 100;
+    BOOST_TEST(FastDetector(20).detect(img, 10).empty());
+    const auto c = FastDetector(19).detect(img, 10);
+    BOOST_REQUIRE_EQUAL(c.size(), 1u);
+    BOOST_TEST(c[0].score == 19);
+}
+
+BOOST_AUTO_TEST_CASE(nine_contiguous_needed) {
+    for (int start : {0, 5, 11, 15}) {  // arcs that wrap round the ring too
+        BOOST_TEST(centre_score(ring_image(50, 50, 100, start, 9), 20) == 49);
+        BOOST_TEST(centre_score(ring_image(50, 50, 100, start, 8), 20) == 0);
+        // a darker arc: the same rule
+        BOOST_TEST(centre_score(ring_image(150, 150, 100, start, 9), 20) == 49);
+        BOOST_TEST(centre_score(ring_image(150, 150, 100, start, 8), 20) == 0);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(score_is_largest_passing_threshold) {
+    // Arc of 12 with differences 30..41: the best 9-arc's weakest pixel decides.
+    GrayImage img(41, 41, 60);
+    img.at(20, 20) = 60;
+    for (int k = 0; k < 12; ++k) img.at(20 + kRing[k][0], 20 + kRing[k][1]) = std::uint8_t(90 + k);
+    BOOST_TEST(centre_score(img, 10) == 32);  // arc k = 3..11 has min difference 33: passes for t <= 32
+    int ofs[25];
+    for (int k = 0; k < 25; ++k) ofs[k] = kRing[k % 16][0] + kRing[k % 16][1] * img.width;
+    BOOST_TEST(FastDetector::corner_score(img.row(20) + 20, ofs, 10) == 32);
+    BOOST_TEST(centre_score(img, 32) == 32);  // the score does not depend on the threshold
+    BOOST_TEST(centre_score(img, 33) == 0);
+}
+
+BOOST_AUTO_TEST_CASE(nms_strictly_greater) {
+    GrayImage img(41, 41, 0);
+    img.at(20, 20) = 255;
+    img.at(21, 20) = 255;  // equal neighbours: neither survives
+    BOOST_TEST(FastDetector(20).detect(img, 10).empty());
+    img.at(21, 20) = 200;  // 254 vs 199: the brighter one survives
+    const auto c = FastDetector(20).detect(img, 10);
+    BOOST_REQUIRE_EQUAL(c.size(), 1u);
+    BOOST_TEST(c[0].x == 20);
+    BOOST_TEST(c[0].score == 254);
+    std::vector<int> row(41, 0);
+    FastDetector(20).score_row(img, 20, row.data());
+    BOOST_TEST(row[20] == 254);
+    BOOST_TEST(row[21] == 199);
+    BOOST_TEST(row[19] == 0);
+}
+
+BOOST_AUTO_TEST_CASE(border_rule) {
+    // 31 <= x < W - 31: in a 100-wide image x = 31 and 68 are kept, 30 and 69 are not.
+    for (auto [x, kept] : {std::pair{30, false}, std::pair{31, true}, std::pair{68, true}, std::pair{69, false}}) {
+        GrayImage img(100, 100, 0);
+        img.at(x, 50) = 255;
+        img.at(50, x) = 255;
+        const auto c = FastDetector(20).detect(img, 31);
+        BOOST_TEST(c.size() == (kept ? 2u : 0u), "x = " << x);  // the probes (x, 50) and (50, x)
+    }
+}
+
+BOOST_AUTO_TEST_CASE(raster_order_and_flat_image) {
+    BOOST_TEST(FastDetector(20).detect(GrayImage(64, 64, 77), 3).empty());
+    GrayImage img(64, 64, 0);
+    img.at(40, 10) = 255;
+    img.at(10, 40) = 255;
+    img.at(50, 40) = 255;
+    const auto c = FastDetector(20).detect(img, 4);
+    BOOST_REQUIRE_EQUAL(c.size(), 3u);
+    BOOST_TEST((c[0].x == 40 && c[0].y == 10));
+    BOOST_TEST((c[1].x == 10 && c[1].y == 40));
+    BOOST_TEST((c[2].x == 50 && c[2].y == 40));
+}
+
+BOOST_AUTO_TEST_CASE(threshold_clamped) {
+    BOOST_TEST(FastDetector(-5).threshold() == 0);
+    BOOST_TEST(FastDetector(300).threshold() == 255);
+}

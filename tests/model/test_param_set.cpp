@@ -1,3 +1,128 @@
+// Parameter set: typed keys, ranges, origins, and messages that name the key and where it came from.
 #define BOOST_TEST_MODULE param_set
 #include <boost/test/unit_test.hpp>
-BOOST_AUTO_TEST_CASE(placeholder) { BOOST_TEST(true); }
+
+#include "modules/feature_extractor/orb_config.hpp"
+#include "tlm/config/param_set.hpp"
+
+using namespace orbvp;
+
+namespace {
+
+ParamSet model() {
+    ParamSet p;
+    OrbConfig::declare(p);
+    return p;
+}
+
+std::string error_of(const std::function<void()>& f) {
+    try {
+        f();
+    } catch (const ParamError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(defaults_and_fixed_names) {
+    const ParamSet p = model();
+    BOOST_TEST(p.get_int("pyramid.levels") == 2);
+    BOOST_TEST(p.get_real("pyramid.scale") == 1.2);
+    BOOST_TEST(p.get_int("fast.threshold") == 20);
+    BOOST_TEST(p.get_int("orientation.word_length") == 8);
+    BOOST_TEST(p.get_int("features.max_per_level") == 4096);
+    BOOST_TEST(p.get_text("descriptor.rotation") == "steer");
+    BOOST_TEST(p.get_text("gaussian.kernel") == "exact256");
+    BOOST_TEST(p.spec("fast.threshold").origin == "default");
+    for (const auto& s : p.specs()) BOOST_TEST(!s.doc.empty(), s.key);
+}
+
+BOOST_AUTO_TEST_CASE(set_records_origin) {
+    ParamSet p = model();
+    p.set_assignment("fast.threshold=0x1e", "--set fast.threshold=0x1e");
+    BOOST_TEST(p.get_int("fast.threshold") == 30);
+    BOOST_TEST(p.spec("fast.threshold").origin == "--set fast.threshold=0x1e");
+    p.set("pyramid.scale", "1.5", "scenario.yaml:4");
+    BOOST_TEST(p.get_real("pyramid.scale") == 1.5);
+    BOOST_TEST(p.spec("pyramid.scale").origin == "scenario.yaml:4");
+    const auto j = p.to_json();
+    BOOST_TEST(j["fast.threshold"].get<long long>() == 30);
+    BOOST_TEST(j["pyramid.scale"].get<double>() == 1.5);
+    BOOST_TEST(j["descriptor.rotation"].get<std::string>() == "steer");
+}
+
+BOOST_AUTO_TEST_CASE(unknown_key) {
+    ParamSet p = model();
+    const std::string m = error_of([&] { p.set_assignment("fast.treshold=20", "--set fast.treshold=20"); });
+    BOOST_TEST(contains(m, "--set fast.treshold=20: unknown parameter 'fast.treshold'"), m);
+    BOOST_TEST(contains(m, "fast.threshold"), "lists the known keys: " << m);
+    const std::string g = error_of([&] { p.get_int("no.such"); });
+    BOOST_TEST(contains(g, "unknown parameter 'no.such'"), g);
+}
+
+BOOST_AUTO_TEST_CASE(bad_values) {
+    ParamSet p = model();
+    std::string m = error_of([&] { p.set("fast.threshold", "abc", "scenario.yaml:7"); });
+    BOOST_TEST(m == "scenario.yaml:7: parameter 'fast.threshold' = 'abc': expected an integer in [0, 255]");
+    m = error_of([&] { p.set("fast.threshold", "20.5", "--set"); });
+    BOOST_TEST(contains(m, "parameter 'fast.threshold' = '20.5'"), m);
+    m = error_of([&] { p.set("pyramid.scale", "fast", "--set"); });
+    BOOST_TEST(contains(m, "parameter 'pyramid.scale' = 'fast': expected a number in [1.01, 4]"), m);
+    m = error_of([&] { p.set("pyramid.scale", "nan", "--set"); });
+    BOOST_TEST(contains(m, "pyramid.scale"), m);
+    m = error_of([&] { p.set("descriptor.rotation", "clockwise", "--set"); });
+    BOOST_TEST(contains(m, "parameter 'descriptor.rotation' = 'clockwise': expected one of steer, paper"), m);
+    m = error_of([&] { p.set_assignment("fast.threshold", "--set"); });
+    BOOST_TEST(contains(m, "'fast.threshold': expected key=value"), m);
+    m = error_of([&] { p.set_assignment("=3", "--set"); });
+    BOOST_TEST(contains(m, "expected key=value"), m);
+    BOOST_TEST(p.get_int("fast.threshold") == 20);  // a refused value changes nothing
+    BOOST_TEST(p.spec("fast.threshold").origin == "default");
+}
+
+BOOST_AUTO_TEST_CASE(out_of_range) {
+    ParamSet p = model();
+    std::string m = error_of([&] { p.set("fast.threshold", "300", "--set fast.threshold=300"); });
+    BOOST_TEST(m == "--set fast.threshold=300: parameter 'fast.threshold' = '300': expected an integer in [0, 255]");
+    m = error_of([&] { p.set("orientation.word_length", "3", "--set"); });
+    BOOST_TEST(contains(m, "'orientation.word_length' = '3': expected an integer in [4, 21]"), m);
+    m = error_of([&] { p.set("pyramid.scale", "1.0", "--set"); });
+    BOOST_TEST(contains(m, "'pyramid.scale' = '1.0'"), m);
+    m = error_of([&] { p.set("pyramid.levels", "99999999999999999999", "--set"); });
+    BOOST_TEST(contains(m, "pyramid.levels"), m);
+    BOOST_CHECK_NO_THROW(p.set("fast.threshold", "255", "--set"));
+    BOOST_CHECK_NO_THROW(p.set("fast.threshold", "0", "--set"));
+}
+
+BOOST_AUTO_TEST_CASE(declaration_errors_are_logic_errors) {
+    ParamSet p;
+    p.declare_int("a.b", 1, 0, 2, "doc");
+    BOOST_CHECK_THROW(p.declare_real("a.b", 1, 0, 2, "doc"), std::logic_error);
+    p.declare_real("a.r", 1, 0, 2, "doc");
+    BOOST_CHECK_THROW(p.get_int("a.r"), std::logic_error);
+    BOOST_TEST(p.get_real("a.b") == 1.0);
+    BOOST_TEST(p.has("a.b"));
+    BOOST_TEST(!p.has("a.c"));
+    BOOST_TEST(contains(p.to_markdown(), "| `a.b` | `1` | 0 .. 2 | doc |"));
+}
+
+BOOST_AUTO_TEST_CASE(config_cross_checks_name_the_key) {
+    ParamSet p = model();
+    p.set("descriptor.pattern", "/nonexistent/pattern.txt", "--set");
+    std::string m = error_of([&] { OrbConfig::from(p); });
+    BOOST_TEST(contains(m, "descriptor.pattern: /nonexistent/pattern.txt: cannot open"), m);
+    ParamSet q = model();
+    q.set("features.border", "15", "--set");
+    m = error_of([&] { OrbConfig::from(q); });
+    BOOST_TEST(contains(m, "features.border = 15"), m);
+    const OrbConfig c = OrbConfig::from(model());
+    BOOST_TEST(c.levels == 2);
+    BOOST_TEST(c.pattern.size() == 256u);
+    BOOST_TEST((c.rotation == RotationSense::Steer));
+    BOOST_TEST((c.polarity == BitPolarity::Paper));
+    BOOST_TEST((c.gaussian == GaussianCoefficients::Exact256));
+}

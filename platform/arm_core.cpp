@@ -1,0 +1,69 @@
+#include "platform/arm_core.hpp"
+
+#include <stdexcept>
+
+namespace orbvp {
+
+ArmCore::ArmCore(sc_core::sc_module_name name, IrqLine& orb_irq, IrqLine& camera_irq)
+    : sc_core::sc_module(name), bus("bus"), orb_irq_(orb_irq), camera_irq_(camera_irq) {
+    SC_THREAD(run);
+}
+
+void ArmCore::run() {
+    qk_.reset();
+    if (task_) task_(*this);
+    qk_.sync();
+    finished_ = true;
+}
+
+tlm::tlm_response_status ArmCore::transfer(tlm::tlm_command cmd, std::uint64_t address, void* data, unsigned length) {
+    tlm::tlm_generic_payload gp;
+    gp.set_command(cmd);
+    gp.set_address(address);
+    gp.set_data_ptr(static_cast<unsigned char*>(data));
+    gp.set_data_length(length);
+    gp.set_streaming_width(length);
+    gp.set_byte_enable_ptr(nullptr);
+    gp.set_dmi_allowed(false);
+    gp.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+    sc_core::sc_time delay = qk_.get_local_time();
+    bus->b_transport(gp, delay);
+    qk_.set(delay);
+    if (qk_.need_sync()) qk_.sync();
+    if (!gp.is_response_ok()) ++bus_errors_;
+    return gp.get_response_status();
+}
+
+std::uint32_t ArmCore::read32(std::uint64_t address) {
+    std::uint32_t v = 0;
+    if (transfer(tlm::TLM_READ_COMMAND, address, &v, 4) != tlm::TLM_OK_RESPONSE)
+        throw std::runtime_error(std::string(name()) + ": bus error reading " + std::to_string(address));
+    return v;
+}
+
+void ArmCore::write32(std::uint64_t address, std::uint32_t value) {
+    qk_.sync();  // a register write is where the core meets the hardware: be on time
+    if (transfer(tlm::TLM_WRITE_COMMAND, address, &value, 4) != tlm::TLM_OK_RESPONSE)
+        throw std::runtime_error(std::string(name()) + ": bus error writing " + std::to_string(address));
+    qk_.sync();
+}
+
+void ArmCore::read_block(std::uint64_t address, void* data, std::size_t length) {
+    // memcpy-like copy in 4 KiB transactions (a cache-line refill stream on the real core).
+    auto* p = static_cast<std::uint8_t*>(data);
+    for (std::size_t done = 0; done < length;) {
+        const unsigned n = unsigned(std::min<std::size_t>(4096, length - done));
+        if (transfer(tlm::TLM_READ_COMMAND, address + done, p + done, n) != tlm::TLM_OK_RESPONSE)
+            throw std::runtime_error(std::string(name()) + ": bus error reading a block at " + std::to_string(address));
+        done += n;
+    }
+}
+
+void ArmCore::wait_for_interrupt(sw::InterruptLine line) {
+    qk_.sync();
+    (line == sw::IRQ_ORB ? orb_irq_ : camera_irq_).wait_raised();
+}
+
+double ArmCore::now_seconds() { return (sc_core::sc_time_stamp() + qk_.get_local_time()).to_seconds(); }
+
+}  // namespace orbvp

@@ -1,0 +1,46 @@
+// An ARM core of the software task model: an SC_THREAD that runs software from sw/ and backs
+// its sw::BusIo with TLM transactions from the core's initiator socket, with temporal
+// decoupling (tlm_quantumkeeper): the core runs ahead of SystemC time by up to one quantum and
+// syncs on register accesses, since those are where it meets the hardware.
+#pragma once
+#include <functional>
+#include <systemc>
+#include <tlm_utils/simple_initiator_socket.h>
+#include <tlm_utils/tlm_quantumkeeper.h>
+
+#include "sw/hal/bus_io.hpp"
+#include "tlm/irq_line.hpp"
+
+namespace orbvp {
+
+class ArmCore : public sc_core::sc_module, public sw::BusIo {
+public:
+    tlm_utils::simple_initiator_socket<ArmCore> bus;
+
+    ArmCore(sc_core::sc_module_name name, IrqLine& orb_irq, IrqLine& camera_irq);
+    SC_HAS_PROCESS(ArmCore);
+
+    // The software this core runs (set before simulation starts).
+    void set_task(std::function<void(sw::BusIo&)> task) { task_ = std::move(task); }
+    bool finished() const { return finished_; }
+    std::uint64_t bus_errors() const { return bus_errors_; }
+
+    std::uint32_t read32(std::uint64_t address) override;
+    void write32(std::uint64_t address, std::uint32_t value) override;
+    void read_block(std::uint64_t address, void* data, std::size_t length) override;
+    void wait_for_interrupt(sw::InterruptLine line) override;
+    double now_seconds() override;
+
+private:
+    void run();
+    tlm::tlm_response_status transfer(tlm::tlm_command cmd, std::uint64_t address, void* data, unsigned length);
+
+    IrqLine& orb_irq_;
+    IrqLine& camera_irq_;
+    std::function<void(sw::BusIo&)> task_;
+    tlm_utils::tlm_quantumkeeper qk_;
+    bool finished_ = false;
+    std::uint64_t bus_errors_ = 0;
+};
+
+}  // namespace orbvp

@@ -1,0 +1,50 @@
+#include "platform/frame_source.hpp"
+
+#include "sw/frame_task.hpp"
+
+namespace orbvp {
+
+FrameSource::FrameSource(sc_core::sc_module_name name, std::vector<GrayImage> frames, double fps,
+                         std::uint64_t buffer0, std::uint64_t buffer_bytes, sc_core::sc_time clock_period)
+    : sc_core::sc_module(name), axi("axi"), regs("regs"), frames_(std::move(frames)), fps_(fps), buffer0_(buffer0),
+      buffer_bytes_(buffer_bytes), bank_("camera_regs", clock_period) {
+    regs.register_b_transport(this, &FrameSource::b_transport);
+    bank_.add("SEQUENCE", sw::camera_reg::SEQUENCE, 0, Access::ReadOnly).describe("frames delivered");
+    bank_.add("BUFFER_ADDR", sw::camera_reg::BUFFER_ADDR, 0, Access::ReadOnly).describe("newest frame's DDR address");
+    bank_.add("IRQ_ACK", sw::camera_reg::IRQ_ACK, 0, Access::Write1Clear, 1)
+        .describe("bit0: frame-ready interrupt, write 1 to acknowledge")
+        .on_write([this](std::uint32_t, std::uint32_t v) {
+            if (!(v & 1)) irq.lower();
+        });
+    SC_THREAD(run);
+}
+
+void FrameSource::run() {
+    const sc_core::sc_time frame_period(1.0 / fps_, sc_core::SC_SEC);
+    for (std::size_t i = 0; i < frames_.size(); ++i) {
+        const sc_core::sc_time due = frame_period * double(i);
+        if (due > sc_core::sc_time_stamp()) sc_core::wait(due - sc_core::sc_time_stamp());
+        const GrayImage& f = frames_[i];
+        const std::uint64_t base = buffer_address(int(i));
+        sc_core::sc_time delay = sc_core::SC_ZERO_TIME;
+        for (int y = 0; y < f.height; ++y) {
+            tlm::tlm_generic_payload gp;
+            gp.set_command(tlm::TLM_WRITE_COMMAND);
+            gp.set_address(base + std::uint64_t(y) * f.width);
+            gp.set_data_ptr(const_cast<unsigned char*>(f.row(y)));
+            gp.set_data_length(unsigned(f.width));
+            gp.set_streaming_width(unsigned(f.width));
+            gp.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+            axi->b_transport(gp, delay);
+            if (!gp.is_response_ok()) SC_REPORT_ERROR(name(), "frame write got a bus error");
+        }
+        sc_core::wait(delay);
+        ++delivered_;
+        bank_.write(sw::camera_reg::SEQUENCE, std::uint32_t(delivered_));
+        bank_.write(sw::camera_reg::BUFFER_ADDR, std::uint32_t(base));
+        bank_.write(sw::camera_reg::IRQ_ACK, 1);
+        irq.raise();
+    }
+}
+
+}  // namespace orbvp

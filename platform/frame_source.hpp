@@ -1,0 +1,42 @@
+// The camera: a bus master that writes frame i of the scenario into one of two DDR frame
+// buffers at time i / camera.fps (line by line, over AXI, contending with the accelerator's
+// DMA), then raises its interrupt. Its registers (sw/frame_task.hpp, camera_reg) say which
+// buffer holds the newest frame.
+#pragma once
+#include <string>
+#include <systemc>
+#include <tlm_utils/simple_initiator_socket.h>
+#include <tlm_utils/simple_target_socket.h>
+#include <vector>
+
+#include "modules/common/gray_image.hpp"
+#include "tlm/irq_line.hpp"
+#include "tlm/register_bank.hpp"
+
+namespace orbvp {
+
+class FrameSource : public sc_core::sc_module {
+public:
+    tlm_utils::simple_initiator_socket<FrameSource> axi;
+    tlm_utils::simple_target_socket<FrameSource> regs;
+    IrqLine irq;
+
+    FrameSource(sc_core::sc_module_name name, std::vector<GrayImage> frames, double fps,
+                std::uint64_t buffer0, std::uint64_t buffer_bytes, sc_core::sc_time clock_period);
+    SC_HAS_PROCESS(FrameSource);
+
+    int delivered() const { return delivered_; }
+    std::uint64_t buffer_address(int frame) const { return buffer0_ + std::uint64_t(frame % 2) * buffer_bytes_; }
+
+private:
+    void run();
+    void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay) { bank_.transport(gp, delay); }
+
+    std::vector<GrayImage> frames_;
+    double fps_;
+    std::uint64_t buffer0_, buffer_bytes_;
+    RegisterBank bank_;
+    int delivered_ = 0;
+};
+
+}  // namespace orbvp

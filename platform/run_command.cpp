@@ -1,0 +1,111 @@
+// `orbvp run SCENARIO [-o OUTDIR] [--set key=value ...]`: the virtual platform on a scenario's
+// frames. Writes OUTDIR/features/frame_NNNN.csv, OUTDIR/report.json and OUTDIR/trace.csv,
+// all or nothing.
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "platform/atomic_output.hpp"
+#include "platform/commands.hpp"
+#include "platform/feature_csv.hpp"
+#include "platform/image_io.hpp"
+#include "platform/run_report.hpp"
+#include "platform/scenario.hpp"
+#include "platform/soc.hpp"
+#include "sw/frame_task.hpp"
+
+namespace orbvp {
+namespace fs = std::filesystem;
+
+int run_platform(const RunOptions& o) {
+    std::vector<sw::FrameReport> reports;
+    std::string outdir;
+    try {
+        Scenario sc = load_scenario(o.scenario, o.sets, &SocConfig::declare);
+        const SocConfig cfg = SocConfig::from(sc.params);
+        outdir = o.outdir.empty() ? "out/" + sc.name : o.outdir;
+        std::vector<GrayImage> frames;
+        for (const auto& f : sc.frames) {
+            frames.push_back(load_gray_image(f));
+            const GrayImage& g = frames.back();
+            if (g.width < kMinImageSide || g.height < kMinImageSide || g.width > cfg.accel.max_width ||
+                g.height > cfg.accel.max_height)
+                throw InputError(f + ": " + std::to_string(g.width) + "x" + std::to_string(g.height) +
+                                 " does not fit the platform (frame.max_width x frame.max_height = " +
+                                 std::to_string(cfg.accel.max_width) + "x" + std::to_string(cfg.accel.max_height) +
+                                 ", at least 64x64)");
+            if (g.width != frames.front().width || g.height != frames.front().height)
+                throw InputError(f + ": every frame of a scenario must have the size of the first (" +
+                                 std::to_string(frames.front().width) + "x" + std::to_string(frames.front().height) + ")");
+        }
+        const int width = frames.front().width, height = frames.front().height;
+        std::vector<double> scale;
+        for (int k = 0; k < cfg.accel.orb.levels; ++k)
+            scale.push_back(double(float(std::pow(double(float(cfg.accel.orb.scale)), double(k)))));
+
+        auto soc = std::make_unique<Soc>("soc", cfg, frames);
+        sw::FrameTaskConfig task;
+        task.frames = int(frames.size());
+        task.camera_base = SocConfig::kCameraRegsBase;
+        task.job.width = width;
+        task.job.height = height;
+        task.job.stride = width;
+        task.job.out_addr = cfg.output_buffer();
+        task.job.out_capacity = cfg.output_capacity();
+        task.job.threshold = cfg.accel.orb.fast_threshold;
+        task.job.levels = cfg.accel.orb.levels;
+        task.job.max_per_level = cfg.accel.orb.max_per_level;
+        int skipped = 0;
+        soc->cpu0.set_task([&](sw::BusIo& io) {
+            sw::OrbDriver driver(io, SocConfig::kOrbRegsBase, SocConfig::kOrbImemBase);
+            sw::SlamFrontend frontend(scale);
+            skipped = sw::run_frame_task(io, driver, frontend, task,
+                                         [&](const sw::FrameReport& r) { reports.push_back(r); });
+        });
+        const auto t0 = std::chrono::steady_clock::now();
+        sc_core::sc_start();
+        const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        if (!soc->cpu0.finished()) throw std::runtime_error("the ARM task did not finish (simulation starved)");
+        for (const auto& r : reports)
+            if (!r.result.ok())
+                throw std::runtime_error("frame " + std::to_string(r.index) + ": accelerator error: " +
+                                         sw::error_code_name(r.result.error_code));
+
+        AtomicOutput out(outdir);
+        fs::create_directories(out.staging() + "/features");
+        char name[64];
+        for (const auto& r : reports) {
+            std::snprintf(name, sizeof name, "/features/frame_%04d.csv", r.index);
+            write_text_file(out.staging() + name, feature_csv(r.result.features, scale));
+        }
+        RunFacts facts{sc, cfg, *soc, reports, sc.frames, skipped, wall_s};
+        const nlohmann::json report = run_report(facts);
+        write_text_file(out.staging() + "/report.json", report.dump(2) + "\n");
+        write_text_file(out.staging() + "/trace.csv", frame_trace_csv(facts));
+        const nlohmann::json& summary = report["summary"];
+        if (fs::exists(outdir) && !fs::is_directory(outdir))
+            throw InputError(outdir + ": exists and is not a folder");
+        out.commit();
+        std::printf("%s: %zu frames, %.1f features/frame, latency %.3f ms, %.1f FPS, %.2f mJ/frame, %.2f W; "
+                    "simulated in %.2f s (%.2f ms/frame) -> %s\n",
+                    sc.path.c_str(), reports.size(), summary["features_per_frame"].get<double>(),
+                    summary["latency_ms"].get<double>(), summary["throughput_fps"].get<double>(),
+                    summary["energy_per_frame_mj"].get<double>(), summary["avg_power_w"].get<double>(), wall_s,
+                    1000.0 * wall_s / double(reports.size()), outdir.c_str());
+        return 0;
+    } catch (const ParamError& e) {
+        std::cerr << "orbvp run: " << e.what() << "\n";
+        return kExitBadInput;
+    } catch (const InputError& e) {
+        std::cerr << "orbvp run: " << e.what() << "\n";
+        return kExitBadInput;
+    } catch (const std::exception& e) {
+        std::cerr << "orbvp run: " << e.what() << "\n";
+        return 1;
+    }
+}
+
+}  // namespace orbvp

@@ -1,0 +1,27 @@
+// report.json and trace.csv of a run (DESIGN.md section 4): summary, per-frame figures,
+// per-module busy/stall/energy, resources, and every parameter in force.
+#pragma once
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "platform/scenario.hpp"
+#include "platform/soc.hpp"
+#include "sw/frame_task.hpp"
+
+namespace orbvp {
+
+struct RunFacts {
+    const Scenario& scenario;
+    const SocConfig& cfg;
+    const Soc& soc;
+    const std::vector<sw::FrameReport>& frames;
+    const std::vector<std::string>& sources;
+    int skipped_frames;
+    double wall_seconds;
+};
+
+nlohmann::json run_report(const RunFacts& f);
+std::string frame_trace_csv(const RunFacts& f);
+
+}  // namespace orbvp

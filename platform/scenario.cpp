@@ -1,0 +1,100 @@
+#include "platform/scenario.hpp"
+
+#include <filesystem>
+#include <set>
+#include <yaml-cpp/yaml.h>
+
+namespace orbvp {
+namespace fs = std::filesystem;
+namespace {
+
+std::string where(const std::string& path, const YAML::Node& n) {
+    return path + ":" + std::to_string(n.Mark().line + 1);
+}
+
+std::vector<std::string> folder_frames(const fs::path& dir, const std::string& origin) {
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) throw ParamError(origin + ": frames.folder '" + dir.string() + "' is not a folder");
+    std::set<std::string> files;
+    for (const auto& e : fs::directory_iterator(dir))
+        if (e.is_regular_file() && (e.path().extension() == ".png" || e.path().extension() == ".jpg"))
+            files.insert(e.path().string());
+    if (files.empty()) throw ParamError(origin + ": frames.folder '" + dir.string() + "' holds no .png or .jpg file");
+    return {files.begin(), files.end()};
+}
+
+}  // namespace
+
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& sets, void (*declare)(ParamSet&)) {
+    Scenario s;
+    s.path = path;
+    s.name = fs::path(path).stem().string();
+    declare(s.params);
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) throw ParamError(path + ": no such scenario file");
+    YAML::Node root;
+    try {
+        root = YAML::LoadFile(path);
+    } catch (const YAML::ParserException& e) {
+        throw ParamError(path + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+    }
+    if (!root.IsMap()) throw ParamError(path + ": expected a mapping with 'frames' and 'parameters'");
+    const fs::path dir = fs::path(path).parent_path();
+    bool have_frames = false;
+    for (const auto& kv : root) {
+        const std::string key = kv.first.as<std::string>();
+        const YAML::Node& v = kv.second;
+        const std::string at = where(path, kv.first);
+        if (key == "name" || key == "description") {
+            if (!v.IsScalar()) throw ParamError(at + ": '" + key + "': expected text");
+            if (key == "name") s.name = v.as<std::string>();
+        } else if (key == "frames") {
+            if (!v.IsMap()) throw ParamError(at + ": 'frames': expected a mapping with 'folder' or 'files'");
+            long count = -1;
+            for (const auto& f : v) {
+                const std::string fk = f.first.as<std::string>();
+                const std::string fat = where(path, f.first);
+                if (fk == "folder") {
+                    if (!f.second.IsScalar()) throw ParamError(fat + ": 'frames.folder': expected a path");
+                    auto found = folder_frames(dir / f.second.as<std::string>(), fat);
+                    s.frames.insert(s.frames.end(), found.begin(), found.end());
+                } else if (fk == "files") {
+                    if (!f.second.IsSequence()) throw ParamError(fat + ": 'frames.files': expected a list of paths");
+                    for (const auto& file : f.second) {
+                        const fs::path p = dir / file.as<std::string>();
+                        if (!fs::is_regular_file(p, ec))
+                            throw ParamError(where(path, file) + ": frames.files: no such file '" + p.string() + "'");
+                        s.frames.push_back(p.string());
+                    }
+                } else if (fk == "count") {
+                    try {
+                        count = f.second.as<long>();
+                    } catch (const YAML::Exception&) {
+                        count = 0;
+                    }
+                    if (count < 1) throw ParamError(fat + ": 'frames.count': expected a positive integer");
+                } else {
+                    throw ParamError(fat + ": unknown key 'frames." + fk + "' (expected folder, files, count)");
+                }
+            }
+            if (s.frames.empty()) throw ParamError(at + ": 'frames' names no frame (give folder or files)");
+            if (count > 0 && std::size_t(count) < s.frames.size()) s.frames.resize(std::size_t(count));
+            have_frames = true;
+        } else if (key == "parameters") {
+            if (!v.IsMap()) throw ParamError(at + ": 'parameters': expected a mapping of key: value");
+            for (const auto& p : v) {
+                if (!p.second.IsScalar())
+                    throw ParamError(where(path, p.first) + ": parameter '" + p.first.as<std::string>() +
+                                     "': expected a single value");
+                s.params.set(p.first.as<std::string>(), p.second.as<std::string>(), where(path, p.first));
+            }
+        } else {
+            throw ParamError(at + ": unknown key '" + key + "' (expected name, description, frames, parameters)");
+        }
+    }
+    if (!have_frames) throw ParamError(path + ": no 'frames' section");
+    for (const auto& a : sets) s.params.set_assignment(a, "--set " + a);
+    return s;
+}
+
+}  // namespace orbvp

@@ -1,0 +1,38 @@
+#include "platform/soc_config.hpp"
+
+namespace orbvp {
+
+void SocConfig::declare(ParamSet& p) {
+    AccelConfig::declare(p);
+    p.declare_int("ddr.size_mb", 64, 4, 2048, "DDR the SoC maps at 0x80000000 (frames, features)");
+    p.declare_int("ddr.read_latency_cycles", 20, 0, 10000,
+                  "DDR read latency in bus cycles before the first beat (~100 ns at 203 MHz: DDR3 row miss)");
+    p.declare_int("ddr.write_latency_cycles", 16, 0, 10000, "DDR write latency in bus cycles (posted writes are shorter)");
+    p.declare_int("ddr.bytes_per_cycle", 8, 1, 128, "DDR data bytes per bus cycle once streaming");
+    p.declare_real("camera.fps", 30, 0.1, 1000, "rate at which the camera delivers the scenario's frames (TUM: 30 Hz)");
+    p.declare_choice("timing.style", "lt", {"lt", "at"},
+                     "lt: loosely timed, temporal decoupling (fast); at: approximately timed bus arbitration");
+    p.declare_real("timing.quantum_ns", 1000, 1, 1e9, "global quantum of the temporally decoupled initiators");
+    p.declare_text("power.technology", "", "technology file (energy per event, static power, resource costs); empty = "
+                                           "the bundled scenarios/tech/stratix_v.yaml");
+}
+
+SocConfig SocConfig::from(const ParamSet& p) {
+    SocConfig c;
+    c.accel = AccelConfig::from(p);
+    c.ddr_bytes = std::uint64_t(p.get_int("ddr.size_mb")) << 20;
+    c.ddr_read_latency_cycles = int(p.get_int("ddr.read_latency_cycles"));
+    c.ddr_write_latency_cycles = int(p.get_int("ddr.write_latency_cycles"));
+    c.ddr_bytes_per_cycle = int(p.get_int("ddr.bytes_per_cycle"));
+    c.camera_fps = p.get_real("camera.fps");
+    c.timing = p.get_text("timing.style") == "at" ? TimingStyle::ApproximatelyTimed : TimingStyle::LooselyTimed;
+    c.quantum_ns = p.get_real("timing.quantum_ns");
+    c.technology = p.get_text("power.technology");
+    const std::uint64_t needed = c.output_buffer() - c.ddr_base + std::uint64_t(c.output_capacity()) * 48;
+    if (needed > c.ddr_bytes)
+        throw ParamError("ddr.size_mb = " + std::to_string(c.ddr_bytes >> 20) + ": two frame buffers and the output need " +
+                         std::to_string((needed >> 20) + 1) + " MB");
+    return c;
+}
+
+}  // namespace orbvp

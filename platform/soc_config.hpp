@@ -1,0 +1,34 @@
+// The SoC around the accelerator: DDR, bus, camera, timing style. Declared next to the
+// accelerator's keys so one parameter set holds everything a run used.
+#pragma once
+#include <string>
+
+#include "modules/accelerator/accel_config.hpp"
+#include "tlm/timing_style.hpp"
+
+namespace orbvp {
+
+struct SocConfig {
+    AccelConfig accel;
+    std::uint64_t ddr_base = 0x80000000ull;
+    std::uint64_t ddr_bytes = 64ull << 20;
+    int ddr_read_latency_cycles = 20, ddr_write_latency_cycles = 16, ddr_bytes_per_cycle = 8;
+    double camera_fps = 30;
+    TimingStyle timing = TimingStyle::LooselyTimed;
+    double quantum_ns = 1000;
+    std::string technology;  // technology file (energy and resource costs)
+
+    // Address map.
+    static constexpr std::uint64_t kOrbRegsBase = 0x40000000ull, kOrbRegsSize = 0x1000;
+    static constexpr std::uint64_t kOrbImemBase = 0x40001000ull, kOrbImemSize = 0x400;
+    static constexpr std::uint64_t kCameraRegsBase = 0x41000000ull, kCameraRegsSize = 0x100;
+    std::uint64_t frame_buffer(int i) const { return ddr_base + std::uint64_t(i) * frame_buffer_bytes(); }
+    std::uint64_t frame_buffer_bytes() const { return std::uint64_t(accel.max_width) * accel.max_height; }
+    std::uint64_t output_buffer() const { return frame_buffer(2); }
+    int output_capacity() const { return accel.orb.levels * accel.orb.max_per_level; }
+
+    static void declare(ParamSet& p);
+    static SocConfig from(const ParamSet& p);
+};
+
+}  // namespace orbvp

@@ -1,0 +1,25 @@
+// What the driver needs from the machine it runs on: 32-bit register accesses, block copies
+// from/to memory, and a way to sleep until an interrupt. On the real ARM these are volatile
+// loads/stores and a WFI; on the platform, TLM transactions from the ARM model's socket.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+
+namespace orbvp::sw {
+
+// Interrupt lines the software waits on.
+enum InterruptLine : int { IRQ_ORB = 0, IRQ_CAMERA = 1 };
+
+class BusIo {
+public:
+    virtual ~BusIo() = default;
+    virtual std::uint32_t read32(std::uint64_t address) = 0;
+    virtual void write32(std::uint64_t address, std::uint32_t value) = 0;
+    virtual void read_block(std::uint64_t address, void* data, std::size_t length) = 0;
+    // Blocks until the interrupt line is high.
+    virtual void wait_for_interrupt(InterruptLine line) = 0;
+    // Simulated (or real) time in seconds, for the task's own latency figures.
+    virtual double now_seconds() = 0;
+};
+
+}  // namespace orbvp::sw

@@ -1,0 +1,63 @@
+// Register-level driver (HAL) of the ORB accelerator, as it would run on the ARM: program the
+// command list, set up a frame, start, sleep until the interrupt, read the records back.
+#pragma once
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "modules/common/feature.hpp"
+#include "sw/hal/bus_io.hpp"
+
+namespace orbvp::sw {
+
+struct OrbFrameJob {
+    std::uint64_t frame_addr = 0;
+    int width = 640, height = 480, stride = 640;
+    std::uint64_t out_addr = 0;
+    int out_capacity = 0;  // records
+    int threshold = 20, levels = 2, max_per_level = 4096;
+};
+
+struct OrbFrameResult {
+    std::uint32_t status = 0, error_code = 0;
+    bool ok() const;           // DONE without ERROR
+    bool overflow() const;
+    std::vector<int> features_per_level, dropped_per_level;
+    std::uint64_t cycles = 0;  // the accelerator's own cycle counter
+    std::vector<Feature> features;
+};
+
+class DriverError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+class OrbDriver {
+public:
+    OrbDriver(BusIo& io, std::uint64_t regs_base, std::uint64_t imem_base);
+
+    // Checks the ID register; throws DriverError when no accelerator answers.
+    void probe();
+    // Writes the standard command list for `levels` levels into the Instruction Memory.
+    void load_program(int levels);
+    void load_program(const std::vector<std::uint32_t>& words);
+    // Programs the frame registers and starts; returns at once.
+    void start(const OrbFrameJob& job);
+    // Sleeps until the interrupt, reads status and counters, the records from DDR, and clears
+    // the interrupt.
+    OrbFrameResult wait_and_collect(const OrbFrameJob& job);
+    // start + wait_and_collect.
+    OrbFrameResult process(const OrbFrameJob& job);
+
+    std::uint32_t read_reg(std::uint32_t offset);
+    void write_reg(std::uint32_t offset, std::uint32_t value);
+
+private:
+    BusIo& io_;
+    std::uint64_t regs_, imem_;
+};
+
+const char* error_code_name(std::uint32_t code);
+
+}  // namespace orbvp::sw

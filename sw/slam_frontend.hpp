@@ -1,0 +1,40 @@
+// The SLAM front end the ARM task hands features to: frame-to-frame tracking, the first thing
+// a visual SLAM pipeline does with ORB features. Each feature is matched, by Hamming distance
+// of the descriptors, against the previous frame's features within a search window (level-0
+// pixels), cross-checked both ways.
+#pragma once
+#include <vector>
+
+#include "modules/common/feature.hpp"
+
+namespace orbvp::sw {
+
+struct TrackingResult {
+    int features = 0;
+    int matches = 0;  // cross-checked nearest neighbours within the window and max_distance
+    double mean_distance = 0;
+};
+
+class SlamFrontend {
+public:
+    // level_scale: scale^k of each level, to put all features in level-0 pixels.
+    SlamFrontend(std::vector<double> level_scale, double search_radius = 64, int max_distance = 64)
+        : scale_(std::move(level_scale)), radius_(search_radius), max_distance_(max_distance) {}
+    TrackingResult track(const std::vector<Feature>& features);
+
+private:
+    struct Point {
+        double x, y;
+        const Descriptor* d;
+    };
+    std::vector<Point> to_points(const std::vector<Feature>& f) const;
+
+    std::vector<double> scale_;
+    double radius_;
+    int max_distance_;
+    std::vector<Feature> previous_;
+};
+
+int hamming(const Descriptor& a, const Descriptor& b);
+
+}  // namespace orbvp::sw
