@@ -14,6 +14,7 @@ add_library(orbvp_platform STATIC
   resource_model.cpp
   run_report.cpp
   run_command.cpp
+  info_commands.cpp
 )
 target_link_libraries(orbvp_platform PUBLIC orbvp_modules orbvp_sw ${OpenCV_LIBS} yaml-cpp)
 

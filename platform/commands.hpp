@@ -24,6 +24,9 @@ struct RunOptions {
 };
 int run_platform(const RunOptions& o);
 
+int print_params();
+int print_regmap();
+
 constexpr int kExitBadInput = 2;
 
 }  // namespace orbvp

@@ -34,6 +34,9 @@ int sc_main(int argc, char** argv) {
     wordlength->add_option("-o,--output", wl.outdir, "output folder")->required();
     wordlength->add_option("--set", wl.sets, "override a parameter: key=value (repeatable)");
 
+    auto* params = app.add_subcommand("params", "print every parameter: key, default, range, reasoning (Markdown)");
+    auto* regmap = app.add_subcommand("regmap", "print the accelerator's register map (Markdown)");
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -43,6 +46,8 @@ int sc_main(int argc, char** argv) {
         return orbvp::kExitBadInput;
     }
     if (*runcmd) return orbvp::run_platform(run);
+    if (*params) return orbvp::print_params();
+    if (*regmap) return orbvp::print_regmap();
     if (*extract) return orbvp::run_extract(ex);
     if (*wordlength) return orbvp::run_wordlength(wl);
     return orbvp::kExitBadInput;

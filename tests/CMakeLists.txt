@@ -10,3 +10,4 @@ endfunction()
 
 add_subdirectory(model)
 add_subdirectory(tlm)
+add_subdirectory(platform)

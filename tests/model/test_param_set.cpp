@@ -1,6 +1,9 @@
 // Parameter set: typed keys, ranges, origins, and messages that name the key and where it came from.
 #define BOOST_TEST_MODULE param_set
 #include <boost/test/unit_test.hpp>
+#include <cstdio>
+#include <fstream>
+#include <unistd.h>
 
 #include "modules/feature_extractor/orb_config.hpp"
 #include "tlm/config/param_set.hpp"
@@ -115,10 +118,22 @@ BOOST_AUTO_TEST_CASE(config_cross_checks_name_the_key) {
     p.set("descriptor.pattern", "/nonexistent/pattern.txt", "--set");
     std::string m = error_of([&] { OrbConfig::from(p); });
     BOOST_TEST(contains(m, "descriptor.pattern: /nonexistent/pattern.txt: cannot open"), m);
+    // A pattern reaching (15, 15), radius 21.2: rotated, it needs a border of 22.
+    const std::string path = "/tmp/orbvp_param_test_pattern_" + std::to_string(::getpid()) + ".txt";
+    {
+        std::ofstream out(path);
+        out << "15 15 -1 0\n";
+        for (int i = 1; i < 256; ++i) out << "1 2 -3 4\n";
+    }
     ParamSet q = model();
-    q.set("features.border", "15", "--set");
+    q.set("descriptor.pattern", path, "--set");
+    q.set("features.border", "21", "--set");
     m = error_of([&] { OrbConfig::from(q); });
-    BOOST_TEST(contains(m, "features.border = 15"), m);
+    BOOST_TEST(contains(m, "features.border = 21"), m);
+    BOOST_TEST(contains(m, "expected at least 22"), m);
+    q.set("features.border", "22", "--set");
+    BOOST_CHECK_NO_THROW(OrbConfig::from(q));
+    std::remove(path.c_str());
     const OrbConfig c = OrbConfig::from(model());
     BOOST_TEST(c.levels == 2);
     BOOST_TEST(c.pattern.size() == 256u);

@@ -1,0 +1,15 @@
+# Platform-level suites: the accelerator's register interface, each block through its sockets,
+# the whole SoC against the reference model, the `orbvp run` command line and TLM base-protocol
+# conformance. Each executable elaborates one SystemC bench (see tlm/testing/sc_test_main.hpp).
+orbvp_add_test(test_register_map SOURCES test_register_map.cpp LIBS orbvp_platform)
+orbvp_add_test(test_blocks       SOURCES test_blocks.cpp       LIBS orbvp_platform)
+orbvp_add_test(test_end_to_end   SOURCES test_end_to_end.cpp   LIBS orbvp_platform)
+orbvp_add_test(test_run_cli      SOURCES test_run_cli.cpp      LIBS orbvp_platform)
+orbvp_add_test(test_protocol     SOURCES test_protocol.cpp     LIBS orbvp_platform)
+foreach(t test_register_map test_blocks test_end_to_end test_run_cli test_protocol)
+  target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+endforeach()
+foreach(t test_end_to_end test_run_cli)
+  target_compile_definitions(${t} PRIVATE ORBVP_BIN="$<TARGET_FILE:orbvp>")
+  add_dependencies(${t} orbvp)
+endforeach()
