@@ -27,6 +27,7 @@ OrbAccelerator::OrbAccelerator(sc_core::sc_module_name name, const AccelConfig& 
       gaussian("gaussian", cfg),
       descriptor("descriptor", cfg),
       cu("control_unit", cfg, irq, ddr_base, ddr_size) {
+    cu.on_busy_change([this](bool busy) { imem.set_write_lock(busy); });
     // Control Unit -> each block's command port, and its own Instruction Memory port.
     cu.imem.bind(imem.ports);
     cu.dma.bind(dma.cmd);

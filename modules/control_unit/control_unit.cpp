@@ -98,7 +98,7 @@ void ControlUnit::on_ctrl_write(std::uint32_t v) {
     j.max_per_level = int(bank_.read(reg::MAX_PER_LEVEL));
     if (const std::uint32_t e = validate(j)) return fail(e);
     job_ = j;
-    busy_ = true;
+    set_busy(true);
     bank_.write(reg::STATUS, (bank_.read(reg::STATUS) & ~(reg::STATUS_DONE | reg::STATUS_ERROR | reg::STATUS_OVERFLOW)) |
                                  reg::STATUS_BUSY);
     bank_.write(reg::ERROR_CODE, reg::ERR_NONE);
@@ -162,7 +162,7 @@ void ControlUnit::run() {
         std::uint32_t status = bank_.read(reg::STATUS) & ~reg::STATUS_BUSY;
         if (total_dropped) status |= reg::STATUS_OVERFLOW;
         bank_.write(reg::STATUS, status);
-        busy_ = false;
+        set_busy(false);
         abort_ = false;
         ++frames_;
     }

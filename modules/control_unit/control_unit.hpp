@@ -6,6 +6,7 @@
 // give the pipeline's overlap; the thread syncs with SystemC time after every command.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <systemc>
 #include <tlm_utils/simple_initiator_socket.h>
 #include <tlm_utils/simple_target_socket.h>
@@ -29,6 +30,9 @@ public:
                 std::uint64_t ddr_size);
     SC_HAS_PROCESS(ControlUnit);
 
+    // Called with true when a frame starts and false when it ends (the accelerator locks its
+    // Instruction Memory against bus writes meanwhile).
+    void on_busy_change(std::function<void(bool)> f) { busy_hook_ = std::move(f); }
     RegisterBank& bank() { return bank_; }
     const RegisterBank& bank() const { return bank_; }
     bool busy() const { return busy_; }
@@ -65,6 +69,11 @@ private:
     RegisterBank bank_;
     sc_core::sc_event start_;
     Job job_{};
+    void set_busy(bool b) {
+        busy_ = b;
+        if (busy_hook_) busy_hook_(b);
+    }
+    std::function<void(bool)> busy_hook_;
     bool busy_ = false, abort_ = false;
     std::uint64_t frames_ = 0, busy_cycles_ = 0, commands_ = 0, hold_cycles_ = 0, detection_wait_cycles_ = 0;
 };

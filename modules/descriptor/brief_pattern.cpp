@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -9,15 +10,27 @@
 
 namespace orbvp {
 
-BriefPattern gaussian_pattern(std::uint32_t seed) {
+BriefPattern gaussian_pattern(std::uint32_t seed, PatternRegion region) {
     std::mt19937 rng(seed);
     const double sigma = 31.0 / 5.0;
     auto uniform = [&] { return (double(rng()) + 0.5) / 4294967296.0; };
     auto gaussian = [&] {
         return std::lround(std::sqrt(-2.0 * std::log(uniform())) * std::cos(2.0 * M_PI * uniform()) * sigma);
     };
-    // A point inside the radius-15 disc stays inside the 31x31 patch (RB3) at any rotation.
+    // Square: each coordinate redrawn alone until it is in [-15, 15]; disc: the point redrawn
+    // until it is in the circle.
+    auto coordinate = [&] {
+        for (;;) {
+            const long c = gaussian();
+            if (c >= -15 && c <= 15) return int(c);
+        }
+    };
     auto point = [&](int& x, int& y) {
+        if (region == PatternRegion::Square) {
+            x = coordinate();
+            y = coordinate();
+            return;
+        }
         do {
             x = int(gaussian());
             y = int(gaussian());

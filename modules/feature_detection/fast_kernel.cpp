@@ -1,6 +1,9 @@
 #include "modules/feature_detection/fast_kernel.hpp"
 
 #include <algorithm>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 namespace orbvp {
 namespace {
@@ -53,17 +56,17 @@ void FastDetector::score_line(const std::uint8_t* row, int w, int* scores, FastA
     ring_offsets(w, ofs);
     const std::uint8_t* tab = class_tab_.data() + 255;
     unsigned long long full = 0, corners = 0;
-    for (int x = 3; x < w - 3; ++x) {
+    auto classify = [&](int x) {
         const std::uint8_t* p = row + x;
         const int v = p[0];
         auto cls = [&](int k) { return int(tab[p[ofs[k]] - v]); };
         // Any arc of 9 covers one pixel of every opposite pair: a cheap necessary condition.
         int m = cls(0) | cls(8);
-        if (!m) continue;
+        if (!m) return;
         m &= (cls(2) | cls(10)) & (cls(4) | cls(12)) & (cls(6) | cls(14));
-        if (!m) continue;
+        if (!m) return;
         m &= (cls(1) | cls(9)) & (cls(3) | cls(11)) & (cls(5) | cls(13)) & (cls(7) | cls(15));
-        if (!m) continue;
+        if (!m) return;
         ++full;
         bool corner = false;
         for (int pol = 1; pol <= 2 && !corner; ++pol) {
@@ -74,10 +77,39 @@ void FastDetector::score_line(const std::uint8_t* row, int w, int* scores, FastA
                 corner = run > 8;
             }
         }
-        if (!corner) continue;
+        if (!corner) return;
         ++corners;
         scores[x] = corner_score(p, ofs, threshold_);
+    };
+    int x = 3;
+#ifdef __SSE2__
+    // 16 centres at a time: a pixel can only pass the opposite-pair test above if, for each of
+    // the pairs 0/8, 2/10, 4/12 and 6/14, one pixel differs from it by more than t (of either
+    // polarity: a necessary condition of the polarity-wise test). Only those go to classify(),
+    // so corners, scores and the activity counters are exactly those of the scalar loop.
+    const __m128i tv = _mm_set1_epi8(char(threshold_)), zero = _mm_setzero_si128();
+    for (; x + 16 <= w - 3; x += 16) {
+        const std::uint8_t* p = row + x;
+        const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
+        const __m128i hi = _mm_adds_epu8(v, tv), lo = _mm_subs_epu8(v, tv);
+        auto differs = [&](int o) {  // non-zero where ring pixel > v + t or < v - t
+            const __m128i q = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + o));
+            return _mm_or_si128(_mm_subs_epu8(q, hi), _mm_subs_epu8(lo, q));
+        };
+        const __m128i a = _mm_or_si128(differs(ofs[0]), differs(ofs[8]));
+        const __m128i b = _mm_or_si128(differs(ofs[4]), differs(ofs[12]));
+        const __m128i c = _mm_or_si128(differs(ofs[2]), differs(ofs[10]));
+        const __m128i d = _mm_or_si128(differs(ofs[6]), differs(ofs[14]));
+        const __m128i any_zero = _mm_or_si128(_mm_or_si128(_mm_cmpeq_epi8(a, zero), _mm_cmpeq_epi8(b, zero)),
+                                              _mm_or_si128(_mm_cmpeq_epi8(c, zero), _mm_cmpeq_epi8(d, zero)));
+        unsigned mask = ~unsigned(_mm_movemask_epi8(any_zero)) & 0xFFFFu;
+        while (mask) {
+            classify(x + __builtin_ctz(mask));
+            mask &= mask - 1;
+        }
     }
+#endif
+    for (; x < w - 3; ++x) classify(x);
     if (act) {
         act->pixels_tested += (unsigned long long)(w - 6);
         act->full_tests += full;

@@ -35,6 +35,10 @@ void OrbConfig::declare(ParamSet& p) {
     p.declare_text("descriptor.pattern", "gaussian",
                    "BRIEF pairs: 'gaussian' = the built-in table (sigma 31/5, seed 0x4F524256) or a file "
                    "of 256 lines 'x1 y1 x2 y2'");
+    p.declare_choice("descriptor.pattern_region", "square", {"square", "disc"},
+                     "where the built-in pattern's points lie: square = the 31x31 patch (0.92-1.03 of OpenCV's "
+                     "correct matches on Oxford graf/boat; LB3/RB3 grow to 45 lines for the rotated reach), disc = "
+                     "the radius-15 circle (fits the paper's 31-line LB3, 0.80-0.94 of OpenCV's matches)");
 }
 
 OrbConfig OrbConfig::from(const ParamSet& p) {
@@ -53,7 +57,10 @@ OrbConfig OrbConfig::from(const ParamSet& p) {
     c.polarity = p.get_text("descriptor.polarity") == "opencv" ? BitPolarity::OpenCv : BitPolarity::Paper;
     c.pattern_source = p.get_text("descriptor.pattern");
     try {
-        c.pattern = c.pattern_source == "gaussian" ? gaussian_pattern() : load_pattern(c.pattern_source);
+        const PatternRegion region =
+            p.get_text("descriptor.pattern_region") == "disc" ? PatternRegion::Disc : PatternRegion::Square;
+        c.pattern = c.pattern_source == "gaussian" ? gaussian_pattern(kDefaultPatternSeed, region)
+                                                   : load_pattern(c.pattern_source);
     } catch (const std::runtime_error& e) {
         throw ParamError(std::string("descriptor.pattern: ") + e.what());
     }

@@ -61,7 +61,10 @@ BOOST_AUTO_TEST_CASE(gaussian_pattern_properties) {
     BOOST_TEST(std::fabs(mean) < 0.6);
     BOOST_TEST(sd > 5.5);
     BOOST_TEST(sd < 6.5);
-    BOOST_TEST(pattern_radius(p) <= 15.0);  // inside the radius-15 disc: stays in the patch at any rotation
+    BOOST_TEST(pattern_radius(p) > 15.0);   // the square's corners are used
+    BOOST_TEST(pattern_radius(p) <= 15.0 * std::sqrt(2.0));
+    // The disc variant stays in the radius-15 circle, so it fits the paper's 31-line LB3.
+    BOOST_TEST(pattern_radius(gaussian_pattern(kDefaultPatternSeed, PatternRegion::Disc)) <= 15.0);
     // Fixed table: the same on every call, different for another seed.
     const BriefPattern again = gaussian_pattern(kDefaultPatternSeed), other = gaussian_pattern(1);
     BOOST_TEST(pattern_text(again) == pattern_text(p));

@@ -5,6 +5,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include "modules/feature_detection/fast_kernel.hpp"
+#include "tests/model/test_support.hpp"
 
 using namespace orbvp;
 
@@ -124,4 +125,20 @@ BOOST_AUTO_TEST_CASE(raster_order_and_flat_image) {
 BOOST_AUTO_TEST_CASE(threshold_clamped) {
     BOOST_TEST(FastDetector(-5).threshold() == 0);
     BOOST_TEST(FastDetector(300).threshold() == 255);
+}
+
+BOOST_AUTO_TEST_CASE(activity_counters_on_a_real_frame) {
+    // The SIMD pre-filter of score_line must leave the counters of the scalar test unchanged
+    // (values from the foundation's scalar kernel).
+    const GrayImage img = orbvp::test::read_gray("scenarios/frames/tum_fr3_office/1341847980.722988.png");
+    FastActivity act;
+    const auto c = FastDetector(20).detect(img, 31, &act);
+    BOOST_TEST(c.size() == 1101u);
+    BOOST_TEST(act.pixels_tested == 266280u);
+    BOOST_TEST(act.full_tests == 10266u);
+    BOOST_TEST(act.corners == 5671u);
+    FastActivity a7;
+    BOOST_TEST(FastDetector(7).detect(img, 31, &a7).size() == 2424u);
+    BOOST_TEST(a7.full_tests == 28393u);
+    BOOST_TEST(a7.corners == 15461u);
 }

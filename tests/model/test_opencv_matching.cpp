@@ -2,7 +2,8 @@
 // correct cross-checked Hamming matches (reprojection error < 3 level-0 pixels) of orbvp with
 // default parameters (nothing dropped) against OpenCV's ORB configured alike with as many
 // features as orbvp found. orbvp must reach at least 0.9 x OpenCV's count on every pair.
-// Measured: graf 1->2 1.005, graf 1->3 1.029, boat 1->2 0.962, boat 1->3 0.917.
+// Measured with the default pattern (descriptor.pattern_region=square): 1.005,
+// 1.029, 0.962, 0.917; with pattern_region=disc: 0.940, 0.863, 0.878, 0.800.
 #define BOOST_TEST_MODULE opencv_matching
 #include <boost/test/unit_test.hpp>
 #include <Eigen/Dense>

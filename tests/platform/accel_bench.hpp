@@ -13,6 +13,7 @@
 #include <tlm_utils/simple_initiator_socket.h>
 
 #include "modules/accelerator/orb_accelerator.hpp"
+#include "modules/common/feature_record.hpp"
 #include "modules/control_unit/command_list.hpp"
 #include "modules/control_unit/register_map.hpp"
 #include "platform/image_io.hpp"
@@ -98,7 +99,7 @@ struct AccelBench {
         bus.add_region("orb.regs", kRegs, 0x1000, 0);
         bus.add_region("orb.imem", kImem, 0x400, 1);
         bus.add_region("ddr", kDdr, kDdrBytes, 2);
-        frame = cut_frame(kFrameFile, 200, 150, 128, 96);
+        frame = cut_frame(kFrameFile, 150, 100, 256, 192);
         for (int y = 0; y < frame.height; ++y)
             std::memcpy(ddr.data() + (kFrameAddr - kDdr) + std::size_t(y) * frame.width, frame.row(y), frame.width);
     }

@@ -1,0 +1,122 @@
+// orbvp_bench [REPS] [FRAME_DIR]: times OrbExtractor::extract on every frame of FRAME_DIR
+// (default: the bundled TUM fr3_office VGA frames, run from the repository root) against
+// OpenCV's ORB configured alike (2 levels, scale 1.2, FAST score, as many features as the model
+// found, one thread), in the same process. Median over REPS repetitions per frame; prints a
+// table and the ratio orbvp / OpenCV.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <opencv2/core.hpp>
+#include <opencv2/core/ocl.hpp>
+#include <opencv2/features2d.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "modules/feature_extractor/orb_extractor.hpp"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Median wall time in milliseconds of `reps` calls of f (after one warm-up call).
+double median_ms(int reps, const std::function<void()>& f) {
+    f();
+    std::vector<double> t;
+    for (int i = 0; i < reps; ++i) {
+        const auto t0 = Clock::now();
+        f();
+        t.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    }
+    std::nth_element(t.begin(), t.begin() + t.size() / 2, t.end());
+    return t[t.size() / 2];
+}
+
+struct Frame {
+    std::string name;
+    cv::Mat mat;
+    orbvp::GrayImage gray;
+};
+
+std::vector<Frame> load_frames(const std::string& dir) {
+    std::set<std::string> paths;
+    for (const auto& e : std::filesystem::directory_iterator(dir))
+        if (e.path().extension() == ".png") paths.insert(e.path().string());
+    std::vector<Frame> frames;
+    for (const auto& p : paths) {
+        Frame f{std::filesystem::path(p).filename().string(), cv::imread(p, cv::IMREAD_GRAYSCALE), {}};
+        if (f.mat.empty()) continue;
+        f.gray = orbvp::GrayImage(f.mat.cols, f.mat.rows);
+        for (int y = 0; y < f.mat.rows; ++y) std::copy(f.mat.ptr(y), f.mat.ptr(y) + f.mat.cols, f.gray.row(y));
+        frames.push_back(std::move(f));
+    }
+    return frames;
+}
+
+orbvp::OrbConfig default_config() {
+    orbvp::ParamSet p;
+    orbvp::OrbConfig::declare(p);
+    return orbvp::OrbConfig::from(p);
+}
+
+// One timed contender: a name and, per frame, the median time.
+struct Column {
+    std::string name;
+    std::vector<double> ms;
+    double total() const {
+        double s = 0;
+        for (double v : ms) s += v;
+        return s;
+    }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    const int reps = argc > 1 ? std::max(1, std::atoi(argv[1])) : 15;
+    const std::string dir = argc > 2 ? argv[2] : "scenarios/frames/tum_fr3_office";
+    cv::setNumThreads(1);
+    cv::ocl::setUseOpenCL(false);
+    const auto frames = load_frames(dir);
+    if (frames.empty()) {
+        std::fprintf(stderr, "orbvp_bench: %s: no .png frames (run from the repository root)\n", dir.c_str());
+        return 2;
+    }
+    const orbvp::OrbExtractor extractor(default_config());
+
+    // The contenders, one timed section each; every section fills one column. A SystemC
+    // platform run (orbvp run on one frame) is added here as a further section.
+    std::vector<int> features(frames.size(), 0);
+    Column model{"orbvp model", {}}, opencv{"OpenCV ORB", {}};
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+        const Frame& f = frames[i];
+        model.ms.push_back(median_ms(reps, [&] { features[i] = extractor.extract(f.gray).total_features(); }));
+        const auto orb = cv::ORB::create(features[i], 1.2f, 2, 31, 0, 2, cv::ORB::FAST_SCORE, 31, 20);
+        std::vector<cv::KeyPoint> kps;
+        cv::Mat desc;
+        opencv.ms.push_back(median_ms(reps, [&] {
+            kps.clear();
+            orb->detectAndCompute(f.mat, cv::noArray(), kps, desc);
+        }));
+    }
+    const std::vector<const Column*> columns = {&model, &opencv};
+
+    std::printf("%-28s %8s", "frame", "features");
+    for (const Column* c : columns) std::printf(" %14s", (c->name + " ms").c_str());
+    std::printf(" %8s\n", "ratio");
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+        std::printf("%-28s %8d", frames[i].name.c_str(), features[i]);
+        for (const Column* c : columns) std::printf(" %14.2f", c->ms[i]);
+        std::printf(" %8.2f\n", model.ms[i] / opencv.ms[i]);
+    }
+    const double n = double(frames.size());
+    std::printf("%-28s %8s", "mean per frame", "");
+    for (const Column* c : columns) std::printf(" %14.2f", c->total() / n);
+    std::printf(" %8.2f\n", model.total() / opencv.total());
+    std::printf("%zu frames, median of %d repetitions each, one thread; ratio = orbvp model / OpenCV ORB\n",
+                frames.size(), reps);
+    return 0;
+}

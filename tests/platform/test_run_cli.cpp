@@ -1,0 +1,147 @@
+// `orbvp run` as a user runs it: the default scenario's outputs, and bad scenarios refused with
+// exit 2, a message naming file:line and the key, and no output folder.
+#define BOOST_TEST_MODULE test_run_cli
+#include "tlm/testing/sc_test_main.hpp"
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+struct Tmp {
+    fs::path dir = fs::temp_directory_path() / ("orbvp_cli_" + std::to_string(::getpid()));
+    Tmp() {
+        fs::remove_all(dir);
+        fs::create_directories(dir);
+    }
+    ~Tmp() { fs::remove_all(dir); }
+};
+Tmp& tmp() {
+    static Tmp t;
+    return t;
+}
+
+struct Result {
+    int code;
+    std::string output;
+};
+Result run(const std::string& args) {
+    const fs::path log = tmp().dir / "log.txt";
+    const std::string cmd = std::string(ORBVP_BIN) + " " + args + " > " + log.string() + " 2>&1";
+    const int st = std::system(cmd.c_str());
+    return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, slurp(log)};
+}
+
+std::string frame(int i) {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator("scenarios/frames/tum_fr3_office")) names.push_back(e.path().string());
+    std::sort(names.begin(), names.end());
+    return fs::absolute(names.at(std::size_t(i))).string();
+}
+
+fs::path write_scenario(const std::string& name, const std::string& text) {
+    const fs::path p = tmp().dir / name;
+    std::ofstream(p) << text;
+    return p;
+}
+
+std::string one_frame() { return "frames:\n  files:\n    - " + frame(0) + "\n"; }
+
+// A bad scenario: exit 2, the message names `file:line` and `needle`, and no OUTDIR appears.
+void expect_refused(const std::string& what, const std::string& text, int line, const std::string& needle,
+                    const std::string& extra = "") {
+    BOOST_TEST_CONTEXT(what) {
+        const fs::path sc = write_scenario(what + ".yaml", text);
+        const fs::path out = tmp().dir / ("out_" + what);
+        const Result r = run("run " + sc.string() + " -o " + out.string() + extra);
+        BOOST_TEST(r.code == 2);
+        BOOST_TEST_INFO("output: " << r.output);
+        if (line > 0) BOOST_TEST(r.output.find(sc.filename().string() + ":" + std::to_string(line)) != std::string::npos);
+        BOOST_TEST_INFO("output: " << r.output);
+        BOOST_TEST(r.output.find(needle) != std::string::npos);
+        BOOST_TEST(!fs::exists(out));
+    }
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(default_scenario) {
+    const fs::path out = tmp().dir / "default_out";
+    const Result r = run("run scenarios/default.yaml -o " + out.string());
+    BOOST_REQUIRE_MESSAGE(r.code == 0, r.output);
+    for (int i = 0; i < 8; ++i) {
+        char name[32];
+        std::snprintf(name, sizeof name, "frame_%04d.csv", i);
+        BOOST_TEST(fs::is_regular_file(out / "features" / name), name);
+    }
+    BOOST_TEST(!fs::exists(out / "features" / "frame_0008.csv"));
+    const std::string csv = slurp(out / "features" / "frame_0000.csv");
+    BOOST_TEST(csv.rfind("level,x,y,x0,y0,score,angle_deg,descriptor\n", 0) == 0u);
+    const auto rep = nlohmann::json::parse(slurp(out / "report.json"));
+    for (const char* k : {"latency_ms", "throughput_fps", "energy_per_frame_mj", "avg_power_w"}) {
+        BOOST_TEST_CONTEXT(k) {
+            BOOST_REQUIRE(rep["summary"].contains(k));
+            BOOST_TEST(rep["summary"][k].get<double>() > 0.0);
+        }
+    }
+    BOOST_TEST(rep["summary"]["frames"].get<int>() == 8);
+    BOOST_REQUIRE(rep["frames"].size() == 8u);
+    for (int i = 0; i < 8; ++i) {
+        const std::string src = rep["frames"][i]["source"].get<std::string>();
+        BOOST_TEST(src.find("tum_fr3_office") != std::string::npos);
+        BOOST_TEST(src.find(fs::path(frame(i)).filename().string()) != std::string::npos);
+    }
+    for (const char* k : {"aluts", "registers", "bram_bytes", "dsps"}) {
+        BOOST_TEST_CONTEXT(k) {
+            BOOST_REQUIRE(rep["resources"]["total"].contains(k));
+            BOOST_TEST(rep["resources"]["total"][k].get<double>() > 0.0);
+        }
+    }
+    BOOST_REQUIRE(rep["parameters"].contains("fast.threshold"));
+    BOOST_TEST(rep["parameters"]["fast.threshold"].dump() == "20");
+    BOOST_TEST(rep["parameters"]["pyramid.levels"].dump() == "2");
+}
+
+BOOST_AUTO_TEST_CASE(bad_scenarios) {
+    expect_refused("syntax", "name: x\nframes: [unclosed\n", 0, "YAML syntax error");
+    expect_refused("top_key", one_frame() + "colour: red\n", 4, "colour");
+    expect_refused("param_key", one_frame() + "parameters:\n  fast.treshold: 10\n", 5, "fast.treshold");
+    expect_refused("type", one_frame() + "parameters:\n  fast.threshold: abc\n", 5, "fast.threshold");
+    expect_refused("range", one_frame() + "parameters:\n  fast.threshold: 300\n", 5, "fast.threshold");
+    expect_refused("missing_file", "frames:\n  files:\n    - " + frame(0) + "\n    - /nonexistent/f.png\n", 4,
+                   "/nonexistent/f.png");
+    expect_refused("missing_folder", "frames:\n  folder: no_such_folder\n", 2, "no_such_folder");
+    expect_refused("set_bogus", one_frame(), 0, "bogus", " --set bogus=1");
+}
+
+BOOST_AUTO_TEST_CASE(failed_run_leaves_previous_output) {
+    const fs::path good = write_scenario("good.yaml", one_frame());
+    const fs::path out = tmp().dir / "kept";
+    const Result ok = run("run " + good.string() + " -o " + out.string());
+    BOOST_REQUIRE_MESSAGE(ok.code == 0, ok.output);
+    const std::string report = slurp(out / "report.json"), csv = slurp(out / "features" / "frame_0000.csv");
+    BOOST_REQUIRE(!report.empty());
+    const fs::path bad = write_scenario("bad.yaml", one_frame() + "parameters:\n  fast.threshold: abc\n");
+    const Result r = run("run " + bad.string() + " -o " + out.string());
+    BOOST_TEST(r.code == 2);
+    BOOST_TEST(slurp(out / "report.json") == report);
+    BOOST_TEST(slurp(out / "features" / "frame_0000.csv") == csv);
+    const Result s = run("run " + good.string() + " -o " + out.string() + " --set bogus=1");
+    BOOST_TEST(s.code == 2);
+    BOOST_TEST(slurp(out / "report.json") == report);
+}
