@@ -5,8 +5,11 @@
 // table and the ratio orbvp / OpenCV.
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <cstdio>
 #include <functional>
 #include <opencv2/core.hpp>
 #include <opencv2/core/ocl.hpp>
@@ -87,8 +90,7 @@ int main(int argc, char** argv) {
     }
     const orbvp::OrbExtractor extractor(default_config());
 
-    // The contenders, one timed section each; every section fills one column. A SystemC
-    // platform run (orbvp run on one frame) is added here as a further section.
+    // The contenders, one timed section each; every section fills one column.
     std::vector<int> features(frames.size(), 0);
     Column model{"orbvp model", {}}, opencv{"OpenCV ORB", {}};
     for (std::size_t i = 0; i < frames.size(); ++i) {
@@ -118,5 +120,26 @@ int main(int argc, char** argv) {
     std::printf(" %8.2f\n", model.total() / opencv.total());
     std::printf("%zu frames, median of %d repetitions each, one thread; ratio = orbvp model / OpenCV ORB\n",
                 frames.size(), reps);
+
+    // The whole SystemC platform (orbvp run, loosely timed) on the same frames, in its own
+    // process (SystemC elaborates once per process): its report gives the simulation time.
+    const std::string tmp = (std::filesystem::temp_directory_path() / "orbvp_bench").string();
+    std::filesystem::remove_all(tmp);
+    std::filesystem::create_directories(tmp);
+    std::ofstream(tmp + "/bench.yaml") << "frames:\n  folder: " << std::filesystem::absolute(dir).string() << "\n";
+    const std::string cmd = std::string(ORBVP_BIN) + " run " + tmp + "/bench.yaml -o " + tmp + "/out > /dev/null";
+    double best = 0;
+    for (int r = 0; r < 3; ++r) {  // best of three whole runs
+        if (std::system(cmd.c_str()) != 0) {
+            std::fprintf(stderr, "orbvp_bench: '%s' failed\n", cmd.c_str());
+            return 1;
+        }
+        const auto report = nlohmann::json::parse(std::ifstream(tmp + "/out/report.json"));
+        const double ms = report["summary"]["simulation_ms_per_frame"].get<double>();
+        best = r == 0 ? ms : std::min(best, ms);
+    }
+    std::printf("orbvp run (SystemC platform, LT, %zu frames): %.2f ms simulated per frame; ratio to OpenCV ORB %.2f\n",
+                frames.size(), best, best / (opencv.total() / n));
+    std::filesystem::remove_all(tmp);
     return 0;
 }
