@@ -129,7 +129,7 @@ int main(int argc, char** argv) {
     std::ofstream(tmp + "/bench.yaml") << "frames:\n  folder: " << std::filesystem::absolute(dir).string() << "\n";
     const std::string cmd = std::string(ORBVP_BIN) + " run " + tmp + "/bench.yaml -o " + tmp + "/out > /dev/null";
     double best = 0;
-    for (int r = 0; r < 3; ++r) {  // best of three whole runs
+    for (int r = 0; r < 5; ++r) {  // best of five whole runs: the first pays for cold caches
         if (std::system(cmd.c_str()) != 0) {
             std::fprintf(stderr, "orbvp_bench: '%s' failed\n", cmd.c_str());
             return 1;

@@ -61,7 +61,7 @@ int run_platform(const RunOptions& o) {
         int skipped = 0;
         soc->cpu0.set_task([&](sw::BusIo& io) {
             sw::OrbDriver driver(io, SocConfig::kOrbRegsBase, SocConfig::kOrbImemBase);
-            sw::SlamFrontend frontend(scale);
+            sw::SlamFrontend frontend(scale, cfg.slam_search_radius, cfg.slam_max_distance);
             skipped = sw::run_frame_task(io, driver, frontend, task,
                                          [&](const sw::FrameReport& r) { reports.push_back(r); });
         });

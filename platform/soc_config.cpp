@@ -13,6 +13,10 @@ void SocConfig::declare(ParamSet& p) {
     p.declare_choice("timing.style", "lt", {"lt", "at"},
                      "lt: loosely timed, temporal decoupling (fast); at: approximately timed bus arbitration");
     p.declare_real("timing.quantum_ns", 1000, 1, 1e9, "global quantum of the temporally decoupled initiators");
+    p.declare_real("slam.search_radius", 40, 1, 10000,
+                   "front-end tracking window in level-0 pixels around a feature's previous position");
+    p.declare_int("slam.max_distance", 64, 0, 256,
+                  "largest Hamming distance of a tracked match (a quarter of the 256 bits, the usual ORB-SLAM bound is 50-100)");
     p.declare_text("power.technology", "", "technology file (energy per event, static power, resource costs); empty = "
                                            "the bundled scenarios/tech/stratix_v.yaml");
 }
@@ -28,6 +32,8 @@ SocConfig SocConfig::from(const ParamSet& p) {
     c.timing = p.get_text("timing.style") == "at" ? TimingStyle::ApproximatelyTimed : TimingStyle::LooselyTimed;
     c.quantum_ns = p.get_real("timing.quantum_ns");
     c.technology = p.get_text("power.technology");
+    c.slam_search_radius = p.get_real("slam.search_radius");
+    c.slam_max_distance = int(p.get_int("slam.max_distance"));
     const std::uint64_t needed = c.output_buffer() - c.ddr_base + std::uint64_t(c.output_capacity()) * 48;
     if (needed > c.ddr_bytes)
         throw ParamError("ddr.size_mb = " + std::to_string(c.ddr_bytes >> 20) + ": two frame buffers and the output need " +

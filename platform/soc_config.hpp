@@ -17,6 +17,8 @@ struct SocConfig {
     TimingStyle timing = TimingStyle::LooselyTimed;
     double quantum_ns = 1000;
     std::string technology;  // technology file (energy and resource costs)
+    double slam_search_radius = 40;
+    int slam_max_distance = 64;
 
     // Address map.
     static constexpr std::uint64_t kOrbRegsBase = 0x40000000ull, kOrbRegsSize = 0x1000;

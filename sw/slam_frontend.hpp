@@ -3,6 +3,7 @@
 // of the descriptors, against the previous frame's features within a search window (level-0
 // pixels), cross-checked both ways.
 #pragma once
+#include <cstdint>
 #include <vector>
 
 #include "modules/common/feature.hpp"
@@ -25,7 +26,7 @@ public:
 private:
     struct Point {
         double x, y;
-        const Descriptor* d;
+        std::uint64_t d[4];  // the descriptor as four words, for a fast Hamming distance
     };
     std::vector<Point> to_points(const std::vector<Feature>& f) const;
 

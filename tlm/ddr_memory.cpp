@@ -60,11 +60,16 @@ void DdrMemory::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& dela
     unsigned char* ptr = gp.get_data_ptr();
     if (gp.is_read() || gp.is_write()) {
         const bool rd = gp.is_read();
-        for (unsigned i = 0; i < len; ++i) {
-            if (be != nullptr && be[i % be_len] != TLM_BYTE_ENABLED) continue;
-            std::uint8_t& cell = mem_[addr + i % sw];
-            if (rd) ptr[i] = cell;
-            else cell = ptr[i];
+        if (be == nullptr && sw >= len) {  // the common case: one contiguous copy
+            if (rd) std::memcpy(ptr, &mem_[addr], len);
+            else std::memcpy(&mem_[addr], ptr, len);
+        } else {
+            for (unsigned i = 0; i < len; ++i) {
+                if (be != nullptr && be[i % be_len] != TLM_BYTE_ENABLED) continue;
+                std::uint8_t& cell = mem_[addr + i % sw];
+                if (rd) ptr[i] = cell;
+                else cell = ptr[i];
+            }
         }
         activity_.add(rd ? ev_reads_ : ev_writes_);
         activity_.add(rd ? ev_read_bytes_ : ev_write_bytes_, len);

@@ -13,13 +13,14 @@ std::uint64_t AcceleratorBlock::cycles_of(const sc_core::sc_time& t) const {
 
 std::uint64_t AcceleratorBlock::access(MemorySocket& s, tlm::tlm_command command, std::uint64_t address, void* data,
                                        unsigned length, BlockCommand& c, const sc_core::sc_time& at) {
-    tlm::tlm_generic_payload gp;
+    tlm::tlm_generic_payload& gp = payload_;  // reused: a payload's construction allocates
     gp.set_command(command);
     gp.set_address(address);
     gp.set_data_ptr(static_cast<unsigned char*>(data));
     gp.set_data_length(length);
     gp.set_streaming_width(length);
     gp.set_byte_enable_ptr(nullptr);
+    gp.set_dmi_allowed(false);
     gp.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
     sc_core::sc_time d = at;
     s->b_transport(gp, d);

@@ -46,6 +46,7 @@ protected:
 
 private:
     void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
+    tlm::tlm_generic_payload payload_;  // for access(): a block has one memory access in flight
     std::uint64_t busy_cycles_ = 0, stall_cycles_ = 0;
 };
 

@@ -35,6 +35,8 @@ using RotatedPattern = std::vector<PixelOffset>;
 
 // Rotation in Q.F fixed point, rounded half up: (v + 2^(F-1)) >> F.
 RotatedPattern rotate_pattern(const BriefPattern& p, const SinCos& sc, int frac_bits, RotationSense sense);
+// The same into a buffer the caller keeps, so the hot path allocates nothing.
+void rotate_pattern(const BriefPattern& p, const SinCos& sc, int frac_bits, RotationSense sense, RotatedPattern& out);
 
 // Needs every rotated point inside the image (the border rule guarantees it).
 Descriptor describe(const GrayImage& smoothed, int x, int y, const RotatedPattern& points, BitPolarity polarity);

@@ -61,9 +61,8 @@ void DescriptorModule::describe_feature(BlockCommand& c, const sc_core::sc_time&
         c.error = true;
         return;
     }
-    const RotatedPattern pts = rotate_pattern(cfg_.orb.pattern, {f.sin_q, f.cos_q}, cfg_.orb.orientation.frac_bits,
-                                              cfg_.orb.rotation);
-    f.descriptor = describe(lb3_.centre_row() + f.x, width_, pts, cfg_.orb.polarity);
+    rotate_pattern(cfg_.orb.pattern, {f.sin_q, f.cos_q}, cfg_.orb.orientation.frac_bits, cfg_.orb.rotation, points_);
+    f.descriptor = describe(lb3_.centre_row() + f.x, width_, points_, cfg_.orb.polarity);
     std::uint8_t record[kFeatureRecordBytes];
     encode_record(f, record);
     c.cycles = std::uint64_t(cfg_.descriptor_cycles_per_feature());

@@ -7,6 +7,7 @@
 
 #include "modules/common/accelerator_block.hpp"
 #include "modules/common/line_buffer.hpp"
+#include "modules/descriptor/descriptor_kernel.hpp"
 
 namespace orbvp {
 
@@ -25,6 +26,7 @@ private:
     void line_in(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
 
     LineBuffer lb3_;
+    RotatedPattern points_;  // the rotated pattern of the current feature
     int level_ = 0, width_ = 0, last_row_ = -1;
     std::size_t ev_features_, ev_tests_, ev_rotations_, ev_shifts_;
 };

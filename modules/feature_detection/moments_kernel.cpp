@@ -1,9 +1,11 @@
 #include "modules/feature_detection/moments_kernel.hpp"
+#include "modules/common/simd_clones.hpp"
 
 namespace orbvp {
 
 Moments disc_moments(const GrayImage& img, int x, int y) { return disc_moments(img.row(y) + x, img.width); }
 
+ORBVP_SIMD_CLONES
 Moments disc_moments(const std::uint8_t* c, int stride) {
     std::int32_t m10 = 0, m01 = 0;
     for (int u = -kPatchRadius; u <= kPatchRadius; ++u) m10 += u * c[u];

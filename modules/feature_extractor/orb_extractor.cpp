@@ -74,8 +74,8 @@ LevelResult OrbExtractor::detect_level(int level, GrayImage image) const {
 }
 
 Descriptor OrbExtractor::describe_feature(const GrayImage& smoothed, const Feature& f) const {
-    const RotatedPattern pts =
-        rotate_pattern(cfg_.pattern, {f.sin_q, f.cos_q}, cfg_.orientation.frac_bits, cfg_.rotation);
+    thread_local RotatedPattern pts;  // reused: one allocation per thread, not per feature
+    rotate_pattern(cfg_.pattern, {f.sin_q, f.cos_q}, cfg_.orientation.frac_bits, cfg_.rotation, pts);
     return describe(smoothed, f.x, f.y, pts, cfg_.polarity);
 }
 

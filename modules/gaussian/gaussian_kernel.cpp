@@ -1,4 +1,5 @@
 #include "modules/gaussian/gaussian_kernel.hpp"
+#include "modules/common/simd_clones.hpp"
 
 #include <vector>
 
@@ -20,6 +21,7 @@ GaussianFilter::GaussianFilter(GaussianCoefficients c) {
 
 int GaussianFilter::source_line(int y, int j, int height) { return reflect101(y + j - kGaussianRadius, height); }
 
+ORBVP_SIMD_CLONES
 void GaussianFilter::horizontal(const std::uint8_t* r, int w, std::uint16_t* out) const {
     const auto& k = taps_;
     auto tap = [&](int x, int j) { return std::uint32_t(k[j]) * r[reflect101(x + j - kGaussianRadius, w)]; };
@@ -40,6 +42,7 @@ void GaussianFilter::horizontal(const std::uint8_t* r, int w, std::uint16_t* out
     }
 }
 
+ORBVP_SIMD_CLONES
 void GaussianFilter::vertical(const std::uint16_t* const l[kGaussianTaps], int width, std::uint8_t* out) const {
     const std::uint32_t k0 = taps_[0], k1 = taps_[1], k2 = taps_[2], k3 = taps_[3];
     // Unaliased locals so that the loop vectorises.

@@ -1,4 +1,5 @@
 #include "modules/resize/resize_kernel.hpp"
+#include "modules/common/simd_clones.hpp"
 
 #include <cmath>
 
@@ -50,6 +51,7 @@ BilinearResizer::BilinearResizer(int src_w, int src_h, int dst_w, int dst_h, Res
     h1_.resize(dst_w);
 }
 
+ORBVP_SIMD_CLONES
 void BilinearResizer::output_row(int dy, const std::uint8_t* r0, const std::uint8_t* r1, std::uint8_t* out) const {
     const int w = dst_width();
     for (int dx = 0; dx < w; ++dx) {
