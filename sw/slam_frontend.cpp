@@ -35,6 +35,7 @@ std::vector<SlamFrontend::Point> SlamFrontend::to_points(const std::vector<Featu
         const double s = scale_.at(std::size_t(fs[i].level));
         p[i].x = fs[i].x * s;
         p[i].y = fs[i].y * s;
+        p[i].level = fs[i].level;
         std::memcpy(p[i].d, fs[i].descriptor.data(), 32);
     }
     return p;
@@ -52,9 +53,9 @@ TrackingResult SlamFrontend::track(const std::vector<Feature>& features) {
     // the lowest index, so the result does not depend on the visiting order.
     double max_x = 0, max_y = 0;
     for (const auto& q : prev) max_x = std::max(max_x, q.x), max_y = std::max(max_y, q.y);
-    const int gw = int(max_x / radius_) + 1, gh = int(max_y / radius_) + 1;
-    auto cell_of = [&](const Point& q) { return int(q.y / radius_) * gw + int(q.x / radius_); };
-    std::vector<int> start(std::size_t(gw) * gh + 1, 0), order(prev.size());
+    const int gw = int(max_x / radius_) + 1, gh = int(max_y / radius_) + 1, levels = int(scale_.size());
+    auto cell_of = [&](const Point& q) { return (q.level * gh + int(q.y / radius_)) * gw + int(q.x / radius_); };
+    std::vector<int> start(std::size_t(gw) * gh * levels + 1, 0), order(prev.size());
     for (const auto& q : prev) ++start[std::size_t(cell_of(q)) + 1];
     for (std::size_t c = 1; c < start.size(); ++c) start[c] += start[c - 1];
     std::vector<int> fill(start.begin(), start.end() - 1);
@@ -63,7 +64,7 @@ TrackingResult SlamFrontend::track(const std::vector<Feature>& features) {
         const int cx = int(cur[i].x / radius_), cy = int(cur[i].y / radius_);
         for (int gy = std::max(cy - 1, 0); gy <= std::min(cy + 1, gh - 1); ++gy)
             for (int gx = std::max(cx - 1, 0); gx <= std::min(cx + 1, gw - 1); ++gx) {
-                const int c = gy * gw + gx;
+                const int c = (cur[i].level * gh + gy) * gw + gx;
                 for (int k = start[std::size_t(c)]; k < start[std::size_t(c) + 1]; ++k) {
                     const int j = order[std::size_t(k)];
                     const double dx = prev[j].x - cur[i].x, dy = prev[j].y - cur[i].y;

@@ -1,6 +1,7 @@
 // The SLAM front end the ARM task hands features to: frame-to-frame tracking, the first thing
 // a visual SLAM pipeline does with ORB features. Each feature is matched, by Hamming distance
-// of the descriptors, against the previous frame's features within a search window (level-0
+// of the descriptors, against the previous frame's features of the same pyramid level within
+// a search window (level-0
 // pixels), cross-checked both ways.
 #pragma once
 #include <cstdint>
@@ -26,6 +27,7 @@ public:
 private:
     struct Point {
         double x, y;
+        int level;
         std::uint64_t d[4];  // the descriptor as four words, for a fast Hamming distance
     };
     std::vector<Point> to_points(const std::vector<Feature>& f) const;
