@@ -24,11 +24,11 @@ std::uint64_t DmaEngine::burst_transfer(tlm::tlm_command cmd, std::uint64_t addr
     return cycles;
 }
 
-void DmaEngine::execute(BlockCommand& c, const sc_core::sc_time& start) {
+void DmaEngine::execute(BlockCommand& c) {
     if (c.op == BlockOp::LoadFrame) {
         buffer_.resize(c.width);
         for (int y = 0; y < c.height && !c.error; ++y) {
-            const sc_core::sc_time at = start + period_ * double(c.cycles);
+            const sc_core::sc_time at = period_ * double(c.cycles);
             const std::uint64_t bus = burst_transfer(tlm::TLM_READ_COMMAND, c.address + std::uint64_t(y) * c.stride,
                                                      buffer_.data(), unsigned(c.width), c, at);
             // Input Buffer (two lines, ping-pong) then RAM1 level 0: overlapped with the next burst.
@@ -44,9 +44,9 @@ void DmaEngine::execute(BlockCommand& c, const sc_core::sc_time& start) {
         const unsigned bytes = unsigned(c.count) * kFeatureRecordBytes;
         if (bytes == 0) return;
         buffer_.resize(bytes);
-        c.cycles += access(output_buffer, tlm::TLM_READ_COMMAND, 0, buffer_.data(), bytes, c, start);
+        c.cycles += access(output_buffer, tlm::TLM_READ_COMMAND, 0, buffer_.data(), bytes, c);
         c.cycles += burst_transfer(tlm::TLM_WRITE_COMMAND, c.address, buffer_.data(), bytes, c,
-                                   start + period_ * double(c.cycles));
+                                   period_ * double(c.cycles));
         activity_.add(ev_bytes_out_, bytes);
         c.produced = c.count;
     } else {

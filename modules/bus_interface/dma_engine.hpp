@@ -15,7 +15,7 @@ public:
     DmaEngine(sc_core::sc_module_name name, const AccelConfig& cfg);
 
 private:
-    void execute(BlockCommand& c, const sc_core::sc_time& start) override;
+    void execute(BlockCommand& c) override;
     // Bursts over AXI; returns cycles.
     std::uint64_t burst_transfer(tlm::tlm_command cmd, std::uint64_t address, std::uint8_t* data, unsigned length,
                                  BlockCommand& c, const sc_core::sc_time& at);

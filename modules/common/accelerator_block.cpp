@@ -11,6 +11,11 @@ std::uint64_t AcceleratorBlock::cycles_of(const sc_core::sc_time& t) const {
     return std::uint64_t(t / period_ + 0.5);
 }
 
+sc_core::sc_time AcceleratorBlock::local_from(const sc_core::sc_time& at) const {
+    const sc_core::sc_time due = command_start_ + at, now = sc_core::sc_time_stamp();
+    return due > now ? due - now : sc_core::SC_ZERO_TIME;
+}
+
 std::uint64_t AcceleratorBlock::access(MemorySocket& s, tlm::tlm_command command, std::uint64_t address, void* data,
                                        unsigned length, BlockCommand& c, const sc_core::sc_time& at) {
     tlm::tlm_generic_payload& gp = payload_;  // reused: a payload's construction allocates
@@ -22,10 +27,15 @@ std::uint64_t AcceleratorBlock::access(MemorySocket& s, tlm::tlm_command command
     gp.set_byte_enable_ptr(nullptr);
     gp.set_dmi_allowed(false);
     gp.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
-    sc_core::sc_time d = at;
+    // `at` is an offset from the command's start. A loosely-timed target returns at once with
+    // the delay annotated; an approximately-timed bus may wait() inside, moving SystemC time on
+    // and handing back only what is left. Measuring on absolute times serves both.
+    const sc_core::sc_time due = command_start_ + at;
+    sc_core::sc_time d = local_from(at);
     s->b_transport(gp, d);
     if (!gp.is_response_ok()) c.error = true;
-    return cycles_of(d - at);
+    const sc_core::sc_time done = sc_core::sc_time_stamp() + d;
+    return done > due ? cycles_of(done - due) : 0;
 }
 
 void AcceleratorBlock::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay) {
@@ -35,9 +45,13 @@ void AcceleratorBlock::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_tim
         return;
     }
     c->cycles = 0;
-    execute(*c, delay);
+    command_start_ = sc_core::sc_time_stamp() + delay;
+    const sc_core::sc_time start = command_start_;  // execute() may start nested commands
+    execute(*c);
     busy_cycles_ += c->cycles;
-    delay += period_ * double(c->cycles);
+    // The delay handed back is relative to SystemC time now, which an AT bus may have moved.
+    const sc_core::sc_time end = start + period_ * double(c->cycles), now = sc_core::sc_time_stamp();
+    delay = end > now ? end - now : sc_core::SC_ZERO_TIME;
     gp.set_response_status(c->error ? tlm::TLM_GENERIC_ERROR_RESPONSE : tlm::TLM_OK_RESPONSE);
 }
 

@@ -30,15 +30,18 @@ public:
     virtual std::uint64_t storage_bytes() const { return 0; }
 
 protected:
-    // Does the command; sets c.cycles to the cycles the block was busy. `start` is the block's
-    // local time (temporal decoupling) at which the command begins.
-    virtual void execute(BlockCommand& c, const sc_core::sc_time& start) = 0;
+    // Does the command; sets c.cycles to the cycles the block was busy. Times inside a command
+    // are offsets from its start (temporal decoupling: the start may lie ahead of SystemC time).
+    virtual void execute(BlockCommand& c) = 0;
 
-    // One memory access; returns the cycles it occupied the port (from the target's annotated
-    // delay). A failed access sets c.error.
+    // One memory access starting `at` into the command; returns the cycles it took (from the
+    // target's annotated delay, or the time an approximately-timed bus waited). A failed access
+    // sets c.error.
     std::uint64_t access(MemorySocket& s, tlm::tlm_command command, std::uint64_t address, void* data,
                          unsigned length, BlockCommand& c, const sc_core::sc_time& at = sc_core::SC_ZERO_TIME);
     std::uint64_t cycles_of(const sc_core::sc_time& t) const;
+    // The annotated delay, relative to SystemC time now, of offset `at` into the command.
+    sc_core::sc_time local_from(const sc_core::sc_time& at) const;
 
     const AccelConfig& cfg_;
     sc_core::sc_time period_;
@@ -47,6 +50,7 @@ protected:
 private:
     void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
     tlm::tlm_generic_payload payload_;  // for access(): a block has one memory access in flight
+    sc_core::sc_time command_start_;    // absolute time the current command began
     std::uint64_t busy_cycles_ = 0, stall_cycles_ = 0;
 };
 

@@ -211,7 +211,16 @@ bool ControlUnit::extract_level(const Job& j, int level, int& records, sc_core::
     begin.capacity = j.max_per_level;
     for (Initiator* s : {&detect, &gauss, &descriptor}) send_command(*s, begin, local);
 
-    sc_core::sc_time t_det = local, t_sync = local, t_dma = local;
+    // Three timelines, kept as absolute times: an approximately-timed bus may move SystemC time
+    // on inside a DMA transfer, which would shift offsets taken before it.
+    auto now = [] { return sc_core::sc_time_stamp(); };
+    auto send = [&](Initiator& s, const BlockCommand& cmd, sc_core::sc_time& t) {
+        sc_core::sc_time d = t > now() ? t - now() : sc_core::SC_ZERO_TIME;
+        const BlockCommand r = send_command(s, cmd, d);
+        t = now() + d;
+        return r;
+    };
+    sc_core::sc_time t_det = now() + local, t_sync = t_det, t_dma = t_det;
     const sc_core::sc_time orient_latency = period_ * double(cfg_.orientation_latency_cycles);
     std::vector<int> row_first(size.height, 0), row_count(size.height, 0);
     int next_index = 0, level_records = 0, dropped = 0, buffered = 0;
@@ -223,14 +232,14 @@ bool ControlUnit::extract_level(const Job& j, int level, int& records, sc_core::
         st.address = level_base + std::uint64_t(records - buffered) * kFeatureRecordBytes;
         t_dma = std::max(t_dma, at);
         buffered = 0;
-        return !send_command(dma, st, t_dma).error;
+        return !send(dma, st, t_dma).error;
     };
     bool ok = true;
     for (int y = 0; y < size.height && ok && !abort_; ++y) {
         BlockCommand row;
         row.op = BlockOp::DetectRow;
         row.row = y;
-        const BlockCommand r = send_command(detect, row, t_det);
+        const BlockCommand r = send(detect, row, t_det);
         const int centre = y - kPatchRadius;
         if (centre >= 0) {
             row_first[centre] = next_index;
@@ -239,7 +248,7 @@ bool ControlUnit::extract_level(const Job& j, int level, int& records, sc_core::
             dropped += r.dropped;
         }
         row.op = BlockOp::ShiftRow;  // LB2 -> Gaussian -> LB3: LB3's centre is now `described`
-        ok = !send_command(gauss, row, t_sync).error;
+        ok = !send(gauss, row, t_sync).error;
         const int described = y - cfg_.lb3_half;  // detection finished this row already
         if (described < 0 || row_count[described] == 0) continue;
         // Hold the shifting buffers: wait for the row's sin/cos, then describe each feature.
@@ -263,7 +272,7 @@ bool ControlUnit::extract_level(const Job& j, int level, int& records, sc_core::
             d.op = BlockOp::Describe;
             d.index = i;
             d.count = buffered;
-            ok = ok && !send_command(descriptor, d, t_sync).error;
+            ok = ok && !send(descriptor, d, t_sync).error;
             ++buffered;
             ++records;
             ++level_records;
@@ -274,7 +283,8 @@ bool ControlUnit::extract_level(const Job& j, int level, int& records, sc_core::
     if (!ok) fail(reg::ERR_BUS);
     bank_.write(reg::FEATURES_L0 + 4 * level, std::uint32_t(level_records));
     bank_.write(reg::DROPPED_L0 + 4 * level, std::uint32_t(dropped));
-    local = std::max({t_det, t_sync, t_dma});
+    const sc_core::sc_time end = std::max({t_det, t_sync, t_dma});
+    local = end > now() ? end - now() : sc_core::SC_ZERO_TIME;
     return ok;
 }
 

@@ -29,26 +29,24 @@ void DescriptorModule::line_in(tlm::tlm_generic_payload& gp, sc_core::sc_time&) 
     gp.set_response_status(tlm::TLM_OK_RESPONSE);
 }
 
-void DescriptorModule::execute(BlockCommand& c, const sc_core::sc_time& start) {
+void DescriptorModule::execute(BlockCommand& c) {
     if (c.op == BlockOp::BeginLevel) {
         level_ = c.level;
         width_ = c.width;
         last_row_ = -1;
         lb3_.begin(width_);
     } else if (c.op == BlockOp::Describe) {
-        describe_feature(c, start);
+        describe_feature(c);
     } else {
         c.error = true;
     }
 }
 
-void DescriptorModule::describe_feature(BlockCommand& c, const sc_core::sc_time& start) {
+void DescriptorModule::describe_feature(BlockCommand& c) {
     std::uint8_t entry[AccelConfig::kRam3EntryBytes];
     std::int32_t sincos[2];
-    access(ram3, tlm::TLM_READ_COMMAND, std::uint64_t(c.index) * AccelConfig::kRam3EntryBytes, entry, sizeof entry, c,
-           start);
-    access(ram2, tlm::TLM_READ_COMMAND, std::uint64_t(c.index) * AccelConfig::kRam2EntryBytes, sincos, sizeof sincos,
-           c, start);
+    access(ram3, tlm::TLM_READ_COMMAND, std::uint64_t(c.index) * AccelConfig::kRam3EntryBytes, entry, sizeof entry, c);
+    access(ram2, tlm::TLM_READ_COMMAND, std::uint64_t(c.index) * AccelConfig::kRam2EntryBytes, sincos, sizeof sincos, c);
     Feature f;
     f.level = level_;
     f.x = entry[0] | entry[1] << 8;
@@ -67,7 +65,7 @@ void DescriptorModule::describe_feature(BlockCommand& c, const sc_core::sc_time&
     encode_record(f, record);
     c.cycles = std::uint64_t(cfg_.descriptor_cycles_per_feature());
     access(output_buffer, tlm::TLM_WRITE_COMMAND, std::uint64_t(c.count) * kFeatureRecordBytes, record, sizeof record,
-           c, start + period_ * double(c.cycles));
+           c, period_ * double(c.cycles));
     activity_.add(ev_features_);
     activity_.add(ev_tests_, std::uint64_t(kDescriptorBits));
     activity_.add(ev_rotations_, 2 * std::uint64_t(kDescriptorBits));

@@ -21,8 +21,8 @@ public:
     const LineBuffer& lb3() const { return lb3_; }
 
 private:
-    void execute(BlockCommand& c, const sc_core::sc_time& start) override;
-    void describe_feature(BlockCommand& c, const sc_core::sc_time& start);
+    void execute(BlockCommand& c) override;
+    void describe_feature(BlockCommand& c);
     void line_in(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
 
     LineBuffer lb3_;

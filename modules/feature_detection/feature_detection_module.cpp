@@ -24,9 +24,9 @@ std::uint64_t FeatureDetectionModule::storage_bytes() const {
     return lb1_.storage_bytes() + 3 * std::uint64_t(cfg_.max_width);
 }
 
-void FeatureDetectionModule::execute(BlockCommand& c, const sc_core::sc_time& start) {
+void FeatureDetectionModule::execute(BlockCommand& c) {
     if (c.op == BlockOp::BeginLevel) begin(c);
-    else if (c.op == BlockOp::DetectRow) detect_row(c, start);
+    else if (c.op == BlockOp::DetectRow) detect_row(c);
     else c.error = true;
 }
 
@@ -42,11 +42,11 @@ void FeatureDetectionModule::begin(const BlockCommand& c) {
     line_.resize(width_);
 }
 
-void FeatureDetectionModule::detect_row(BlockCommand& c, const sc_core::sc_time& start) {
+void FeatureDetectionModule::detect_row(BlockCommand& c) {
     // Shift level line c.row into LB1.
     std::uint64_t mem = access(ram1, tlm::TLM_READ_COMMAND,
                                cfg_.ram1_offset(level_) + std::uint64_t(c.row) * width_, line_.data(),
-                               unsigned(width_), c, start);
+                               unsigned(width_), c);
     lb1_.shift_in(line_.data());
     activity_.add(ev_shifts_);
     c.produced = c.dropped = 0;
@@ -84,13 +84,13 @@ void FeatureDetectionModule::detect_row(BlockCommand& c, const sc_core::sc_time&
             put(4, std::uint32_t(k.score), 2);
             put(8, std::uint32_t(m.m10), 4);
             put(12, std::uint32_t(m.m01), 4);
-            const sc_core::sc_time at = start + period_ * double(compute + moments_cycles);
+            const sc_core::sc_time at = period_ * double(compute + moments_cycles);
             mem += access(ram3, tlm::TLM_WRITE_COMMAND, std::uint64_t(stored_) * AccelConfig::kRam3EntryBytes, entry,
                           sizeof entry, c, at);
             BlockCommand orient;
             orient.op = BlockOp::Orient;
             orient.index = stored_;
-            sc_core::sc_time t = at;
+            sc_core::sc_time t = local_from(at);
             send_command(orientation, orient, t);
             moments_cycles += cfg_.moments_cycles_per_feature;
             ++stored_;

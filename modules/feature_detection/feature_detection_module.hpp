@@ -22,9 +22,9 @@ public:
     const LineBuffer& lb1() const { return lb1_; }
 
 private:
-    void execute(BlockCommand& c, const sc_core::sc_time& start) override;
+    void execute(BlockCommand& c) override;
     void begin(const BlockCommand& c);
-    void detect_row(BlockCommand& c, const sc_core::sc_time& start);
+    void detect_row(BlockCommand& c);
     int* scores(int row) { return &score_lines_[std::size_t(((row % 3) + 3) % 3) * width_]; }
 
     LineBuffer lb1_;

@@ -11,7 +11,7 @@ GaussianStageModule::GaussianStageModule(sc_core::sc_module_name name, const Acc
 
 std::uint64_t GaussianStageModule::storage_bytes() const { return lb2_.storage_bytes(); }
 
-void GaussianStageModule::execute(BlockCommand& c, const sc_core::sc_time& start) {
+void GaussianStageModule::execute(BlockCommand& c) {
     if (c.op == BlockOp::BeginLevel) {
         level_ = c.level;
         width_ = c.width;
@@ -22,19 +22,19 @@ void GaussianStageModule::execute(BlockCommand& c, const sc_core::sc_time& start
         line_.resize(width_);
         smoothed_.resize(width_);
     } else if (c.op == BlockOp::ShiftRow) {
-        shift_row(c, start);
+        shift_row(c);
     } else {
         c.error = true;
     }
 }
 
-void GaussianStageModule::shift_row(BlockCommand& c, const sc_core::sc_time& start) {
+void GaussianStageModule::shift_row(BlockCommand& c) {
     const int y = c.row;
     std::uint64_t mem = 0;
     // Lines up to y+3 (the bottom border reflects lines already held) enter LB2.
     while (loaded_ < height_ && loaded_ <= y + kGaussianRadius) {
         mem += access(ram1, tlm::TLM_READ_COMMAND, cfg_.ram1_offset(level_) + std::uint64_t(loaded_) * width_,
-                      line_.data(), unsigned(width_), c, start);
+                      line_.data(), unsigned(width_), c);
         lb2_.shift_in(line_.data());
         activity_.add(ev_shifts_);
         filter_.horizontal(line_.data(), width_, &hsum_[std::size_t(loaded_ % 8) * width_]);
@@ -48,7 +48,7 @@ void GaussianStageModule::shift_row(BlockCommand& c, const sc_core::sc_time& sta
     const std::uint64_t compute = cfg_.streaming_row_cycles(width_);
     // The smoothed line shifts into LB3 as it is produced.
     access(lb3, tlm::TLM_WRITE_COMMAND, std::uint64_t(y), smoothed_.data(), unsigned(width_), c,
-           start + period_ * double(compute));
+           period_ * double(compute));
     c.cycles = std::max(compute, mem);
 }
 

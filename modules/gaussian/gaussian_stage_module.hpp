@@ -19,8 +19,8 @@ public:
     std::uint64_t storage_bytes() const override;
 
 private:
-    void execute(BlockCommand& c, const sc_core::sc_time& start) override;
-    void shift_row(BlockCommand& c, const sc_core::sc_time& start);
+    void execute(BlockCommand& c) override;
+    void shift_row(BlockCommand& c);
 
     GaussianFilter filter_;
     LineBuffer lb2_;

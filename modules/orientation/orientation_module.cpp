@@ -12,14 +12,13 @@ OrientationModule::OrientationModule(sc_core::sc_module_name name, const AccelCo
     ev_sqrts_ = activity_.declare("square_roots");
 }
 
-void OrientationModule::execute(BlockCommand& c, const sc_core::sc_time& start) {
+void OrientationModule::execute(BlockCommand& c) {
     if (c.op != BlockOp::Orient) {
         c.error = true;
         return;
     }
     std::uint8_t entry[AccelConfig::kRam3EntryBytes];
-    access(ram3, tlm::TLM_READ_COMMAND, std::uint64_t(c.index) * AccelConfig::kRam3EntryBytes, entry, sizeof entry, c,
-           start);
+    access(ram3, tlm::TLM_READ_COMMAND, std::uint64_t(c.index) * AccelConfig::kRam3EntryBytes, entry, sizeof entry, c);
     auto get32 = [&](int at) {
         return std::int32_t(std::uint32_t(entry[at]) | std::uint32_t(entry[at + 1]) << 8 |
                             std::uint32_t(entry[at + 2]) << 16 | std::uint32_t(entry[at + 3]) << 24);
@@ -27,7 +26,7 @@ void OrientationModule::execute(BlockCommand& c, const sc_core::sc_time& start) 
     const SinCos sc = orientation(get32(8), get32(12), cfg_.orb.orientation);
     std::int32_t out[2] = {sc.sin_q, sc.cos_q};
     access(ram2, tlm::TLM_WRITE_COMMAND, std::uint64_t(c.index) * AccelConfig::kRam2EntryBytes, out, sizeof out, c,
-           start + period_ * double(cfg_.orientation_latency_cycles));
+           period_ * double(cfg_.orientation_latency_cycles));
     activity_.add(ev_features_);
     activity_.add(ev_multiplies_, 2);
     activity_.add(ev_divides_, 2);

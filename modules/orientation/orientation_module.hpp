@@ -13,7 +13,7 @@ public:
     OrientationModule(sc_core::sc_module_name name, const AccelConfig& cfg);
 
 private:
-    void execute(BlockCommand& c, const sc_core::sc_time& start) override;
+    void execute(BlockCommand& c) override;
     std::size_t ev_features_, ev_multiplies_, ev_divides_, ev_sqrts_;
 };
 

@@ -10,7 +10,7 @@ ResizeModule::ResizeModule(sc_core::sc_module_name name, const AccelConfig& cfg)
     ev_lines_read_ = activity_.declare("lines_read");
 }
 
-void ResizeModule::execute(BlockCommand& c, const sc_core::sc_time&) {
+void ResizeModule::execute(BlockCommand& c) {
     if (c.op != BlockOp::ResizeLevel || c.level < 1) {
         c.error = true;
         return;

@@ -15,7 +15,7 @@ public:
     std::uint64_t storage_bytes() const override { return 2 * std::uint64_t(cfg_.max_width); }
 
 private:
-    void execute(BlockCommand& c, const sc_core::sc_time& start) override;
+    void execute(BlockCommand& c) override;
     std::size_t ev_pixels_, ev_lines_read_;
 };
 

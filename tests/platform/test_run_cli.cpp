@@ -145,3 +145,20 @@ BOOST_AUTO_TEST_CASE(failed_run_leaves_previous_output) {
     BOOST_TEST(s.code == 2);
     BOOST_TEST(slurp(out / "report.json") == report);
 }
+
+// The approximately-timed style (real bus waits and arbitration) computes the same features and
+// can only be slower than loosely timed, since it adds the waits LT only annotates.
+BOOST_AUTO_TEST_CASE(approximately_timed_same_bits_more_latency) {
+    const std::string two = "frames:\n  files:\n    - " + frame(0) + "\n    - " + frame(1) + "\n";
+    const fs::path sc = write_scenario("two.yaml", two);
+    const fs::path lt = tmp().dir / "lt", at = tmp().dir / "at";
+    const Result a = run("run " + sc.string() + " -o " + lt.string());
+    const Result b = run("run " + sc.string() + " -o " + at.string() + " --set timing.style=at");
+    BOOST_REQUIRE_MESSAGE(a.code == 0, a.output);
+    BOOST_REQUIRE_MESSAGE(b.code == 0, b.output);
+    for (const char* f : {"frame_0000.csv", "frame_0001.csv"})
+        BOOST_TEST(slurp(lt / "features" / f) == slurp(at / "features" / f), f);
+    const auto rl = nlohmann::json::parse(slurp(lt / "report.json")), ra = nlohmann::json::parse(slurp(at / "report.json"));
+    BOOST_TEST(ra["parameters"]["timing.style"].get<std::string>() == "at");
+    BOOST_TEST(ra["summary"]["latency_ms"].get<double>() > rl["summary"]["latency_ms"].get<double>());
+}
