@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "tlm/payload.hpp"
+
 namespace orbvp {
 
 ArmCore::ArmCore(sc_core::sc_module_name name, IrqLine& orb_irq, IrqLine& camera_irq)
@@ -18,14 +20,7 @@ void ArmCore::run() {
 
 tlm::tlm_response_status ArmCore::transfer(tlm::tlm_command cmd, std::uint64_t address, void* data, unsigned length) {
     tlm::tlm_generic_payload gp;
-    gp.set_command(cmd);
-    gp.set_address(address);
-    gp.set_data_ptr(static_cast<unsigned char*>(data));
-    gp.set_data_length(length);
-    gp.set_streaming_width(length);
-    gp.set_byte_enable_ptr(nullptr);
-    gp.set_dmi_allowed(false);
-    gp.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+    prepare_payload(gp, cmd, address, data, length);
     sc_core::sc_time delay = qk_.get_local_time();
     bus->b_transport(gp, delay);
     qk_.set(delay);

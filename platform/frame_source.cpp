@@ -1,6 +1,7 @@
 #include "platform/frame_source.hpp"
 
 #include "sw/frame_task.hpp"
+#include "tlm/payload.hpp"
 
 namespace orbvp {
 
@@ -29,12 +30,8 @@ void FrameSource::run() {
         sc_core::sc_time delay = sc_core::SC_ZERO_TIME;
         for (int y = 0; y < f.height; ++y) {
             tlm::tlm_generic_payload gp;
-            gp.set_command(tlm::TLM_WRITE_COMMAND);
-            gp.set_address(base + std::uint64_t(y) * f.width);
-            gp.set_data_ptr(const_cast<unsigned char*>(f.row(y)));
-            gp.set_data_length(unsigned(f.width));
-            gp.set_streaming_width(unsigned(f.width));
-            gp.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+            prepare_payload(gp, tlm::TLM_WRITE_COMMAND, base + std::uint64_t(y) * f.width,
+                            const_cast<unsigned char*>(f.row(y)), unsigned(f.width));
             axi->b_transport(gp, delay);
             if (!gp.is_response_ok()) SC_REPORT_ERROR(name(), "frame write got a bus error");
         }

@@ -1,5 +1,7 @@
 #include "modules/common/accelerator_block.hpp"
 
+#include "tlm/payload.hpp"
+
 namespace orbvp {
 
 AcceleratorBlock::AcceleratorBlock(sc_core::sc_module_name name, const AccelConfig& cfg)
@@ -19,14 +21,7 @@ sc_core::sc_time AcceleratorBlock::local_from(const sc_core::sc_time& at) const 
 std::uint64_t AcceleratorBlock::access(MemorySocket& s, tlm::tlm_command command, std::uint64_t address, void* data,
                                        unsigned length, BlockCommand& c, const sc_core::sc_time& at) {
     tlm::tlm_generic_payload& gp = payload_;  // reused: a payload's construction allocates
-    gp.set_command(command);
-    gp.set_address(address);
-    gp.set_data_ptr(static_cast<unsigned char*>(data));
-    gp.set_data_length(length);
-    gp.set_streaming_width(length);
-    gp.set_byte_enable_ptr(nullptr);
-    gp.set_dmi_allowed(false);
-    gp.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+    prepare_payload(gp, command, address, data, length);
     // `at` is an offset from the command's start. A loosely-timed target returns at once with
     // the delay annotated; an approximately-timed bus may wait() inside, moving SystemC time on
     // and handing back only what is left. Measuring on absolute times serves both.

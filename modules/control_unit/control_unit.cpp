@@ -6,6 +6,7 @@
 #include "modules/common/feature_record.hpp"
 #include "modules/control_unit/command_list.hpp"
 #include "modules/feature_detection/moments_kernel.hpp"
+#include "tlm/payload.hpp"
 
 namespace orbvp {
 
@@ -139,12 +140,7 @@ void ControlUnit::run() {
             std::uint32_t word = 0;
             sc_core::sc_time local = sc_core::SC_ZERO_TIME;
             tlm::tlm_generic_payload gp;
-            gp.set_command(tlm::TLM_READ_COMMAND);
-            gp.set_address(std::uint64_t(pc) * 4);
-            gp.set_data_ptr(reinterpret_cast<unsigned char*>(&word));
-            gp.set_data_length(4);
-            gp.set_streaming_width(4);
-            gp.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+            prepare_payload(gp, tlm::TLM_READ_COMMAND, std::uint64_t(pc) * 4, &word, 4);
             imem->b_transport(gp, local);
             ++commands_;
             if (command_opcode(word) == Opcode::End) break;
