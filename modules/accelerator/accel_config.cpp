@@ -11,8 +11,9 @@ void AccelConfig::declare(ParamSet& p) {
     p.declare_int("frame.max_height", 480, 64, 8192, "tallest frame RAM1 is sized for (paper: VGA)");
     p.declare_int("bus.width_bytes", 8, 4, 64, "AXI data width in bytes (paper silent; 64-bit is the Zynq/Stratix HPS norm)");
     p.declare_int("dma.burst_bytes", 128, 8, 4096, "bytes per DMA burst: 16 beats of 64 bits, a common AXI burst");
-    p.declare_int("pipeline.pixels_per_clock", 1, 1, 16,
-                  "pixels per cycle the streaming blocks (resize, FAST, Gaussian) consume: one, as a line-buffer design does");
+    p.declare_real("pipeline.pixels_per_clock", 1, 0.01, 16,
+                   "pixels per cycle the streaming blocks (resize, FAST, Gaussian) consume: one, as a line-buffer design "
+                   "does; below 1 for a multi-cycle pipeline");
     p.declare_int("pipeline.row_overhead_cycles", 4, 0, 1000, "cycles per line to fill and drain a streaming pipeline");
     p.declare_int("moments.cycles_per_feature", 1, 1, 1024,
                   "cycles the moments unit needs per corner: an adder tree over RB1 gives one result a cycle");
@@ -33,7 +34,7 @@ AccelConfig AccelConfig::from(const ParamSet& p) {
     c.max_height = int(p.get_int("frame.max_height"));
     c.bus_bytes = int(p.get_int("bus.width_bytes"));
     c.dma_burst_bytes = int(p.get_int("dma.burst_bytes"));
-    c.pixels_per_clock = int(p.get_int("pipeline.pixels_per_clock"));
+    c.pixels_per_clock = p.get_real("pipeline.pixels_per_clock");
     c.row_overhead_cycles = int(p.get_int("pipeline.row_overhead_cycles"));
     c.moments_cycles_per_feature = int(p.get_int("moments.cycles_per_feature"));
     c.orientation_latency_cycles = int(p.get_int("orientation.latency_cycles"));

@@ -1,6 +1,8 @@
 // The accelerator's micro-architecture: clock, bus, memories and per-block throughput, every
 // figure a named parameter (DESIGN.md section 3). Timing is computed from these, never given.
 #pragma once
+#include <cmath>
+
 #include "modules/feature_extractor/orb_config.hpp"
 #include "tlm/config/param_set.hpp"
 
@@ -12,7 +14,7 @@ struct AccelConfig {
     int max_width = 640, max_height = 480;  // largest frame the RAMs are sized for
     int bus_bytes = 8;                // AXI data width
     int dma_burst_bytes = 128;        // one AXI burst of the DMA
-    int pixels_per_clock = 1;         // resize, FAST and Gaussian stream this many pixels a cycle
+    double pixels_per_clock = 1;      // resize, FAST and Gaussian stream this many pixels a cycle
     int row_overhead_cycles = 4;      // pipeline fill/drain per line of a streaming block
     int moments_cycles_per_feature = 1;
     int orientation_latency_cycles = 24;
@@ -38,7 +40,7 @@ struct AccelConfig {
     static constexpr int kRam3EntryBytes = 16;
     static constexpr int kRam2EntryBytes = 8;
     int streaming_row_cycles(int width) const {
-        return (width + pixels_per_clock - 1) / pixels_per_clock + row_overhead_cycles;
+        return int(std::ceil(width / pixels_per_clock)) + row_overhead_cycles;
     }
 };
 
