@@ -6,6 +6,8 @@
 #include "platform/resource_model.hpp"
 #include "tlm/energy_model.hpp"
 
+#include <yaml-cpp/yaml.h>
+
 namespace orbvp {
 namespace {
 
@@ -42,10 +44,23 @@ nlohmann::json run_report(const RunFacts& f) {
                          {"energy_per_frame_mj", e.dynamic_pj / n * 1e-9}};
     };
     const OrbAccelerator& orb = soc.orb;
+    const nlohmann::json resources = resource_estimate(soc, tech);
+    // Busy cycles x the block's logic (ALUTs, registers) x the technology's per-cycle energy.
+    const YAML::Node clocked = YAML::LoadFile(tech)["clocked"];
+    if (!clocked || !clocked["alut_pj_per_cycle"] || !clocked["register_pj_per_cycle"])
+        throw TechnologyFileError(tech, 0, "clocked", "expected alut_pj_per_cycle and register_pj_per_cycle");
+    const double alut_pj = clocked["alut_pj_per_cycle"].as<double>(), reg_pj = clocked["register_pj_per_cycle"].as<double>();
+    auto add_clocked = [&](const std::string& name, std::uint64_t busy) {
+        const nlohmann::json& r = resources["blocks"][name];
+        const double pj = double(busy) * (r["aluts"].get<double>() * alut_pj + r["registers"].get<double>() * reg_pj);
+        dynamic_pj += pj;
+        modules[name]["clocked_energy_per_frame_mj"] = pj / n * 1e-9;
+    };
     for (const AcceleratorBlock* b : orb.blocks()) {
         std::uint64_t stall = b->stall_cycles();
         if (b == &orb.gaussian || b == &orb.descriptor) stall += orb.cu.hold_cycles();  // the synchronized hold
         account(b->basename(), b->basename(), b->activity(), b->busy_cycles(), stall);
+        add_clocked(b->basename(), b->busy_cycles());
     }
     for (const OnChipRam* m : orb.memories()) account(m->basename(), "ram", m->activity(), 0, 0);
     account("axi", "axi", soc.bus.activity(), 0, 0);
@@ -55,6 +70,7 @@ nlohmann::json run_report(const RunFacts& f) {
                                {"commands", orb.cu.commands_executed()},
                                {"hold_cycles", orb.cu.hold_cycles()},
                                {"detection_wait_cycles", orb.cu.detection_wait_cycles()}};
+    add_clocked("control_unit", orb.cu.busy_cycles());
 
     const double static_w = energy.table().block("device").static_mw * 1e-3;
     double latency_sum = 0, features_sum = 0;
@@ -97,7 +113,6 @@ nlohmann::json run_report(const RunFacts& f) {
         bus.push_back({{"initiator", initiators[p]}, {"transactions", s.transactions}, {"bytes", s.bytes},
                        {"beats", s.beats}, {"stall_ns", s.stall_time.to_seconds() * 1e9}});
     }
-    const nlohmann::json resources = resource_estimate(soc, tech);
     return {{"scenario", f.scenario.path},
             {"summary", summary},
             {"frames", frames},

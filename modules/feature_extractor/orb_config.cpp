@@ -26,7 +26,7 @@ void OrbConfig::declare(ParamSet& p) {
                   "fraction bits of sin/cos in RAM2: Q1.14 fits a 16-bit word (paper silent)");
     p.declare_choice("gaussian.kernel", "exact256", {"exact256", "rounded257"},
                      "7x7 sigma-2 Q8 taps: exact256 = 18,34,48,56,48,34,18 (unity gain, OpenCV's bit-exact "
-                     "GaussianBlur); rounded257 = 18,34,49,55,49,34,18 (what OpenCV's ORB applies)");
+                     "GaussianBlur); rounded257 = 18,34,49,55,49,34,18 (per-tap rounding, sepFilter2D's fixed point)");
     p.declare_choice("descriptor.rotation", "steer", {"steer", "paper"},
                      "steer: x'=x cos-y sin, y'=x sin+y cos (rotation invariant, as OpenCV); paper: eq. (4) "
                      "literally, which turns the pattern the wrong way");

@@ -14,8 +14,9 @@ enum class GaussianCoefficients {
     // OpenCV's bit-exact kernel (error-diffused rounding, sums to 256): what cv::GaussianBlur
     // computes on a standalone 8-bit image. A hardware-natural choice: unity gain.
     Exact256,
-    // Per-tap rounding of the float kernel (sums to 257): what OpenCV's ORB really applies, since
-    // it blurs a sub-matrix and falls to sepFilter2D. Brightens by 257^2/2^16 (+0.8 %).
+    // Per-tap rounding of the float kernel (sums to 257), what OpenCV's fixed-point sepFilter2D
+    // would use. Brightens by 257^2/2^16 (+0.8 %). (Debian's OpenCV 4.6 ORB blurs in float
+    // instead: exact256 is within 1 grey level of it on ~1.5 % of pixels; tests/model measure it.)
     Rounded257,
 };
 

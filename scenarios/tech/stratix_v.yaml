@@ -46,6 +46,13 @@ blocks:
     # tree at 203 MHz (~0.3 W). These dominate, as the paper's 4.6 W (68 mJ / 14.8 ms) implies.
     static_mw: 3800.0
     events: {}
+clocked:
+  # Energy of a block's logic per cycle it is busy, on top of its events: the clock tree and the
+  # toggling of its ALUTs and registers. Stratix 10 EPE: 0.072 uW/MHz = 0.072 pJ per cycle per
+  # half-ALM at the default 12.5 % toggle, x1.5 for 28 nm; registers' clock load ~0.03 pJ/cycle.
+  # An idle block is assumed clock-gated (no cost).
+  alut_pj_per_cycle: 0.108
+  register_pj_per_cycle: 0.03
 resources:
   # Resource coefficients (ALUTs, registers, DSPs) of each block, functions of the parameters
   # in platform/resource_model.cpp. The orientation unit's N^2 terms are fitted to the paper's
