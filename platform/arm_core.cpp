@@ -1,14 +1,40 @@
 #include "platform/arm_core.hpp"
 
+#include <cstring>
 #include <stdexcept>
 
 #include "tlm/payload.hpp"
 
 namespace orbvp {
 
-ArmCore::ArmCore(sc_core::sc_module_name name, IrqLine& orb_irq, IrqLine& camera_irq)
-    : sc_core::sc_module(name), bus("bus"), orb_irq_(orb_irq), camera_irq_(camera_irq) {
+ArmCore::ArmCore(sc_core::sc_module_name name, IrqLine& orb_irq, IrqLine& camera_irq, bool use_dmi)
+    : sc_core::sc_module(name), bus("bus"), orb_irq_(orb_irq), camera_irq_(camera_irq), use_dmi_(use_dmi) {
+    bus.register_invalidate_direct_mem_ptr(this, &ArmCore::invalidate_direct_mem_ptr);
     SC_THREAD(run);
+}
+
+void ArmCore::invalidate_direct_mem_ptr(sc_dt::uint64 start, sc_dt::uint64 end) {
+    if (dmi_valid_ && start <= dmi_.get_end_address() && end >= dmi_.get_start_address()) dmi_valid_ = false;
+}
+
+bool ArmCore::dmi_read(std::uint64_t address, void* data, std::size_t length) {
+    if (!use_dmi_) return false;
+    auto covers = [&] {
+        return dmi_valid_ && dmi_.is_read_allowed() && address >= dmi_.get_start_address() &&
+               address + length - 1 <= dmi_.get_end_address();
+    };
+    if (!covers()) {
+        tlm::tlm_generic_payload gp;
+        prepare_payload(gp, tlm::TLM_READ_COMMAND, address, nullptr, 0);
+        dmi_.init();
+        dmi_valid_ = bus->get_direct_mem_ptr(gp, dmi_);
+        if (!covers()) return false;
+    }
+    std::memcpy(data, dmi_.get_dmi_ptr() + (address - dmi_.get_start_address()), length);
+    qk_.inc(dmi_.get_read_latency() * double(length));  // the time the copy would take
+    if (qk_.need_sync()) qk_.sync();
+    dmi_bytes_ += length;
+    return true;
 }
 
 void ArmCore::run() {
@@ -44,6 +70,7 @@ void ArmCore::write32(std::uint64_t address, std::uint32_t value) {
 }
 
 void ArmCore::read_block(std::uint64_t address, void* data, std::size_t length) {
+    if (dmi_read(address, data, length)) return;
     // memcpy-like copy in 4 KiB transactions (a cache-line refill stream on the real core).
     auto* p = static_cast<std::uint8_t*>(data);
     for (std::size_t done = 0; done < length;) {

@@ -17,12 +17,14 @@ class ArmCore : public sc_core::sc_module, public sw::BusIo {
 public:
     tlm_utils::simple_initiator_socket<ArmCore> bus;
 
-    ArmCore(sc_core::sc_module_name name, IrqLine& orb_irq, IrqLine& camera_irq);
+    // use_dmi: bulk reads from memory take a direct pointer (DMI) instead of transactions.
+    ArmCore(sc_core::sc_module_name name, IrqLine& orb_irq, IrqLine& camera_irq, bool use_dmi = true);
     SC_HAS_PROCESS(ArmCore);
 
     // The software this core runs (set before simulation starts).
     void set_task(std::function<void(sw::BusIo&)> task) { task_ = std::move(task); }
     bool finished() const { return finished_; }
+    std::uint64_t dmi_bytes() const { return dmi_bytes_; }  // bytes read through DMI
     std::uint64_t bus_errors() const { return bus_errors_; }
 
     std::uint32_t read32(std::uint64_t address) override;
@@ -34,11 +36,17 @@ public:
 private:
     void run();
     tlm::tlm_response_status transfer(tlm::tlm_command cmd, std::uint64_t address, void* data, unsigned length);
+    bool dmi_read(std::uint64_t address, void* data, std::size_t length);
+    void invalidate_direct_mem_ptr(sc_dt::uint64 start, sc_dt::uint64 end);
 
     IrqLine& orb_irq_;
     IrqLine& camera_irq_;
     std::function<void(sw::BusIo&)> task_;
     tlm_utils::tlm_quantumkeeper qk_;
+    bool use_dmi_;
+    tlm::tlm_dmi dmi_;
+    bool dmi_valid_ = false;
+    std::uint64_t dmi_bytes_ = 0;
     bool finished_ = false;
     std::uint64_t bus_errors_ = 0;
 };

@@ -76,12 +76,13 @@ nlohmann::json run_report(const RunFacts& f) {
     double latency_sum = 0, features_sum = 0;
     nlohmann::json frames = nlohmann::json::array();
     for (const auto& r : f.frames) {
-        const double latency_s = r.end_s - r.start_s;
+        const double latency_s = r.latency_s();
         latency_sum += latency_s;
         features_sum += double(r.result.features.size());
         frames.push_back({{"index", r.index},
                           {"source", f.sources.at(std::size_t(r.index))},
                           {"latency_ms", latency_s * 1e3},
+                          {"readback_ms", (r.end_s - r.result.interrupt_s) * 1e3},
                           {"accelerator_cycles", r.result.cycles},
                           {"accelerator_ms", double(r.result.cycles) * period_s * 1e3},
                           {"features_per_level", r.result.features_per_level},
@@ -129,11 +130,11 @@ nlohmann::json run_report(const RunFacts& f) {
 }
 
 std::string frame_trace_csv(const RunFacts& f) {
-    std::string out = "frame,start_ms,end_ms,latency_ms,accelerator_cycles,features,tracked_matches\n";
+    std::string out = "frame,start_ms,interrupt_ms,readback_done_ms,latency_ms,accelerator_cycles,features,tracked_matches\n";
     char line[160];
     for (const auto& r : f.frames) {
-        std::snprintf(line, sizeof line, "%d,%.6f,%.6f,%.6f,%llu,%zu,%d\n", r.index, r.start_s * 1e3, r.end_s * 1e3,
-                      (r.end_s - r.start_s) * 1e3, (unsigned long long)r.result.cycles, r.result.features.size(),
+        std::snprintf(line, sizeof line, "%d,%.6f,%.6f,%.6f,%.6f,%llu,%zu,%d\n", r.index, r.start_s * 1e3,
+                      r.result.interrupt_s * 1e3, r.end_s * 1e3, r.latency_s() * 1e3, (unsigned long long)r.result.cycles, r.result.features.size(),
                       r.tracking.matches);
         out += line;
     }

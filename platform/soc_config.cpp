@@ -17,6 +17,9 @@ void SocConfig::declare(ParamSet& p) {
                    "front-end tracking window in level-0 pixels around a feature's previous position");
     p.declare_int("slam.max_distance", 64, 0, 256,
                   "largest Hamming distance of a tracked match (a quarter of the 256 bits, the usual ORB-SLAM bound is 50-100)");
+    p.declare_choice("cpu.dmi", "on", {"on", "off"},
+                     "the ARM reads feature records through a DMI pointer to DDR (fast; those reads are then not "
+                     "in the DDR's activity counters) or through bus transactions");
     p.declare_text("power.technology", "", "technology file (energy per event, static power, resource costs); empty = "
                                            "the bundled scenarios/tech/stratix_v.yaml");
 }
@@ -34,6 +37,7 @@ SocConfig SocConfig::from(const ParamSet& p) {
     c.technology = p.get_text("power.technology");
     c.slam_search_radius = p.get_real("slam.search_radius");
     c.slam_max_distance = int(p.get_int("slam.max_distance"));
+    c.cpu_dmi = p.get_text("cpu.dmi") == "on";
     const std::uint64_t needed = c.output_buffer() - c.ddr_base + std::uint64_t(c.output_capacity()) * 48;
     if (needed > c.ddr_bytes)
         throw ParamError("ddr.size_mb = " + std::to_string(c.ddr_bytes >> 20) + ": two frame buffers and the output need " +

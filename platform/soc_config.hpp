@@ -19,6 +19,7 @@ struct SocConfig {
     std::string technology;  // technology file (energy and resource costs)
     double slam_search_radius = 40;
     int slam_max_distance = 64;
+    bool cpu_dmi = true;
 
     // Address map.
     static constexpr std::uint64_t kOrbRegsBase = 0x40000000ull, kOrbRegsSize = 0x1000;

@@ -25,7 +25,9 @@ struct FrameTaskConfig {
 
 struct FrameReport {
     int index = 0;                   // camera sequence number of the frame processed
-    double start_s = 0, end_s = 0;   // START written, interrupt taken (simulated seconds)
+    double start_s = 0;              // START written (simulated seconds)
+    double end_s = 0;                // features read back from DDR; result.interrupt_s lies between
+    double latency_s() const { return result.interrupt_s - start_s; }  // START to interrupt
     OrbFrameResult result;
     TrackingResult tracking;
 };

@@ -57,6 +57,7 @@ void OrbDriver::start(const OrbFrameJob& j) {
 OrbFrameResult OrbDriver::wait_and_collect(const OrbFrameJob& j) {
     io_.wait_for_interrupt(IRQ_ORB);
     OrbFrameResult r;
+    r.interrupt_s = io_.now_seconds();
     r.status = read_reg(reg::STATUS);
     r.error_code = read_reg(reg::ERROR_CODE);
     r.cycles = read_reg(reg::FRAME_CYCLES_LO) | std::uint64_t(read_reg(reg::FRAME_CYCLES_HI)) << 32;

@@ -25,6 +25,7 @@ struct OrbFrameResult {
     bool overflow() const;
     std::vector<int> features_per_level, dropped_per_level;
     std::uint64_t cycles = 0;  // the accelerator's own cycle counter
+    double interrupt_s = 0;    // when the completion interrupt was taken (BusIo::now_seconds)
     std::vector<Feature> features;
 };
 

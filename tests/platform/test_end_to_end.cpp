@@ -138,7 +138,8 @@ BOOST_AUTO_TEST_CASE(latency_covers_the_accelerator_cycles) {
     const double period = 1.0 / b.cfg.accel.clock_hz;
     for (const auto& r : b.reports) {
         BOOST_TEST_CONTEXT("frame " << r.index) {
-            const double latency = r.end_s - r.start_s;
+            const double latency = r.latency_s();
+            BOOST_TEST(r.end_s > r.result.interrupt_s);  // the read-back comes after the interrupt
             BOOST_TEST(r.result.cycles > 100000u);
             BOOST_TEST(latency > 0.0);
             BOOST_TEST(latency >= double(r.result.cycles) * period - period);
