@@ -65,6 +65,16 @@ int run_platform(const RunOptions& o) {
             skipped = sw::run_frame_task(io, driver, frontend, task,
                                          [&](const sw::FrameReport& r) { reports.push_back(r); });
         });
+        // A waveform of the handshakes (IRQ lines, BUSY), written into the staging folder so a
+        // failed run leaves nothing behind.
+        AtomicOutput out(outdir);
+        fs::create_directories(out.staging() + "/features");
+        sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);  // no banner-like chatter
+        sc_core::sc_trace_file* vcd = sc_core::sc_create_vcd_trace_file((out.staging() + "/trace").c_str());
+        vcd->set_time_unit(1, sc_core::SC_PS);  // the kernel's resolution: 203 MHz is not a whole number of ns
+        sc_core::sc_trace(vcd, soc->orb.irq.level_ref(), "orb_irq");
+        sc_core::sc_trace(vcd, soc->orb.cu.busy_ref(), "orb_busy");
+        sc_core::sc_trace(vcd, soc->camera.irq.level_ref(), "camera_irq");
         const auto t0 = std::chrono::steady_clock::now();
         sc_core::sc_start();
         const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -74,8 +84,7 @@ int run_platform(const RunOptions& o) {
                 throw std::runtime_error("frame " + std::to_string(r.index) + ": accelerator error: " +
                                          sw::error_code_name(r.result.error_code));
 
-        AtomicOutput out(outdir);
-        fs::create_directories(out.staging() + "/features");
+        sc_core::sc_close_vcd_trace_file(vcd);
         char name[64];
         for (const auto& r : reports) {
             std::snprintf(name, sizeof name, "/features/frame_%04d.csv", r.index);

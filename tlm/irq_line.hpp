@@ -30,6 +30,7 @@ public:
 
     // Initiator (CPU) side.
     bool level() const { return level_; }
+    const bool& level_ref() const { return level_; }  // for sc_trace
     // Returns at once if the line is already high (level-sensitive), else waits for the edge.
     // Call from an SC_THREAD.
     void wait_raised() {

@@ -36,6 +36,7 @@ public:
     RegisterBank& bank() { return bank_; }
     const RegisterBank& bank() const { return bank_; }
     bool busy() const { return busy_; }
+    const bool& busy_ref() const { return busy_; }  // for sc_trace
     std::uint64_t frames_done() const { return frames_; }
     std::uint64_t busy_cycles() const { return busy_cycles_; }
     std::uint64_t commands_executed() const { return commands_; }

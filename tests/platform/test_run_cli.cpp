@@ -112,6 +112,10 @@ BOOST_AUTO_TEST_CASE(default_scenario) {
             BOOST_TEST(rep["resources"]["total"][k].get<double>() > 0.0);
         }
     }
+    // The waveform really holds the handshakes, with changes in it.
+    const std::string vcd = slurp(out / "trace.vcd");
+    for (const char* signal : {"orb_irq", "orb_busy", "camera_irq"}) BOOST_TEST(vcd.find(signal) != std::string::npos, signal);
+    BOOST_TEST(std::count(vcd.begin(), vcd.end(), '#') > 30);
     BOOST_REQUIRE(rep["parameters"].contains("fast.threshold"));
     BOOST_TEST(rep["parameters"]["fast.threshold"].dump() == "20");
     BOOST_TEST(rep["parameters"]["pyramid.levels"].dump() == "2");
