@@ -106,6 +106,19 @@ int main(int argc, char** argv) {
     }
     const std::vector<const Column*> columns = {&model, &opencv};
 
+    // The same frames as a stream, each once per pass, as a camera delivers them (the per-frame
+    // medians above repeat one frame, so its data stays in cache): median pass / frames.
+    std::vector<cv::Ptr<cv::ORB>> orbs;
+    for (int f : features) orbs.push_back(cv::ORB::create(f, 1.2f, 2, 31, 0, 2, cv::ORB::FAST_SCORE, 31, 20));
+    const double model_stream = median_ms(reps, [&] {
+        for (const Frame& f : frames) extractor.extract(f.gray);
+    }) / double(frames.size());
+    const double opencv_stream = median_ms(reps, [&] {
+        std::vector<cv::KeyPoint> kps;
+        cv::Mat desc;
+        for (std::size_t i = 0; i < frames.size(); ++i) orbs[i]->detectAndCompute(frames[i].mat, cv::noArray(), kps, desc);
+    }) / double(frames.size());
+
     std::printf("%-28s %8s", "frame", "features");
     for (const Column* c : columns) std::printf(" %14s", (c->name + " ms").c_str());
     std::printf(" %8s\n", "ratio");
@@ -120,6 +133,8 @@ int main(int argc, char** argv) {
     std::printf(" %8.2f\n", model.total() / opencv.total());
     std::printf("%zu frames, median of %d repetitions each, one thread; ratio = orbvp model / OpenCV ORB\n",
                 frames.size(), reps);
+    std::printf("as a stream (each frame once per pass): orbvp model %.2f ms/frame, OpenCV ORB %.2f ms/frame, ratio %.2f\n",
+                model_stream, opencv_stream, model_stream / opencv_stream);
 
     // The whole SystemC platform (orbvp run, loosely timed) on the same frames, in its own
     // process (SystemC elaborates once per process): its report gives the simulation time.
@@ -138,8 +153,8 @@ int main(int argc, char** argv) {
         const double ms = report["summary"]["simulation_ms_per_frame"].get<double>();
         best = r == 0 ? ms : std::min(best, ms);
     }
-    std::printf("orbvp run (SystemC platform, LT, %zu frames): %.2f ms simulated per frame; ratio to OpenCV ORB %.2f\n",
-                frames.size(), best, best / (opencv.total() / n));
+    std::printf("orbvp run (SystemC platform, LT, %zu frames, a stream): %.2f ms simulated per frame; "
+                "ratio to OpenCV ORB's stream %.2f\n", frames.size(), best, best / opencv_stream);
     std::filesystem::remove_all(tmp);
     return 0;
 }

@@ -13,8 +13,9 @@ void SocConfig::declare(ParamSet& p) {
     p.declare_choice("timing.style", "lt", {"lt", "at"},
                      "lt: loosely timed, temporal decoupling (fast); at: approximately timed bus arbitration");
     p.declare_real("timing.quantum_ns", 1000, 1, 1e9, "global quantum of the temporally decoupled initiators");
-    p.declare_real("slam.search_radius", 40, 1, 10000,
-                   "front-end tracking window in level-0 pixels around a feature's previous position");
+    p.declare_real("slam.search_radius", 24, 1, 10000,
+                   "front-end tracking window in level-0 pixels around a feature's previous position (ORB-SLAM's "
+                   "motion-model search uses 15 px at level 0 for monocular; 24 leaves slack without a motion model)");
     p.declare_int("slam.max_distance", 64, 0, 256,
                   "largest Hamming distance of a tracked match (a quarter of the 256 bits, the usual ORB-SLAM bound is 50-100)");
     p.declare_choice("cpu.dmi", "on", {"on", "off"},

@@ -17,7 +17,7 @@ struct SocConfig {
     TimingStyle timing = TimingStyle::LooselyTimed;
     double quantum_ns = 1000;
     std::string technology;  // technology file (energy and resource costs)
-    double slam_search_radius = 40;
+    double slam_search_radius = 24;
     int slam_max_distance = 64;
     bool cpu_dmi = true;
 

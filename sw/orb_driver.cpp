@@ -70,6 +70,7 @@ OrbFrameResult OrbDriver::wait_and_collect(const OrbFrameJob& j) {
     if (r.ok() && total > 0) {
         std::vector<std::uint8_t> bytes(std::size_t(total) * kFeatureRecordBytes);
         io_.read_block(j.out_addr, bytes.data(), bytes.size());
+        r.features.reserve(std::size_t(total));
         for (int i = 0; i < total; ++i) r.features.push_back(decode_record(&bytes[std::size_t(i) * kFeatureRecordBytes]));
     }
     write_reg(reg::STATUS, reg::STATUS_DONE | reg::STATUS_ERROR | reg::STATUS_OVERFLOW);  // acknowledge

@@ -44,48 +44,60 @@ std::vector<SlamFrontend::Point> SlamFrontend::to_points(const std::vector<Featu
 TrackingResult SlamFrontend::track(const std::vector<Feature>& features) {
     TrackingResult r;
     r.features = int(features.size());
-    const auto cur = to_points(features), prev = to_points(previous_);
+    std::vector<Point> cur = to_points(features);
+    const std::vector<Point>& prev = previous_;  // sorted by grid cell (see the end)
     constexpr int kNone = std::numeric_limits<int>::max();
     std::vector<int> best_cur(cur.size(), kNone), best_prev(prev.size(), kNone);
     std::vector<int> arg_cur(cur.size(), -1), arg_prev(prev.size(), -1);
-    // The previous features sorted into a grid of radius-sized cells (counting sort): a
-    // feature's window touches 3x3 cells. Cells hold indices in increasing order, and ties go to
-    // the lowest index, so the result does not depend on the visiting order.
-    double max_x = 0, max_y = 0;
-    for (const auto& q : prev) max_x = std::max(max_x, q.x), max_y = std::max(max_y, q.y);
-    const int gw = int(max_x / radius_) + 1, gh = int(max_y / radius_) + 1, levels = int(scale_.size());
-    auto cell_of = [&](const Point& q) { return (q.level * gh + int(q.y / radius_)) * gw + int(q.x / radius_); };
-    std::vector<int> start(std::size_t(gw) * gh * levels + 1, 0), order(prev.size());
-    for (const auto& q : prev) ++start[std::size_t(cell_of(q)) + 1];
-    for (std::size_t c = 1; c < start.size(); ++c) start[c] += start[c - 1];
-    std::vector<int> fill(start.begin(), start.end() - 1);
-    for (std::size_t j = 0; j < prev.size(); ++j) order[std::size_t(fill[std::size_t(cell_of(prev[j]))]++)] = int(j);
+    // Cells of radius size, ordered by (level, row, column): a feature's window touches three
+    // cells in each of three rows, and the three of a row are one contiguous run of `prev`.
+    // Ties go to the lowest index, so the result does not depend on the visiting order.
+    const double r2 = radius_ * radius_;
     for (std::size_t i = 0; i < cur.size(); ++i) {
-        const int cx = int(cur[i].x / radius_), cy = int(cur[i].y / radius_);
-        for (int gy = std::max(cy - 1, 0); gy <= std::min(cy + 1, gh - 1); ++gy)
-            for (int gx = std::max(cx - 1, 0); gx <= std::min(cx + 1, gw - 1); ++gx) {
-                const int c = (cur[i].level * gh + gy) * gw + gx;
-                for (int k = start[std::size_t(c)]; k < start[std::size_t(c) + 1]; ++k) {
-                    const int j = order[std::size_t(k)];
-                    const double dx = prev[j].x - cur[i].x, dy = prev[j].y - cur[i].y;
-                    if (dx * dx + dy * dy > radius_ * radius_) continue;
-                    const int d = distance(cur[i].d, prev[j].d);
-                    if (d < best_cur[i] || (d == best_cur[i] && j < arg_cur[i])) best_cur[i] = d, arg_cur[i] = j;
-                    if (d < best_prev[j] || (d == best_prev[j] && int(i) < arg_prev[j]))
-                        best_prev[j] = d, arg_prev[j] = int(i);
-                }
+        const Point& p = cur[i];
+        const int cx = int(p.x / radius_), cy = int(p.y / radius_);
+        for (int gy = std::max(cy - 1, 0); gy <= std::min(cy + 1, grid_h_ - 1); ++gy) {
+            const int lo = std::max(cx - 1, 0), hi = std::min(cx + 1, grid_w_ - 1);
+            if (lo > hi) continue;
+            const std::size_t row = std::size_t(p.level * grid_h_ + gy) * grid_w_;
+            for (int k = cell_start_[row + lo]; k < cell_start_[row + hi + 1]; ++k) {
+                const Point& q = prev[std::size_t(k)];
+                const double dx = q.x - p.x, dy = q.y - p.y;
+                if (dx * dx + dy * dy > r2) continue;
+                const int d = distance(p.d, q.d);
+                if (d < best_cur[i] || (d == best_cur[i] && k < arg_cur[i])) best_cur[i] = d, arg_cur[i] = k;
+                if (d < best_prev[std::size_t(k)] || (d == best_prev[std::size_t(k)] && int(i) < arg_prev[std::size_t(k)]))
+                    best_prev[std::size_t(k)] = d, arg_prev[std::size_t(k)] = int(i);
             }
+        }
     }
     long long sum = 0;
     for (std::size_t i = 0; i < cur.size(); ++i) {
-        const int j = arg_cur[i];
-        if (j < 0 || best_cur[i] > max_distance_ || arg_prev[std::size_t(j)] != int(i)) continue;
+        const int k = arg_cur[i];
+        if (k < 0 || best_cur[i] > max_distance_ || arg_prev[std::size_t(k)] != int(i)) continue;
         ++r.matches;
         sum += best_cur[i];
     }
     r.mean_distance = r.matches ? double(sum) / r.matches : 0;
-    previous_ = features;
+    keep_as_previous(std::move(cur));
     return r;
+}
+
+void SlamFrontend::keep_as_previous(std::vector<Point> pts) {
+    // Counting sort into the cell order, stable, so equal cells keep the feature order.
+    double max_x = 0, max_y = 0;
+    for (const auto& q : pts) max_x = std::max(max_x, q.x), max_y = std::max(max_y, q.y);
+    grid_w_ = int(max_x / radius_) + 1;
+    grid_h_ = int(max_y / radius_) + 1;
+    auto cell_of = [&](const Point& q) {
+        return std::size_t(q.level * grid_h_ + int(q.y / radius_)) * grid_w_ + std::size_t(q.x / radius_);
+    };
+    cell_start_.assign(std::size_t(grid_w_) * grid_h_ * scale_.size() + 1, 0);
+    for (const auto& q : pts) ++cell_start_[cell_of(q) + 1];
+    for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
+    std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
+    previous_.resize(pts.size());
+    for (const auto& q : pts) previous_[std::size_t(fill[cell_of(q)]++)] = q;
 }
 
 }  // namespace orbvp::sw

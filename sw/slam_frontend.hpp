@@ -31,11 +31,14 @@ private:
         std::uint64_t d[4];  // the descriptor as four words, for a fast Hamming distance
     };
     std::vector<Point> to_points(const std::vector<Feature>& f) const;
+    void keep_as_previous(std::vector<Point> pts);
 
     std::vector<double> scale_;
     double radius_;
     int max_distance_;
-    std::vector<Feature> previous_;
+    std::vector<Point> previous_;   // the last frame's features, in grid-cell order
+    std::vector<int> cell_start_;   // first index of each cell in previous_ (+ one past the end)
+    int grid_w_ = 0, grid_h_ = 0;
 };
 
 int hamming(const Descriptor& a, const Descriptor& b);

@@ -44,10 +44,12 @@ AccelConfig AccelConfig::from(const ParamSet& p) {
     c.ram_port_bytes = int(p.get_int("ram.port_bytes"));
     // A loaded pattern that reaches beyond the 15-pixel disc needs a taller LB3/RB3.
     c.lb3_half = std::max(15, int(std::ceil(pattern_radius(c.orb.pattern))));
+    for (int k = 0; k <= c.orb.levels; ++k) c.ram1_offsets.push_back(c.ram1_offset(k));
     return c;
 }
 
 std::uint64_t AccelConfig::ram1_offset(int level) const {
+    if (std::size_t(level) < ram1_offsets.size()) return ram1_offsets[std::size_t(level)];
     const auto sizes = pyramid_sizes(max_width, max_height, orb.levels, orb.scale);
     std::uint64_t off = 0;
     for (int k = 0; k < level; ++k) off += std::uint64_t(sizes[k].width) * sizes[k].height;

@@ -2,6 +2,7 @@
 // figure a named parameter (DESIGN.md section 3). Timing is computed from these, never given.
 #pragma once
 #include <cmath>
+#include <vector>
 
 #include "modules/feature_extractor/orb_config.hpp"
 #include "tlm/config/param_set.hpp"
@@ -36,6 +37,7 @@ struct AccelConfig {
     // Internal memory layout. RAM1: every level, level k at ram1_offset(k). RAM3: one record per
     // corner (x, y, score, m10, m01). RAM2: sin, cos per corner. The Output Buffer: feature records.
     std::uint64_t ram1_offset(int level) const;
+    std::vector<std::uint64_t> ram1_offsets;  // ram1_offset(0..levels), filled by from()
     std::uint64_t ram1_bytes() const { return ram1_offset(orb.levels); }
     static constexpr int kRam3EntryBytes = 16;
     static constexpr int kRam2EntryBytes = 8;

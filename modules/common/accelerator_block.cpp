@@ -1,5 +1,6 @@
 #include "modules/common/accelerator_block.hpp"
 
+#include "tlm/clock.hpp"
 #include "tlm/payload.hpp"
 
 namespace orbvp {
@@ -9,9 +10,7 @@ AcceleratorBlock::AcceleratorBlock(sc_core::sc_module_name name, const AccelConf
     cmd.register_b_transport(this, &AcceleratorBlock::b_transport);
 }
 
-std::uint64_t AcceleratorBlock::cycles_of(const sc_core::sc_time& t) const {
-    return std::uint64_t(t / period_ + 0.5);
-}
+std::uint64_t AcceleratorBlock::cycles_of(const sc_core::sc_time& t) const { return to_cycles(t, period_); }
 
 sc_core::sc_time AcceleratorBlock::local_from(const sc_core::sc_time& at) const {
     const sc_core::sc_time due = command_start_ + at, now = sc_core::sc_time_stamp();

@@ -6,6 +6,7 @@
 #include "modules/common/feature_record.hpp"
 #include "modules/control_unit/command_list.hpp"
 #include "modules/feature_detection/moments_kernel.hpp"
+#include "tlm/clock.hpp"
 #include "tlm/payload.hpp"
 
 namespace orbvp {
@@ -56,7 +57,7 @@ void ControlUnit::declare_registers() {
     }
 }
 
-std::uint64_t ControlUnit::cycles_of(const sc_core::sc_time& t) const { return std::uint64_t(t / period_ + 0.5); }
+std::uint64_t ControlUnit::cycles_of(const sc_core::sc_time& t) const { return to_cycles(t, period_); }
 
 void ControlUnit::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay) { bank_.transport(gp, delay); }
 unsigned ControlUnit::transport_dbg(tlm::tlm_generic_payload& gp) { return bank_.transport_dbg(gp); }

@@ -6,20 +6,13 @@
 namespace orbvp {
 namespace {
 
-// floor(sqrt(v)) by the bit-serial method a hardware square-root unit uses.
+// floor(sqrt(v)), what the hardware's bit-serial square-root unit delivers: a floating
+// estimate corrected to the exact integer, so the result does not depend on rounding.
 std::uint64_t isqrt(unsigned __int128 v) {
-    unsigned __int128 res = 0, bit = (unsigned __int128)1 << 126;
-    while (bit > v) bit >>= 2;
-    while (bit) {
-        if (v >= res + bit) {
-            v -= res + bit;
-            res = (res >> 1) + bit;
-        } else {
-            res >>= 1;
-        }
-        bit >>= 2;
-    }
-    return std::uint64_t(res);
+    auto r = std::uint64_t(std::sqrt(static_cast<long double>(v)));
+    while (r > 0 && (unsigned __int128)r * r > v) --r;
+    while ((unsigned __int128)(r + 1) * (r + 1) <= v) ++r;
+    return r;
 }
 
 int bit_length(std::uint32_t v) {
