@@ -4,14 +4,10 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "tlm/hex.hpp"
+
 namespace orbvp {
 namespace {
-
-std::string hex(std::uint64_t v) {
-    char buf[24];
-    std::snprintf(buf, sizeof buf, "0x%llx", static_cast<unsigned long long>(v));
-    return buf;
-}
 
 std::string range(const AxiRegion& r) { return "[" + hex(r.base) + ", " + hex(r.last()) + "]"; }
 

@@ -4,14 +4,10 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "tlm/hex.hpp"
+
 namespace orbvp {
 namespace {
-
-std::string hex(std::uint64_t v) {
-    char buf[24];
-    std::snprintf(buf, sizeof buf, "0x%llx", static_cast<unsigned long long>(v));
-    return buf;
-}
 
 // Registers are little-endian on the bus (ARM), independent of the host.
 std::uint32_t load_le(const unsigned char* p) {

@@ -1,5 +1,6 @@
 #define BOOST_TEST_MODULE test_protocol_checker
 #include "tlm/testing/sc_test_main.hpp"
+#include "tlm/payload.hpp"
 
 #include "tlm/ddr_memory.hpp"
 #include "tlm/protocol_checker.hpp"
@@ -91,12 +92,7 @@ struct Txn {
     unsigned char buf[16] = {};
     sc_time delay = sc_core::SC_ZERO_TIME;
     Txn(tlm::tlm_command cmd, std::uint64_t addr, unsigned len) {
-        gp.set_command(cmd);
-        gp.set_address(addr);
-        gp.set_data_ptr(buf);
-        gp.set_data_length(len);
-        gp.set_streaming_width(len);
-        gp.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+        orbvp::prepare_payload(gp, cmd, addr, buf, len);
     }
 };
 

@@ -1,5 +1,6 @@
 #define BOOST_TEST_MODULE test_register_bank
 #include "tlm/testing/sc_test_main.hpp"
+#include "tlm/payload.hpp"
 
 #include "tlm/register_bank.hpp"
 
@@ -30,12 +31,7 @@ struct Access32 {
     tlm::tlm_response_status run(RegisterBank& b, tlm::tlm_command cmd, std::uint64_t addr, std::uint32_t value = 0,
                                  unsigned len = 4) {
         for (int i = 0; i < 4; ++i) buf[i] = static_cast<unsigned char>(value >> (8 * i));
-        gp.set_command(cmd);
-        gp.set_address(addr);
-        gp.set_data_ptr(buf);
-        gp.set_data_length(len);
-        gp.set_streaming_width(len);
-        gp.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+        orbvp::prepare_payload(gp, cmd, addr, buf, len);
         b.transport(gp, delay);
         return gp.get_response_status();
     }
