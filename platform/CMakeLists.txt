@@ -12,6 +12,7 @@ add_library(orbvp_platform STATIC
   arm_core.cpp
   frame_source.cpp
   resource_model.cpp
+  power_model.cpp
   run_report.cpp
   run_command.cpp
   info_commands.cpp

@@ -59,11 +59,18 @@ int run_platform(const RunOptions& o) {
         task.job.levels = cfg.accel.orb.levels;
         task.job.max_per_level = cfg.accel.orb.max_per_level;
         int skipped = 0;
+        std::vector<std::vector<BlockActivity>> frame_activity;
+        std::vector<BlockActivity> last = capture_activity(*soc);
         soc->cpu0.set_task([&](sw::BusIo& io) {
             sw::OrbDriver driver(io, SocConfig::kOrbRegsBase, SocConfig::kOrbImemBase);
             sw::SlamFrontend frontend(scale, cfg.slam_search_radius, cfg.slam_max_distance);
             skipped = sw::run_frame_task(io, driver, frontend, task,
-                                         [&](const sw::FrameReport& r) { reports.push_back(r); });
+                                         [&](const sw::FrameReport& r) {
+                                             reports.push_back(r);
+                                             std::vector<BlockActivity> now = capture_activity(*soc);
+                                             frame_activity.push_back(activity_diff(now, last));
+                                             last = std::move(now);
+                                         });
         });
         // A waveform of the handshakes (IRQ lines, BUSY), written into the staging folder so a
         // failed run leaves nothing behind.
@@ -90,7 +97,7 @@ int run_platform(const RunOptions& o) {
             std::snprintf(name, sizeof name, "/features/frame_%04d.csv", r.index);
             write_text_file(out.staging() + name, feature_csv(r.result.features, scale));
         }
-        RunFacts facts{sc, cfg, *soc, reports, sc.frames, skipped, wall_s};
+        RunFacts facts{sc, cfg, *soc, reports, sc.frames, frame_activity, skipped, wall_s};
         const nlohmann::json report = run_report(facts);
         write_text_file(out.staging() + "/report.json", report.dump(2) + "\n");
         write_text_file(out.staging() + "/trace.csv", frame_trace_csv(facts));

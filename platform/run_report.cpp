@@ -4,9 +4,7 @@
 #include <filesystem>
 
 #include "platform/resource_model.hpp"
-#include "tlm/energy_model.hpp"
-
-#include <yaml-cpp/yaml.h>
+#include "platform/power_model.hpp"
 
 namespace orbvp {
 namespace {
@@ -27,52 +25,32 @@ nlohmann::json run_report(const RunFacts& f) {
     const double period_s = 1.0 / c.accel.clock_hz;
     const double n = double(std::max<std::size_t>(f.frames.size(), 1));
     const std::string tech = technology_file(c);
-    const EnergyModel energy(EnergyTable::load(tech));
-
-    // Activity energy per block over the run, then per frame.
-    nlohmann::json modules;
-    double dynamic_pj = 0;
-    auto account = [&](const std::string& name, const std::string& cost_block, const ActivityCounters& act,
-                       std::uint64_t busy, std::uint64_t stall) {
-        const Energy e = energy.energy(cost_block, act, sc_core::SC_ZERO_TIME);
-        dynamic_pj += e.dynamic_pj;
-        nlohmann::json events;
-        for (const auto& ev : act.entries()) events[ev.event] = ev.count;
-        modules[name] = {{"busy_cycles", busy},
-                         {"stall_cycles", stall},
-                         {"activity", events},
-                         {"energy_per_frame_mj", e.dynamic_pj / n * 1e-9}};
-    };
-    const OrbAccelerator& orb = soc.orb;
     const nlohmann::json resources = resource_estimate(soc, tech);
-    // Busy cycles x the block's logic (ALUTs, registers) x the technology's per-cycle energy.
-    const YAML::Node clocked = YAML::LoadFile(tech)["clocked"];
-    if (!clocked || !clocked["alut_pj_per_cycle"] || !clocked["register_pj_per_cycle"])
-        throw TechnologyFileError(tech, 0, "clocked", "expected alut_pj_per_cycle and register_pj_per_cycle");
-    const double alut_pj = clocked["alut_pj_per_cycle"].as<double>(), reg_pj = clocked["register_pj_per_cycle"].as<double>();
-    auto add_clocked = [&](const std::string& name, std::uint64_t busy) {
-        const nlohmann::json& r = resources["blocks"][name];
-        const double pj = double(busy) * (r["aluts"].get<double>() * alut_pj + r["registers"].get<double>() * reg_pj);
-        dynamic_pj += pj;
-        modules[name]["clocked_energy_per_frame_mj"] = pj / n * 1e-9;
-    };
+    const PowerModel power(tech, resources);
+    const OrbAccelerator& orb = soc.orb;
+
+    // Per block over the run: busy and stall cycles, activity, energy per frame.
+    nlohmann::json modules;
+    const std::vector<BlockActivity> total = capture_activity(soc);
+    const double dynamic_pj = power.dynamic_pj(total);
+    for (const BlockActivity& b : total) {
+        nlohmann::json events;
+        for (const auto& ev : b.activity.entries()) events[ev.event] = ev.count;
+        modules[b.name] = {{"busy_cycles", b.busy_cycles},
+                           {"activity", events},
+                           {"energy_per_frame_mj", power.event_pj(b) / n * 1e-9},
+                           {"clocked_energy_per_frame_mj", power.clocked_pj(b) / n * 1e-9}};
+    }
     for (const AcceleratorBlock* b : orb.blocks()) {
         std::uint64_t stall = b->stall_cycles();
         if (b == &orb.gaussian || b == &orb.descriptor) stall += orb.cu.hold_cycles();  // the synchronized hold
-        account(b->basename(), b->basename(), b->activity(), b->busy_cycles(), stall);
-        add_clocked(b->basename(), b->busy_cycles());
+        modules[b->basename()]["stall_cycles"] = stall;
     }
-    for (const OnChipRam* m : orb.memories()) account(m->basename(), "ram", m->activity(), 0, 0);
-    account("axi", "axi", soc.bus.activity(), 0, 0);
-    account("ddr", "ddr", soc.ddr.activity(), 0, 0);
-    modules["control_unit"] = {{"busy_cycles", orb.cu.busy_cycles()},
-                               {"stall_cycles", 0},
-                               {"commands", orb.cu.commands_executed()},
-                               {"hold_cycles", orb.cu.hold_cycles()},
-                               {"detection_wait_cycles", orb.cu.detection_wait_cycles()}};
-    add_clocked("control_unit", orb.cu.busy_cycles());
+    modules["control_unit"]["commands"] = orb.cu.commands_executed();
+    modules["control_unit"]["hold_cycles"] = orb.cu.hold_cycles();
+    modules["control_unit"]["detection_wait_cycles"] = orb.cu.detection_wait_cycles();
 
-    const double static_w = energy.table().block("device").static_mw * 1e-3;
+    const double static_w = power.static_w();
     double latency_sum = 0, features_sum = 0;
     nlohmann::json frames = nlohmann::json::array();
     for (const auto& r : f.frames) {
@@ -88,7 +66,7 @@ nlohmann::json run_report(const RunFacts& f) {
                           {"features_per_level", r.result.features_per_level},
                           {"dropped_per_level", r.result.dropped_per_level},
                           {"tracked_matches", r.tracking.matches},
-                          {"energy_mj", (static_w * latency_s + dynamic_pj / n * 1e-12) * 1e3}});
+                          {"energy_mj", (static_w * latency_s + power.dynamic_pj(f.frame_activity.at(frames.size())) * 1e-12) * 1e3}});
     }
     const double latency_s = latency_sum / n;
     const double energy_j = static_w * latency_s + dynamic_pj / n * 1e-12;

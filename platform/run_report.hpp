@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "platform/power_model.hpp"
 #include "platform/scenario.hpp"
 #include "platform/soc.hpp"
 #include "sw/frame_task.hpp"
@@ -17,6 +18,7 @@ struct RunFacts {
     const Soc& soc;
     const std::vector<sw::FrameReport>& frames;
     const std::vector<std::string>& sources;
+    const std::vector<std::vector<BlockActivity>>& frame_activity;  // what each frame did
     int skipped_frames;
     double wall_seconds;
 };
