@@ -19,10 +19,7 @@ void ring_offsets(int stride, int* out) {
 
 }  // namespace
 
-FastDetector::FastDetector(int threshold) : threshold_(std::clamp(threshold, 0, 255)) {
-    for (int i = -255; i <= 255; ++i)
-        class_tab_[i + 255] = std::uint8_t(i < -threshold_ ? 1 : i > threshold_ ? 2 : 0);
-}
+FastDetector::FastDetector(int threshold) : threshold_(std::clamp(threshold, 0, 255)) {}
 
 int FastDetector::corner_score(const std::uint8_t* p, const int* ofs, int threshold) {
     // max over the 16 arcs of 9 of (min |difference| of one polarity), minus one: the largest
@@ -30,14 +27,15 @@ int FastDetector::corner_score(const std::uint8_t* p, const int* ofs, int thresh
     int d[25];
     const int v = p[0];
     for (int k = 0; k < 25; ++k) d[k] = v - p[ofs[k]];
+    // Arcs k..k+8 and k+1..k+9 share the eight pixels k+1..k+8: one pass per even k.
     int best = threshold + 1;
-    for (int k = 0; k < 16; ++k) {
-        int lo = d[k], hi = d[k];
-        for (int j = 1; j < 9; ++j) {
+    for (int k = 0; k < 16; k += 2) {
+        int lo = d[k + 1], hi = d[k + 1];
+        for (int j = 2; j < 9; ++j) {
             lo = std::min(lo, d[k + j]);
             hi = std::max(hi, d[k + j]);
         }
-        best = std::max({best, lo, -hi});
+        best = std::max({best, std::min(lo, d[k]), std::min(lo, d[k + 9]), -std::max(hi, d[k]), -std::max(hi, d[k + 9])});
     }
     return best - 1;
 }
@@ -54,30 +52,32 @@ void FastDetector::score_line(const std::uint8_t* row, int w, int* scores, FastA
     std::fill(scores, scores + w, 0);
     int ofs[25];
     ring_offsets(w, ofs);
-    const std::uint8_t* tab = class_tab_.data() + 255;
     unsigned long long full = 0, corners = 0;
+    const int t = threshold_;
+    // Nine contiguous set bits on the 16-pixel circle: AND the mask with itself shifted 1..8,
+    // on a doubled copy so arcs may wrap.
+    auto nine_in_a_row = [](unsigned m) {
+        const unsigned m32 = m | m << 16;
+        unsigned r = m32;
+        for (int i = 1; i < 9; ++i) r &= m32 >> i;
+        return (r & 0xFFFFu) != 0;
+    };
     auto classify = [&](int x) {
         const std::uint8_t* p = row + x;
         const int v = p[0];
-        auto cls = [&](int k) { return int(tab[p[ofs[k]] - v]); };
-        // Any arc of 9 covers one pixel of every opposite pair: a cheap necessary condition.
-        int m = cls(0) | cls(8);
-        if (!m) return;
-        m &= (cls(2) | cls(10)) & (cls(4) | cls(12)) & (cls(6) | cls(14));
-        if (!m) return;
-        m &= (cls(1) | cls(9)) & (cls(3) | cls(11)) & (cls(5) | cls(13)) & (cls(7) | cls(15));
-        if (!m) return;
-        ++full;
-        bool corner = false;
-        for (int pol = 1; pol <= 2 && !corner; ++pol) {
-            if (!(m & pol)) continue;
-            int run = 0;
-            for (int k = 0; k < 25 && !corner; ++k) {
-                run = (cls(k) == pol) ? run + 1 : 0;
-                corner = run > 8;
-            }
+        unsigned dark = 0, bright = 0;  // bit k: ring pixel k is < v - t / > v + t (strict)
+        for (int k = 0; k < 16; ++k) {
+            const int q = p[ofs[k]];
+            dark |= unsigned(q < v - t) << k;
+            bright |= unsigned(q > v + t) << k;
         }
-        if (!corner) return;
+        // Any arc of 9 covers one pixel of every opposite pair (k, k+8): the polarity-wise
+        // quick test, counted as the full tests.
+        const bool dark_pairs = ((dark | dark >> 8) & 0xFFu) == 0xFFu;
+        const bool bright_pairs = ((bright | bright >> 8) & 0xFFu) == 0xFFu;
+        if (!dark_pairs && !bright_pairs) return;
+        ++full;
+        if (!(dark_pairs && nine_in_a_row(dark)) && !(bright_pairs && nine_in_a_row(bright))) return;
         ++corners;
         scores[x] = corner_score(p, ofs, threshold_);
     };

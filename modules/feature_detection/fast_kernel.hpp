@@ -40,7 +40,6 @@ public:
 
 private:
     int threshold_;
-    std::array<std::uint8_t, 511> class_tab_;  // (ring - centre + 255) -> 1 darker, 2 brighter
 };
 
 }  // namespace orbvp
