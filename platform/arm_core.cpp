@@ -7,8 +7,10 @@
 
 namespace orbvp {
 
-ArmCore::ArmCore(sc_core::sc_module_name name, IrqLine& orb_irq, IrqLine& camera_irq, bool use_dmi)
-    : sc_core::sc_module(name), bus("bus"), orb_irq_(orb_irq), camera_irq_(camera_irq), use_dmi_(use_dmi) {
+ArmCore::ArmCore(sc_core::sc_module_name name, IrqLine& orb_irq, IrqLine& camera_irq, bool use_dmi,
+                 double clock_hz)
+    : sc_core::sc_module(name), bus("bus"), orb_irq_(orb_irq), camera_irq_(camera_irq), use_dmi_(use_dmi),
+      cpu_period_(sc_core::sc_time(1.0 / clock_hz, sc_core::SC_SEC)) {
     bus.register_invalidate_direct_mem_ptr(this, &ArmCore::invalidate_direct_mem_ptr);
     SC_THREAD(run);
 }
@@ -84,6 +86,11 @@ void ArmCore::read_block(std::uint64_t address, void* data, std::size_t length) 
 void ArmCore::wait_for_interrupt(sw::InterruptLine line) {
     qk_.sync();
     (line == sw::IRQ_ORB ? orb_irq_ : camera_irq_).wait_raised();
+}
+
+void ArmCore::compute(std::uint64_t cpu_cycles) {
+    qk_.inc(cpu_period_ * double(cpu_cycles));
+    if (qk_.need_sync()) qk_.sync();
 }
 
 double ArmCore::now_seconds() { return (sc_core::sc_time_stamp() + qk_.get_local_time()).to_seconds(); }

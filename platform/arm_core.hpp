@@ -18,7 +18,8 @@ public:
     tlm_utils::simple_initiator_socket<ArmCore> bus;
 
     // use_dmi: bulk reads from memory take a direct pointer (DMI) instead of transactions.
-    ArmCore(sc_core::sc_module_name name, IrqLine& orb_irq, IrqLine& camera_irq, bool use_dmi = true);
+    ArmCore(sc_core::sc_module_name name, IrqLine& orb_irq, IrqLine& camera_irq, bool use_dmi = true,
+            double clock_hz = 2.26e9);
     SC_HAS_PROCESS(ArmCore);
 
     // The software this core runs (set before simulation starts).
@@ -32,6 +33,7 @@ public:
     void read_block(std::uint64_t address, void* data, std::size_t length) override;
     void wait_for_interrupt(sw::InterruptLine line) override;
     double now_seconds() override;
+    void compute(std::uint64_t cpu_cycles) override;
 
 private:
     void run();
@@ -44,6 +46,7 @@ private:
     std::function<void(sw::BusIo&)> task_;
     tlm_utils::tlm_quantumkeeper qk_;
     bool use_dmi_;
+    sc_core::sc_time cpu_period_;
     tlm::tlm_dmi dmi_;
     bool dmi_valid_ = false;
     std::uint64_t dmi_bytes_ = 0;

@@ -58,6 +58,7 @@ int run_platform(const RunOptions& o) {
         task.job.threshold = cfg.accel.orb.fast_threshold;
         task.job.levels = cfg.accel.orb.levels;
         task.job.max_per_level = cfg.accel.orb.max_per_level;
+        task.frontend_cost = {cfg.cpu_cycles_per_feature, cfg.cpu_cycles_per_distance};
         int skipped = 0;
         std::vector<std::vector<BlockActivity>> frame_activity;
         std::vector<BlockActivity> last = capture_activity(*soc);

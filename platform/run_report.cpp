@@ -66,6 +66,8 @@ nlohmann::json run_report(const RunFacts& f) {
                           {"features_per_level", r.result.features_per_level},
                           {"dropped_per_level", r.result.dropped_per_level},
                           {"tracked_matches", r.tracking.matches},
+                          {"tracking_ms", (r.tracked_s - r.end_s) * 1e3},
+                          {"descriptor_distances", r.tracking.distances},
                           {"energy_mj", (static_w * latency_s + power.dynamic_pj(f.frame_activity.at(frames.size())) * 1e-12) * 1e3}});
     }
     const double latency_s = latency_sum / n;

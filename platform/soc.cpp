@@ -13,7 +13,7 @@ Soc::Soc(sc_core::sc_module_name name, const SocConfig& c, std::vector<GrayImage
           unsigned(c.ddr_bytes_per_cycle)),
       orb("orb", c.accel, c.ddr_base, c.ddr_bytes),
       camera("camera", std::move(frames), c.camera_fps, c.frame_buffer(0), c.frame_buffer_bytes(), period(c)),
-      cpu0("cpu0", orb.irq, camera.irq, c.cpu_dmi) {
+      cpu0("cpu0", orb.irq, camera.irq, c.cpu_dmi, c.cpu_clock_hz) {
     tlm_utils::tlm_quantumkeeper::set_global_quantum(sc_core::sc_time(c.quantum_ns, sc_core::SC_NS));
     cpu0.bus.bind(bus.targets_in);
     camera.axi.bind(bus.targets_in);

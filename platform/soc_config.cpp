@@ -21,6 +21,12 @@ void SocConfig::declare(ParamSet& p) {
     p.declare_choice("cpu.dmi", "on", {"on", "off"},
                      "the ARM reads feature records through a DMI pointer to DDR (fast; those reads are then not "
                      "in the DDR's activity counters) or through bus transactions");
+    p.declare_real("cpu.clock_hz", 2.26e9, 1e6, 1e10, "ARM core clock (paper's baseline: Krait at 2.26 GHz)");
+    p.declare_real("cpu.cycles_per_feature", 150, 0, 1e6,
+                   "front-end CPU cycles per feature outside the matching: record decode, level-0 projection, "
+                   "grid insertion, cross-check (about 40 instructions at 0.3 IPC of cache misses)");
+    p.declare_real("cpu.cycles_per_distance", 12, 0, 1e6,
+                   "CPU cycles per 256-bit Hamming distance with NEON (4 x VCNT + pairwise adds, loads, compare)");
     p.declare_text("power.technology", "", "technology file (energy per event, static power, resource costs); empty = "
                                            "the bundled scenarios/tech/stratix_v.yaml");
 }
@@ -39,6 +45,9 @@ SocConfig SocConfig::from(const ParamSet& p) {
     c.slam_search_radius = p.get_real("slam.search_radius");
     c.slam_max_distance = int(p.get_int("slam.max_distance"));
     c.cpu_dmi = p.get_text("cpu.dmi") == "on";
+    c.cpu_clock_hz = p.get_real("cpu.clock_hz");
+    c.cpu_cycles_per_feature = p.get_real("cpu.cycles_per_feature");
+    c.cpu_cycles_per_distance = p.get_real("cpu.cycles_per_distance");
     const std::uint64_t needed = c.output_buffer() - c.ddr_base + std::uint64_t(c.output_capacity()) * 48;
     if (needed > c.ddr_bytes)
         throw ParamError("ddr.size_mb = " + std::to_string(c.ddr_bytes >> 20) + ": two frame buffers and the output need " +

@@ -20,6 +20,8 @@ struct SocConfig {
     double slam_search_radius = 24;
     int slam_max_distance = 64;
     bool cpu_dmi = true;
+    double cpu_clock_hz = 2.26e9;
+    double cpu_cycles_per_feature = 150, cpu_cycles_per_distance = 12;
 
     // Address map.
     static constexpr std::uint64_t kOrbRegsBase = 0x40000000ull, kOrbRegsSize = 0x1000;

@@ -20,7 +20,12 @@ int run_frame_task(BusIo& io, OrbDriver& driver, SlamFrontend& frontend, const F
         rep.start_s = io.now_seconds();
         rep.result = driver.process(job);
         rep.end_s = io.now_seconds();
-        if (rep.result.ok()) rep.tracking = frontend.track(rep.result.features);
+        if (rep.result.ok()) {
+            rep.tracking = frontend.track(rep.result.features);
+            io.compute(std::uint64_t(cfg.frontend_cost.cycles_per_feature * double(rep.tracking.features) +
+                                     cfg.frontend_cost.cycles_per_distance * double(rep.tracking.distances)));
+        }
+        rep.tracked_s = io.now_seconds();
         on_frame(rep);
         done = rep.index + 1;
     }

@@ -17,10 +17,17 @@ constexpr std::uint32_t BUFFER_ADDR = 0x4;  // RO: DDR address of the newest fra
 constexpr std::uint32_t IRQ_ACK = 0x8;      // W1C: bit0 frame-ready interrupt
 }  // namespace camera_reg
 
+// CPU cycles the front end costs (parameters cpu.*): per feature handled and per descriptor
+// distance computed.
+struct FrontendCost {
+    double cycles_per_feature = 0, cycles_per_distance = 0;
+};
+
 struct FrameTaskConfig {
     int frames = 0;                  // frames to process, then the task ends
     std::uint64_t camera_base = 0;   // camera register base
     OrbFrameJob job;                 // geometry, output buffer, parameters (frame_addr set per frame)
+    FrontendCost frontend_cost;
 };
 
 struct FrameReport {
@@ -30,6 +37,7 @@ struct FrameReport {
     double latency_s() const { return result.interrupt_s - start_s; }  // START to interrupt
     OrbFrameResult result;
     TrackingResult tracking;
+    double tracked_s = 0;            // the front end finished with the frame
 };
 
 // Runs the task; `on_frame` gets every processed frame. Returns frames the camera delivered

@@ -15,6 +15,7 @@ struct TrackingResult {
     int features = 0;
     int matches = 0;  // cross-checked nearest neighbours within the window and max_distance
     double mean_distance = 0;
+    std::uint64_t distances = 0;  // descriptor distances computed: the work, for the CPU time model
 };
 
 class SlamFrontend {

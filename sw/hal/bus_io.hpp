@@ -20,6 +20,9 @@ public:
     virtual void wait_for_interrupt(InterruptLine line) = 0;
     // Simulated (or real) time in seconds, for the task's own latency figures.
     virtual double now_seconds() = 0;
+    // The software's own work, in CPU cycles: a virtual platform advances its clock by it, a
+    // real machine has already spent it.
+    virtual void compute(std::uint64_t cpu_cycles) = 0;
 };
 
 }  // namespace orbvp::sw

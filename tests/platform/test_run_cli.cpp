@@ -4,6 +4,7 @@
 #include "tlm/testing/sc_test_main.hpp"
 
 #include <cstdlib>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -100,6 +101,13 @@ BOOST_AUTO_TEST_CASE(default_scenario) {
         }
     }
     BOOST_TEST(rep["summary"]["frames"].get<int>() == 8);
+    // The front end's CPU time: features x cycles + distances x cycles at cpu.clock_hz.
+    const auto& f1 = rep["frames"][1];
+    const double expected_ms = (150.0 * f1["features_per_level"][0].get<double>() +
+                                150.0 * f1["features_per_level"][1].get<double>() +
+                                12.0 * f1["descriptor_distances"].get<double>()) / 2.26e9 * 1e3;
+    BOOST_TEST(f1["descriptor_distances"].get<double>() > 1000.0);
+    BOOST_TEST(std::fabs(f1["tracking_ms"].get<double>() - expected_ms) < 0.002);
     BOOST_REQUIRE(rep["frames"].size() == 8u);
     for (int i = 0; i < 8; ++i) {
         const std::string src = rep["frames"][i]["source"].get<std::string>();
