@@ -93,6 +93,7 @@ nlohmann::json run_report(const RunFacts& f) {
         const AxiPortStats& s = soc.bus.stats(p);
         bus.push_back({{"initiator", initiators[p]}, {"transactions", s.transactions}, {"bytes", s.bytes},
                        {"beats", s.beats}, {"stall_ns", s.stall_time.to_seconds() * 1e9}});
+    bus[0]["dmi_read_bytes"] = soc.cpu0.dmi_bytes();  // cpu0's reads that bypassed the bus
     }
     return {{"scenario", f.scenario.path},
             {"summary", summary},

@@ -22,13 +22,6 @@ inline int distance(const std::uint64_t* a, const std::uint64_t* b) {
 }
 }  // namespace
 
-int hamming(const Descriptor& a, const Descriptor& b) {
-    std::uint64_t x[4], y[4];
-    std::memcpy(x, a.data(), 32);
-    std::memcpy(y, b.data(), 32);
-    return distance(x, y);
-}
-
 std::vector<SlamFrontend::Point> SlamFrontend::to_points(const std::vector<Feature>& fs) const {
     std::vector<Point> p(fs.size());
     for (std::size_t i = 0; i < fs.size(); ++i) {

@@ -42,6 +42,4 @@ private:
     int grid_w_ = 0, grid_h_ = 0;
 };
 
-int hamming(const Descriptor& a, const Descriptor& b);
-
 }  // namespace orbvp::sw
