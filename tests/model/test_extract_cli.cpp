@@ -13,6 +13,7 @@
 #include <sstream>
 #include <sys/wait.h>
 
+#include "tests/cli_support.hpp"
 #include "tests/model/test_support.hpp"
 
 #ifndef ORBVP_EXE
@@ -26,43 +27,12 @@ namespace {
 
 const std::string kFrame = "scenarios/frames/tum_fr3_office/1341847980.722988.png";
 
-struct Scratch {
-    fs::path dir;
-    Scratch() {
-        dir = fs::temp_directory_path() / ("orbvp_cli_" + std::to_string(::getpid()));
-        fs::create_directories(dir);
-    }
-    ~Scratch() { fs::remove_all(dir); }
-    std::string operator/(const std::string& name) const { return (dir / name).string(); }
-};
-
-const Scratch& scratch() {
-    static Scratch s;
+const ScratchDir& scratch() {
+    static const ScratchDir s("cli");
     return s;
 }
 
-std::string read_file(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream os;
-    os << in.rdbuf();
-    return os.str();
-}
-
-struct Run {
-    int code = -1;
-    std::string err, out;
-};
-
-Run run(const std::string& args) {
-    const std::string err = scratch() / "stderr.txt", out = scratch() / "stdout.txt";
-    const std::string cmd = std::string("'") + ORBVP_EXE + "' extract " + args + " >'" + out + "' 2>'" + err + "'";
-    const int status = std::system(cmd.c_str());
-    Run r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.err = read_file(err);
-    r.out = read_file(out);
-    return r;
-}
+CliRun run(const std::string& args) { return run_program(ORBVP_EXE, "extract " + args, scratch()); }
 
 std::string quoted(const std::string& s) { return "'" + s + "'"; }
 
@@ -71,7 +41,7 @@ void expect_refused(const std::string& image, const std::string& sets, const std
     const std::string csv = scratch() / "out.csv", json = scratch() / "out.json";
     fs::remove(csv);
     fs::remove(json);
-    const Run r = run(quoted(image) + " " + sets + " -o " + quoted(csv));
+    const CliRun r = run(quoted(image) + " " + sets + " -o " + quoted(csv));
     BOOST_TEST(r.code == 2, image << " " << sets << ": exit " << r.code);
     for (const auto& part : message_parts)
         BOOST_TEST(r.err.find(part) != std::string::npos, "stderr lacks '" << part << "': " << r.err);
@@ -125,14 +95,14 @@ std::vector<int> check_csv(const std::string& path, double scale1) {
 
 BOOST_AUTO_TEST_CASE(good_run_writes_documented_csv_and_sidecar) {
     const std::string csv = scratch() / "good.csv", json = scratch() / "good.json";
-    const Run r = run(quoted(kFrame) + " -o " + quoted(csv));
+    const CliRun r = run(quoted(kFrame) + " -o " + quoted(csv));
     BOOST_REQUIRE_MESSAGE(r.code == 0, r.err);
     const auto per_level = check_csv(csv, double(1.2f));
     BOOST_REQUIRE_EQUAL(per_level.size(), 2u);
     BOOST_TEST(per_level[0] == 1101);
     BOOST_TEST(per_level[1] == 808);
     BOOST_REQUIRE(fs::exists(json));
-    const auto meta = nlohmann::json::parse(read_file(json));
+    const auto meta = nlohmann::json::parse(slurp(json));
     BOOST_TEST(meta["parameters"]["fast.threshold"].get<int>() == 20);
     BOOST_TEST(meta["levels"][1]["width"].get<int>() == 533);
     BOOST_TEST(meta["levels"][0]["features"].get<int>() == 1101);
@@ -140,17 +110,17 @@ BOOST_AUTO_TEST_CASE(good_run_writes_documented_csv_and_sidecar) {
     // Same input, same bytes.
     const std::string again = scratch() / "again.csv";
     BOOST_REQUIRE(run(quoted(kFrame) + " -o " + quoted(again)).code == 0);
-    BOOST_TEST(read_file(again) == read_file(csv));
+    BOOST_TEST(slurp(again) == slurp(csv));
 }
 
 BOOST_AUTO_TEST_CASE(parameters_apply) {
     const std::string csv = scratch() / "t40.csv";
-    const Run r = run(quoted(kFrame) + " --set fast.threshold=40 --set features.max_per_level=100 -o " + quoted(csv));
+    const CliRun r = run(quoted(kFrame) + " --set fast.threshold=40 --set features.max_per_level=100 -o " + quoted(csv));
     BOOST_REQUIRE_MESSAGE(r.code == 0, r.err);
     const auto per_level = check_csv(csv, double(1.2f));
     BOOST_TEST(per_level[0] == 100);
     BOOST_TEST(per_level[1] == 100);
-    const auto meta = nlohmann::json::parse(read_file(scratch() / "t40.json"));
+    const auto meta = nlohmann::json::parse(slurp(scratch() / "t40.json"));
     BOOST_TEST(meta["parameters"]["fast.threshold"].get<int>() == 40);
     BOOST_TEST(meta["levels"][0]["dropped"].get<int>() > 0);
 }
@@ -162,7 +132,7 @@ BOOST_AUTO_TEST_CASE(folder) { expect_refused(scratch().dir.string(), "", {"is a
 BOOST_AUTO_TEST_CASE(empty_file) { expect_refused(write_bytes("empty.png", ""), "", {"empty.png", "file is empty"}); }
 
 BOOST_AUTO_TEST_CASE(truncated_png) {
-    const std::string png = read_file(kFrame);
+    const std::string png = slurp(kFrame);
     expect_refused(write_bytes("cut.png", png.substr(0, png.size() / 2)), "", {"cut.png", "not a readable image"});
 }
 
@@ -214,9 +184,9 @@ BOOST_AUTO_TEST_CASE(pattern_file_missing) {
 BOOST_AUTO_TEST_CASE(existing_output_untouched_by_a_failed_run) {
     const std::string csv = scratch() / "keep.csv";
     std::ofstream(csv) << "previous\n";
-    const Run r = run(quoted(kFrame) + " --set fast.threshold=999 -o " + quoted(csv));
+    const CliRun r = run(quoted(kFrame) + " --set fast.threshold=999 -o " + quoted(csv));
     BOOST_TEST(r.code == 2);
-    BOOST_TEST(read_file(csv) == "previous\n");
+    BOOST_TEST(slurp(csv) == "previous\n");
     BOOST_TEST(!fs::exists(scratch() / "keep.json"));
 }
 
@@ -228,13 +198,13 @@ BOOST_AUTO_TEST_CASE(large_4096_square_frame) {
     const std::string p = scratch() / "big.png";
     BOOST_REQUIRE(cv::imwrite(p, tiled(cv::Rect(0, 0, 4096, 4096)), {cv::IMWRITE_PNG_COMPRESSION, 1}));
     const std::string csv = scratch() / "big.csv";
-    const Run r = run(quoted(p) + " --set features.max_per_level=1000000 -o " + quoted(csv));
+    const CliRun r = run(quoted(p) + " --set features.max_per_level=1000000 -o " + quoted(csv));
     BOOST_REQUIRE_MESSAGE(r.code == 0, r.err);
     const auto per_level = check_csv(csv, double(1.2f));
     BOOST_REQUIRE_EQUAL(per_level.size(), 2u);
     BOOST_TEST_MESSAGE("4096x4096: " << per_level[0] << " + " << per_level[1] << " features");
     BOOST_TEST(per_level[0] > 40 * 1101);  // about 54 tiles' worth of the frame's 1101
-    const auto meta = nlohmann::json::parse(read_file(scratch() / "big.json"));
+    const auto meta = nlohmann::json::parse(slurp(scratch() / "big.json"));
     BOOST_TEST(meta["levels"][1]["width"].get<int>() == 3413);
     BOOST_TEST(meta["levels"][1]["height"].get<int>() == 3413);
 }

@@ -2,11 +2,12 @@
 // Fig. 5: CSV + PNG), `orbvp params` and `orbvp regmap` (the README's tables).
 #define BOOST_TEST_MODULE tools_cli
 #include <boost/test/unit_test.hpp>
+#include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
-#include <sys/wait.h>
 #include <vector>
+
+#include "tests/cli_support.hpp"
 
 #ifndef ORBVP_EXE
 #error "ORBVP_EXE (path of the orbvp program) must be defined by the build"
@@ -16,31 +17,20 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Scratch {
-    fs::path dir = fs::temp_directory_path() / ("orbvp_tools_" + std::to_string(::getpid()));
-    Scratch() { fs::create_directories(dir); }
-    ~Scratch() { fs::remove_all(dir); }
-};
-const Scratch& scratch() {
-    static Scratch s;
-    return s;
-}
+using orbvp::test::slurp;
 
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream os;
-    os << in.rdbuf();
-    return os.str();
+const orbvp::test::ScratchDir& scratch() {
+    static const orbvp::test::ScratchDir s("tools");
+    return s;
 }
 
 struct Run {
     int code;
-    std::string out;
+    std::string out;  // stdout and stderr
 };
 Run run(const std::string& args) {
-    const fs::path log = scratch().dir / "log.txt";
-    const int st = std::system(("'" + std::string(ORBVP_EXE) + "' " + args + " > '" + log.string() + "' 2>&1").c_str());
-    return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, slurp(log)};
+    const orbvp::test::CliRun r = orbvp::test::run_program(ORBVP_EXE, args, scratch());
+    return {r.code, r.output()};
 }
 
 }  // namespace

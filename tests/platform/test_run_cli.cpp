@@ -13,39 +13,26 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/cli_support.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
+using orbvp::test::slurp;
 
-struct Tmp {
-    fs::path dir = fs::temp_directory_path() / ("orbvp_cli_" + std::to_string(::getpid()));
-    Tmp() {
-        fs::remove_all(dir);
-        fs::create_directories(dir);
-    }
-    ~Tmp() { fs::remove_all(dir); }
-};
-Tmp& tmp() {
-    static Tmp t;
+const orbvp::test::ScratchDir& tmp() {
+    static const orbvp::test::ScratchDir t("run_cli");
     return t;
 }
 
 struct Result {
     int code;
-    std::string output;
+    std::string output;  // stdout and stderr
 };
 Result run(const std::string& args) {
-    const fs::path log = tmp().dir / "log.txt";
-    const std::string cmd = std::string(ORBVP_BIN) + " " + args + " > " + log.string() + " 2>&1";
-    const int st = std::system(cmd.c_str());
-    return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, slurp(log)};
+    const orbvp::test::CliRun r = orbvp::test::run_program(ORBVP_BIN, args, tmp());
+    return {r.code, r.output()};
 }
 
 std::string frame(int i) {

@@ -1,0 +1,50 @@
+// Running the orbvp program as a user does, for the command-line tests of every folder: a scratch
+// folder per test process, the exit code and what the program printed.
+#pragma once
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace orbvp::test {
+
+// A folder of its own under the system's temporary folder, removed when the process ends.
+struct ScratchDir {
+    std::filesystem::path dir;
+    explicit ScratchDir(const std::string& tag)
+        : dir(std::filesystem::temp_directory_path() / ("orbvp_" + tag + "_" + std::to_string(::getpid()))) {
+        std::filesystem::remove_all(dir);
+        std::filesystem::create_directories(dir);
+    }
+    ~ScratchDir() { std::filesystem::remove_all(dir); }
+    std::string operator/(const std::string& name) const { return (dir / name).string(); }
+};
+
+inline std::string slurp(const std::filesystem::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream os;
+    os << in.rdbuf();
+    return os.str();
+}
+
+struct CliRun {
+    int code = -1;
+    std::string out, err;
+    std::string output() const { return out + err; }
+};
+
+// `program args`, with stdout and stderr captured in files of `scratch`.
+inline CliRun run_program(const std::string& program, const std::string& args, const ScratchDir& scratch) {
+    const std::string out = scratch / "stdout.txt", err = scratch / "stderr.txt";
+    const int st = std::system(("'" + program + "' " + args + " >'" + out + "' 2>'" + err + "'").c_str());
+    CliRun r;
+    r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+    r.out = slurp(out);
+    r.err = slurp(err);
+    return r;
+}
+
+}  // namespace orbvp::test
