@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "modules/common/corner_entry.hpp"
 #include "modules/feature_extractor/orb_config.hpp"
 #include "tlm/config/param_set.hpp"
 
@@ -39,7 +40,7 @@ struct AccelConfig {
     std::uint64_t ram1_offset(int level) const;
     std::vector<std::uint64_t> ram1_offsets;  // ram1_offset(0..levels), filled by from()
     std::uint64_t ram1_bytes() const { return ram1_offset(orb.levels); }
-    static constexpr int kRam3EntryBytes = 16;
+    static constexpr int kRam3EntryBytes = kCornerEntryBytes;
     static constexpr int kRam2EntryBytes = 8;
     int streaming_row_cycles(int width) const {
         return int(std::ceil(width / pixels_per_clock)) + row_overhead_cycles;

@@ -7,34 +7,31 @@
 #include <cstring>
 
 #include "modules/common/feature.hpp"
+#include "modules/common/little_endian.hpp"
 
 namespace orbvp {
 
 constexpr int kFeatureRecordBytes = 48;
 
 inline void encode_record(const Feature& f, std::uint8_t* out) {
-    auto put16 = [&](int at, std::uint32_t v) { out[at] = std::uint8_t(v); out[at + 1] = std::uint8_t(v >> 8); };
-    auto put32 = [&](int at, std::uint32_t v) { put16(at, v & 0xFFFF); put16(at + 2, v >> 16); };
-    put16(0, std::uint32_t(f.x));
-    put16(2, std::uint32_t(f.y));
+    put_le16(out, std::uint32_t(f.x));
+    put_le16(out + 2, std::uint32_t(f.y));
     out[4] = std::uint8_t(f.level);
     out[5] = 0;
-    put16(6, std::uint32_t(f.score));
-    put32(8, std::uint32_t(f.sin_q));
-    put32(12, std::uint32_t(f.cos_q));
+    put_le16(out + 6, std::uint32_t(f.score));
+    put_le32(out + 8, std::uint32_t(f.sin_q));
+    put_le32(out + 12, std::uint32_t(f.cos_q));
     std::memcpy(out + 16, f.descriptor.data(), 32);
 }
 
 inline Feature decode_record(const std::uint8_t* in) {
-    auto get16 = [&](int at) { return std::uint32_t(in[at]) | std::uint32_t(in[at + 1]) << 8; };
-    auto get32 = [&](int at) { return get16(at) | get16(at + 2) << 16; };
     Feature f;
-    f.x = int(get16(0));
-    f.y = int(get16(2));
+    f.x = int(get_le16(in));
+    f.y = int(get_le16(in + 2));
     f.level = in[4];
-    f.score = int(get16(6));
-    f.sin_q = std::int32_t(get32(8));
-    f.cos_q = std::int32_t(get32(12));
+    f.score = int(get_le16(in + 6));
+    f.sin_q = std::int32_t(get_le32(in + 8));
+    f.cos_q = std::int32_t(get_le32(in + 12));
     std::memcpy(f.descriptor.data(), in + 16, 32);
     return f;
 }

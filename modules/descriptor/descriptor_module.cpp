@@ -1,5 +1,6 @@
 #include "modules/descriptor/descriptor_module.hpp"
 
+#include "modules/common/corner_entry.hpp"
 #include "modules/common/feature_record.hpp"
 #include "modules/descriptor/descriptor_kernel.hpp"
 #include "modules/feature_detection/moments_kernel.hpp"
@@ -43,15 +44,16 @@ void DescriptorModule::execute(BlockCommand& c) {
 }
 
 void DescriptorModule::describe_feature(BlockCommand& c) {
-    std::uint8_t entry[AccelConfig::kRam3EntryBytes];
+    std::uint8_t entry[kCornerEntryBytes];
     std::int32_t sincos[2];
     access(ram3, tlm::TLM_READ_COMMAND, std::uint64_t(c.index) * AccelConfig::kRam3EntryBytes, entry, sizeof entry, c);
     access(ram2, tlm::TLM_READ_COMMAND, std::uint64_t(c.index) * AccelConfig::kRam2EntryBytes, sincos, sizeof sincos, c);
     Feature f;
     f.level = level_;
-    f.x = entry[0] | entry[1] << 8;
-    f.y = entry[2] | entry[3] << 8;
-    f.score = entry[4] | entry[5] << 8;
+    const CornerEntry corner = decode_corner(entry);
+    f.x = corner.x;
+    f.y = corner.y;
+    f.score = corner.score;
     f.sin_q = sincos[0];
     f.cos_q = sincos[1];
     // The Control Unit holds the buffers with the feature's row at LB3's centre.

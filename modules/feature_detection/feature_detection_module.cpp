@@ -1,5 +1,6 @@
 #include "modules/feature_detection/feature_detection_module.hpp"
 
+#include "modules/common/corner_entry.hpp"
 #include "modules/feature_detection/moments_kernel.hpp"
 
 namespace orbvp {
@@ -75,17 +76,10 @@ void FeatureDetectionModule::detect_row(BlockCommand& c) {
             }
             const Moments m = disc_moments(lb1_.centre_row() + k.x, width_);
             activity_.add(ev_moment_px_, std::uint64_t(disc_pixel_count()));
-            std::uint8_t entry[AccelConfig::kRam3EntryBytes] = {};
-            auto put = [&](int at, std::uint32_t v, int bytes) {
-                for (int b = 0; b < bytes; ++b) entry[at + b] = std::uint8_t(v >> (8 * b));
-            };
-            put(0, std::uint32_t(k.x), 2);
-            put(2, std::uint32_t(k.y), 2);
-            put(4, std::uint32_t(k.score), 2);
-            put(8, std::uint32_t(m.m10), 4);
-            put(12, std::uint32_t(m.m01), 4);
+            std::uint8_t entry[kCornerEntryBytes];
+            encode_corner({k.x, k.y, k.score, m.m10, m.m01}, entry);
             const sc_core::sc_time at = period_ * double(compute + moments_cycles);
-            mem += access(ram3, tlm::TLM_WRITE_COMMAND, std::uint64_t(stored_) * AccelConfig::kRam3EntryBytes, entry,
+            mem += access(ram3, tlm::TLM_WRITE_COMMAND, std::uint64_t(stored_) * kCornerEntryBytes, entry,
                           sizeof entry, c, at);
             BlockCommand orient;
             orient.op = BlockOp::Orient;

@@ -1,5 +1,6 @@
 #include "modules/orientation/orientation_module.hpp"
 
+#include "modules/common/corner_entry.hpp"
 #include "modules/orientation/orientation_kernel.hpp"
 
 namespace orbvp {
@@ -17,13 +18,10 @@ void OrientationModule::execute(BlockCommand& c) {
         c.error = true;
         return;
     }
-    std::uint8_t entry[AccelConfig::kRam3EntryBytes];
-    access(ram3, tlm::TLM_READ_COMMAND, std::uint64_t(c.index) * AccelConfig::kRam3EntryBytes, entry, sizeof entry, c);
-    auto get32 = [&](int at) {
-        return std::int32_t(std::uint32_t(entry[at]) | std::uint32_t(entry[at + 1]) << 8 |
-                            std::uint32_t(entry[at + 2]) << 16 | std::uint32_t(entry[at + 3]) << 24);
-    };
-    const SinCos sc = orientation(get32(8), get32(12), cfg_.orb.orientation);
+    std::uint8_t entry[kCornerEntryBytes];
+    access(ram3, tlm::TLM_READ_COMMAND, std::uint64_t(c.index) * kCornerEntryBytes, entry, sizeof entry, c);
+    const CornerEntry corner = decode_corner(entry);
+    const SinCos sc = orientation(corner.m10, corner.m01, cfg_.orb.orientation);
     std::int32_t out[2] = {sc.sin_q, sc.cos_q};
     access(ram2, tlm::TLM_WRITE_COMMAND, std::uint64_t(c.index) * AccelConfig::kRam2EntryBytes, out, sizeof out, c,
            period_ * double(cfg_.orientation_latency_cycles));
