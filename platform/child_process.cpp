@@ -20,16 +20,16 @@ std::string self_executable() {
     return std::string(buf, std::size_t(n));
 }
 
-ChildExit run_child(const std::vector<std::string>& argv, const std::string& stdout_file,
-                    const std::string& stderr_file) {
-    ChildExit r;
+int start_child(const std::vector<std::string>& argv, const std::string& stdout_file, const std::string& stderr_file,
+                int stdin_fd, std::string& error) {
     if (argv.empty()) {
-        r.error = "no program given";
-        return r;
+        error = "no program given";
+        return -1;
     }
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+    if (stdin_fd >= 0) posix_spawn_file_actions_adddup2(&actions, stdin_fd, STDIN_FILENO);
+    else posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
     if (!stdout_file.empty())
         posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, stdout_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (!stderr_file.empty() && stderr_file == stdout_file)  // one log, in the order written
@@ -45,23 +45,36 @@ ChildExit run_child(const std::vector<std::string>& argv, const std::string& std
                        : posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ);
     posix_spawn_file_actions_destroy(&actions);
     if (rc != 0) {
-        r.error = argv[0] + ": cannot start (" + std::strerror(rc) + ")";
-        return r;
+        error = argv[0] + ": cannot start (" + std::strerror(rc) + ")";
+        return -1;
     }
+    return int(pid);
+}
+
+ChildExit wait_child(int pid, const std::string& program) {
+    ChildExit r;
     int status = 0;
-    while (::waitpid(pid, &status, 0) < 0)
+    while (::waitpid(pid_t(pid), &status, 0) < 0)
         if (errno != EINTR) {
-            r.error = argv[0] + ": lost track of the process (" + std::strerror(errno) + ")";
+            r.error = program + ": lost track of the process (" + std::strerror(errno) + ")";
             return r;
         }
     if (WIFEXITED(status)) {
         r.code = WEXITSTATUS(status);
         // posix_spawnp reports a missing program as exit 127 of the child
-        if (r.code == 127) r.error = argv[0] + ": not found or not executable";
+        if (r.code == 127) r.error = program + ": not found or not executable";
     } else if (WIFSIGNALED(status)) {
-        r.error = argv[0] + ": killed by signal " + std::to_string(WTERMSIG(status)) + " (" + strsignal(WTERMSIG(status)) + ")";
+        r.error = program + ": killed by signal " + std::to_string(WTERMSIG(status)) + " (" + strsignal(WTERMSIG(status)) + ")";
     }
     return r;
+}
+
+ChildExit run_child(const std::vector<std::string>& argv, const std::string& stdout_file,
+                    const std::string& stderr_file) {
+    ChildExit r;
+    const int pid = start_child(argv, stdout_file, stderr_file, -1, r.error);
+    if (pid < 0) return r;
+    return wait_child(pid, argv[0]);
 }
 
 }  // namespace orbvp

@@ -19,4 +19,11 @@ struct ChildExit {
 ChildExit run_child(const std::vector<std::string>& argv, const std::string& stdout_file = "",
                     const std::string& stderr_file = "");
 
+// The two halves of run_child, for a child that runs while the parent works: start_child
+// returns its pid (-1 with `error` set when it cannot start); its stdin is `stdin_fd` (-1:
+// /dev/null), a descriptor the child gets as fd 0 and the parent keeps. wait_child reaps it.
+int start_child(const std::vector<std::string>& argv, const std::string& stdout_file, const std::string& stderr_file,
+                int stdin_fd, std::string& error);
+ChildExit wait_child(int pid, const std::string& program);
+
 }  // namespace orbvp

@@ -112,33 +112,38 @@ double PowerTrace::peak_w(const Windows& w) const {
 }
 
 std::string PowerTrace::plot_data(const Windows& w) const {
-    std::vector<double> rec;
-    rec.reserve(w.w.size() * (blocks_.size() + 4));
-    for (std::size_t k = 0; k < w.w.size(); ++k) {
-        rec.push_back(k * w.window_s * 1e3);
+    const std::size_t areas = blocks_.size() + 3, n = w.w.size();  // blocks, ddr, static, arm
+    std::vector<double> rec(2 * n * areas);
+    for (std::size_t k = 0; k < n; ++k) {
         double sum = 0;
-        for (double v : w.w[k]) rec.push_back(sum += v);
+        for (std::size_t a = 0; a < areas; ++a) {
+            rec[2 * (a * n + k)] = k * w.window_s * 1e3;
+            rec[2 * (a * n + k) + 1] = sum += w.w[k][a];
+        }
     }
     return std::string(reinterpret_cast<const char*>(rec.data()), rec.size() * sizeof(double));
 }
 
-std::string PowerTrace::gnuplot_script(const std::string& data_path, const std::string& png_path) const {
-    // Stacked areas: record field k (2..last) is the sum of the first k-1 columns, drawn largest first.
-    const std::size_t last = blocks_.size() + 4;  // fields 2 .. last (blocks, ddr, static, arm)
-    const std::string data = "'" + data_path + "' binary format='%" + std::to_string(last) + "double'";
+std::string PowerTrace::gnuplot_script(const Windows& w, const std::string& data_path, const std::string& png_path) const {
+    // Stacked areas: area a (0 .. areas-1) is the sum of the first a+1 columns, drawn largest
+    // first, each from its own block of plot_data (gnuplot reads only that block).
+    const std::size_t areas = blocks_.size() + 3, n = w.w.size();
+    auto area = [&](std::size_t a) {
+        return "'" + data_path + "' binary record=" + std::to_string(n) + " skip=" + std::to_string(a * n * 2 * sizeof(double)) +
+               " format='%2double' using 1:2";
+    };
     std::string gp = "set terminal pngcairo size 1100,560\nset output '" + png_path +
                      "'\nset termoption noenhanced\nset title 'Power over time (stacked)'\n"
                      "set xlabel 'simulated time (ms)'\nset ylabel 'power (W)'\nset grid\nset key outside right top\n"
                      "set style fill solid 0.85 noborder\nplot ";
     std::vector<std::string> names = blocks_;
-    for (const char* n : {"ddr", "static", "arm"}) names.push_back(n);
+    for (const char* extra : {"ddr", "static", "arm"}) names.push_back(extra);
     // Distinct colours for up to 20 areas (gnuplot's default cycle repeats after 8).
     static const char* kColours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2",
                                      "#7f7f7f", "#bcbd22", "#17becf", "#aec7e8", "#ffbb78", "#98df8a", "#ff9896",
                                      "#c5b0d5", "#c49c94", "#f7b6d2", "#dbdb8d", "#9edae5", "#393b79"};
-    for (std::size_t k = last; k >= 2; --k)
-        gp += data + " using 1:" + std::to_string(k) + " with filledcurves x1 lc rgb '" + kColours[(k - 2) % 20] +
-              "' title '" + names[k - 2] + "'" + (k > 2 ? ", " : "\n");
+    for (std::size_t a = areas; a-- > 0;)
+        gp += area(a) + " with filledcurves x1 lc rgb '" + kColours[a % 20] + "' title '" + names[a] + "'" + (a > 0 ? ", " : "\n");
     return gp;
 }
 

@@ -34,12 +34,13 @@ public:
     // Per window its start (ms) and total (W); the largest total.
     std::vector<std::pair<double, double>> totals(const Windows& w) const;
     double peak_w(const Windows& w) const;
-    // The windows as gnuplot reads them fastest: native doubles, per window its start (ms) and
-    // the running sums of the columns (each area's top), for gnuplot_script. Parsing the CSV
-    // text once per stacked area cost more than the whole simulation.
+    // The windows as gnuplot reads them fastest: native doubles, per stacked area (each area's
+    // top is the running sum of the columns) a block of (window start in ms, top) records, so
+    // each area reads only its own block. Parsing power.csv's text once per area cost more than
+    // the whole simulation; reading every column per area still cost a third of gnuplot's time.
     std::string plot_data(const Windows& w) const;
-    // A stacked plot of plot_data (written at data_path) into png_path: the gnuplot script.
-    std::string gnuplot_script(const std::string& data_path, const std::string& png_path) const;
+    // A stacked plot of plot_data(w) (written at data_path) into png_path: the gnuplot script.
+    std::string gnuplot_script(const Windows& w, const std::string& data_path, const std::string& png_path) const;
 
 private:
     struct Segment {

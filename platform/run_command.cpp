@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <future>
 #include <iostream>
 #include <memory>
 
@@ -109,6 +108,7 @@ int run_scenario(const RunOptions& o, const ArmTask& task, const std::string& pr
             skipped = context.skipped_frames;
         });
         fs::create_directories(out.staging() + "/features");
+        GnuplotSession plots(out.staging() + "/gnuplot.log");  // starts while the SoC simulates; draws the PNGs
         const auto t0 = std::chrono::steady_clock::now();
         try {
             sc_core::sc_start();
@@ -122,21 +122,18 @@ int run_scenario(const RunOptions& o, const ArmTask& task, const std::string& pr
         if (ProcessGuard::failed()) throw InputError("the simulation stopped: " + ProcessGuard::message());
         if (!soc->cpu0.finished()) throw std::runtime_error("the ARM task did not finish (simulation starved)");
 
-        // Both plots are drawn by one gnuplot process (it takes longer to start than to draw)
-        // while the rest is written; the future's destructor waits for it, so an error
-        // meanwhile leaves no process behind.
+        // gnuplot draws power.png, then timeline.png, on another core while the rest is written.
         const double window_s = cfg.power_window_us * 1e-6;
         const PowerTrace::Windows power_windows = trace.windows(reports, window_s, end_s);
-        const std::vector<std::pair<double, double>> power_totals = trace.totals(power_windows);
         const std::string power_data = out.staging() + "/power.bin";  // removed once plotted
         write_text_file(power_data, trace.plot_data(power_windows));
-        std::string plots = trace.gnuplot_script(power_data, out.staging() + "/power.png");
+        plots.send(trace.gnuplot_script(power_windows, power_data, out.staging() + "/power.png"));
+        const std::vector<std::pair<double, double>> power_totals = trace.totals(power_windows);
         const ChromeTraceInput traced{reports, soc->orb.cu.timelines(), timeline, power_totals, cfg.camera_fps, int(frames.size())};
         if (auto gp = timeline_gnuplot_script(traced, 0, out.staging() + "/timeline.png"))
-            plots += "reset\n" + *gp;
+            plots.send("reset\n" + *gp);
         else
             Verbosity::say(1, "no timeline.png: no frame ran on the accelerator\n");
-        auto pngs = std::async(std::launch::async, plot_with_gnuplot, out.staging() + "/plots.gp", std::move(plots));
         write_text_file(out.staging() + "/trace.vcd", waveform_vcd(timeline, sc_core::sc_time_stamp().value()));
         char name[64];
         for (const auto& r : reports) {
@@ -152,7 +149,7 @@ int run_scenario(const RunOptions& o, const ArmTask& task, const std::string& pr
         write_text_file(out.staging() + "/power.csv", trace.csv(power_windows));
         write_text_file(out.staging() + "/trace.json", chrome_trace(traced));
         write_text_file(out.staging() + "/trace.csv", frame_trace_csv(facts));
-        pngs.get();  // rethrows gnuplot's failure
+        plots.finish();  // throws gnuplot's failure
         fs::remove(power_data);
         const nlohmann::json& summary = report["summary"];
         out.commit();

@@ -92,3 +92,8 @@ add_dependencies(test_timing_cli orbvp)
 orbvp_add_test(test_alternatives_cli SOURCES test_alternatives_cli.cpp LIBS orbvp_platform LABELS cli)
 target_compile_definitions(test_alternatives_cli PRIVATE ORBVP_BIN="$<TARGET_FILE:orbvp>")
 add_dependencies(test_alternatives_cli orbvp)
+
+# orbvp run's input and output paths: frames decoded ahead, byte-identical outputs, gnuplot failures.
+orbvp_add_test(test_run_io SOURCES test_run_io.cpp LIBS orbvp_platform nlohmann_json::nlohmann_json LABELS cli)
+target_compile_definitions(test_run_io PRIVATE ORBVP_BIN="$<TARGET_FILE:orbvp>")
+add_dependencies(test_run_io orbvp)
