@@ -15,6 +15,7 @@ DmaEngine::DmaEngine(sc_core::sc_module_name name, const AccelConfig& cfg)
     ev_bytes_out_ = activity_.declare("bytes_out");
     stall_ddr_ = declare_stall("ddr");
     stall_ram1_ = declare_stall("ram1_port");
+    stall_input_buffer_ = declare_stall("input_buffer");
     stall_camera_ = declare_stall("camera");
     stall_l2_ = declare_stall("l2");
 }
@@ -29,18 +30,30 @@ std::uint64_t DmaEngine::beat_cycles(unsigned length) const {
     return cycles;
 }
 
-std::uint64_t DmaEngine::external(std::uint64_t bus_and_ddr, unsigned length, std::uint64_t local, std::size_t far) {
-    // The DMA's own work is AXI's beats. What the bus and the DDR answered beyond them is the
-    // DDR's latency and data time (under contention also the wait for the bus, which the bus
-    // reports per initiator); a local RAM that takes longer still is a RAM1 port stall.
-    const std::uint64_t beats = std::min(beat_cycles(length), bus_and_ddr);
-    const std::uint64_t ddr = bus_and_ddr - beats, ram1 = local > bus_and_ddr ? local - bus_and_ddr : 0;
-    stalls_.add(far, ddr);
+std::uint64_t DmaEngine::external(std::uint64_t bus_and_far, unsigned length, const OnChip& chip, std::size_t far,
+                                  BlockCommand& c) {
+    // The DMA's own work is AXI's beats. What the bus and the far end answered beyond them is
+    // the far end's latency and data time (under contention also the wait for the bus, which
+    // the bus reports per initiator).
+    const std::uint64_t beats = std::min(beat_cycles(length), bus_and_far), far_cycles = bus_and_far - beats;
+    const char* transfer = far_cycles > beats ? far_name_ : "bus";
+    stalls_.add(far, far_cycles);
+    if (chip.span <= bus_and_far) {
+        c.bound_by = transfer;
+        return bus_and_far;
+    }
+    // The on-chip writes end after the last burst, and the command with them: its critical
+    // path is their chain. Their excess over the bursts is shared between the Input Buffer and
+    // RAM1 as their write cycles are.
+    const std::uint64_t excess = chip.span - bus_and_far, written = chip.input_buffer + chip.ram1;
+    const std::uint64_t ram1 = written ? excess * chip.ram1 / written : excess;
     stalls_.add(stall_ram1_, ram1);
-    if (ram1 > ddr && ram1 > beats) ++ram1_bound_;
-    else if (ddr > beats) ++ddr_bound_;
-    else ++bus_bound_;
-    return std::max(bus_and_ddr, local);
+    stalls_.add(stall_input_buffer_, excess - ram1);
+    // Both write ram.port_bytes a cycle; RAM1 is named when its port conflicts make it longer.
+    c.bound_by = chip.data_wait >= std::max(chip.input_buffer, chip.ram1) ? transfer
+                 : chip.ram1 > chip.input_buffer                          ? "ram1_port"
+                                                                           : "input_buffer";
+    return chip.span;
 }
 
 template <class Ready, class OnLine>
@@ -93,7 +106,6 @@ sc_core::sc_time DmaEngine::stream(BusMaster& port, tlm::tlm_command cmd, std::u
 }
 
 void DmaEngine::execute(BlockCommand& c) {
-    ddr_bound_ = bus_bound_ = ram1_bound_ = 0;
     const sc_core::sc_time start = command_start();
     const auto offset_of = [&](const sc_core::sc_time& t) { return t > start ? t - start : sc_core::SC_ZERO_TIME; };
     if (c.op == BlockOp::LoadFrame) {
@@ -106,23 +118,27 @@ void DmaEngine::execute(BlockCommand& c) {
         far_name_ = cfg_.paths.camera_stream ? "camera" : "ddr";
         buffer_.resize(std::size_t(w) * unsigned(c.height));
         sc_core::sc_time end = start;
+        OnChip chip;
         const sc_core::sc_time last = stream(
             axi, tlm::TLM_READ_COMMAND, c.address + std::uint64_t(first) * unsigned(c.stride), std::uint64_t(c.stride), w,
             lines, buffer_.data() + std::size_t(first) * w, c, [&](std::size_t, unsigned) { return start; },
             [&](unsigned i, const sc_core::sc_time& arrived) {
                 const unsigned y = first + i;
                 std::uint8_t* line = buffer_.data() + std::size_t(y) * w;
-                const sc_core::sc_time from = std::max(arrived, end);  // the RAM1 port takes lines in turn
+                const sc_core::sc_time from = std::max(arrived, end);  // the on-chip writes take lines in turn
                 const sc_core::sc_time at = offset_of(from);
-                const std::uint64_t local = access(input_buffer, tlm::TLM_WRITE_COMMAND, std::uint64_t(y % 2) * w, line,
-                                                   w, c, at) +
-                                            access(ram1, tlm::TLM_WRITE_COMMAND, std::uint64_t(y) * w, line, w, c, at);
-                end = from + period_ * double(local);
+                if (arrived > end) chip.data_wait += cycles_of(arrived - end);
+                const std::uint64_t ib =
+                    access(input_buffer, tlm::TLM_WRITE_COMMAND, std::uint64_t(y % 2) * w, line, w, c, at);
+                const std::uint64_t r1 = access(ram1, tlm::TLM_WRITE_COMMAND, std::uint64_t(y) * w, line, w, c, at);
+                chip.input_buffer += ib;
+                chip.ram1 += r1;
+                end = from + period_ * double(ib + r1);
                 activity_.add(ev_bytes_in_, w);
             });
-        // The bursts end at `last`; RAM1 writes of the last lines may run past it.
-        c.cycles = external(cycles_of(last - start), w * lines, cycles_of(end - start),
-                            cfg_.paths.camera_stream ? stall_camera_ : stall_ddr_);
+        // The bursts end at `last`; the on-chip writes may run past it.
+        chip.span = cycles_of(end - start);
+        c.cycles = external(cycles_of(last - start), w * lines, chip, cfg_.paths.camera_stream ? stall_camera_ : stall_ddr_, c);
     } else if (c.op == BlockOp::StoreFeatures) {
         const unsigned bytes = unsigned(c.count) * kFeatureRecordBytes;
         if (bytes == 0) return void(c.bound_by = cfg_.paths.output_l2 ? "l2" : "ddr");
@@ -140,14 +156,11 @@ void DmaEngine::execute(BlockCommand& c) {
             },
             [](unsigned, const sc_core::sc_time&) {});
         activity_.add(ev_bytes_out_, bytes);
-        c.cycles = external(cycles_of(last - start), bytes, 0, cfg_.paths.output_l2 ? stall_l2_ : stall_ddr_);
+        c.cycles = external(cycles_of(last - start), bytes, {}, cfg_.paths.output_l2 ? stall_l2_ : stall_ddr_, c);
         c.produced = c.count;
     } else {
         c.error = true;
     }
-    c.bound_by = ram1_bound_ >= std::max(ddr_bound_, bus_bound_) && ram1_bound_ ? "ram1_port"
-                 : ddr_bound_ >= bus_bound_                               ? far_name_
-                                                                          : "bus";
 }
 
 }  // namespace orbvp

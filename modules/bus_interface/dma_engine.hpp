@@ -1,7 +1,8 @@
 // DMA / bus interface, master side (SystemC): moves the frame from DDR over AXI into the Input
 // Buffer and RAM1 (LoadFrame), and the feature records from the Output Buffer to DDR
 // (StoreFeatures), in bursts of `dma.burst_bytes` with up to `dma.outstanding` bursts in
-// flight, so bus and DDR latencies overlap. Its time is what the bus and DDR answer; it speaks
+// flight, so bus and DDR latencies overlap. Its time is what the bus and DDR answer, or its
+// on-chip writes (Input Buffer, then RAM1) where they take longer; it speaks
 // b_transport (loosely timed) or the base protocol's phases (approximately timed) through its
 // BusMaster. A LoadFrame with count > 0 takes lines [row, row + count) only (input.path =
 // camera_stream: the Control Unit asks for each line as extraction needs it, and the camera's
@@ -41,14 +42,21 @@ private:
     };
     std::vector<Slot> slots_;  // one payload per burst in flight
     std::uint64_t beat_cycles(unsigned length) const;
-    // Accounts a step's time to its causes: an AXI transfer (bus + the far end: DDR, camera or
-    // L2, stall cause `far`) of `length` bytes beside `local` cycles of on-chip RAM writes;
-    // returns the step's cycles (the longer of the two).
-    std::uint64_t external(std::uint64_t bus_and_ddr, unsigned length, std::uint64_t local, std::size_t far);
+    // A LoadFrame's on-chip side: lines go to the Input Buffer, then to RAM1, one after the
+    // other; `span` is the chain's length, made of the waits for a line's bursts, the Input
+    // Buffer's writes and RAM1's writes (conflicts included).
+    struct OnChip {
+        std::uint64_t span = 0, data_wait = 0, input_buffer = 0, ram1 = 0;
+    };
+    // Accounts a transfer's time to its causes: an AXI transfer of `length` bytes (bus + the
+    // far end: DDR, camera or L2, stall cause `far`) beside the on-chip writes `chip`; sets
+    // c.bound_by to what set the command's end and returns its cycles.
+    std::uint64_t external(std::uint64_t bus_and_far, unsigned length, const OnChip& chip, std::size_t far,
+                           BlockCommand& c);
     std::vector<std::uint8_t> buffer_;
-    std::size_t ev_bursts_, ev_bytes_in_, ev_bytes_out_, stall_ddr_, stall_ram1_, stall_camera_, stall_l2_;
-    int ddr_bound_ = 0, bus_bound_ = 0, ram1_bound_ = 0;  // steps of the current command
-    const char* far_name_ = "ddr";                        // the far end of the current command
+    std::size_t ev_bursts_, ev_bytes_in_, ev_bytes_out_, stall_ddr_, stall_ram1_, stall_input_buffer_, stall_camera_,
+        stall_l2_;
+    const char* far_name_ = "ddr";  // the far end of the current command
 };
 
 }  // namespace orbvp

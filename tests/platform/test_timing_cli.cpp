@@ -51,9 +51,9 @@ const Run& run_with(const std::string& sets) { return orbvp::test::run_once(tmp(
 
 BOOST_AUTO_TEST_CASE(commands_cover_the_frame_in_order) {
     const Run& r = run_with("");
-    const std::set<std::string> causes = {"detection", "gaussian", "descriptor_hold", "output_buffer",
-                                          "ram1_port", "ram3_port", "bus",     "ddr",
-                                          "resize",    "control_unit"};
+    const std::set<std::string> causes = {"detection", "gaussian", "descriptor_hold", "output_buffer", "ram1_port",
+                                          "ram3_port", "bus",      "ddr",             "resize",        "control_unit",
+                                          "input_buffer"};
     for (const auto& f : r.report["frames"]) {
         const auto& cmds = f["commands"];
         BOOST_TEST_REQUIRE(cmds.size() == 5u);
@@ -73,13 +73,37 @@ BOOST_AUTO_TEST_CASE(commands_cover_the_frame_in_order) {
         const auto frame_cycles = f["accelerator_cycles"].get<std::uint64_t>();
         BOOST_TEST(previous_end <= frame_cycles);
         BOOST_TEST(frame_cycles - previous_end < 10u);
-        // The frame streams from DDR with bursts in flight, so the 8-byte AXI bus (1.6 GB/s)
-        // bounds it, not the DDR (6.4 GB/s); each level's extraction is bound by the Gaussian
-        // stream (detection runs ahead of it).
-        BOOST_TEST(cmds[0]["bound_by"] == "bus");
+        // The frame's bursts end halfway through LOAD_FRAME (see below); each level's
+        // extraction is bound by the Gaussian stream (detection runs ahead of it).
+        BOOST_TEST(cmds[0]["bound_by"] == "input_buffer");
         BOOST_TEST(cmds[1]["bound_by"] == "gaussian");
         BOOST_TEST(cmds[2]["bound_by"] == "resize");
     }
+}
+
+// The frame streams from DDR with bursts in flight at the 8-byte, 200 MHz bus's 1.6 GB/s (the
+// DDR gives 6.4 GB/s): 38400 data beats, 81 accelerator cycles a line. Each line then goes to
+// the Input Buffer and from it to RAM1, 1 + 80 cycles each at 8 bytes a cycle: 162 cycles a line,
+// so the on-chip writes set LOAD_FRAME's end, not the bus. With 32-byte ports they take 42 and
+// the bus bounds it again.
+BOOST_AUTO_TEST_CASE(load_frame_is_bound_by_what_ends_it) {
+    const double bus_cycles = 307200 / 8 * 203e6 / 200e6;
+    const Run& r = run_with("");
+    const auto& load = r.command(0, 0);
+    const double cycles = load["end_cycle"].get<double>() - load["start_cycle"].get<double>();
+    BOOST_TEST(cycles > 1.8 * bus_cycles);
+    BOOST_TEST(cycles == 480 * 2 * (1 + 640 / 8), boost::test_tools::tolerance(0.01));
+    BOOST_TEST(load["bound_by"] == "input_buffer");
+    // Per frame, the writes' excess over the bursts is the DMA's input_buffer and ram1_port stalls.
+    const double frames = double(r.report["frames"].size());
+    BOOST_TEST(stall(r, "dma", "input_buffer") + stall(r, "dma", "ram1_port") == frames * (cycles - bus_cycles),
+               boost::test_tools::tolerance(0.03));
+
+    const Run& wide = run_with("--set ram.port_bytes=32");
+    const auto& fast = wide.command(0, 0);
+    BOOST_TEST(fast["bound_by"] == "bus");
+    BOOST_TEST(fast["end_cycle"].get<double>() - fast["start_cycle"].get<double>() == bus_cycles,
+               boost::test_tools::tolerance(0.03));
 }
 
 BOOST_AUTO_TEST_CASE(every_block_reports_its_stalls_by_cause) {
@@ -219,6 +243,7 @@ BOOST_AUTO_TEST_CASE(fang2017_scenario_is_sourced_and_its_result_pinned) {
     // Where the cycles go: a pixel per port per clock makes RESIZE wait for RAM1, the serial
     // descriptor holds the synchronized stages for 262 cycles a feature.
     const auto& cmds = report["frames"][0]["commands"];
+    BOOST_TEST(cmds[0]["bound_by"] == "input_buffer");  // a byte a cycle into the Input Buffer, then RAM1
     BOOST_TEST(cmds[2]["bound_by"] == "ram1_port");
     BOOST_TEST(stall(Run{out, report}, "gaussian", "descriptor_hold") > 3e6);
 }
