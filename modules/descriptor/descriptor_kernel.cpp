@@ -38,10 +38,15 @@ Descriptor describe(const std::uint8_t* c, int stride, const RotatedPattern& pts
     // Addresses first (a vector loop), then the tests, eight to a byte.
     int off[2 * kDescriptorBits];
     for (std::size_t k = 0; k < 2 * n; ++k) off[k] = pts[k].dy * stride + pts[k].dx;
-    const bool paper = polarity == BitPolarity::Paper;
-    for (std::size_t i = 0; i < n; ++i) {
-        const bool ge = c[off[2 * i]] >= c[off[2 * i + 1]];
-        d[i >> 3] |= std::uint8_t(ge == paper) << (i & 7);
+    // Each byte's eight bits are gathered in a register and stored once (a read-modify-write
+    // per bit would chain every test through memory).
+    const unsigned flip = polarity == BitPolarity::Paper ? 0u : 0xFFu;
+    for (std::size_t b = 0; 8 * b < n; ++b) {
+        const std::size_t bits = std::min<std::size_t>(8, n - 8 * b);
+        const int* o = off + 16 * b;
+        unsigned byte = 0;
+        for (std::size_t j = 0; j < bits; ++j) byte |= unsigned(c[o[2 * j]] >= c[o[2 * j + 1]]) << j;
+        d[b] = std::uint8_t((byte ^ flip) & ((1u << bits) - 1));
     }
     return d;
 }

@@ -24,8 +24,32 @@ FastDetector::FastDetector(int threshold) : threshold_(std::clamp(threshold, 0, 
 int FastDetector::corner_score(const std::uint8_t* p, const int* ofs, int threshold) {
     // max over the 16 arcs of 9 of (min |difference| of one polarity), minus one: the largest
     // threshold that still passes (OpenCV's cornerScore<16>, in closed form).
-    int d[25];
     const int v = p[0];
+#ifdef __SSE2__
+    // Eight arcs per vector: lane j of pass k holds arc k+j (its inner pixels k+j+1..k+j+8,
+    // then either end), as OpenCV's SSE2 cornerScore does; |difference| <= 255 fits 16 bits.
+    alignas(16) std::int16_t d[32];
+    for (int k = 0; k < 25; ++k) d[k] = std::int16_t(v - p[ofs[k]]);
+    auto at = [&](int i) { return _mm_loadu_si128(reinterpret_cast<const __m128i*>(d + i)); };
+    __m128i best = _mm_set1_epi16(std::int16_t(threshold + 1)), worst = _mm_set1_epi16(std::int16_t(-threshold - 1));
+    for (int k = 0; k < 16; k += 8) {
+        __m128i lo = at(k + 1), hi = lo;
+        for (int j = 2; j < 9; ++j) {
+            lo = _mm_min_epi16(lo, at(k + j));
+            hi = _mm_max_epi16(hi, at(k + j));
+        }
+        for (int end : {k, k + 9}) {
+            best = _mm_max_epi16(best, _mm_min_epi16(lo, at(end)));
+            worst = _mm_min_epi16(worst, _mm_max_epi16(hi, at(end)));
+        }
+    }
+    best = _mm_max_epi16(best, _mm_sub_epi16(_mm_setzero_si128(), worst));
+    best = _mm_max_epi16(best, _mm_unpackhi_epi64(best, best));
+    best = _mm_max_epi16(best, _mm_srli_si128(best, 4));
+    best = _mm_max_epi16(best, _mm_srli_si128(best, 2));
+    return std::int16_t(_mm_cvtsi128_si32(best)) - 1;
+#else
+    int d[25];
     for (int k = 0; k < 25; ++k) d[k] = v - p[ofs[k]];
     // Arcs k..k+8 and k+1..k+9 share the eight pixels k+1..k+8: one pass per even k.
     int best = threshold + 1;
@@ -38,6 +62,7 @@ int FastDetector::corner_score(const std::uint8_t* p, const int* ofs, int thresh
         best = std::max({best, std::min(lo, d[k]), std::min(lo, d[k + 9]), -std::max(hi, d[k]), -std::max(hi, d[k + 9])});
     }
     return best - 1;
+#endif
 }
 
 void FastDetector::score_row(const GrayImage& img, int y, int* scores, FastActivity* act) const {
@@ -47,6 +72,68 @@ void FastDetector::score_row(const GrayImage& img, int y, int* scores, FastActiv
     }
     score_line(img.row(y), img.width, scores, act);
 }
+
+#ifdef __SSE2__
+namespace {
+
+// Lanes where every arc of 9 contiguous ring pixels holds a pixel of `n` (n[k]: 0xFF where ring
+// pixel k fails the polarity): no arc passes. Arc k..k+8 = k..k+3 | k+4..k+7 | k+8.
+__m128i no_arc(const __m128i* n) {
+    __m128i o2[16], o4[16];
+    for (int k = 0; k < 16; ++k) o2[k] = _mm_or_si128(n[k], n[(k + 1) & 15]);
+    for (int k = 0; k < 16; ++k) o4[k] = _mm_or_si128(o2[k], o2[(k + 2) & 15]);
+    __m128i all = _mm_set1_epi8(char(0xFF));
+    for (int k = 0; k < 16; ++k) all = _mm_and_si128(all, _mm_or_si128(_mm_or_si128(o4[k], o4[(k + 4) & 15]), n[(k + 8) & 15]));
+    return all;
+}
+
+// The segment test of 16 centres at a time, lane for lane the scalar test of score_line (same
+// corners, scores and counters), from x = 3 while 16 centres fit; returns the first x left.
+// Per ring pixel k two masks: nb[k] (not brighter than v + t) and nd[k] (not darker than
+// v - t). A polarity fails the opposite-pair test where a pair (k, k+8) has both pixels failing.
+// The compass pairs 0/8 and 4/12 go first: where both polarities fail them for all 16
+// centres (most of a frame) the other twelve ring pixels are never loaded.
+int score_blocks(const std::uint8_t* row, int w, const int* ofs, int t, int* scores, unsigned long long& full,
+                 unsigned long long& corners) {
+    const __m128i tv = _mm_set1_epi8(char(t)), zero = _mm_setzero_si128();
+    int x = 3;
+    for (; x + 16 <= w - 3; x += 16) {
+        const std::uint8_t* p = row + x;
+        const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
+        const __m128i hi = _mm_adds_epu8(v, tv), lo = _mm_subs_epu8(v, tv);  // saturation = no such pixel
+        __m128i nb[16], nd[16];
+        __m128i fail_b = zero, fail_d = zero;  // lanes where a polarity failed a pair
+        auto pair = [&](int k) {
+            for (int j : {k, k + 8}) {
+                const __m128i q = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + ofs[j]));
+                nb[j] = _mm_cmpeq_epi8(_mm_subs_epu8(q, hi), zero);
+                nd[j] = _mm_cmpeq_epi8(_mm_subs_epu8(lo, q), zero);
+            }
+            fail_b = _mm_or_si128(fail_b, _mm_and_si128(nb[k], nb[k + 8]));
+            fail_d = _mm_or_si128(fail_d, _mm_and_si128(nd[k], nd[k + 8]));
+        };
+        pair(0);
+        pair(4);
+        if (_mm_movemask_epi8(_mm_and_si128(fail_b, fail_d)) == 0xFFFF) continue;
+        for (int k : {2, 6, 1, 3, 5, 7}) pair(k);
+        const unsigned bright = ~unsigned(_mm_movemask_epi8(fail_b)) & 0xFFFFu;
+        const unsigned dark = ~unsigned(_mm_movemask_epi8(fail_d)) & 0xFFFFu;
+        if (!(bright | dark)) continue;
+        full += unsigned(__builtin_popcount(bright | dark));
+        unsigned corner = 0;
+        if (bright) corner |= ~unsigned(_mm_movemask_epi8(no_arc(nb))) & bright;
+        if (dark) corner |= ~unsigned(_mm_movemask_epi8(no_arc(nd))) & dark;
+        corners += unsigned(__builtin_popcount(corner));
+        for (; corner; corner &= corner - 1) {
+            const int i = __builtin_ctz(corner);
+            scores[x + i] = FastDetector::corner_score(p + i, ofs, t);
+        }
+    }
+    return x;
+}
+
+}  // namespace
+#endif
 
 void FastDetector::score_line(const std::uint8_t* row, int w, int* scores, FastActivity* act) const {
     std::fill(scores, scores + w, 0);
@@ -83,33 +170,9 @@ void FastDetector::score_line(const std::uint8_t* row, int w, int* scores, FastA
     };
     int x = 3;
 #ifdef __SSE2__
-    // 16 centres at a time: a pixel can only pass the opposite-pair test above if, for each of
-    // the pairs 0/8, 2/10, 4/12 and 6/14, one pixel differs from it by more than t (of either
-    // polarity: a necessary condition of the polarity-wise test). Only those go to classify(),
-    // so corners, scores and the activity counters are exactly those of the scalar loop.
-    const __m128i tv = _mm_set1_epi8(char(threshold_)), zero = _mm_setzero_si128();
-    for (; x + 16 <= w - 3; x += 16) {
-        const std::uint8_t* p = row + x;
-        const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
-        const __m128i hi = _mm_adds_epu8(v, tv), lo = _mm_subs_epu8(v, tv);
-        auto differs = [&](int o) {  // non-zero where ring pixel > v + t or < v - t
-            const __m128i q = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + o));
-            return _mm_or_si128(_mm_subs_epu8(q, hi), _mm_subs_epu8(lo, q));
-        };
-        const __m128i a = _mm_or_si128(differs(ofs[0]), differs(ofs[8]));
-        const __m128i b = _mm_or_si128(differs(ofs[4]), differs(ofs[12]));
-        const __m128i c = _mm_or_si128(differs(ofs[2]), differs(ofs[10]));
-        const __m128i d = _mm_or_si128(differs(ofs[6]), differs(ofs[14]));
-        const __m128i any_zero = _mm_or_si128(_mm_or_si128(_mm_cmpeq_epi8(a, zero), _mm_cmpeq_epi8(b, zero)),
-                                              _mm_or_si128(_mm_cmpeq_epi8(c, zero), _mm_cmpeq_epi8(d, zero)));
-        unsigned mask = ~unsigned(_mm_movemask_epi8(any_zero)) & 0xFFFFu;
-        while (mask) {
-            classify(x + __builtin_ctz(mask));
-            mask &= mask - 1;
-        }
-    }
+    x = score_blocks(row, w, ofs, t, scores, full, corners);
 #endif
-    for (; x < w - 3; ++x) classify(x);
+    for (; x < w - 3; ++x) classify(x);  // the last centres (and every centre without SSE2)
     if (act) {
         act->pixels_tested += (unsigned long long)(w - 6);
         act->full_tests += full;
@@ -120,13 +183,24 @@ void FastDetector::score_line(const std::uint8_t* row, int w, int* scores, FastA
 void FastDetector::nms_row(const int* prev, const int* cur, const int* next, int width, int y, int border,
                            std::vector<Corner>& out) {
     const int x0 = std::max(border, 1), x1 = std::min(width - border, width - 1);
-    for (int x = x0; x < x1; ++x) {
+    auto suppress = [&](int x) {
         const int s = cur[x];
-        if (!s) continue;
+        if (!s) return;
         if (s > cur[x - 1] && s > cur[x + 1] && s > prev[x - 1] && s > prev[x] && s > prev[x + 1] &&
             s > next[x - 1] && s > next[x] && s > next[x + 1])
             out.push_back({x, y, s});
+    };
+    int x = x0;
+#ifdef __SSE2__
+    // Few pixels are corners: skip eight scores at a time while they are all 0.
+    for (; x + 8 <= x1; x += 8) {
+        const __m128i a = _mm_loadu_si128(reinterpret_cast<const __m128i*>(cur + x));
+        const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(cur + x + 4));
+        if (_mm_movemask_epi8(_mm_cmpeq_epi32(_mm_or_si128(a, b), _mm_setzero_si128())) == 0xFFFF) continue;
+        for (int i = x; i < x + 8; ++i) suppress(i);
     }
+#endif
+    for (; x < x1; ++x) suppress(x);
 }
 
 std::vector<Corner> FastDetector::detect(const GrayImage& img, int border, FastActivity* act) const {

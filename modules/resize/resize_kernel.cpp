@@ -47,23 +47,24 @@ BilinearResizer::BilinearResizer(int src_w, int src_h, int dst_w, int dst_h, Res
         x_taps_ = step_taps(src_w, dst_w, nominal_scale);
         y_taps_ = step_taps(src_h, dst_h, nominal_scale);
     }
-    h0_.resize(dst_w);
-    h1_.resize(dst_w);
+    vertical_.resize(src_w);
 }
 
 ORBVP_SIMD_CLONES
 void BilinearResizer::output_row(int dy, const std::uint8_t* r0, const std::uint8_t* r1, std::uint8_t* out) const {
+    // The vertical blend first, over the whole source line (a vector loop), then the
+    // horizontal one: v0 (w0 a + w1 b) + v1 (w0 c + w1 d) = w0 (v0 a + v1 c) + w1 (v0 b + v1 d),
+    // exact in integers (no rounding before the final Q16), so the bits are those of
+    // horizontal-then-vertical, with half the gathers.
+    const std::uint32_t v1 = std::uint32_t(y_taps_[dy].weight1), v0 = 256 - v1;
+    std::uint16_t* __restrict col = vertical_.data();
+    const int src_w = int(vertical_.size());
+    for (int x = 0; x < src_w; ++x) col[x] = std::uint16_t(v0 * r0[x] + v1 * r1[x]);  // Q8, <= 65280
     const int w = dst_width();
     for (int dx = 0; dx < w; ++dx) {
         const ResizeTap& t = x_taps_[dx];
-        const int w0 = 256 - t.weight1;
-        h0_[dx] = std::uint16_t(w0 * r0[t.index0] + t.weight1 * r0[t.index1]);
-        h1_[dx] = std::uint16_t(w0 * r1[t.index0] + t.weight1 * r1[t.index1]);
-    }
-    const std::uint32_t v1 = std::uint32_t(y_taps_[dy].weight1), v0 = 256 - v1;
-    for (int dx = 0; dx < w; ++dx) {
-        std::uint32_t acc = v0 * h0_[dx] + v1 * h1_[dx];  // Q16
-        std::uint32_t p = (acc + (1u << 15)) >> 16;
+        const std::uint32_t acc = std::uint32_t(256 - t.weight1) * col[t.index0] + std::uint32_t(t.weight1) * col[t.index1];
+        const std::uint32_t p = (acc + (1u << 15)) >> 16;  // Q16
         out[dx] = std::uint8_t(p > 255 ? 255 : p);
     }
 }

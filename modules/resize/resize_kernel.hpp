@@ -39,7 +39,7 @@ public:
 
 private:
     std::vector<ResizeTap> x_taps_, y_taps_;
-    mutable std::vector<std::uint16_t> h0_, h1_;  // horizontal pass, Q8
+    mutable std::vector<std::uint16_t> vertical_;  // the vertical pass over a source line, Q8
 };
 
 // Level sizes exactly as OpenCV's ORB rounds them: cvRound(size0 / scale^k) with float scale.

@@ -142,3 +142,58 @@ BOOST_AUTO_TEST_CASE(activity_counters_on_a_real_frame) {
     BOOST_TEST(a7.full_tests == 28393u);
     BOOST_TEST(a7.corners == 15461u);
 }
+
+namespace {
+
+// The segment test and score by their definitions, one pixel at a time: nine contiguous ring
+// pixels all brighter than v + t or all darker than v - t; the score is the largest t for which
+// that holds. The kernel's vector paths must give exactly these scores.
+int reference_score(const GrayImage& img, int x, int y, int t) {
+    int d[16];
+    for (int k = 0; k < 16; ++k) d[k] = img.at(x, y) - img.at(x + kRing[k][0], y + kRing[k][1]);
+    auto passes = [&](int th) {
+        for (int k = 0; k < 16; ++k) {
+            bool dark = true, bright = true;
+            for (int j = 0; j < 9; ++j) {
+                dark = dark && d[(k + j) % 16] > th;
+                bright = bright && d[(k + j) % 16] < -th;
+            }
+            if (dark || bright) return true;
+        }
+        return false;
+    };
+    if (!passes(t)) return 0;
+    while (passes(t + 1)) ++t;
+    return t;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(scores_equal_the_definition) {
+    // A real frame (its 640 - 6 centres a line: 39 blocks of 16 and a scalar tail) and noise
+    // with flat patches (so both polarities and saturated v +- t occur), at thresholds from 0 up.
+    GrayImage noise(77, 60);
+    std::uint32_t s = 12345;
+    for (int y = 0; y < noise.height; ++y)
+        for (int x = 0; x < noise.width; ++x) {
+            s = s * 1664525u + 1013904223u;
+            noise.at(x, y) = (x / 8 + y / 8) % 3 == 0 ? std::uint8_t(x < 40 ? 0 : 255) : std::uint8_t(s >> 24);
+        }
+    const GrayImage frame = orbvp::test::read_gray("scenarios/frames/tum_fr3_office/1341847980.722988.png");
+    const GrayImage* images[] = {&noise, &frame};
+    for (const GrayImage* img : images)
+        for (int t : {0, 7, 20, 90, 255}) {
+            std::vector<int> row(img->width);
+            int mismatches = 0, corners = 0;
+            for (int y = 3; y < img->height - 3; y += img == &frame ? 7 : 1) {
+                FastDetector(t).score_row(*img, y, row.data());
+                for (int x = 0; x < img->width; ++x) {
+                    const int want = x < 3 || x >= img->width - 3 ? 0 : reference_score(*img, x, y, t);
+                    mismatches += row[x] != want;
+                    corners += want > 0;
+                }
+            }
+            BOOST_TEST(mismatches == 0, "width " << img->width << ", t = " << t);
+            if (t <= 20) BOOST_TEST(corners > 0);  // the comparison saw corners
+        }
+}
