@@ -8,6 +8,7 @@ packages=(
   libopencv-dev                         # the OpenCV ORB the validation tests and the benchmark compare against
   libspng-dev                           # PNG decoding in orbvp (small and fast to load, unlike OpenCV's imgcodecs)
   libjpeg62-turbo-dev                   # JPEG decoding in orbvp
+  zlib1g-dev                            # CRC32 of PNG frames, checked before the simulation
   libeigen3-dev                         # homographies in the matching tests
   libboost-test-dev                     # Boost.Test
   libyaml-cpp-dev                       # scenario and technology files

@@ -158,7 +158,8 @@ int main(int argc, char** argv) {
             const double wall = std::chrono::duration<double, std::milli>(Clock::now() - t0).count() / double(frames.size());
             const auto report = nlohmann::json::parse(std::ifstream(tmp + "/out/report.json"));
             const double ms = report["summary"]["simulation_ms_per_frame"].get<double>();
-            const double decode = report["summary"]["frame_decode_ms_per_frame"].get<double>();
+            // Frames are decoded ahead on another thread: the simulation lost only what it waited.
+            const double decode = report["summary"]["frame_decode_wait_ms_per_frame"].get<double>();
             best.sim = r == 0 ? ms : std::min(best.sim, ms);
             best.sim_without_decode = r == 0 ? ms - decode : std::min(best.sim_without_decode, ms - decode);
             best.wall = r == 0 ? wall : std::min(best.wall, wall);

@@ -5,6 +5,7 @@ add_library(orbvp_platform STATIC
   interrupt_cleanup.cpp
   output_paths.cpp
   frame_sequence.cpp
+  frame_decoder.cpp
   atomic_output.cpp
   atomic_files.cpp
   feature_csv.cpp
@@ -53,7 +54,7 @@ add_library(orbvp_platform STATIC
 # The build tree's fallback for the bundled data (platform/data_paths.hpp).
 set_source_files_properties(data_paths.cpp PROPERTIES COMPILE_DEFINITIONS ORBVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # No OpenCV here: frames are decoded with libspng and libjpeg-turbo (platform/image_io.cpp).
-target_link_libraries(orbvp_platform PUBLIC orbvp_modules orbvp_sw yaml-cpp Threads::Threads PRIVATE PkgConfig::SPNG JPEG::JPEG)
+target_link_libraries(orbvp_platform PUBLIC orbvp_modules orbvp_sw yaml-cpp Threads::Threads PRIVATE PkgConfig::SPNG JPEG::JPEG ZLIB::ZLIB)
 # Eigen (header-only) for orbvp calibrate's least squares; include path only, so the exported
 # targets do not depend on Eigen's CMake package.
 target_include_directories(orbvp_platform PRIVATE ${EIGEN3_INCLUDE_DIRS})

@@ -1,16 +1,15 @@
 #include "platform/frame_sequence.hpp"
 
-#include <chrono>
 #include <set>
 
-#include "modules/resize/resize_kernel.hpp"
 #include "platform/image_io.hpp"
 
 namespace orbvp {
 
 FrameSequence::FrameSequence(std::vector<std::string> files, int resize_width, int resize_height)
-    : files_(std::move(files)), count_(int(files_.size())), resize_(resize_width > 0 && resize_height > 0) {
-    if (resize_) {
+    : files_(std::move(files)), count_(int(files_.size())) {
+    const bool resize = resize_width > 0 && resize_height > 0;
+    if (resize) {
         width_ = resize_width;
         height_ = resize_height;
     }
@@ -20,14 +19,15 @@ FrameSequence::FrameSequence(std::vector<std::string> files, int resize_width, i
         if (!checked.insert(files_[i]).second) continue;
         const ImageHeader h = read_image_header(files_[i]);
         if (i == 0) first = h;
-        if (!resize_ && (h.width != first.width || h.height != first.height))
+        if (!resize && (h.width != first.width || h.height != first.height))
             throw InputError(files_[i] + ": every frame of a scenario must have the size of the first (" +
                              std::to_string(first.width) + "x" + std::to_string(first.height) + "), or give frames.resize");
     }
-    if (!resize_) {
+    if (!resize) {
         width_ = first.width;
         height_ = first.height;
     }
+    decoder_ = std::make_shared<FrameDecoder>(files_, width_, height_, resize);
 }
 
 FrameSequence::FrameSequence(std::vector<GrayImage> images)
@@ -38,19 +38,19 @@ FrameSequence::FrameSequence(std::vector<GrayImage> images)
     }
 }
 
+void FrameSequence::prefetch() const {
+    if (decoder_) decoder_->start(0);
+}
+
 const GrayImage& FrameSequence::frame(int i) const {
     if (!images_.empty()) return images_.at(std::size_t(i));
     const std::size_t f = std::size_t(i);
-    if (cached_ < 0 || files_.at(f) != files_[std::size_t(cached_)]) {
-        const auto t0 = std::chrono::steady_clock::now();
-        GrayImage g = load_gray_image(files_[f]);
-        if (resize_ && (g.width != width_ || g.height != height_))
-            g = BilinearResizer(g.width, g.height, width_, height_, ResizeRule::LinearExact, 1.0).resize(g);
-        current_ = std::move(g);
-        cached_ = i;
-        decode_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    }
-    return current_;
+    if (cached_ < 0 || files_.at(f) != files_[std::size_t(cached_)]) current_ = decoder_->take(i);
+    cached_ = i;
+    return *current_;
 }
+
+double FrameSequence::decode_seconds() const { return decoder_ ? decoder_->decode_seconds() : 0.0; }
+double FrameSequence::decode_wait_seconds() const { return decoder_ ? decoder_->wait_seconds() : 0.0; }
 
 }  // namespace orbvp

@@ -1,13 +1,16 @@
-// The frames a camera delivers, decoded when it needs them: a list of image files (repeats
-// allowed: `frames.repeat`), each optionally resized to one size (`frames.resize`, bilinear with
-// the reference model's resize rule). Only the frame being delivered is held, so memory does not
-// grow with the frame count. Tests may also hand over images already in memory.
+// The frames a camera delivers: a list of image files (repeats allowed: `frames.repeat`), each
+// optionally resized to one size (`frames.resize`, bilinear with the reference model's resize
+// rule), decoded ahead on a thread of their own (FrameDecoder) in the order the camera takes
+// them; at most FrameDecoder::kAhead + 1 frames are held, so memory does not grow with the frame
+// count. Copies share the decoder (one camera takes the frames). Tests may also hand over
+// images already in memory.
 #pragma once
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "modules/common/gray_image.hpp"
+#include "platform/frame_decoder.hpp"
 
 namespace orbvp {
 
@@ -23,21 +26,23 @@ public:
     int size() const { return count_; }
     int width() const { return width_; }
     int height() const { return height_; }
-    // Frame i, decoded and resized now (the last one is kept: a repeated file is decoded once
-    // per run of repeats). Throws InputError if the file no longer decodes.
+    // Starts decoding from frame 0 (the camera does, when it is built).
+    void prefetch() const;
+    // Frame i, valid until the next call (the last one is kept: a run of repeats of one file is
+    // one image). Throws InputError if the file no longer decodes.
     const GrayImage& frame(int i) const;
-    // Wall-clock seconds spent decoding (and resizing) frames so far: the host's file I/O, not
-    // the simulated hardware, so the benchmark can set it apart from the simulation.
-    double decode_seconds() const { return decode_seconds_; }
+    // Host seconds spent reading, decoding and resizing frames so far (on the decoding thread),
+    // and the part of them frame() waited for: what decoding cost the caller's thread.
+    double decode_seconds() const;
+    double decode_wait_seconds() const;
 
 private:
     std::vector<std::string> files_;
     std::vector<GrayImage> images_;
     int count_ = 0, width_ = 0, height_ = 0;
-    bool resize_ = false;
-    mutable int cached_ = -1;  // index into files_ / images_ of `current_`
-    mutable GrayImage current_;
-    mutable double decode_seconds_ = 0;
+    std::shared_ptr<FrameDecoder> decoder_;
+    mutable int cached_ = -1;  // index into files_ of `current_`
+    mutable std::shared_ptr<const GrayImage> current_;
 };
 
 }  // namespace orbvp

@@ -41,6 +41,7 @@ FrameSource::FrameSource(sc_core::sc_module_name name, FrameSequence frames, dou
     bank_.add("OVERRUNS", sw::camera_reg::OVERRUNS, 0, Access::ReadOnly)
         .describe("frames written into the buffer last handed out (BUFFER_ADDR) while the software may read it");
     SC_THREAD(run);
+    frames_.prefetch();  // frame 0 is decoded while the SoC elaborates
 }
 
 void FrameSource::run() { ProcessGuard::run(name(), [this] { deliver(); }); }

@@ -45,6 +45,7 @@ public:
 
     int delivered() const { return delivered_; }
     double decode_seconds() const { return frames_.decode_seconds(); }  // host time decoding the frames
+    double decode_wait_seconds() const { return frames_.decode_wait_seconds(); }  // of it, the simulation waited for
     std::uint64_t buffer_address(int frame) const {
         return (streaming_.enabled ? streaming_.base : buffer0_) + std::uint64_t(frame % 2) * buffer_bytes_;
     }

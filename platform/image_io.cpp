@@ -12,6 +12,7 @@
 #include <vector>
 
 #include <jpeglib.h>
+#include <zlib.h>
 
 namespace orbvp {
 namespace fs = std::filesystem;
@@ -58,6 +59,10 @@ std::uint8_t to8(unsigned v16) { return std::uint8_t(std::lround(double(v16) / 2
 
 // --- PNG ---------------------------------------------------------------------------------
 
+std::uint32_t be32(const std::vector<unsigned char>& b, std::size_t at) {
+    return std::uint32_t(b[at]) << 24 | std::uint32_t(b[at + 1]) << 16 | std::uint32_t(b[at + 2]) << 8 | b[at + 3];
+}
+
 struct SpngCtx {
     spng_ctx* ctx = spng_ctx_new(0);
     ~SpngCtx() { spng_ctx_free(ctx); }
@@ -69,8 +74,7 @@ spng_ihdr png_header(const std::string& path, const std::vector<unsigned char>& 
     spng_set_image_limits(c.ctx, kMaxDecodedSide, kMaxDecodedSide);
     spng_ihdr ihdr{};
     if (b.size() >= 24) {  // the IHDR's own fields, so a huge claim gets its numbers in the message
-        auto be32 = [&](std::size_t at) { return (long long)b[at] << 24 | b[at + 1] << 16 | b[at + 2] << 8 | b[at + 3]; };
-        check_size(path, be32(16), be32(20));
+        check_size(path, be32(b, 16), be32(b, 20));
     }
     if (const int e = spng_get_ihdr(c.ctx, &ihdr))
         throw InputError(path + ": not a readable PNG (" + spng_strerror(e) + ")");
@@ -81,6 +85,23 @@ void check_png_trailer(const std::string& path, const std::vector<unsigned char>
     static const unsigned char iend[8] = {'I', 'E', 'N', 'D', 0xAE, 0x42, 0x60, 0x82};
     if (b.size() < 12 || std::memcmp(b.data() + b.size() - 8, iend, 8) != 0)
         throw InputError(path + ": truncated PNG (no IEND chunk at the end)");
+}
+
+// Every chunk's length and CRC, up to IEND: a damaged file is refused when the frames are
+// checked, before the simulation, although its pixels are decoded only when the camera needs
+// them (the CRCs of a VGA frame take a tenth of a millisecond; decoding it, 4 ms).
+void check_png_chunks(const std::string& path, const std::vector<unsigned char>& b) {
+    for (std::size_t at = 8;;) {
+        if (b.size() - at < 12 || be32(b, at) > b.size() - at - 12)
+            throw InputError(path + ": truncated PNG (a chunk runs past the end of the file)");
+        const std::uint32_t len = be32(b, at);
+        const std::string type(b.begin() + std::ptrdiff_t(at) + 4, b.begin() + std::ptrdiff_t(at) + 8);
+        if (crc32(0, b.data() + at + 4, len + 4) != be32(b, at + 8 + len))
+            throw InputError(path + ": corrupt PNG (the CRC of its " + type + " chunk at byte " + std::to_string(at) +
+                             " does not match)");
+        if (type == "IEND") return;
+        at += 12 + std::size_t(len);
+    }
 }
 
 GrayImage decode_png(const std::string& path, const std::vector<unsigned char>& b) {
@@ -241,6 +262,7 @@ ImageHeader read_image_header(const std::string& path) {
         SpngCtx c;
         const spng_ihdr h = png_header(path, b, c);
         check_png_trailer(path, b);
+        check_png_chunks(path, b);
         return {int(h.width), int(h.height)};
     }
     case Format::Jpeg: return jpeg_header(path, b);

@@ -24,7 +24,8 @@ struct ImageHeader {
 };
 
 // The size from the file's header, and the file's trailer checked (a cut-off PNG or JPEG is
-// refused here, before a simulation needs its pixels). Throws InputError.
+// refused here, before a simulation needs its pixels), and a PNG's chunk CRCs (a damaged PNG
+// too). Throws InputError.
 ImageHeader read_image_header(const std::string& path);
 
 // Throws InputError: missing, a folder, empty, truncated, undecodable, unsupported, too large.

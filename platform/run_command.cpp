@@ -142,7 +142,7 @@ int run_scenario(const RunOptions& o, const ArmTask& task, const std::string& pr
             write_text_file(out.staging() + name, feature_csv(r.result.features, scale));
         }
         RunFacts facts{sc, cfg, *soc, reports, sc.frames, frame_activity, tech, skipped, wall_s, soc->camera.decode_seconds(),
-                       faults.injected()};
+                       soc->camera.decode_wait_seconds(), faults.injected()};
         nlohmann::json report = run_report(facts);
         report["summary"]["peak_power_w"] = trace.peak_w(power_windows);
         write_text_file(out.staging() + "/report.json", report.dump(2) + "\n");

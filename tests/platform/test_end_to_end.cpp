@@ -154,13 +154,16 @@ BOOST_AUTO_TEST_CASE(two_runs_give_identical_reports) {
                                 out.string() + " > " + (tmp / "log").string() + " 2>&1";
         BOOST_REQUIRE_MESSAGE(std::system(cmd.c_str()) == 0, cmd << "\n" << slurp(tmp / "log"));
         reports[i] = nlohmann::json::parse(slurp(out / "report.json"));
-        // Decoding the frame files is host time inside the simulation's wall time.
+        // Decoding the frame files is host time on the decoding thread; the simulation's wall
+        // time holds only the part it waited for.
         const double decode = reports[i]["summary"]["frame_decode_ms_per_frame"].get<double>();
+        const double wait = reports[i]["summary"]["frame_decode_wait_ms_per_frame"].get<double>();
         BOOST_TEST(decode > 0.0);
-        BOOST_TEST(decode < reports[i]["summary"]["simulation_ms_per_frame"].get<double>());
-        reports[i]["summary"].erase("simulation_wall_s");
-        reports[i]["summary"].erase("simulation_ms_per_frame");
-        reports[i]["summary"].erase("frame_decode_ms_per_frame");
+        BOOST_TEST(wait >= 0.0);
+        BOOST_TEST(wait < reports[i]["summary"]["simulation_ms_per_frame"].get<double>());
+        for (const char* host : {"simulation_wall_s", "simulation_ms_per_frame", "frame_decode_ms_per_frame",
+                                 "frame_decode_wait_ms_per_frame"})
+            reports[i]["summary"].erase(host);
         BOOST_TEST(reports[i]["frames"].size() == 3u);
     }
     BOOST_TEST(reports[0] == reports[1]);

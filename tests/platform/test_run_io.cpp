@@ -60,7 +60,7 @@ BOOST_AUTO_TEST_CASE(two_runs_write_byte_identical_files_and_nothing_else) {
     // report.json differs only in the host's timings.
     auto without_wall_times = [](std::string text) {
         auto j = nlohmann::json::parse(text);
-        for (const char* k : {"simulation_wall_s", "simulation_ms_per_frame", "frame_decode_ms_per_frame", "frame_wait_ms_per_frame"})
+        for (const char* k : {"simulation_wall_s", "simulation_ms_per_frame", "frame_decode_ms_per_frame", "frame_decode_wait_ms_per_frame"})
             j["summary"].erase(k);
         return j.dump();
     };
@@ -89,4 +89,58 @@ BOOST_AUTO_TEST_CASE(a_failing_or_missing_gnuplot_is_an_error_and_writes_nothing
     BOOST_TEST(m.code == 1, m.output());
     BOOST_TEST(m.err.find("gnuplot") != std::string::npos, m.err);
     BOOST_TEST(!fs::exists(out));
+}
+
+// Frames decoded ahead on their own thread, cycled (frames.repeat): every frame's features are
+// those `orbvp extract` finds in its file, byte for byte.
+BOOST_AUTO_TEST_CASE(decoded_ahead_frames_give_the_features_of_orbvp_extract) {
+    const std::vector<std::string> files = {orbvp::test::bundled_frame(0), orbvp::test::bundled_frame(5),
+                                            orbvp::test::bundled_frame(11)};
+    const fs::path scenario = tmp().dir / "cycled.yaml";
+    {
+        std::ofstream s(scenario);
+        s << "name: cycled\nframes:\n  files: [" << files[0] << ", " << files[1] << ", " << files[2] << "]\n  repeat: 7\n";
+    }
+    const fs::path out = tmp().dir / "cycled";
+    const auto r = run("run " + scenario.string() + " -o " + out.string());
+    BOOST_REQUIRE_MESSAGE(r.code == 0, r.output());
+    for (std::size_t i = 0; i < files.size(); ++i) {
+        const std::string csv = tmp() / ("extract" + std::to_string(i) + ".csv");
+        const auto e = run("extract " + files[i] + " -o " + csv);
+        BOOST_REQUIRE_MESSAGE(e.code == 0, e.output());
+        for (std::size_t f = i; f < 7; f += files.size()) {
+            char name[32];
+            std::snprintf(name, sizeof name, "features/frame_%04zu.csv", f);
+            BOOST_TEST((slurp(out / name) == slurp(csv)), name << " differs from orbvp extract " << files[i]);
+        }
+    }
+    const auto report = nlohmann::json::parse(slurp(out / "report.json"));
+    const auto& s = report["summary"];
+    BOOST_TEST(s["frame_decode_ms_per_frame"].get<double>() > 0.0);
+    BOOST_TEST(s["frame_decode_wait_ms_per_frame"].get<double>() >= 0.0);
+    BOOST_TEST(s["frame_decode_wait_ms_per_frame"].get<double>() <= s["simulation_ms_per_frame"].get<double>());
+}
+
+// A frame file that is damaged inside (its pixels are decoded only when the camera needs them)
+// or missing is refused when the frames are checked: exit 2, its name, before the simulation.
+BOOST_AUTO_TEST_CASE(a_damaged_or_missing_frame_is_refused_before_the_simulation) {
+    std::string png = slurp(orbvp::test::bundled_frame(2));
+    const std::string good = slurp(orbvp::test::bundled_frame(0));
+    for (std::size_t i = png.size() / 2; i < png.size() / 2 + 64; ++i) png[i] = char(png[i] ^ 0x5A);
+    const std::string damaged = tmp() / "damaged.png";
+    std::ofstream(damaged, std::ios::binary) << png;
+    const std::string first = tmp() / "first.png";
+    std::ofstream(first, std::ios::binary) << good;
+    const std::string missing = tmp() / "missing.png";
+    for (const auto& [frame, said] : {std::pair{damaged, damaged + ": corrupt PNG (the CRC of its IDAT chunk"},
+                                      std::pair{missing, "frames.files: no such file '" + missing + "'"}}) {
+        const fs::path scenario = tmp().dir / "bad_frames.yaml";
+        std::ofstream(scenario) << "name: bad\nframes:\n  files: [" << first << ", " << first << ", " << frame << "]\n";
+        const fs::path out = tmp().dir / "bad";
+        const auto r = run("run " + scenario.string() + " -o " + out.string() + " -v");
+        BOOST_TEST(r.code == 2, r.output());
+        BOOST_TEST(r.err.find(said) != std::string::npos, r.err);
+        BOOST_TEST(r.output().find("simulat") == std::string::npos, "refused before the simulation: " << r.output());
+        BOOST_TEST(!fs::exists(out));
+    }
 }
