@@ -164,7 +164,7 @@ nlohmann::json run_report(const RunFacts& f) {
     if (!bus.empty()) bus[0]["dmi_read_bytes"] = soc.cpu0.dmi_bytes();  // cpu0's reads that bypassed the bus
     const DdrStats& ds = soc.ddr.timing().stats();
     const nlohmann::json memory = {
-        {"bus_clock_hz", c.bus_clock_hz},
+        {"bus_clock_hz", c.accel.bus_clock_hz},
         {"ddr_peak_bytes_per_s", soc.ddr.timing().peak_bytes_per_second()},
         {"ddr_row_hits", ds.row_hits},
         {"ddr_row_empty", ds.row_empty},

@@ -63,7 +63,7 @@ void check_alternatives(const ParamSet& p, const SocConfig& c) {
                                                       "input.path=camera_stream the camera writes none");
     if (a.paths.output_l2 && c.l2.line_bytes % 8 != 0)
         inconsistent(p, "l2.line_bytes", "expected a multiple of the ACP's 8-byte beat");
-    if (a.paths.camera_stream && c.camera_fps * (a.max_height + c.camera_vblank_lines) * a.max_width > c.bus_clock_hz * a.bus_bytes)
+    if (a.paths.camera_stream && c.camera_fps * (a.max_height + c.camera_vblank_lines) * a.max_width > a.bus_clock_hz * a.bus_bytes)
         inconsistent(p, "camera.fps", "the camera's pixel rate at this rate exceeds what the bus carries (bus.clock_hz x "
                                       "bus.width_bytes): the stream would overrun the Input Buffer");
 }
@@ -73,12 +73,10 @@ void check_alternatives(const ParamSet& p, const SocConfig& c) {
 void SocConfig::declare(ParamSet& p) {
     AccelConfig::declare(p);
     p.declare_int("ddr.size_mb", 64, 4, 2048, "DDR the SoC maps at 0x80000000 (frames, features)");
-    // The memory system runs on its own clocks: the bus at bus.clock_hz, the DDR in nanoseconds.
+    // The memory system runs on its own clocks: the bus at bus.clock_hz (declared beside the
+    // accelerator's bus width, which its DMA meets), the DDR in nanoseconds.
     // DDR3-1600 11-11-11 (Micron MT41K256M16, speed grade -125: tCK 1.25 ns, CL = tRCD = tRP =
     // 11 tCK = 13.75 ns, CWL 8 tCK = 10 ns, 8 banks, 2 KB page per x16 chip).
-    p.declare_real("bus.clock_hz", 200e6, 1e6, 2e9,
-                   "AXI interconnect clock, independent of clock.hz (assumption: 200 MHz, a common FPGA-to-HPS / "
-                   "Zynq HP port fabric clock)");
     p.declare_int("bus.max_outstanding", 8, 1, 256,
                   "transactions one initiator may have in flight through the interconnect (assumption; AXI "
                   "interconnects are configured with 2-32)");
@@ -164,7 +162,6 @@ SocConfig SocConfig::from(const ParamSet& p) {
     SocConfig c;
     c.accel = AccelConfig::from(p);
     c.ddr_bytes = std::uint64_t(p.get_int("ddr.size_mb")) << 20;
-    c.bus_clock_hz = p.get_real("bus.clock_hz");
     c.bus_max_outstanding = int(p.get_int("bus.max_outstanding"));
     c.ddr.data_rate_mts = p.get_real("ddr.data_rate_mts");
     c.ddr.width_bytes = unsigned(p.get_int("ddr.width_bytes"));

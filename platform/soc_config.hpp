@@ -18,7 +18,6 @@ struct SocConfig {
     std::uint64_t ddr_base = 0x80000000ull;
     std::uint64_t ddr_bytes = 64ull << 20;
     DdrTimingParams ddr;
-    double bus_clock_hz = 200e6;
     int bus_max_outstanding = 8;
     TrafficConfig traffic;        // the background bus master
     bool protocol_check = false;  // a ProtocolChecker on every bus link
@@ -50,7 +49,7 @@ struct SocConfig {
     std::uint64_t frame_buffer(int i) const { return ddr_base + std::uint64_t(i) * frame_buffer_bytes(); }
     std::uint64_t frame_buffer_bytes() const { return std::uint64_t(accel.max_width) * accel.max_height; }
     std::uint64_t output_buffer() const { return frame_buffer(2); }
-    sc_core::sc_time bus_period() const { return sc_core::sc_time(1.0 / bus_clock_hz, sc_core::SC_SEC); }
+    sc_core::sc_time bus_period() const { return sc_core::sc_time(1.0 / accel.bus_clock_hz, sc_core::SC_SEC); }
     int output_capacity() const { return accel.orb.levels * accel.orb.max_per_level; }
     // The background master's own DDR region, after the output (4 KiB aligned).
     std::uint64_t traffic_buffer() const {

@@ -16,6 +16,9 @@ void AccelConfig::declare(ParamSet& p) {
     p.declare_int("frame.max_width", 640, 64, 8192, "widest frame the line buffers and RAM1 are sized for (paper: VGA)");
     p.declare_int("frame.max_height", 480, 64, 8192, "tallest frame RAM1 is sized for (paper: VGA)");
     p.declare_int("bus.width_bytes", 8, 4, 64, "AXI data width in bytes (paper silent; 64-bit is the Zynq/Stratix HPS norm)");
+    p.declare_real("bus.clock_hz", 200e6, 1e6, 2e9,
+                   "AXI interconnect clock, independent of clock.hz (assumption: 200 MHz, a common FPGA-to-HPS / "
+                   "Zynq HP port fabric clock)");
     p.declare_int("dma.burst_bytes", 128, 8, 4096, "bytes per DMA burst: 16 beats of 64 bits, a common AXI burst");
     p.declare_int("dma.outstanding", 4, 1, 64,
                   "DMA bursts in flight (assumption; 1 serialises every burst's bus and DDR latency); at most "
@@ -55,6 +58,7 @@ AccelConfig AccelConfig::from(const ParamSet& p) {
     c.max_width = int(p.get_int("frame.max_width"));
     c.max_height = int(p.get_int("frame.max_height"));
     c.bus_bytes = int(p.get_int("bus.width_bytes"));
+    c.bus_clock_hz = p.get_real("bus.clock_hz");
     c.dma_burst_bytes = int(p.get_int("dma.burst_bytes"));
     c.dma_outstanding = int(p.get_int("dma.outstanding"));
     c.pixels_per_clock = p.get_real("pipeline.pixels_per_clock");

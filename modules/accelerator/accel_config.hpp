@@ -21,6 +21,7 @@ struct AccelConfig {
     double clock_hz = 203e6;
     int max_width = 640, max_height = 480;  // largest frame the RAMs are sized for
     int bus_bytes = 8;                // AXI data width
+    double bus_clock_hz = 200e6;      // the AXI interconnect's own clock, which the DMA meets
     int dma_burst_bytes = 128;        // one AXI burst of the DMA
     int dma_outstanding = 4;          // DMA bursts in flight
     double pixels_per_clock = 1;      // resize, FAST and Gaussian stream this many pixels a cycle

@@ -21,13 +21,16 @@ DmaEngine::DmaEngine(sc_core::sc_module_name name, const AccelConfig& cfg)
 }
 
 std::uint64_t DmaEngine::beat_cycles(unsigned length) const {
-    // AXI's own cost of moving `length` bytes: per burst one address cycle and its data beats.
-    std::uint64_t cycles = 0;
+    // AXI's own cost of moving `length` bytes, in bus cycles: each burst's data beats on one side
+    // of its channel; the address (reads) or write response goes on the other side beside the
+    // next burst's beats, so only the last one adds a cycle. Converted to accelerator cycles here,
+    // where the DMA meets the bus.
+    std::uint64_t bus_cycles = 1;
     for (unsigned done = 0; done < length; done += unsigned(cfg_.dma_burst_bytes)) {
         const unsigned n = std::min<unsigned>(unsigned(cfg_.dma_burst_bytes), length - done);
-        cycles += 1 + (n + unsigned(cfg_.bus_bytes) - 1) / unsigned(cfg_.bus_bytes);
+        bus_cycles += (n + unsigned(cfg_.bus_bytes) - 1) / unsigned(cfg_.bus_bytes);
     }
-    return cycles;
+    return cycles_of(sc_core::sc_time(double(bus_cycles) / cfg_.bus_clock_hz, sc_core::SC_SEC));
 }
 
 std::uint64_t DmaEngine::external(std::uint64_t bus_and_far, unsigned length, const OnChip& chip, std::size_t far,

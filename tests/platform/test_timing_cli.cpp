@@ -106,6 +106,25 @@ BOOST_AUTO_TEST_CASE(load_frame_is_bound_by_what_ends_it) {
                boost::test_tools::tolerance(0.03));
 }
 
+// The bus has its own clock (bus.clock_hz): the DMA's beats take bus cycles, and the
+// accelerator counts them in its own. With on-chip writes fast enough (32-byte ports) the frame's
+// 38400 beats set LOAD_FRAME: 38400 cycles at equal clocks, twice that with the bus at half the
+// accelerator's clock; either way the bus bounds it and the DDR's share stays its latency.
+BOOST_AUTO_TEST_CASE(dma_beats_take_bus_cycles) {
+    for (const double bus_hz : {100e6, 200e6}) {
+        BOOST_TEST_CONTEXT("bus.clock_hz " << bus_hz) {
+            const Run& r = run_with("--set clock.hz=200e6 --set ram.port_bytes=32 --set bus.clock_hz=" +
+                                    std::to_string(bus_hz));
+            const auto& load = r.command(0, 0);
+            const double cycles = load["end_cycle"].get<double>() - load["start_cycle"].get<double>();
+            BOOST_TEST(cycles == 38400 * 200e6 / bus_hz, boost::test_tools::tolerance(0.02));
+            BOOST_TEST(load["bound_by"] == "bus");
+            const double frames = double(r.report["frames"].size());
+            BOOST_TEST(stall(r, "dma", "ddr") / frames < 0.02 * cycles);
+        }
+    }
+}
+
 BOOST_AUTO_TEST_CASE(every_block_reports_its_stalls_by_cause) {
     const Run& r = run_with("");
     for (const char* block : {"dma", "resize", "feature_detection", "orientation", "gaussian", "descriptor"}) {
