@@ -2,10 +2,12 @@
 // (default: the bundled TUM fr3_office VGA frames, run from the repository root) against
 // OpenCV's ORB configured alike (2 levels, scale 1.2, FAST score, as many features as the model
 // found, one thread), in the same process. Median over REPS repetitions per frame; prints a
-// table and the ratio orbvp / OpenCV.
+// table and the ratio orbvp / OpenCV. Then whole `orbvp run` processes on the same frames
+// against OpenCV's ORB as a whole process (orbvp_bench_opencv_process), timed the same way.
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
+#include <stdlib.h>  // mkdtemp
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -20,6 +22,7 @@
 #include <vector>
 
 #include "modules/feature_extractor/orb_extractor.hpp"
+#include "platform/child_process.hpp"
 
 namespace {
 
@@ -39,7 +42,7 @@ double median_ms(int reps, const std::function<void()>& f) {
 }
 
 struct Frame {
-    std::string name;
+    std::string name, path;
     cv::Mat mat;
     orbvp::GrayImage gray;
 };
@@ -50,7 +53,7 @@ std::vector<Frame> load_frames(const std::string& dir) {
         if (e.path().extension() == ".png") paths.insert(e.path().string());
     std::vector<Frame> frames;
     for (const auto& p : paths) {
-        Frame f{std::filesystem::path(p).filename().string(), cv::imread(p, cv::IMREAD_GRAYSCALE), {}};
+        Frame f{std::filesystem::path(p).filename().string(), p, cv::imread(p, cv::IMREAD_GRAYSCALE), {}};
         if (f.mat.empty()) continue;
         f.gray = orbvp::GrayImage(f.mat.cols, f.mat.rows);
         for (int y = 0; y < f.mat.rows; ++y) std::copy(f.mat.ptr(y), f.mat.ptr(y) + f.mat.cols, f.gray.row(y));
@@ -75,6 +78,37 @@ struct Column {
         return s;
     }
 };
+
+// One whole process, started without a shell: wall and CPU ms per frame over `frames` frames
+// (its CPU time includes the children it waited for: orbvp's gnuplot); false when it failed.
+struct WholeProcess {
+    double wall = 0, cpu = 0;
+};
+bool whole_process(const std::vector<std::string>& argv, const std::string& log, double frames, WholeProcess& w) {
+    const auto t0 = Clock::now();
+    const orbvp::ChildExit e = orbvp::run_child(argv, log, log);
+    w = {std::chrono::duration<double, std::milli>(Clock::now() - t0).count() / frames, e.cpu_s * 1e3 / frames};
+    return e.error.empty() && e.code == 0;
+}
+
+// One `orbvp run` of tmp/bench.yaml: the whole process, and from its report the simulation and
+// the simulation without what it waited for the frame files (host I/O, which OpenCV's in-process
+// timing leaves out too), the decoding's host time and that wait, in ms per frame.
+struct PlatformRun {
+    WholeProcess whole;
+    double sim = 0, sim_without_decode = 0, decode = 0, wait = 0;
+};
+bool orbvp_run(const std::string& tmp, const std::vector<std::string>& extra, double frames, PlatformRun& r) {
+    std::vector<std::string> argv = {ORBVP_BIN, "run", tmp + "/bench.yaml", "-o", tmp + "/out", "-q"};
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    if (!whole_process(argv, tmp + "/run.log", frames, r.whole)) return false;
+    const auto summary = nlohmann::json::parse(std::ifstream(tmp + "/out/report.json"))["summary"];
+    r.sim = summary["simulation_ms_per_frame"].get<double>();
+    r.decode = summary["frame_decode_ms_per_frame"].get<double>();
+    r.wait = summary["frame_decode_wait_ms_per_frame"].get<double>();
+    r.sim_without_decode = r.sim - r.wait;  // decoded ahead on another thread: only the wait was lost
+    return true;
+}
 
 }  // namespace
 
@@ -137,55 +171,90 @@ int main(int argc, char** argv) {
                 model_stream, opencv_stream, model_stream / opencv_stream);
 
     // The whole SystemC platform (orbvp run, loosely timed) on the same frames, in its own
-    // process (SystemC elaborates once per process): its report gives the simulation time.
-    const std::string tmp = (std::filesystem::temp_directory_path() / "orbvp_bench").string();
-    std::filesystem::remove_all(tmp);
-    std::filesystem::create_directories(tmp);
-    std::ofstream(tmp + "/bench.yaml") << "frames:\n  folder: " << std::filesystem::absolute(dir).string() << "\n";
-    // Best of `runs` whole runs (the first pays for cold caches): simulated, simulated without
-    // decoding the PNG files (host I/O, which OpenCV's timing above leaves out too) and
-    // whole-process (start-up, scenario, decoding, elaboration, simulation, outputs) ms per
-    // frame; false when orbvp refuses.
-    struct PlatformMs {
-        double sim = 0, sim_without_decode = 0, wall = 0;
-    };
-    auto platform_ms = [&](const std::string& extra, int runs, PlatformMs& best) {
-        const std::string cmd =
-            std::string(ORBVP_BIN) + " run " + tmp + "/bench.yaml -o " + tmp + "/out" + extra + " > /dev/null 2>&1";
-        for (int r = 0; r < runs; ++r) {
-            const auto t0 = Clock::now();
-            if (std::system(cmd.c_str()) != 0) return false;
-            const double wall = std::chrono::duration<double, std::milli>(Clock::now() - t0).count() / double(frames.size());
-            const auto report = nlohmann::json::parse(std::ifstream(tmp + "/out/report.json"));
-            const double ms = report["summary"]["simulation_ms_per_frame"].get<double>();
-            // Frames are decoded ahead on another thread: the simulation lost only what it waited.
-            const double decode = report["summary"]["frame_decode_wait_ms_per_frame"].get<double>();
-            best.sim = r == 0 ? ms : std::min(best.sim, ms);
-            best.sim_without_decode = r == 0 ? ms - decode : std::min(best.sim_without_decode, ms - decode);
-            best.wall = r == 0 ? wall : std::min(best.wall, wall);
-        }
-        return true;
-    };
-    PlatformMs best;
-    if (!platform_ms("", 5, best)) {
-        std::fprintf(stderr, "orbvp_bench: orbvp run on %s failed\n", dir.c_str());
+    // process (SystemC elaborates once per process), and OpenCV's ORB as a whole process on the
+    // same files (orbvp_bench_opencv_process), both started without a shell. A scratch folder
+    // of its own (mkdtemp), so nothing of the user's is ever removed.
+    std::string tmp = (std::filesystem::temp_directory_path() / "orbvp_bench.XXXXXX").string();
+    if (!::mkdtemp(tmp.data())) {
+        std::perror("orbvp_bench: mkdtemp");
         return 1;
+    }
+    std::ofstream(tmp + "/bench.yaml") << "frames:\n  folder: " << std::filesystem::absolute(dir).string() << "\n";
+    {  // each file with the feature count OpenCV's ORB was given above
+        std::ofstream list(tmp + "/frames.txt");
+        for (std::size_t i = 0; i < frames.size(); ++i)
+            list << features[i] << " " << std::filesystem::absolute(frames[i].path).string() << "\n";
+    }
+    std::vector<PlatformRun> runs;
+    std::vector<WholeProcess> cv_runs;
+    double cv_decode = 0;  // ms per frame OpenCV's process spent in cv::imread
+    // Five of each, alternated so both meet the same machine; the first pays for cold caches.
+    for (int r = 0; r < 5; ++r) {
+        PlatformRun run;
+        if (!orbvp_run(tmp, {}, n, run)) {
+            std::fprintf(stderr, "orbvp_bench: orbvp run on %s failed (see %s/run.log)\n", dir.c_str(), tmp.c_str());
+            return 1;
+        }
+        runs.push_back(run);
+        WholeProcess cv;
+        if (!whole_process({OPENCV_PROCESS_BIN, tmp + "/frames.txt", tmp + "/cv_out"}, tmp + "/cv.log", n, cv)) {
+            std::fprintf(stderr, "orbvp_bench: %s failed (see %s/cv.log)\n", OPENCV_PROCESS_BIN, tmp.c_str());
+            return 1;
+        }
+        cv_runs.push_back(cv);
+        std::ifstream log(tmp + "/cv.log");
+        for (std::string word; log >> word;)
+            if (word == "decode_ms_per_frame") log >> cv_decode;
+    }
+    PlatformRun best = runs.front();
+    for (const PlatformRun& r : runs) {
+        best.sim = std::min(best.sim, r.sim);
+        best.sim_without_decode = std::min(best.sim_without_decode, r.sim_without_decode);
+        best.whole.wall = std::min(best.whole.wall, r.whole.wall);
     }
     std::printf("orbvp run (SystemC platform, LT, %zu frames, a stream): %.2f ms simulated per frame; "
                 "ratio to OpenCV ORB's stream %.2f\n", frames.size(), best.sim, best.sim / opencv_stream);
     std::printf("orbvp run, simulation without decoding the frame files: %.2f ms per frame; ratio to OpenCV ORB's "
                 "stream %.2f (target <= 2)\n", best.sim_without_decode, best.sim_without_decode / opencv_stream);
     std::printf("orbvp run, whole process: %.2f ms wall per frame; ratio to OpenCV ORB's stream %.2f (target <= 2, goal <= 1)\n",
-                best.wall, best.wall / opencv_stream);
+                best.whole.wall, best.whole.wall / opencv_stream);
+    // Like for like: both whole processes, medians of the five runs.
+    auto med = [&](auto field, const auto& v) {
+        std::vector<double> x;
+        for (const auto& r : v) x.push_back(field(r));
+        std::nth_element(x.begin(), x.begin() + std::ptrdiff_t(x.size() / 2), x.end());
+        return x[x.size() / 2];
+    };
+    const double wall = med([](const PlatformRun& r) { return r.whole.wall; }, runs);
+    const double cpu = med([](const PlatformRun& r) { return r.whole.cpu; }, runs);
+    const double decode = med([](const PlatformRun& r) { return r.decode; }, runs);
+    const double wait = med([](const PlatformRun& r) { return r.wait; }, runs);
+    const double cv_wall = med([](const WholeProcess& r) { return r.wall; }, cv_runs);
+    const double cv_cpu = med([](const WholeProcess& r) { return r.cpu; }, cv_runs);
+    std::printf("OpenCV ORB as a whole process (start-up, cv::imread, ORB, features CSV; one thread): %.2f ms wall, "
+                "%.2f ms CPU per frame; decoding (cv::imread) %.2f ms per frame, %.0f %% of its wall time\n",
+                cv_wall, cv_cpu, cv_decode, 100.0 * cv_decode / cv_wall);
+    std::printf("orbvp run as a whole process: %.2f ms wall, %.2f ms CPU per frame (with gnuplot); decoding %.2f ms per "
+                "frame on its own thread (%.0f %% of the wall time), of which the simulation waited %.2f ms\n",
+                wall, cpu, decode, 100.0 * decode / wall, wait);
+    std::printf("whole process vs OpenCV's whole process: ratio %.2f wall, %.2f CPU (median of 5; target <= 2, goal <= 1)\n",
+                wall / cv_wall, cpu / cv_cpu);
+    std::printf("whole process vs OpenCV ORB in-process (its stream above): ratio %.2f wall (median of 5)\n",
+                wall / opencv_stream);
     // The same platform with each Verilated block clocked cycle by cycle in place of its model.
     for (const char* key : {"orientation.impl", "fast.impl", "descriptor.impl"}) {
-        PlatformMs rtl;
-        if (platform_ms(std::string(" --set ") + key + "=rtl", 3, rtl))
+        PlatformRun rtl, fastest;
+        bool ok = true;
+        for (int r = 0; r < 3 && ok; ++r) {
+            ok = orbvp_run(tmp, {"--set", std::string(key) + "=rtl"}, n, rtl);
+            fastest.sim = r == 0 ? rtl.sim : std::min(fastest.sim, rtl.sim);
+        }
+        if (ok)
             std::printf("orbvp run with %s=rtl (its Verilated RTL): %.2f ms per frame, %.2fx the C++ model's platform\n",
-                        key, rtl.sim, rtl.sim / best.sim);
+                        key, fastest.sim, fastest.sim / best.sim);
         else
             std::printf("orbvp run with %s=rtl: refused (this build has no Verilator)\n", key);
     }
-    std::filesystem::remove_all(tmp);
+    std::filesystem::remove_all(tmp);  // the folder mkdtemp made for this run
     return 0;
 }

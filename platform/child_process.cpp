@@ -6,6 +6,7 @@
 #include <fcntl.h>
 #include <spawn.h>
 #include <stdexcept>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -54,11 +55,13 @@ int start_child(const std::vector<std::string>& argv, const std::string& stdout_
 ChildExit wait_child(int pid, const std::string& program) {
     ChildExit r;
     int status = 0;
-    while (::waitpid(pid_t(pid), &status, 0) < 0)
+    rusage usage{};
+    while (::wait4(pid_t(pid), &status, 0, &usage) < 0)
         if (errno != EINTR) {
             r.error = program + ": lost track of the process (" + std::strerror(errno) + ")";
             return r;
         }
+    r.cpu_s = double(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) + 1e-6 * double(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
     if (WIFEXITED(status)) {
         r.code = WEXITSTATUS(status);
         // posix_spawnp reports a missing program as exit 127 of the child
