@@ -30,7 +30,10 @@ option(ORBVP_RTL "Verilate the blocks' RTL into the platform (Debian package ver
 if(ORBVP_RTL AND NOT verilator_FOUND)
   message(FATAL_ERROR "ORBVP_RTL is ON but Verilator is not installed (Debian package verilator)")
 endif()
-find_program(YOSYS_EXECUTABLE yosys)
+option(ORBVP_SYNTH "Synthesize the blocks' RTL with Yosys (target synth, its tests) when yosys is installed" ON)
+if(ORBVP_SYNTH)
+  find_program(YOSYS_EXECUTABLE yosys)
+endif()
 include(modules/common/rtl/synth.cmake)
 include(modules/common/rtl/verilated_points.cmake)
 

@@ -29,6 +29,7 @@ add_library(orbvp_modules STATIC
   bus_interface/data_paths.cpp
   accelerator/orb_accelerator.cpp
   common/accelerator_block.cpp
+  common/rtl/synth_fit.cpp
   bus_interface/dma_engine.cpp
   resize/resize_module.cpp
   feature_detection/feature_detection_module.cpp
@@ -49,5 +50,6 @@ add_library(orbvp_modules STATIC
   control_unit/control_unit_cost.cpp
 )
 target_link_libraries(orbvp_modules PUBLIC orbvp_model orbvp_tlm orbvp_orientation_rtl orbvp_fast_rtl orbvp_descriptor_rtl)
-# The resource models read the blocks' Yosys tables (modules/<block>/rtl/synth_results.inc).
-target_include_directories(orbvp_modules PRIVATE ${PROJECT_BINARY_DIR})
+# The resource models read the blocks' Yosys tables (modules/<block>/rtl/synth_results.inc) and
+# fit them with Eigen (header-only: include path only).
+target_include_directories(orbvp_modules PRIVATE ${PROJECT_BINARY_DIR} ${EIGEN3_INCLUDE_DIRS})

@@ -130,7 +130,10 @@ nlohmann::json PowerModel::resources_json() const {
         const Resources r = model_.resources(c);
         total += r;
         nlohmann::json j = r.to_json();
-        for (const auto& p : c.logic) j["parts"][p.name] = model_.resources(p).to_json();
+        for (const auto& p : c.logic) {
+            j["parts"][p.name] = model_.resources(p).to_json();
+            if (!p.source.empty()) j["parts"][p.name]["source"] = p.source;
+        }
         for (const auto& m : c.memories) {
             const M20kMapping map = model_.m20k(m);
             j["memories"][m.name] = {{"width_bits", m.width_bits}, {"depth", m.depth},

@@ -21,6 +21,7 @@ struct LogicPart {
     double lut_functions = 0;  // random logic of up to six inputs (decoders, AND trees, FSMs): one ALUT each
     double register_bits = 0;
     std::vector<std::pair<int, int>> multipliers;  // a x b bit products in DSP blocks
+    std::string source;  // where ALUTs and registers given as lut_functions/register_bits come from (report)
 };
 
 // A logical RAM (width x depth bits) mapped onto M20K blocks in their best width/depth mode.

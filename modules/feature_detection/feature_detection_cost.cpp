@@ -24,6 +24,7 @@ HardwareCost feature_detection_cost(const AccelConfig& cfg) {
     LogicPart& fast = c.part("fast_unit");
     fast.lut_functions = units * kFastUnit[0].aluts;
     fast.register_bits = units * kFastUnit[0].registers;
+    fast.source = "Yosys: modules/feature_detection/rtl/synth_results.csv";
     // The unit's score line buffer: lines y-2 and y-1, a score each per column.
     c.memories.push_back({"nms_score_lines", 2 * level_bits, std::uint64_t(cfg.max_width)});
 

@@ -1,40 +1,44 @@
 #include "modules/orientation/orientation_cost.hpp"
 
+#include <vector>
+
+#include "modules/common/rtl/synth_fit.hpp"
+
 namespace orbvp {
+
+const SynthFit& orientation_synth_fit() {
+    // The unit's RTL (modules/orientation/rtl) as Yosys synthesized it, N = 4..21 at F = 14 and
+    // a grid over F (synth_results.csv). The form is quadratic in N and F because the unit is a
+    // pipeline of stages x widths: the square root has N + F + 1 stages of up to 2(N + F) bits,
+    // the dividers F + 1 stages of N + F + 2 bits.
+    static const std::vector<SynthResult> rows = {
+#include "modules/orientation/rtl/synth_results.inc"
+    };
+    static const SynthFit fit(rows, [](const std::array<int, 3>& p) {
+        const double n = p[0], f = p[1];
+        return std::vector<double>{1, n, f, n * n, n * f, f * f};
+    });
+    return fit;
+}
 
 HardwareCost orientation_cost(const AccelConfig& cfg) {
     HardwareCost c;
     c.block = "orientation";
-    constexpr int kMomentBits = 21;  // |m10|, |m01| <= 624750 for radius 15
     const int n = cfg.orb.orientation.word_length, f = cfg.orb.orientation.frac_bits;
-    LogicPart& norm = c.part("normalize");
-    norm.adder_bits = 2 * (kMomentBits + 1);                 // two's complement to magnitude
-    norm.lut_functions = 12;                                 // leading-zero count of |m10| | |m01|
-    norm.mux_bits = 2.0 * n;                                 // keep N bits: a 22-position shifter each
-    norm.mux_inputs = kMomentBits + 1;
-    norm.register_bits = 2 * (kMomentBits + 1) + 2 * (n + 1);
-    LogicPart& sq = c.part("squares");
-    sq.multipliers = {{n + 1, n + 1}, {n + 1, n + 1}};
-    sq.adder_bits = 2 * n + 2;
-    sq.register_bits = 2 * n + 3;
-    // Square root, one root bit per stage: stage i subtracts i + 2 bits and passes the rest of
-    // the radicand, the partial root and the remainder to the next.
-    const int root = n + 1 + f, radicand = 2 * n + 2 + 2 * f;
-    LogicPart& sqrt = c.part("sqrt");
-    for (int i = 1; i <= root; ++i) sqrt.adder_bits += i + 2;
-    sqrt.register_bits = double(root) * (radicand + 2);
-    // Two restoring dividers, one quotient bit per stage: a (root+1)-bit subtract and a
-    // root-bit restore mux; the remainder, the divisor and the quotient so far move on.
-    const int q = f + 1;
-    LogicPart& div = c.part("dividers");
-    div.adder_bits = 2.0 * q * (root + 1) + 2.0 * (q + 1);  // + rounding and the clamp to one
-    div.mux_bits = 2.0 * q * root;
-    div.mux_inputs = 2;
-    div.register_bits = 2.0 * q * (2 * root + 1 + q / 2.0);
-    c.events["features"] = {{{"normalize", 1}}, {}, {}};
+    const SynthResult unit = orientation_synth_fit().at({n, f, 0});
+    // The normalising shifters, the square root, the two dividers, the rounding and the delay
+    // lines beside them: ALM logic and flip-flops, as Yosys counts them.
+    LogicPart& logic = c.part("unit");
+    logic.lut_functions = unit.aluts;
+    logic.register_bits = unit.registers;
+    logic.source = "Yosys: modules/orientation/rtl/synth_results.csv, least-squares quadratic in N and F";
+    // The two (N+1)-bit squaring multipliers, the unit's DSP blocks (Yosys: one MISTRAL_MUL each).
+    c.part("squares").multipliers = {{n + 1, n + 1}, {n + 1, n + 1}};
+    // Pipelined: a feature passes every stage once; its square root and divisions are part of it.
+    c.events["features"] = {{{"unit", 1}}, {}, {}};
     c.events["multiplies"] = {{{"squares", 0.5}}, {}, {}};  // two per feature
-    c.events["divides"] = {{{"dividers", 0.5}}, {}, {}};
-    c.events["square_roots"] = {{{"sqrt", 1}}, {}, {}};
+    c.events["divides"] = {{}, {}, {}};
+    c.events["square_roots"] = {{}, {}, {}};
     return c;
 }
 

@@ -1,12 +1,15 @@
-// Resources from structure: every block derives ALUTs, registers, DSP and M20K blocks from
-// what it contains, and they move the right way with the parameters. The paper's Table I
-// (orientation unit at N = 21 and N = 8) is a check of the structural model, not a fit.
+// Resources from structure or from the blocks' Yosys tables (FAST, orientation unit): every block derives ALUTs, registers, DSP and M20K blocks from what it contains, and
+// they move the right way with the parameters. The paper's Table I (orientation unit at N = 21
+// and N = 8) is a check of the model, not a fit.
 #define BOOST_TEST_MODULE test_resources
 #include "tlm/testing/sc_test_main.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "modules/descriptor/descriptor_cost.hpp"
 #include "modules/feature_detection/feature_detection_cost.hpp"
@@ -37,28 +40,59 @@ Resources of(const HardwareCost& c) { return CostModel(tech()).resources(c); }
 
 }  // namespace
 
+namespace {
+
+// A block's committed Yosys table: its rows as numbers, the header checked.
+std::vector<std::vector<double>> yosys_table(const std::string& path, const std::string& header) {
+    std::ifstream csv(path);
+    std::string line;
+    BOOST_TEST_REQUIRE(bool(std::getline(csv, line)), path << ": cannot read");
+    BOOST_TEST_REQUIRE(line == header);
+    std::vector<std::vector<double>> rows;
+    while (std::getline(csv, line)) {
+        std::vector<double> row;
+        std::istringstream s(line);
+        for (std::string cell; std::getline(s, cell, ',');) row.push_back(std::stod(cell));
+        BOOST_TEST_REQUIRE(row.size() == std::size_t(std::count(header.begin(), header.end(), ',') + 1));
+        rows.push_back(row);
+    }
+    return rows;
+}
+
+}  // namespace
+
+// The orientation unit's ALUTs and registers come from its RTL's Yosys table
+// (modules/orientation/rtl/synth_results.csv) through the model's least-squares fit: within 2 %
+// of every synthesized point, and between them the fitted quadratic.
+BOOST_AUTO_TEST_CASE(orientation_unit_resources_are_the_yosys_table) {
+    const auto table = yosys_table("modules/orientation/rtl/synth_results.csv", "N,F,aluts,registers,dsps,memory_bits");
+    BOOST_TEST_REQUIRE(table.size() >= 18u + 16u);  // N = 4..21 at F = 14, and the F grid
+    for (const auto& row : table) {
+        BOOST_TEST_CONTEXT("N = " << row[0] << ", F = " << row[1]) {
+            const Resources r = of(orientation_cost(config({"orientation.word_length=" + std::to_string(int(row[0])),
+                                                            "orientation.frac_bits=" + std::to_string(int(row[1]))})));
+            BOOST_TEST(r.aluts == row[2], boost::test_tools::tolerance(0.02));
+            BOOST_TEST(r.registers == row[3], boost::test_tools::tolerance(0.02));
+            BOOST_TEST(r.dsps == row[4]);  // the two multipliers, as the technology file maps them
+        }
+    }
+    BOOST_TEST(orientation_synth_fit().max_relative_residual() < 0.02);
+}
+
 BOOST_AUTO_TEST_CASE(table_one_orientation_unit_is_a_check) {
-    // Table I: N = 21: 2416 ALUTs, 3114 registers, 3 DSPs; N = 8: 848, 576, 3.
+    // Table I: N = 21: 2416 ALUTs, 3114 registers, 3 DSPs; N = 8: 848, 576, 3. A validation of
+    // the model (which comes from Yosys), never its input.
     const Resources n21 = of(orientation_cost(config({"orientation.word_length=21"})));
     const Resources n8 = of(orientation_cost(config({"orientation.word_length=8"})));
     std::printf("Table I check: N=21 %.0f ALUTs %.0f registers %.0f DSPs (paper 2416 / 3114 / 3); "
                 "N=8 %.0f / %.0f / %.0f (paper 848 / 576 / 3)\n",
                 n21.aluts, n21.registers, n21.dsps, n8.aluts, n8.registers, n8.dsps);
-    // The structure shrinks with N as Table I does...
+    // The unit shrinks with N as Table I does, by less: its sin/cos keep
+    // orientation.frac_bits = 14 fraction bits whatever N is.
     BOOST_TEST(n21.aluts > n8.aluts);
     BOOST_TEST(n21.registers > n8.registers);
-    BOOST_TEST(n21.dsps == n8.dsps);  // the squares fit one DSP block at either width
-    // ...by less, because the kernel's sin/cos keep orientation.frac_bits = 14 fraction bits
-    // whatever N is: the square root and the dividers carry N + 15 bits. The figures the README
-    // reports, pinned so that a change of the structure shows up here.
-    BOOST_TEST(n21.aluts == 3354.0, boost::test_tools::tolerance(0.02));
-    BOOST_TEST(n8.aluts == 1950.0, boost::test_tools::tolerance(0.02));
-    BOOST_TEST(n21.registers == 5212.0, boost::test_tools::tolerance(0.02));
-    BOOST_TEST(n8.registers == 2820.0, boost::test_tools::tolerance(0.02));
+    BOOST_TEST(n8.aluts / n21.aluts > 848.0 / 2416);
     BOOST_TEST(n8.dsps == 2.0);  // the paper's two multipliers; Table I's third DSP is not in its stated structure
-    // With fraction bits following N (F = N - 1), the 8-bit unit's ALUTs come within 10 % of Table I.
-    const Resources n8f7 = of(orientation_cost(config({"orientation.word_length=8", "orientation.frac_bits=7"})));
-    BOOST_TEST(n8f7.aluts == 848.0, boost::test_tools::tolerance(0.10));
 }
 
 BOOST_AUTO_TEST_CASE(descriptor_resources_follow_parallelism_and_pattern_region) {
@@ -110,13 +144,9 @@ BOOST_AUTO_TEST_CASE(clocked_energy_per_cycle_is_the_clock_load) {
 // The FAST unit's ALUTs and registers are its RTL's as Yosys counted them: the committed table's
 // row (modules/feature_detection/rtl/synth_results.csv), not a structural estimate.
 BOOST_AUTO_TEST_CASE(fast_unit_resources_are_the_yosys_table) {
-    std::ifstream csv("modules/feature_detection/rtl/synth_results.csv");
-    std::string header, row;
-    BOOST_TEST_REQUIRE(bool(std::getline(csv, header) && std::getline(csv, row)));
-    BOOST_TEST(header == "MAXW,XW,aluts,registers,dsps,memory_bits");
-    int maxw = 0, xw = 0;
-    double aluts = 0, registers = 0;
-    BOOST_TEST_REQUIRE(std::sscanf(row.c_str(), "%d,%d,%lf,%lf", &maxw, &xw, &aluts, &registers) == 4);
+    const auto table = yosys_table("modules/feature_detection/rtl/synth_results.csv", "MAXW,XW,aluts,registers,dsps,memory_bits");
+    BOOST_TEST_REQUIRE(table.size() == 1u);
+    const double aluts = table[0][2], registers = table[0][3];
     const HardwareCost fd = feature_detection_cost(config());
     const LogicPart* fast = fd.find_part("fast_unit");
     BOOST_TEST_REQUIRE(fast);

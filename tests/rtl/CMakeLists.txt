@@ -25,13 +25,11 @@ endif()
 
 if(YOSYS_EXECUTABLE)
   # The orientation unit at the paper's two points of Table I, through the synth targets.
-  foreach(n 8 21)
-    add_test(NAME synth_orientation_n${n}
-             COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target synth_orientation_n${n})
-    set_tests_properties(synth_orientation_n${n} PROPERTIES FIXTURES_SETUP synth_orientation LABELS "rtl;slow")
+  foreach(point orientation_n8 orientation_n21)
+    add_test(NAME synth_${point} COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target synth_${point})
+    set_tests_properties(synth_${point} PROPERTIES FIXTURES_SETUP synth_points LABELS "rtl;slow")
   endforeach()
   orbvp_add_test(test_rtl_synth SOURCES test_rtl_synth.cpp LIBS nlohmann_json::nlohmann_json LABELS slow)
   target_compile_definitions(test_rtl_synth PRIVATE ORBVP_SYNTH_DIR="${ORBVP_SYNTH_DIR}")
-  set_tests_properties(test_rtl_synth PROPERTIES FIXTURES_REQUIRED synth_orientation)
+  set_tests_properties(test_rtl_synth PROPERTIES FIXTURES_REQUIRED synth_points)
 endif()
-

@@ -1,7 +1,7 @@
-// The committed Yosys table of the orientation unit (modules/orientation/rtl/synth_results.csv)
-// against a fresh synthesis of N = 8 and N = 21 (the synth_orientation_* fixtures run the synth
-// targets into build/synth), and the table's own structure: one row per word length 4..21, the
-// two multipliers as the only DSP blocks, registers growing with N as a pipeline's do.
+// The committed Yosys tables against a fresh synthesis (the synth_* fixtures run the synth
+// targets into build/synth): the orientation unit at N = 8 and N = 21. And the table's own
+// structure: every word length 4..21, the two multipliers as the orientation unit's only DSP
+// blocks, registers growing with N as a pipeline's do.
 #define BOOST_TEST_MODULE rtl_synth
 #include <boost/test/unit_test.hpp>
 #include <fstream>
@@ -13,67 +13,81 @@
 
 namespace {
 
-struct Row {
-    long n = 0, f = 0, aluts = 0, registers = 0, dsps = 0, memory_bits = 0;
+// A committed table's rows by their parameter columns (the first `params` columns).
+struct Table {
+    std::vector<std::string> columns;
+    std::map<std::vector<long>, std::map<std::string, long>> rows;
 };
 
-std::map<long, Row> committed_table() {
-    const std::string path = "modules/orientation/rtl/synth_results.csv";
+Table committed_table(const std::string& path, std::size_t params) {
     std::ifstream in(path);
     BOOST_TEST_REQUIRE(bool(in), path << ": cannot read");
-    std::string line;
+    Table t;
+    std::string line, cell;
     std::getline(in, line);
-    BOOST_TEST_REQUIRE(line == "N,F,aluts,registers,dsps,memory_bits");
-    std::map<long, Row> rows;
+    for (std::istringstream s(line); std::getline(s, cell, ',');) t.columns.push_back(cell);
+    BOOST_TEST_REQUIRE(t.columns.size() == params + 4);
     while (std::getline(in, line)) {
+        std::vector<long> key;
+        std::map<std::string, long> row;
         std::istringstream s(line);
-        Row r;
-        char c = 0;
-        s >> r.n >> c >> r.f >> c >> r.aluts >> c >> r.registers >> c >> r.dsps >> c >> r.memory_bits;
-        BOOST_TEST_REQUIRE(!s.fail(), path << ": bad row '" << line << "'");
-        rows[r.n] = r;
+        for (std::size_t i = 0; i < t.columns.size(); ++i) {
+            BOOST_TEST_REQUIRE(bool(std::getline(s, cell, ',')), path << ": short row '" << line << "'");
+            row[t.columns[i]] = std::stol(cell);
+            if (i < params) key.push_back(row[t.columns[i]]);
+        }
+        t.rows[key] = row;
     }
-    return rows;
+    return t;
 }
 
-nlohmann::json fresh(long n) {
-    const std::string path = std::string(ORBVP_SYNTH_DIR) + "/orientation_n" + std::to_string(n) + ".json";
+Table orientation_table() { return committed_table("modules/orientation/rtl/synth_results.csv", 2); }
+
+nlohmann::json fresh(const std::string& name) {
+    const std::string path = std::string(ORBVP_SYNTH_DIR) + "/" + name + ".json";
     std::ifstream in(path);
-    BOOST_TEST_REQUIRE(bool(in), path << ": missing (the synth_orientation_n" << n << " test builds it)");
+    BOOST_TEST_REQUIRE(bool(in), path << ": missing (the synth_" << name << " test builds it)");
     return nlohmann::json::parse(in);
+}
+
+void check_equal(const nlohmann::json& j, const std::map<std::string, long>& row) {
+    for (const char* r : {"aluts", "registers", "dsps", "memory_bits"}) BOOST_TEST(j[r].get<long>() == row.at(r), r);
 }
 
 }  // namespace
 
-BOOST_AUTO_TEST_CASE(committed_table_equals_a_fresh_synthesis) {
-    const auto table = committed_table();
+BOOST_AUTO_TEST_CASE(committed_tables_equal_a_fresh_synthesis) {
+    const Table orientation = orientation_table();
     for (long n : {8L, 21L}) {
-        BOOST_TEST_CONTEXT("N = " << n << " (regenerate: cmake --build build --target synth_table)") {
-            const nlohmann::json j = fresh(n);
-            const Row& r = table.at(n);
+        BOOST_TEST_CONTEXT("orientation N = " << n << " (regenerate: cmake --build build --target synth_table)") {
+            const nlohmann::json j = fresh("orientation_n" + std::to_string(n));
             BOOST_TEST(j["parameters"]["N"].get<long>() == n);
-            BOOST_TEST(j["aluts"].get<long>() == r.aluts);
-            BOOST_TEST(j["registers"].get<long>() == r.registers);
-            BOOST_TEST(j["dsps"].get<long>() == r.dsps);
-            BOOST_TEST(j["memory_bits"].get<long>() == r.memory_bits);
+            check_equal(j, orientation.rows.at({n, 14}));
         }
     }
 }
 
-BOOST_AUTO_TEST_CASE(table_covers_every_word_length_with_the_expected_structure) {
-    const auto table = committed_table();
-    BOOST_TEST_REQUIRE(table.size() == 18u);
-    long prev_registers = 0;
-    for (long n = 4; n <= 21; ++n) {
-        BOOST_TEST_CONTEXT("N = " << n) {
-            BOOST_TEST_REQUIRE(table.count(n) == 1u);
-            const Row& r = table.at(n);
-            BOOST_TEST(r.f == 14);
-            BOOST_TEST(r.dsps == 2);  // the two multipliers; sqrt and dividers are ALM logic
-            BOOST_TEST(r.memory_bits == 0);
-            BOOST_TEST(r.registers > prev_registers);
-            prev_registers = r.registers;
+BOOST_AUTO_TEST_CASE(orientation_table_covers_every_word_length_with_the_expected_structure) {
+    const Table table = orientation_table();
+    BOOST_TEST((table.columns == std::vector<std::string>{"N", "F", "aluts", "registers", "dsps", "memory_bits"}));
+    for (long f : {6L, 10L, 14L, 17L, 20L}) {
+        long prev_registers = 0, prev_aluts = 0, points = 0;
+        for (long n = 4; n <= 21; ++n) {
+            if (!table.rows.count({n, f})) continue;
+            ++points;
+            BOOST_TEST_CONTEXT("N = " << n << ", F = " << f) {
+                const auto& r = table.rows.at({n, f});
+                BOOST_TEST(r.at("dsps") == 2);  // the two multipliers; sqrt and dividers are ALM logic
+                BOOST_TEST(r.at("memory_bits") == 0);
+                BOOST_TEST(r.at("registers") > prev_registers);
+                BOOST_TEST(r.at("aluts") > prev_aluts);
+                prev_registers = r.at("registers");
+                prev_aluts = r.at("aluts");
+            }
         }
+        BOOST_TEST(points == (f == 14 ? 18 : 4), "F = " << f);
     }
-    BOOST_TEST(table.at(21).aluts > table.at(8).aluts);
+    // More fraction bits, a wider unit at every N.
+    for (long n : {4L, 8L, 14L, 21L})
+        BOOST_TEST(table.rows.at({n, 20}).at("aluts") > table.rows.at({n, 6}).at("aluts"), "N = " << n);
 }

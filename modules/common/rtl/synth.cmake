@@ -12,9 +12,10 @@ if(YOSYS_EXECUTABLE)
   add_custom_target(synth_table)
 endif()
 
-# orbvp_synth_point(BLOCK b POINT p TOP module PARAMS N=8 F=14 SOURCES a.v b.v): target synth_<b>_<p>.
+# orbvp_synth_point(BLOCK b POINT p TOP module PARAMS N=8 F=14 SOURCES a.v b.v [OPTIONS -noflatten]):
+# target synth_<b>_<p>; OPTIONS go to synth_intel_alm.
 function(orbvp_synth_point)
-  cmake_parse_arguments(S "" "BLOCK;POINT;TOP" "PARAMS;SOURCES" ${ARGN})
+  cmake_parse_arguments(S "" "BLOCK;POINT;TOP" "PARAMS;SOURCES;OPTIONS" ${ARGN})
   if(NOT YOSYS_EXECUTABLE)
     return()
   endif()
@@ -22,9 +23,10 @@ function(orbvp_synth_point)
   # Lists travel as comma-separated text: a ';' would split the command's arguments.
   string(REPLACE ";" "," params "${S_PARAMS}")
   string(REPLACE ";" "," sources "${S_SOURCES}")
+  string(REPLACE ";" "," options "${S_OPTIONS}")
   add_custom_command(OUTPUT ${out}
     COMMAND ${CMAKE_COMMAND} -DYOSYS=${YOSYS_EXECUTABLE} -DBLOCK=${S_BLOCK} -DPOINT=${S_POINT} -DTOP=${S_TOP}
-            -DPARAMS=${params} -DSOURCES=${sources} -DOUT=${out} -P ${ORBVP_SYNTH_POINT_SCRIPT}
+            -DPARAMS=${params} -DSOURCES=${sources} -DOPTIONS=${options} -DOUT=${out} -P ${ORBVP_SYNTH_POINT_SCRIPT}
     DEPENDS ${S_SOURCES} ${ORBVP_SYNTH_POINT_SCRIPT}
     COMMENT "Yosys synth_intel_alm: ${S_BLOCK} ${S_POINT}" VERBATIM)
   add_custom_target(synth_${S_BLOCK}_${S_POINT} DEPENDS ${out})

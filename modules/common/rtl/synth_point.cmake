@@ -3,7 +3,10 @@
 # and writes the resources as JSON: {block, point, top, parameters, aluts, registers, dsps,
 # memory_bits, cells}. Run by the `synth` targets:
 #   cmake -DYOSYS=yosys -DBLOCK=orientation -DPOINT=n8 -DTOP=orientation_unit
-#         -DPARAMS=N=8,F=14 -DSOURCES=a.v,b.v -DOUT=build/synth/orientation_n8.json -P synth_point.cmake
+#         -DPARAMS=N=8,F=14 -DSOURCES=a.v,b.v [-DOPTIONS=-noflatten,-nodsp] -DOUT=build/synth/orientation_n8.json
+#         -P synth_point.cmake
+# With -noflatten every module is synthesized once and `stat -top` sums the hierarchy: a block
+# of T identical lanes costs one lane's synthesis, not T.
 # Counting: aluts = every MISTRAL_ALUT* cell (LUT and arithmetic mode, one per ALUT) plus the
 # MISTRAL_NOT inverters (a LUT each, which Quartus would mostly absorb); registers = MISTRAL_FF;
 # dsps = MISTRAL_MUL* (one DSP block each); memory_bits = block capacity of the RAM cells used
@@ -15,6 +18,7 @@ foreach(v YOSYS BLOCK POINT TOP SOURCES OUT)
 endforeach()
 string(REPLACE "," ";" PARAMS "${PARAMS}")
 string(REPLACE "," ";" SOURCES "${SOURCES}")
+string(REPLACE "," " " OPTIONS "${OPTIONS}")
 
 set(chparam "")
 foreach(p ${PARAMS})
@@ -32,8 +36,10 @@ set(script "read_verilog ${files}; ")
 if(chparam)
   string(APPEND script "chparam${chparam} ${TOP}; ")
 endif()
-string(APPEND script "synth_intel_alm -family cyclonev -top ${TOP} -noiopad -noclkbuf; tee -q -o ${stat} stat -json")
-execute_process(COMMAND "${YOSYS}" -q -l "${log}" -p "${script}" RESULT_VARIABLE rc)
+string(APPEND script "synth_intel_alm -family cyclonev -top ${TOP} -noiopad -noclkbuf ${OPTIONS}; ")
+string(APPEND script "tee -q -o ${stat} stat -json -top ${TOP}")
+# An hour is ten times the longest point's CPU time: beyond it Yosys is stuck, not slow.
+execute_process(COMMAND "${YOSYS}" -q -l "${log}" -p "${script}" RESULT_VARIABLE rc TIMEOUT 3600)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "${BLOCK} ${POINT}: yosys failed (exit ${rc}); see ${log}")
 endif()
@@ -80,7 +86,8 @@ string(JSON out SET "${out}" registers ${registers})
 string(JSON out SET "${out}" dsps ${dsps})
 string(JSON out SET "${out}" memory_bits ${memory_bits})
 string(JSON out SET "${out}" cells "${cells}")
-string(JSON out SET "${out}" tool "\"Yosys 0.23 synth_intel_alm -family cyclonev\"")
+string(STRIP "synth_intel_alm -family cyclonev -noiopad -noclkbuf ${OPTIONS}" command)
+string(JSON out SET "${out}" tool "\"Yosys 0.23 ${command}\"")
 file(WRITE "${OUT}.tmp" "${out}\n")
 file(RENAME "${OUT}.tmp" "${OUT}")
 message(STATUS "${BLOCK} ${POINT}: ${aluts} ALUTs, ${registers} registers, ${dsps} DSPs, ${memory_bits} memory bits")

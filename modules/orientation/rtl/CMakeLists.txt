@@ -28,9 +28,18 @@ endif()
 orbvp_rtl_registry(INC orientation_rtl_models.inc MACRO ORBVP_ORIENTATION_RTL_MODELS ENTRIES ${entries}
                    HEADERS ${headers})
 
-# Synthesis at every word length the platform accepts (orientation.word_length 4..21).
+# Synthesis at every word length the platform accepts (orientation.word_length 4..21) at the
+# default F = 14, and a grid over orientation.frac_bits (6..20) so that the resource model's fit
+# (orientation_cost.cpp) sees both widths move.
 foreach(n RANGE 4 21)
   orbvp_synth_point(BLOCK orientation POINT n${n} TOP orientation_unit
                     PARAMS N=${n} F=${ORBVP_RTL_ORIENTATION_FRAC_BITS} SOURCES ${ORBVP_ORIENTATION_RTL})
 endforeach()
+foreach(f 6 10 17 20)
+  foreach(n 4 8 14 21)
+    orbvp_synth_point(BLOCK orientation POINT n${n}_f${f} TOP orientation_unit
+                      PARAMS N=${n} F=${f} SOURCES ${ORBVP_ORIENTATION_RTL})
+  endforeach()
+endforeach()
 orbvp_synth_table(BLOCK orientation COLUMNS N F TABLE ${CMAKE_CURRENT_SOURCE_DIR}/synth_results.csv)
+orbvp_synth_results_inc(TABLE ${CMAKE_CURRENT_SOURCE_DIR}/synth_results.csv)
