@@ -10,7 +10,7 @@ namespace orbvp {
 namespace {
 
 constexpr const char* kPid = "1";  // one process: the SoC
-enum Track { kCpu = 1, kAccelerator = 2, kInterrupts = 3, kBlocks = 10, kBus = 30 };
+enum Track { kCpu = 1, kAccelerator = 2, kInterrupts = 3, kBlocks = 10, kLineBuffers = 25, kBus = 30 };
 
 // JSON text of one value of an event's args.
 struct Value {
@@ -163,10 +163,11 @@ std::string nested_name(const BlockRecord& r, int runs) {
 bool is_line(BlockOp op) { return op == BlockOp::DetectRow || op == BlockOp::ShiftRow; }
 bool is_feature(BlockOp op) { return op == BlockOp::Describe || op == BlockOp::Orient; }
 
-// One block's track: per Control Unit command the span the block worked in it, and inside it
-// line batches, holds, bursts and stores.
-void block_track(Events& ev, int tid, const TraceRecorder::Block& b, const std::vector<TraceSpan>& commands,
-                 const std::vector<CommandName>& names, std::vector<std::pair<double, int>>& fill) {
+// Sorts a block's records by start and calls f(records, i, j, c) for the records [i, j) of the
+// c-th Control Unit command (those that start before the next command does).
+template <class F>
+void per_command(const TraceRecorder::Block& b, const std::vector<TraceSpan>& commands,
+                                     const std::vector<CommandName>& names, F f) {
     std::vector<BlockRecord> recs = b.records;
     std::stable_sort(recs.begin(), recs.end(), [](const BlockRecord& x, const BlockRecord& y) { return x.span.start < y.span.start; });
     std::size_t i = 0;
@@ -175,6 +176,16 @@ void block_track(Events& ev, int tid, const TraceRecorder::Block& b, const std::
         std::size_t j = i;
         while (j < recs.size() && (last || recs[j].span.start < commands[c + 1].start)) ++j;
         if (j == i) continue;
+        f(recs, i, j, c);
+        i = j;
+    }
+}
+
+// One block's track: per Control Unit command the span the block worked in it, and inside it
+// line batches, holds, bursts and stores.
+void block_track(Events& ev, int tid, const TraceRecorder::Block& b, const std::vector<TraceSpan>& commands,
+                 const std::vector<CommandName>& names, std::vector<std::pair<double, int>>& fill) {
+    per_command(b, commands, names, [&](const std::vector<BlockRecord>& recs, std::size_t i, std::size_t j, std::size_t c) {
         TraceSpan whole{recs[i].span.start, recs[i].span.end};
         std::uint64_t cycles = 0;
         for (std::size_t k = i; k < j; ++k) {
@@ -230,8 +241,60 @@ void block_track(Events& ev, int tid, const TraceRecorder::Block& b, const std::
             }
             ++k;
         }
-        i = j;
-    }
+    });
+}
+
+// A line buffer's track: per command the span of its shifts and holds; inside it its shifts in
+// batches of kLinesPerBatch lines of a level (from the first shift to the last: a shift takes
+// no time of its own) and, inside each batch, its holds (HOLD set while the descriptor works on
+// the row at LB3's centre) as one slice from the first one's start to the last one's end with
+// their count and held time (each hold is on the descriptor's track). A hold lies between two
+// shifts; those after a level's last shift are the batch's too. Beyond the first
+// kDetailedFrames frames only the command's slice, with its shifts, holds and held time.
+void line_buffer_track(Events& ev, int tid, const TraceRecorder::Block& b, const std::vector<TraceSpan>& commands,
+                       const std::vector<CommandName>& names) {
+    per_command(b, commands, names, [&](const std::vector<BlockRecord>& recs, std::size_t i, std::size_t j, std::size_t c) {
+        TraceSpan whole = recs[i].span;
+        int shifts = 0, holds = 0;
+        std::uint64_t held_ticks = 0;
+        for (std::size_t k = i; k < j; ++k) {
+            whole.start = std::min(whole.start, recs[k].span.start);
+            whole.end = std::max(whole.end, recs[k].span.end);
+            ++(recs[k].hold ? holds : shifts);
+            if (recs[k].hold) held_ticks += recs[k].span.end - recs[k].span.start;
+        }
+        ev.slice(names[c].name, tid, whole, {{"shifts", shifts}, {"holds", holds}, {"held_us", ev.us(held_ticks)}});
+        if (names[c].frame >= std::size_t(kDetailedFrames)) return;  // the batches repeat detection's and the Gaussian's
+        for (std::size_t k = i; k < j;) {
+            std::size_t e = k + 1;
+            while (e < j && (recs[e].hold || (recs[e].level == recs[k].level && recs[e].row / kLinesPerBatch == recs[k].row / kLinesPerBatch))) ++e;
+            TraceSpan lines_span{~std::uint64_t(0), 0}, held_span = lines_span;
+            int lines = 0, held = 0, first_row = 0, last_row = 0;
+            std::uint64_t held_ticks = 0;
+            for (std::size_t m = k; m < e; ++m) {
+                const BlockRecord& r = recs[m];
+                TraceSpan& s = r.hold ? held_span : lines_span;
+                s.start = std::min(s.start, r.span.start);
+                s.end = std::max(s.end, r.span.end);
+                if (r.hold) {
+                    ++held;
+                    held_ticks += r.span.end - r.span.start;
+                } else {
+                    if (!lines++) first_row = r.row;
+                    last_row = r.row;
+                }
+            }
+            if (lines) {
+                lines_span.end = std::max(lines_span.end, held_span.end);  // the holds nest inside
+                ev.slice("lines " + std::to_string(first_row) + "-" + std::to_string(last_row), tid, lines_span,
+                         {{"level", recs[k].level}, {"lines", lines}, {"holds", held}});
+            }
+            if (held)
+                ev.slice(std::to_string(held) + (held > 1 ? " holds" : " hold"), tid, held_span,
+                         {{"level", recs[k].level}, {"holds", held}, {"held_us", ev.us(held_ticks)}});
+            k = e;
+        }
+    });
 }
 
 void bus_tracks(Events& ev, const TraceRecorder& rec) {
@@ -275,6 +338,10 @@ std::string chrome_trace(const ChromeTraceInput& in) {
     for (std::size_t b = 0; b < rec.blocks().size(); ++b) {
         ev.track(kBlocks + int(b), rec.blocks()[b].name);
         block_track(ev, kBlocks + int(b), rec.blocks()[b], rec.commands(), names, fill);
+    }
+    for (std::size_t b = 0; b < rec.line_buffers().size(); ++b) {
+        ev.track(kLineBuffers + int(b), rec.line_buffers()[b].name);
+        line_buffer_track(ev, kLineBuffers + int(b), rec.line_buffers()[b], rec.commands(), names);
     }
     bus_tracks(ev, rec);
     power_counter(ev, in.power);

@@ -8,6 +8,8 @@
 //    command the span the block worked in it, and inside it line batches (kLinesPerBatch lines
 //    of a level each), descriptor holds and orientation bursts (features worked through back to
 //    back), Output Buffer stores (see the size rule below);
+//  - one track per line buffer (lb1, lb2, lb3): per EXTRACT its shifts in line batches and the
+//    holds among them (the first kDetailedFrames frames; later the EXTRACT's slice alone);
 //  - one track per bus initiator (cpu0, camera, orb.dma, traffic): its transactions, those in
 //    flight back to back merged into one slice (cpu0's DMI reads bypass the bus);
 //  - interrupts (camera frame due, accelerator completion);

@@ -18,6 +18,32 @@ TraceRecorder::TraceRecorder(Soc& soc)
             record(mine, c, a.value(), e.value());
         });
     }
+    line_buffers_.reserve(3);
+    for (LineBufferModule* lb : {&soc.orb.lb1, &soc.orb.lb2, soc.orb.lb3.get()}) {
+        if (!lb) continue;
+        line_buffers_.push_back({lb->basename(), {}});
+        Block& mine = line_buffers_.back();
+        lb->on_shift([this, &mine](int line, const sc_core::sc_time& t) {
+            BlockRecord r;
+            r.span = {t.value(), t.value()};
+            r.op = BlockOp::ShiftRow;
+            r.level = level_;
+            r.row = line;
+            mine.records.push_back(r);
+        });
+        lb->on_hold_change([this, &mine](bool held, const sc_core::sc_time& t) {
+            if (held) {
+                BlockRecord r;
+                r.span = {t.value(), t.value()};
+                r.level = level_;
+                r.row = mine.records.empty() ? -1 : mine.records.back().row;  // the last line shifted in
+                r.hold = true;
+                mine.records.push_back(r);
+            } else if (!mine.records.empty() && mine.records.back().hold) {  // HOLD refuses shifts meanwhile
+                mine.records.back().span.end = std::max<std::uint64_t>(mine.records.back().span.start, t.value());
+            }
+        });
+    }
     soc.bus.on_transaction([this](unsigned ini, bool read, unsigned bytes, const sc_core::sc_time& a,
                                   const sc_core::sc_time& e) { transaction(ini, read, bytes, a.value(), e.value()); });
     soc.orb.irq.on_change([this](bool l) { orb_irq_.push_back({sc_core::sc_time_stamp().value(), l}); });
@@ -25,7 +51,7 @@ TraceRecorder::TraceRecorder(Soc& soc)
 }
 
 void TraceRecorder::record(Block& b, const BlockCommand& c, std::uint64_t start, std::uint64_t end) {
-    if (c.op == BlockOp::BeginLevel) b.level = c.level;
+    if (c.op == BlockOp::BeginLevel) b.level = level_ = c.level;
     if (c.op == BlockOp::BeginLevel || c.op == BlockOp::EndLevel) return;  // bookkeeping, no work
     const int level = c.op == BlockOp::ResizeLevel ? c.level : b.level;
     const bool feature = c.op == BlockOp::Describe || c.op == BlockOp::Orient;

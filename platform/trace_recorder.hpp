@@ -3,7 +3,7 @@
 // block processed (detection, the Gaussian stage), the features a block worked through back to
 // back as one run (a descriptor hold, an orientation burst), every other block command, the bus
 // transactions of each initiator (those in flight back to back as one run), the Control Unit's
-// command spans and the interrupt lines' edges. Times are the kernel's ticks
+// command spans and the interrupt lines' edges, and each line buffer's shifts and holds. Times are the kernel's ticks
 // (sc_time::value()), so the waveform is exact. Without a recorder the observers stay unset.
 #pragma once
 #include <cstdint>
@@ -30,6 +30,7 @@ struct BlockRecord {
     int count = 0;           // StoreFeatures: records; LoadFrame: 0
     int fill_first = 0, fill_last = 0;  // Describe: Output Buffer records before the first, after the last
     std::uint64_t cycles = 0;  // busy cycles of the block, summed over the run
+    bool hold = false;         // a line buffer's hold (HOLD set over the span); its shifts are ShiftRow instants
 };
 
 struct BusRun {
@@ -58,6 +59,9 @@ public:
     void command(std::uint64_t start, std::uint64_t end) { commands_.push_back({start, end}); }
 
     const std::vector<Block>& blocks() const { return blocks_; }
+    // LB1, LB2 and LB3 (when the configuration has it): each shift a ShiftRow record of no
+    // length at its time (row: the level line), each hold a record with `hold` set.
+    const std::vector<Block>& line_buffers() const { return line_buffers_; }
     const std::vector<TraceSpan>& commands() const { return commands_; }
     // Per interconnect initiator port; names from Soc::initiator_names().
     const std::vector<std::vector<BusRun>>& bus() const { return bus_; }
@@ -71,7 +75,8 @@ private:
     void record(Block& b, const BlockCommand& c, std::uint64_t start, std::uint64_t end);
     void transaction(unsigned initiator, bool read, unsigned bytes, std::uint64_t start, std::uint64_t end);
 
-    std::vector<Block> blocks_;
+    std::vector<Block> blocks_, line_buffers_;
+    int level_ = 0;  // of the last BeginLevel any block finished: the line buffers' level
     std::vector<TraceSpan> commands_;
     std::vector<std::vector<BusRun>> bus_;
     std::vector<std::string> initiators_;

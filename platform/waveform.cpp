@@ -78,6 +78,14 @@ std::string waveform_vcd(const TraceRecorder& rec, std::uint64_t end_tick) {
         for (const BlockRecord& r : b.records)
             if (r.op == BlockOp::DetectRow || r.op == BlockOp::ShiftRow) ch.push_back({r.span.start, s, std::uint32_t(r.row)});
     }
+    // The held line buffers' HOLD (their shifted lines are detection's and the Gaussian's line
+    // counters already).
+    for (const TraceRecorder::Block& b : rec.line_buffers()) {
+        std::vector<TraceSpan> holds;
+        for (const BlockRecord& r : b.records)
+            if (r.hold) holds.push_back(r.span);
+        if (!holds.empty()) busy(ch, add(b.name + "_hold", 1), std::move(holds));
+    }
     for (std::size_t p = 0; p < rec.bus().size(); ++p) {
         std::vector<TraceSpan> spans;
         for (const BusRun& r : rec.bus()[p]) spans.push_back(r.span);

@@ -52,7 +52,7 @@ void FeatureDetectionModule::detect_row(BlockCommand& c) {
                                cfg_.ram1_offset(level_) + std::uint64_t(c.row) * width_, line_.data(),
                                unsigned(width_), c);
     const std::uint8_t* window = nullptr;
-    if (!lb1.shift_in(c.row, line_.data(), width_) || !(window = lb1.window())) {
+    if (!lb1.shift_in(c.row, line_.data(), width_, local_from(period_ * double(mem1))) || !(window = lb1.window())) {
         c.error = true;
         return;
     }

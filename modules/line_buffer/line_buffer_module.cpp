@@ -40,6 +40,7 @@ LineBufferModule::LineBufferModule(sc_core::sc_module_name name, int rows, int m
 
 void LineBufferModule::on_hold(std::uint32_t old_value, std::uint32_t value) {
     if ((old_value & 1u) == (value & 1u)) return;
+    if (hold_observer_) hold_observer_(value & 1u, access_time_);
     if (value & 1u) {
         held_since_ = access_time_;
         activity_.add(ev_holds_);
@@ -56,6 +57,7 @@ void LineBufferModule::b_transport(int, tlm::tlm_generic_payload& gp, sc_core::s
     // The data path streams a line in as it arrives and the window is wired to the register
     // bank: neither adds cycles to what the writer and the reader already count.
     if (gp.get_byte_enable_ptr()) return gp.set_response_status(tlm::TLM_BYTE_ENABLE_ERROR_RESPONSE);
+    access_time_ = sc_core::sc_time_stamp() + delay;
     const std::uint64_t a = gp.get_address();
     if (a >= map::kShift && a < map::kShift + map::kRegionSize) return shift(gp, a - map::kShift);
     if (a >= map::kWindow && a < map::kWindow + map::kRegionSize) return read_window(gp, a - map::kWindow);
@@ -64,7 +66,6 @@ void LineBufferModule::b_transport(int, tlm::tlm_generic_payload& gp, sc_core::s
         std::memcpy(&w, gp.get_data_ptr(), 4);
         if (w < 1 || int(w) > store_.max_width()) return gp.set_response_status(tlm::TLM_COMMAND_ERROR_RESPONSE);
     }
-    access_time_ = sc_core::sc_time_stamp() + delay;
     bank_.transport(gp, delay);
 }
 
@@ -77,6 +78,7 @@ void LineBufferModule::shift(tlm::tlm_generic_payload& gp, std::uint64_t line) {
     bank_.write(map::VALID_LINES, std::uint32_t(store_.filled()));
     activity_.add(ev_shifts_);
     activity_.add(ev_bytes_, std::uint64_t(store_.width()));
+    if (shift_observer_) shift_observer_(int(line), access_time_);
     invalidate_window();  // the window moved by a line
     gp.set_response_status(tlm::TLM_OK_RESPONSE);
 }

@@ -6,6 +6,7 @@
 // (rows x max width) is its cost (line_buffer_cost.*). See line_buffer_map.hpp for the map.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <systemc>
 #include <tlm>
 #include <tlm_utils/multi_passthrough_target_socket.h>
@@ -29,6 +30,10 @@ public:
     const ActivityCounters& activity() const { return activity_; }
     const RegisterBank& bank() const { return bank_; }
     const LineBuffer& contents() const { return store_; }  // for inspection (tests); blocks use the socket
+    // Called at each shift with the level line and its absolute time, and at each HOLD change
+    // with the new state and its time (a trace recorder); unset, each costs a test.
+    void on_shift(std::function<void(int, const sc_core::sc_time&)> f) { shift_observer_ = std::move(f); }
+    void on_hold_change(std::function<void(bool, const sc_core::sc_time&)> f) { hold_observer_ = std::move(f); }
 
 private:
     void b_transport(int id, tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
@@ -44,6 +49,8 @@ private:
     sc_core::sc_time period_, access_time_, held_since_;
     ActivityCounters activity_;
     std::size_t ev_shifts_, ev_bytes_, ev_window_reads_, ev_holds_, ev_hold_cycles_;
+    std::function<void(int, const sc_core::sc_time&)> shift_observer_;
+    std::function<void(bool, const sc_core::sc_time&)> hold_observer_;
 };
 
 }  // namespace orbvp

@@ -191,6 +191,67 @@ BOOST_AUTO_TEST_CASE(block_tracks_nest_line_batches_and_holds_in_their_commands)
     BOOST_TEST(peak <= report["parameters"]["output.buffer_records"].get<int>());
 }
 
+// LB1, LB2 and LB3 have tracks of their own: every line they shift in, in 16-line batches
+// inside the EXTRACT that shifted it (which lies where report.json's command says), and on LB2
+// and LB3 the descriptor's holds, whose held time is the Gaussian stage's hold stalls.
+BOOST_AUTO_TEST_CASE(line_buffer_tracks_shift_every_line_and_hold_with_the_descriptor) {
+    const fs::path out = run_default("line_buffers");
+    const auto trace = nlohmann::json::parse(slurp(out / "trace.json"));
+    const auto report = nlohmann::json::parse(slurp(out / "report.json"));
+    const auto tracks = slices_by_track(trace.at("traceEvents"));
+    const auto& frames = report["frames"];
+    const double period_us = std::round(1e12 / report["parameters"]["clock.hz"].get<double>()) * 1e-6;
+    std::vector<double> frame_start;
+    for (const Slice& s : tracks.at("orb accelerator"))
+        if (starts_with(s.name, "frame ")) frame_start.push_back(s.ts);
+    BOOST_REQUIRE(frame_start.size() == frames.size());
+    std::size_t descriptor_holds = 0;
+    for (const Slice& s : tracks.at("descriptor")) descriptor_holds += starts_with(s.name, "hold (");
+    std::map<std::string, double> held_us;
+    for (const char* lb : {"lb1", "lb2", "lb3"}) {
+        BOOST_TEST_CONTEXT(lb) {
+            BOOST_REQUIRE(tracks.count(lb));
+            const Slice* command = nullptr;
+            std::size_t extracts = 0, batches = 0, lines = 0, holds = 0;
+            for (const Slice& s : tracks.at(lb)) {
+                if (starts_with(s.name, "EXTRACT ")) {
+                    // The k-th EXTRACT of the run: frame k / 2, its command 1 (level 0) or 3 (level 1).
+                    const std::size_t f = extracts / 2, c = extracts % 2 ? 3 : 1;
+                    const auto& want = frames[f]["commands"][c];
+                    BOOST_TEST(s.name == "EXTRACT " + std::to_string(extracts % 2));
+                    BOOST_TEST(s.ts >= frame_start[f] + want["start_cycle"].get<double>() * period_us - 1e-6);
+                    BOOST_TEST(s.end <= frame_start[f] + (want["end_cycle"].get<double>() + 1) * period_us);
+                    command = &s;
+                    ++extracts;
+                    continue;
+                }
+                BOOST_REQUIRE_MESSAGE(command, s.name);
+                BOOST_TEST(s.ts >= command->ts - 1e-6, s.name);
+                BOOST_TEST(s.end <= command->end + 1e-6, s.name);
+                if (starts_with(s.name, "lines ")) {
+                    ++batches;
+                    lines += s.args["lines"].get<std::size_t>();
+                    BOOST_TEST(s.args["lines"].get<int>() <= 16);
+                } else {
+                    BOOST_TEST(s.name.find("hold") != std::string::npos, s.name);
+                    holds += s.args["holds"].get<std::size_t>();
+                    held_us[lb] += s.args["held_us"].get<double>();
+                }
+            }
+            BOOST_TEST(extracts == 2 * frames.size());
+            BOOST_TEST(lines == frames.size() * (480 + 400));
+            BOOST_TEST(batches == frames.size() * (30 + 25));
+            // LB1 is never held; LB2 and LB3 once per row of features, as the descriptor works.
+            BOOST_TEST(holds == (std::string(lb) == "lb1" ? 0 : descriptor_holds));
+        }
+    }
+    const auto& stalls = report["modules"]["gaussian"]["stall_cycles_by_cause"];
+    const double held_cycles = stalls["descriptor_hold"].get<double>() + stalls["output_buffer"].get<double>();
+    BOOST_TEST(held_cycles > 0);
+    for (const char* lb : {"lb2", "lb3"})
+        BOOST_TEST(held_us[lb] / period_us == held_cycles, boost::test_tools::tolerance(0.005));
+}
+
 BOOST_AUTO_TEST_CASE(equal_runs_give_equal_waveforms) {
     const fs::path a = run_default("a2"), b = run_default("b2");
     const std::string vcd = slurp(a / "trace.vcd");
@@ -209,7 +270,8 @@ BOOST_AUTO_TEST_CASE(equal_runs_give_equal_waveforms) {
     }
     for (const char* s : {"orb_irq", "camera_irq", "orb_busy", "dma_busy", "resize_busy", "feature_detection_busy",
                           "orientation_busy", "gaussian_busy", "descriptor_busy", "feature_detection_line", "gaussian_line",
-                          "bus_grant_cpu0", "bus_grant_camera", "bus_grant_orb_dma", "bus_grant_traffic"})
+                          "bus_grant_cpu0", "bus_grant_camera", "bus_grant_orb_dma", "bus_grant_traffic", "lb2_hold",
+                          "lb3_hold"})
         BOOST_TEST(id.count(s), "signal " << s);
     std::map<std::string, int> rises;
     std::map<std::string, int> max_line;
@@ -236,6 +298,8 @@ BOOST_AUTO_TEST_CASE(equal_runs_give_equal_waveforms) {
     BOOST_TEST(rises["bus_grant_cpu0"] >= 8);
     BOOST_TEST(rises["bus_grant_traffic"] == 0);  // no background traffic in the default scenario
     BOOST_TEST(rises["descriptor_busy"] > 8 * 100);  // a rise per hold
+    BOOST_TEST(rises["lb2_hold"] == rises["lb3_hold"]);  // held together, once per row of features
+    BOOST_TEST(rises["lb3_hold"] > 8 * 100);
     BOOST_TEST(max_line["feature_detection_line"] == 479);
     BOOST_TEST(max_line["gaussian_line"] == 479);
     BOOST_TEST(slurp(a / "trace.json") == slurp(b / "trace.json"));
