@@ -91,6 +91,21 @@ int run_scenario(const RunOptions& o, const ArmTask& task, const std::string& pr
             trace.capture(a.to_seconds(), b.to_seconds());
             timeline.command(a.value(), b.value());
         });
+        fs::create_directories(out.staging() + "/features");
+        GnuplotSession plots(out.staging() + "/gnuplot.log");  // starts while the SoC elaborates; draws the PNGs
+        // timeline.png shows frame 0: gnuplot draws it while the simulation goes on, once frame 1
+        // is recorded (all of frame 0, its bus transactions included, is in the recorder by
+        // then), or after the run when it has one frame.
+        bool timeline_sent = false;
+        auto send_timeline = [&] {
+            timeline_sent = true;
+            const std::vector<std::pair<double, double>> no_power;  // the timeline draws none
+            const ChromeTraceInput first{reports, soc->orb.cu.timelines(), timeline, no_power, cfg.camera_fps, int(frames.size())};
+            if (auto gp = timeline_gnuplot_script(first, 0, out.staging() + "/timeline.png"))
+                plots.send(*gp + "reset session\n");
+            else
+                Verbosity::say(1, "no timeline.png: no frame ran on the accelerator\n");
+        };
         int skipped = 0;
         std::vector<std::vector<BlockActivity>> frame_activity;
         std::vector<BlockActivity> last = capture_activity(*soc);
@@ -103,12 +118,11 @@ int run_scenario(const RunOptions& o, const ArmTask& task, const std::string& pr
                                     std::vector<BlockActivity> now = capture_activity(*soc);
                                     frame_activity.push_back(activity_diff(now, last));
                                     last = std::move(now);
+                                    if (reports.size() == 2) send_timeline();
                                 }};
             task(context);
             skipped = context.skipped_frames;
         });
-        fs::create_directories(out.staging() + "/features");
-        GnuplotSession plots(out.staging() + "/gnuplot.log");  // starts while the SoC simulates; draws the PNGs
         const auto t0 = std::chrono::steady_clock::now();
         try {
             sc_core::sc_start();
@@ -122,7 +136,8 @@ int run_scenario(const RunOptions& o, const ArmTask& task, const std::string& pr
         if (ProcessGuard::failed()) throw InputError("the simulation stopped: " + ProcessGuard::message());
         if (!soc->cpu0.finished()) throw std::runtime_error("the ARM task did not finish (simulation starved)");
 
-        // gnuplot draws power.png, then timeline.png, on another core while the rest is written.
+        // gnuplot draws power.png on another core while the rest is written.
+        if (!timeline_sent) send_timeline();
         const double window_s = cfg.power_window_us * 1e-6;
         const PowerTrace::Windows power_windows = trace.windows(reports, window_s, end_s);
         const std::string power_data = out.staging() + "/power.bin";  // removed once plotted
@@ -130,10 +145,6 @@ int run_scenario(const RunOptions& o, const ArmTask& task, const std::string& pr
         plots.send(trace.gnuplot_script(power_windows, power_data, out.staging() + "/power.png"));
         const std::vector<std::pair<double, double>> power_totals = trace.totals(power_windows);
         const ChromeTraceInput traced{reports, soc->orb.cu.timelines(), timeline, power_totals, cfg.camera_fps, int(frames.size())};
-        if (auto gp = timeline_gnuplot_script(traced, 0, out.staging() + "/timeline.png"))
-            plots.send("reset\n" + *gp);
-        else
-            Verbosity::say(1, "no timeline.png: no frame ran on the accelerator\n");
         write_text_file(out.staging() + "/trace.vcd", waveform_vcd(timeline, sc_core::sc_time_stamp().value()));
         char name[64];
         for (const auto& r : reports) {
