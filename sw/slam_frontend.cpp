@@ -5,11 +5,13 @@
 #include <cstring>
 #include <limits>
 
+#include "modules/common/simd_clones.hpp"
+
 namespace orbvp::sw {
 
 namespace {
-// Bit count without a popcount instruction: the build targets baseline x86-64, where
-// __builtin_popcountll is a library call.
+// A SWAR bit count: baseline x86-64 has no popcount instruction (__builtin_popcountll would be
+// a library call); GCC recognises the idiom and emits popcnt in track()'s AVX2 clone.
 inline int bit_count(std::uint64_t v) {
     v = v - ((v >> 1) & 0x5555555555555555ull);
     v = (v & 0x3333333333333333ull) + ((v >> 2) & 0x3333333333333333ull);
@@ -34,6 +36,7 @@ std::vector<SlamFrontend::Point> SlamFrontend::to_points(const std::vector<Featu
     return p;
 }
 
+ORBVP_SIMD_CLONES
 TrackingResult SlamFrontend::track(const std::vector<Feature>& features) {
     TrackingResult r;
     r.features = int(features.size());

@@ -13,6 +13,7 @@
 #include "modules/accelerator/accel_config.hpp"
 #include "modules/common/block_command.hpp"
 #include "tlm/activity_counters.hpp"
+#include "tlm/payload.hpp"
 
 namespace orbvp {
 
@@ -85,13 +86,11 @@ private:
 };
 
 // Sends one command to a block's cmd socket from `initiator`, advancing `local` by its cycles.
+// `gp` is the sender's own payload, reused for every command it sends (constructing a payload
+// allocates, and a block sends thousands of commands a frame); a sender has one in flight.
 template <class Socket>
-BlockCommand send_command(Socket& initiator, BlockCommand c, sc_core::sc_time& local) {
-    tlm::tlm_generic_payload gp;
-    gp.set_command(tlm::TLM_IGNORE_COMMAND);
-    gp.set_address(0);
-    gp.set_data_ptr(nullptr);
-    gp.set_data_length(0);
+BlockCommand send_command(Socket& initiator, BlockCommand c, sc_core::sc_time& local, tlm::tlm_generic_payload& gp) {
+    prepare_payload(gp, tlm::TLM_IGNORE_COMMAND, 0, nullptr, 0);
     gp.set_extension(&c);
     initiator->b_transport(gp, local);
     gp.clear_extension(&c);

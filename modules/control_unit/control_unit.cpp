@@ -233,7 +233,7 @@ bool ControlUnit::load_lines(int upto) {
         c.count = 1;
         const sc_core::sc_time now = sc_core::sc_time_stamp();
         sc_core::sc_time d = stream_.t > now ? stream_.t - now : sc_core::SC_ZERO_TIME;
-        const BlockCommand r = send_command(dma, c, d);
+        const BlockCommand r = send_command(dma, c, d, command_payload_);
         stream_.t = sc_core::sc_time_stamp() + d;
         if (r.bound_by) stream_.bound_by = r.bound_by;
         if (r.error) return false;
@@ -281,7 +281,7 @@ bool ControlUnit::execute(const Job& j, std::uint32_t word, bool built[], int& r
         c.op = BlockOp::LoadFrame;
         c.address = j.frame_addr;
         c.stride = j.stride;
-        const BlockCommand r = send_command(dma, c, local);
+        const BlockCommand r = send_command(dma, c, local, command_payload_);
         if (r.bound_by) rec.bound_by = r.bound_by;
         if (r.error) return stop_frame(reg::ERR_BUS), false;
         built[0] = true;
@@ -293,7 +293,7 @@ bool ControlUnit::execute(const Job& j, std::uint32_t word, bool built[], int& r
         c.op = BlockOp::ResizeLevel;
         c.level = k;
         line_ready_[std::size_t(k)].clear();
-        const BlockCommand r = send_command(resize, c, local);
+        const BlockCommand r = send_command(resize, c, local, command_payload_);
         if (r.bound_by) rec.bound_by = r.bound_by;
         if (r.error) return stop_frame(reg::ERR_BUS), false;
         built[k] = true;
@@ -327,14 +327,14 @@ bool ControlUnit::extract_level(const Job& j, int level, int& records, sc_core::
     begin.height = size.height;
     begin.threshold = j.threshold;
     begin.capacity = j.max_per_level;
-    for (Initiator* s : {&detect, &gauss, &descriptor}) send_command(*s, begin, local);
+    for (Initiator* s : {&detect, &gauss, &descriptor}) send_command(*s, begin, local, command_payload_);
 
     // Three timelines, kept as absolute times: an approximately-timed bus may move SystemC time
     // on inside a DMA transfer, which would shift offsets taken before it.
     auto now = [] { return sc_core::sc_time_stamp(); };
     auto send = [&](Initiator& s, const BlockCommand& cmd, sc_core::sc_time& t) {
         sc_core::sc_time d = t > now() ? t - now() : sc_core::SC_ZERO_TIME;
-        const BlockCommand r = send_command(s, cmd, d);
+        const BlockCommand r = send_command(s, cmd, d, command_payload_);
         t = now() + d;
         return r;
     };

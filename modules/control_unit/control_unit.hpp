@@ -96,6 +96,7 @@ private:
     std::uint64_t frame_base_ = 0, frame_size_ = 0;  // 0: frames are in DDR
     sc_core::sc_time period_;
     RegisterBank bank_;
+    tlm::tlm_generic_payload command_payload_;  // for every block command (one thread sends them)
     sc_core::sc_event start_;
     Job job_{};
     void set_busy(bool b) {

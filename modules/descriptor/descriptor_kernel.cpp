@@ -2,7 +2,7 @@
 #include "modules/common/simd_clones.hpp"
 
 #include <algorithm>
-
+#include <iterator>
 
 namespace orbvp {
 
@@ -35,19 +35,21 @@ ORBVP_SIMD_CLONES
 Descriptor describe(const std::uint8_t* c, int stride, const RotatedPattern& pts, BitPolarity polarity) {
     Descriptor d{};
     const std::size_t n = std::min<std::size_t>(pts.size() / 2, kDescriptorBits);
-    // Addresses first (a vector loop), then the tests, eight to a byte.
+    // Addresses first (a vector loop), then the tests, eight to a byte, each byte's bits
+    // gathered in a register and stored once (a read-modify-write per bit would chain every
+    // test through memory). Pairs past the pattern's n test the centre against itself and
+    // are cleared after.
     int off[2 * kDescriptorBits];
     for (std::size_t k = 0; k < 2 * n; ++k) off[k] = pts[k].dy * stride + pts[k].dx;
-    // Each byte's eight bits are gathered in a register and stored once (a read-modify-write
-    // per bit would chain every test through memory).
+    std::fill(off + 2 * n, std::end(off), 0);
     const unsigned flip = polarity == BitPolarity::Paper ? 0u : 0xFFu;
-    for (std::size_t b = 0; 8 * b < n; ++b) {
-        const std::size_t bits = std::min<std::size_t>(8, n - 8 * b);
+    for (std::size_t b = 0; b < d.size(); ++b) {
         const int* o = off + 16 * b;
         unsigned byte = 0;
-        for (std::size_t j = 0; j < bits; ++j) byte |= unsigned(c[o[2 * j]] >= c[o[2 * j + 1]]) << j;
-        d[b] = std::uint8_t((byte ^ flip) & ((1u << bits) - 1));
+        for (int j = 0; j < 8; ++j) byte |= unsigned(c[o[2 * j]] >= c[o[2 * j + 1]]) << j;
+        d[b] = std::uint8_t(byte ^ flip);
     }
+    for (std::size_t i = n; i < kDescriptorBits; ++i) d[i >> 3] &= std::uint8_t(~(1u << (i & 7)));
     return d;
 }
 

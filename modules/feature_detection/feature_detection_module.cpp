@@ -101,7 +101,7 @@ void FeatureDetectionModule::detect_row(BlockCommand& c) {
             orient.op = BlockOp::Orient;
             orient.index = stored_;
             sc_core::sc_time t = local_from(at);
-            send_command(orientation, orient, t);
+            send_command(orientation, orient, t, orient_payload_);
             moments_cycles += cfg_.detection.moments_cycles_per_feature;
             ++stored_;
             ++c.produced;

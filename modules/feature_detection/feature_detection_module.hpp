@@ -36,6 +36,7 @@ private:
     std::vector<Corner> corners_;
     int level_ = 0, width_ = 0, height_ = 0, capacity_ = 0, stored_ = 0;
     FastActivity fast_activity_;
+    tlm::tlm_generic_payload orient_payload_;  // for the commands to the orientation unit
     std::size_t ev_pixels_, ev_full_tests_, ev_corners_, ev_features_, ev_dropped_, ev_moment_px_, stall_ram1_, stall_ram3_;
 };
 

@@ -11,14 +11,6 @@ Ram1Ports::Ram1Ports(sc_core::sc_module_name name, const OnChipRam& ram1, int po
     users.register_transport_dbg(this, &Ram1Ports::transport_dbg);
 }
 
-std::uint64_t Ram1Ports::first_gap(const std::map<std::uint64_t, std::uint64_t>& port, std::uint64_t t,
-                                   std::uint64_t length) const {
-    auto it = port.upper_bound(t);
-    if (it != port.begin() && std::prev(it)->second > t) t = std::prev(it)->second;
-    for (; it != port.end() && it->first < t + length; ++it) t = std::max(t, it->second);
-    return t;
-}
-
 void Ram1Ports::b_transport(int, tlm::tlm_generic_payload& gp, sc_core::sc_time& delay) {
     const std::uint64_t now = to_cycles(sc_core::sc_time_stamp(), period_);
     const std::uint64_t at = to_cycles(sc_core::sc_time_stamp() + delay, period_);
@@ -27,12 +19,11 @@ void Ram1Ports::b_transport(int, tlm::tlm_generic_payload& gp, sc_core::sc_time&
     std::uint64_t start = ~std::uint64_t(0);
     for (std::size_t p = 0; p < busy_.size(); ++p) {
         // Nothing can start before now: intervals that ended are forgotten.
-        auto& cal = busy_[p];
-        while (!cal.empty() && cal.begin()->second <= now) cal.erase(cal.begin());
-        const std::uint64_t s = first_gap(cal, at, length);
+        busy_[p].expire(now);
+        const std::uint64_t s = busy_[p].first_gap(at, length);
         if (s < start) start = s, best = p;
     }
-    busy_[best][start] = start + length;
+    busy_[best].book(start, start + length);
     if (start > at) {
         ++conflicts_;
         conflict_cycles_ += start - at;

@@ -7,13 +7,13 @@
 // not just a "free at" time. An access keeps the slot it was given (first come, first served).
 #pragma once
 #include <cstdint>
-#include <map>
 #include <systemc>
 #include <tlm>
 #include <tlm_utils/multi_passthrough_target_socket.h>
 #include <tlm_utils/simple_initiator_socket.h>
 #include <vector>
 
+#include "modules/ram1/port_calendar.hpp"
 #include "tlm/onchip_ram.hpp"
 
 namespace orbvp {
@@ -32,13 +32,10 @@ public:
 private:
     void b_transport(int id, tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
     unsigned transport_dbg(int id, tlm::tlm_generic_payload& gp);
-    // Earliest cycle >= t at which `port` is free for `length` cycles.
-    std::uint64_t first_gap(const std::map<std::uint64_t, std::uint64_t>& port, std::uint64_t t,
-                            std::uint64_t length) const;
 
     const OnChipRam& ram1_;
     sc_core::sc_time period_;
-    std::vector<std::map<std::uint64_t, std::uint64_t>> busy_;  // per port: start cycle -> end cycle
+    std::vector<PortCalendar> busy_;  // per port
     std::uint64_t conflicts_ = 0, conflict_cycles_ = 0;
 };
 
