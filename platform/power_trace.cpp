@@ -4,6 +4,8 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <stdexcept>
 
 namespace orbvp {
 
@@ -111,17 +113,21 @@ double PowerTrace::peak_w(const Windows& w) const {
     return peak;
 }
 
-std::string PowerTrace::plot_data(const Windows& w) const {
+void PowerTrace::write_plot_data(const Windows& w, const std::string& path) const {
     const std::size_t areas = blocks_.size() + 3, n = w.w.size();  // blocks, ddr, static, arm
-    std::vector<double> rec(2 * n * areas);
-    for (std::size_t k = 0; k < n; ++k) {
-        double sum = 0;
-        for (std::size_t a = 0; a < areas; ++a) {
-            rec[2 * (a * n + k)] = k * w.window_s * 1e3;
-            rec[2 * (a * n + k) + 1] = sum += w.w[k][a];
+    std::ofstream out(path, std::ios::binary);
+    std::vector<double> block(2 * n);  // one area at a time: a long run's windows are not copied whole
+    for (std::size_t a = 0; a < areas; ++a) {
+        for (std::size_t k = 0; k < n; ++k) {
+            double top = 0;
+            for (std::size_t c = 0; c <= a; ++c) top += w.w[k][c];
+            block[2 * k] = k * w.window_s * 1e3;
+            block[2 * k + 1] = top;
         }
+        out.write(reinterpret_cast<const char*>(block.data()), std::streamsize(block.size() * sizeof(double)));
     }
-    return std::string(reinterpret_cast<const char*>(rec.data()), rec.size() * sizeof(double));
+    out.close();
+    if (!out) throw std::runtime_error(path + ": cannot write");
 }
 
 std::string PowerTrace::gnuplot_script(const Windows& w, const std::string& data_path, const std::string& png_path) const {

@@ -38,8 +38,8 @@ public:
     // top is the running sum of the columns) a block of (window start in ms, top) records, so
     // each area reads only its own block. Parsing power.csv's text once per area cost more than
     // the whole simulation; reading every column per area still cost a third of gnuplot's time.
-    std::string plot_data(const Windows& w) const;
-    // A stacked plot of plot_data(w) (written at data_path) into png_path: the gnuplot script.
+    void write_plot_data(const Windows& w, const std::string& path) const;
+    // A stacked plot of the plot data of w (written at data_path) into png_path: the gnuplot script.
     std::string gnuplot_script(const Windows& w, const std::string& data_path, const std::string& png_path) const;
 
 private:

@@ -141,7 +141,7 @@ int run_scenario(const RunOptions& o, const ArmTask& task, const std::string& pr
         const double window_s = cfg.power_window_us * 1e-6;
         const PowerTrace::Windows power_windows = trace.windows(reports, window_s, end_s);
         const std::string power_data = out.staging() + "/power.bin";  // removed once plotted
-        write_text_file(power_data, trace.plot_data(power_windows));
+        trace.write_plot_data(power_windows, power_data);
         plots.send(trace.gnuplot_script(power_windows, power_data, out.staging() + "/power.png"));
         const std::vector<std::pair<double, double>> power_totals = trace.totals(power_windows);
         const ChromeTraceInput traced{reports, soc->orb.cu.timelines(), timeline, power_totals, cfg.camera_fps, int(frames.size())};
