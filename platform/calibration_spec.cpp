@@ -8,15 +8,14 @@
 #include "platform/scenario.hpp"
 #include "platform/soc_config.hpp"
 #include "platform/yaml_file.hpp"
+#include "tlm/yaml_checks.hpp"
 
 namespace orbvp {
 namespace fs = std::filesystem;
 namespace {
 
-int line_of(const YAML::Node& n) { return n.Mark().is_null() ? 0 : n.Mark().line + 1; }
-
 std::string at(const std::string& path, const YAML::Node& n, const std::string& key) {
-    return path + ":" + std::to_string(line_of(n)) + ": " + key;
+    return path + ":" + std::to_string(yaml_line(n)) + ": " + key;
 }
 
 const std::vector<std::string> kResourceFields = {"aluts", "registers", "dsps", "m20k_blocks", "bram_bytes", "m20k_bytes"};
@@ -84,7 +83,7 @@ CalibrationSpec load_calibration_spec(const std::string& path) {
     for (const auto& kv : fit) {
         FitParameter f;
         f.key = kv.first.as<std::string>();
-        f.line = line_of(kv.first);
+        f.line = yaml_line(kv.first);
         const std::string where = at(path, kv.first, "fit." + f.key);
         if (!sc.params.has(f.key)) throw ParamError(where + ": unknown parameter (orbvp params lists them)");
         const ParamSet::Spec& ps = sc.params.spec(f.key);
@@ -117,7 +116,7 @@ CalibrationSpec load_calibration_spec(const std::string& path) {
     std::set<std::string> names;
     for (const auto& m : meas) {
         Measurement out;
-        out.line = line_of(m);
+        out.line = yaml_line(m);
         if (!m.IsMap()) throw ParamError(path + ":" + std::to_string(out.line) + ": a measurement: expected a mapping");
         for (const auto& kv : m) {
             const std::string key = kv.first.as<std::string>();
@@ -143,7 +142,7 @@ CalibrationSpec load_calibration_spec(const std::string& path) {
                     if (!known_figure(ck)) throw ParamError(at(path, c.first, "check." + ck) + ": no report has this figure");
                     const double v = yaml_number(path, c.second, "check." + ck);
                     if (v == 0) throw ParamError(at(path, c.first, "check." + ck) + ": expected a non-zero measured value");
-                    out.figures.push_back({ck, v, line_of(c.first), true});
+                    out.figures.push_back({ck, v, yaml_line(c.first), true});
                 }
             } else {
                 if (!known_figure(key))
@@ -151,7 +150,7 @@ CalibrationSpec load_calibration_spec(const std::string& path) {
                                              "or resources.total.FIELD / resources.blocks.BLOCK.FIELD)");
                 const double v = yaml_number(path, kv.second, key);
                 if (v == 0) throw ParamError(where + ": expected a non-zero measured value (residuals are relative)");
-                out.figures.push_back({key, v, line_of(kv.first)});
+                out.figures.push_back({key, v, yaml_line(kv.first)});
             }
         }
         if (out.name.empty()) throw ParamError(path + ":" + std::to_string(out.line) + ": a measurement without a name");

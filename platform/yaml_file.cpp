@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "tlm/config/param_set.hpp"
+#include "tlm/yaml_checks.hpp"
 
 namespace orbvp {
 
@@ -25,8 +26,7 @@ double yaml_number(const std::string& path, const YAML::Node& n, const std::stri
         const double v = std::strtod(s.c_str(), &end);
         if (!s.empty() && end && *end == '\0' && std::isfinite(v)) return v;
     }
-    const int line = n.Mark().is_null() ? 0 : n.Mark().line + 1;
-    throw ParamError(path + ":" + std::to_string(line) + ": " + key + ": expected a number");
+    throw ParamError(path + ":" + std::to_string(yaml_line(n)) + ": " + key + ": expected a number");
 }
 
 }  // namespace orbvp

@@ -38,23 +38,21 @@ const KeySpec* spec_of(const std::string& key) {
     return nullptr;
 }
 
-int line_of(const YAML::Node& n) { return n.Mark().is_null() ? 0 : n.Mark().line + 1; }
-
 double number(const YAML::Node& n, const std::string& file, const std::string& key) {
     double v = 0;
     try {
         if (!n.IsScalar()) throw YAML::BadConversion(n.Mark());
         v = n.as<double>();
     } catch (const YAML::BadConversion&) {
-        throw TechnologyFileError(file, line_of(n), key, "expected a number");
+        throw TechnologyFileError(file, yaml_line(n), key, "expected a number");
     }
-    if (!std::isfinite(v) || v < 0) throw TechnologyFileError(file, line_of(n), key, "expected a number >= 0 (a cost cannot be negative)");
+    if (!std::isfinite(v) || v < 0) throw TechnologyFileError(file, yaml_line(n), key, "expected a number >= 0 (a cost cannot be negative)");
     return v;
 }
 
 Technology::Coefficient entry(const YAML::Node& n, const std::string& file, const std::string& key, bool list) {
     if (!n.IsMap())
-        throw TechnologyFileError(file, line_of(n), key, "expected {value: ..., source: ...} or {value: ..., assumption: ...}");
+        throw TechnologyFileError(file, yaml_line(n), key, "expected {value: ..., source: ...} or {value: ..., assumption: ...}");
     Technology::Coefficient c;
     bool has_value = false;
     for (const auto& kv : n) {
@@ -63,25 +61,25 @@ Technology::Coefficient entry(const YAML::Node& n, const std::string& file, cons
             has_value = true;
             if (list) {
                 if (!kv.second.IsSequence() || kv.second.size() == 0)
-                    throw TechnologyFileError(file, line_of(kv.second), key, "expected a list of numbers");
+                    throw TechnologyFileError(file, yaml_line(kv.second), key, "expected a list of numbers");
                 for (const auto& v : kv.second) c.values.push_back(number(v, file, key));
             } else {
                 c.values.push_back(number(kv.second, file, key));
             }
         } else if (f == "source" || f == "assumption") {
             if (!c.provenance.empty())
-                throw TechnologyFileError(file, line_of(kv.first), key, "give either a source or an assumption, not both");
+                throw TechnologyFileError(file, yaml_line(kv.first), key, "give either a source or an assumption, not both");
             c.provenance = kv.second.as<std::string>("");
             c.assumption = f == "assumption";
             if (c.provenance.empty())
-                throw TechnologyFileError(file, line_of(kv.second), key + "." + f, "expected a non-empty text");
+                throw TechnologyFileError(file, yaml_line(kv.second), key + "." + f, "expected a non-empty text");
         } else {
-            throw TechnologyFileError(file, line_of(kv.first), key + "." + f, "unknown field (expected value, source, assumption)");
+            throw TechnologyFileError(file, yaml_line(kv.first), key + "." + f, "unknown field (expected value, source, assumption)");
         }
     }
-    if (!has_value) throw TechnologyFileError(file, line_of(n), key, "missing value");
+    if (!has_value) throw TechnologyFileError(file, yaml_line(n), key, "missing value");
     if (c.provenance.empty())
-        throw TechnologyFileError(file, line_of(n), key, "missing source (say where the value comes from, or mark it `assumption:` with the reasoning)");
+        throw TechnologyFileError(file, yaml_line(n), key, "missing source (say where the value comes from, or mark it `assumption:` with the reasoning)");
     return c;
 }
 
@@ -107,7 +105,7 @@ Technology Technology::parse(const std::string& text, const std::string& file) {
         throw TechnologyFileError(file, e.mark.line + 1, "", "YAML syntax error: " + e.msg);
     }
     if (const auto p = find_key_problem(root)) throw TechnologyFileError(file, p->line, p->key, p->what);
-    if (!root.IsMap()) throw TechnologyFileError(file, line_of(root), "", "expected a mapping of groups");
+    if (!root.IsMap()) throw TechnologyFileError(file, yaml_line(root), "", "expected a mapping of groups");
     Technology t;
     t.file_ = file;
     for (const auto& g : root) {
@@ -116,7 +114,7 @@ Technology Technology::parse(const std::string& text, const std::string& file) {
             t.name_ = g.second.as<std::string>("");
             continue;
         }
-        if (!g.second.IsMap()) throw TechnologyFileError(file, line_of(g.second), group, "expected a group of coefficients");
+        if (!g.second.IsMap()) throw TechnologyFileError(file, yaml_line(g.second), group, "expected a group of coefficients");
         for (const auto& kv : g.second) {
             // Nested groups (cpu.krait.active_w) flatten to dotted keys.
             std::vector<std::pair<std::string, YAML::Node>> todo{{group + "." + kv.first.as<std::string>(), kv.second}};
@@ -128,8 +126,8 @@ Technology Technology::parse(const std::string& text, const std::string& file) {
                     continue;
                 }
                 const KeySpec* s = spec_of(key);
-                if (!s) throw TechnologyFileError(file, line_of(node), key, "unknown key");
-                if (t.coefficients_.count(key)) throw TechnologyFileError(file, line_of(node), key, "given twice");
+                if (!s) throw TechnologyFileError(file, yaml_line(node), key, "unknown key");
+                if (t.coefficients_.count(key)) throw TechnologyFileError(file, yaml_line(node), key, "given twice");
                 t.coefficients_[key] = entry(node, file, key, s->list);
             }
         }
