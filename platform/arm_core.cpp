@@ -54,6 +54,7 @@ bool ArmCore::l2_read(std::uint64_t address, void* data, std::size_t length) {
         }
         std::memcpy(data, l2_dmi_.get_dmi_ptr() + (address - l2_dmi_.get_start_address()), length);
         qk_.inc(l2_dmi_.get_read_latency() * double(length));
+        if (l2_dmi_read_) l2_dmi_read_(length);
     } else {
         tlm::tlm_generic_payload gp;
         prepare_payload(gp, tlm::TLM_READ_COMMAND, address, data, unsigned(length));

@@ -31,6 +31,9 @@ public:
 
     // The software this core runs (set before simulation starts).
     void set_task(std::function<void(sw::BusIo&)> task) { task_ = std::move(task); }
+    // Called with the bytes of each read through the L2's DMI pointer, which bypasses the L2's
+    // socket, so the L2 can count it (its accesses and energy).
+    void on_l2_dmi_read(std::function<void(std::uint64_t)> f) { l2_dmi_read_ = std::move(f); }
     bool finished() const { return finished_; }
     std::uint64_t dmi_bytes() const { return dmi_bytes_; }  // bytes read through DMI
     std::uint64_t l2_bytes() const { return l2_bytes_; }    // bytes read from the L2
@@ -59,6 +62,7 @@ private:
     bool dmi_valid_ = false;
     std::uint64_t dmi_bytes_ = 0, l2_bytes_ = 0;
     tlm::tlm_dmi l2_dmi_;
+    std::function<void(std::uint64_t)> l2_dmi_read_;
     bool l2_dmi_valid_ = false;
     bool finished_ = false;
     std::uint64_t bus_errors_ = 0;

@@ -30,6 +30,7 @@ Soc::Soc(sc_core::sc_module_name name, const SocConfig& c, FrameSequence frames)
     link(bus.initiators_out, camera.stream, "axi_to_camera_stream");
     if (c.accel.paths.output_l2) link(orb.acp_master(), l2.acp, "dma_to_l2");
     cpu0.l2.bind(l2.cpu);  // the core's own cache: no bus, no checker
+    cpu0.on_l2_dmi_read([this](std::uint64_t bytes) { l2.dmi_read(bytes); });
     bus.add_region("orb.regs", SocConfig::kOrbRegsBase, SocConfig::kOrbRegsSize, 0);
     bus.add_region("orb.imem", SocConfig::kOrbImemBase, SocConfig::kOrbImemSize, 1);
     bus.add_region("camera.regs", SocConfig::kCameraRegsBase, SocConfig::kCameraRegsSize, 2);

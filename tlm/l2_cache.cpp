@@ -98,7 +98,7 @@ void L2Cache::cpu_b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& de
         return;
     }
     std::memcpy(gp.get_data_ptr(), &data_[std::size_t(off)], gp.get_data_length());
-    const std::uint64_t lines = (gp.get_data_length() + params_.line_bytes - 1) / params_.line_bytes;
+    const std::uint64_t lines = lines_of(gp.get_data_length());
     activity_.add(ev_hits_, lines);
     delay += sc_core::sc_time(params_.read_ns_per_line * double(lines), sc_core::SC_NS);
     gp.set_response_status(tlm::TLM_OK_RESPONSE);

@@ -43,6 +43,9 @@ public:
     std::uint64_t size() const { return data_.size(); }
     std::uint64_t lines_held() const;
     const ActivityCounters& activity() const { return activity_; }  // acp_writes, acp_bytes, cpu_hits, cpu_misses
+    // A core's read of `length` bytes through the DMI pointer the L2 granted: DMI bypasses the
+    // target, so the core reports it, and it counts the hits a transaction would.
+    void dmi_read(std::uint64_t length) { activity_.add(ev_hits_, lines_of(length)); }
 
 private:
     void acp_b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
@@ -54,6 +57,7 @@ private:
     sc_core::sc_time write(tlm::tlm_generic_payload& gp, const sc_core::sc_time& arrival);
     // Offset into the window of [address, address + length) if every line of it is held, else -1.
     std::int64_t held(std::uint64_t address, std::uint64_t length) const;
+    std::uint64_t lines_of(std::uint64_t length) const { return (length + params_.line_bytes - 1) / params_.line_bytes; }
 
     std::uint64_t base_;
     L2Params params_;

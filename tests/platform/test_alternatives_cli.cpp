@@ -151,9 +151,13 @@ BOOST_AUTO_TEST_CASE(results_in_l2_are_read_back_fast) {
     BOOST_TEST(l2.energy("l2") > 0.0);
     BOOST_TEST(ddr.energy("ddr") - l2.energy("ddr") > l2.energy("l2"));
     same_features(l2, ddr);
-    // Without DMI the core reads the L2 with transactions: the same records.
+    // Without DMI the core reads the L2 with transactions: the same records, and the same L2
+    // reads (a read through DMI counts as the hits a transaction would), so the same L2 energy.
     const Run& no_dmi = run_with("--set output.path=l2 --set cpu.dmi=off");
     same_features(no_dmi, ddr);
+    BOOST_TEST(l2.report["l2"]["cpu_hits"].get<double>() > 0);
+    BOOST_TEST(l2.report["l2"]["cpu_hits"] == no_dmi.report["l2"]["cpu_hits"]);
+    BOOST_TEST(l2.energy("l2") == no_dmi.energy("l2"), boost::test_tools::tolerance(1e-9));
 }
 
 BOOST_AUTO_TEST_CASE(all_alternatives_agree_between_lt_and_at) {
