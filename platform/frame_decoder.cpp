@@ -1,11 +1,23 @@
 #include "platform/frame_decoder.hpp"
 
 #include <chrono>
+#include <ctime>
 
 #include "modules/resize/resize_kernel.hpp"
 #include "platform/image_io.hpp"
 
 namespace orbvp {
+namespace {
+
+// The decoding thread's own CPU time: its wall time would count the time it waited for a core
+// (the simulation, gnuplot and other processes share them).
+double thread_cpu_s() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+}  // namespace
 
 FrameDecoder::FrameDecoder(std::vector<std::string> files, int width, int height, bool resize)
     : files_(std::move(files)), width_(width), height_(height), resize_(resize) {}
@@ -54,7 +66,7 @@ void FrameDecoder::run() {
             in_progress_ = i;
             last.reset();  // no longer needed: a frame no one else holds is freed before the next is made
             lock.unlock();
-            const auto t0 = std::chrono::steady_clock::now();
+            const double t0 = thread_cpu_s();
             try {
                 GrayImage g = load_gray_image(files_[std::size_t(i)]);
                 if (resize_ && (g.width != width_ || g.height != height_))
@@ -63,7 +75,7 @@ void FrameDecoder::run() {
             } catch (...) {
                 item.error = std::current_exception();
             }
-            const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            const double s = thread_cpu_s() - t0;
             lock.lock();
             in_progress_ = -1;
             decode_s_ += s;

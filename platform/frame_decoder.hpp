@@ -37,8 +37,8 @@ public:
     // no longer decodes.
     std::shared_ptr<const GrayImage> take(int i);
 
-    // Host seconds the thread spent reading, decoding and resizing; seconds take() waited for
-    // it (what decoding cost the caller); frames decoded.
+    // CPU seconds the thread spent reading, decoding and resizing; wall seconds take() waited
+    // for it (what decoding cost the caller); frames decoded.
     double decode_seconds() const;
     double wait_seconds() const;
     int decoded() const;

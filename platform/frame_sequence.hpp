@@ -31,8 +31,8 @@ public:
     // Frame i, valid until the next call (the last one is kept: a run of repeats of one file is
     // one image). Throws InputError if the file no longer decodes.
     const GrayImage& frame(int i) const;
-    // Host seconds spent reading, decoding and resizing frames so far (on the decoding thread),
-    // and the part of them frame() waited for: what decoding cost the caller's thread.
+    // CPU seconds spent reading, decoding and resizing frames so far (on the decoding thread),
+    // and the wall seconds frame() waited for it: what decoding cost the caller's thread.
     double decode_seconds() const;
     double decode_wait_seconds() const;
 

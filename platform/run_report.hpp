@@ -24,7 +24,7 @@ struct RunFacts {
     const Technology& tech;
     int skipped_frames;
     double wall_seconds;
-    double decode_seconds;       // host time reading and decoding the frame files (on the decoding thread)
+    double decode_seconds;       // CPU time reading and decoding the frame files (the decoding thread's)
     double decode_wait_seconds;  // of wall_seconds: the simulation waiting for a frame to be decoded
     FaultCounts faults_injected;
 };
