@@ -1,43 +1,69 @@
 #include "modules/descriptor/descriptor_cost.hpp"
 
+#include <vector>
+
 #include "modules/descriptor/brief_pattern.hpp"
 
 namespace orbvp {
+namespace {
+constexpr std::size_t kWindowTerm = 3;  // the basis term of the read ports (below)
+}
+
+const SynthFit& descriptor_synth_fit() {
+    // The engine's RTL (modules/descriptor/rtl: T identical lanes and what they share) as Yosys
+    // synthesized it (synth_results.csv, columns T, F, H). The form follows the lanes: a fixed
+    // shared part, then per lane a constant (the comparison), a part growing with the fraction
+    // bits (the products in logic, the sums and the rounding are F + 2 bits wide) and the two
+    // read ports, each a (2H+1)^2-byte-to-byte multiplexer.
+    static const std::vector<SynthResult> rows = {
+#include "modules/descriptor/rtl/synth_results.inc"
+    };
+    static const SynthFit fit(rows, [](const std::array<int, 3>& p) {
+        const double t = p[0], f = p[1], w = 2.0 * p[2] + 1;
+        return std::vector<double>{1, t, t * f, t * w * w};
+    });
+    return fit;
+}
 
 HardwareCost descriptor_cost(const AccelConfig& cfg) {
     HardwareCost c;
     c.block = "descriptor";
-    // Every engine has its own rotation, comparators and descriptor register; they share RB3's
-    // read ports.
     const int side = 2 * cfg.lb3_half + 1, engines = cfg.descriptor.engines;
-    const int p = engines * cfg.descriptor.tests_per_cycle;
-    const int coord_bits = 6, trig_bits = cfg.orb.orientation.frac_bits + 1;
+    const int t = cfg.descriptor.tests_per_cycle, p = engines * t;
+    const int coord_bits = 6;
     if (cfg.descriptor.whole_image) {
         // RB3 of its own, loaded from the whole-image RAM a patch line at a time (synchronized:
         // RB3 belongs to the LB3 module).
         c.part("rb3").register_bits = double(side) * side * 8;
         c.events["patch_bytes"] = {{{"rb3", 1.0 / (double(side) * side)}}, {}, {}};
     }
-    // x' = x cos - y sin, y' = x sin + y cos per point: the products of a 6-bit pattern
-    // coordinate are shift-adds (coord_bits - 1 rows of trig_bits-bit adds each), cheaper in
-    // LUTs than one DSP block per product (8 per test); then the two sums and the rounding.
-    LogicPart& rot = c.part("rotation");
-    rot.adder_bits = 2.0 * p * (4 * (coord_bits - 1) * (trig_bits + 1) + 2 * (trig_bits + coord_bits) + 2 * coord_bits);
-    rot.register_bits = 2.0 * p * 2 * (coord_bits + 1);
-    // Two reads per test anywhere in the side x side window: a side^2:1 byte multiplexer each.
-    LogicPart& ports = c.part("read_ports");
-    ports.mux_bits = 8.0 * cfg.descriptor.read_ports();
-    ports.mux_inputs = side * side;
-    ports.register_bits = 8.0 * cfg.descriptor.read_ports();
-    LogicPart& cmp = c.part("compare");
-    cmp.adder_bits = double(p) * 9;
-    cmp.register_bits = double(kDescriptorBits) * engines + p;  // the descriptor registers + the test results
-    cmp.lut_functions = 24;                   // pair counter, hold/release handshake with the Control Unit
+    // The engines: each its rotation, two RB3 read ports and comparison per test, from Yosys.
+    const SynthFit& fit = descriptor_synth_fit();
+    const SynthResult engine = fit.at({t, cfg.orb.orientation.frac_bits, cfg.lb3_half});
+    LogicPart& lanes = c.part("engines");
+    lanes.lut_functions = engines * engine.aluts;
+    lanes.register_bits = engines * engine.registers;
+    lanes.source = "Yosys (hierarchical, products in logic): modules/descriptor/rtl/synth_results.csv, "
+                   "least squares in 1, T, T F, T (2H+1)^2";
+    // RB3 read ports beyond the two per test the lanes have (descriptor.rb3_read_ports): idle
+    // multiplexers, each half of a lane's window term.
+    const int spare = cfg.descriptor.read_ports() - 2 * p;
+    if (spare > 0) {
+        LogicPart& ports = c.part("spare_read_ports");
+        ports.lut_functions = spare * fit.coefficient(0, kWindowTerm) * side * side / 2;
+        ports.register_bits = spare * fit.coefficient(1, kWindowTerm) * side * side / 2;
+        ports.source = "Yosys: half the window term of a lane (modules/descriptor/rtl/synth_results.csv)";
+    }
+    // The engine hands out T bits a clock: the descriptor register collects them, the pair
+    // counter and the hold/release handshake with the Control Unit run the engine (not in the RTL).
+    LogicPart& reg = c.part("descriptor_register");
+    reg.register_bits = double(kDescriptorBits) * engines;
+    reg.lut_functions = 24;
     // The 256 pairs, p per cycle: 4 coordinates of coord_bits each.
     c.memories.push_back({"pattern", 4 * coord_bits * p, std::uint64_t((kDescriptorBits + p - 1) / p)});
-    c.events["features"] = {{{"compare", 1}}, {}, {}};
-    c.events["bit_tests"] = {{{"read_ports", 1.0 / p}, {"compare", 1.0 / (p * 32.0)}}, {{"pattern", 1.0 / p}}, {}};
-    c.events["point_rotations"] = {{{"rotation", 1.0 / (2 * p)}}, {}, {}};
+    c.events["features"] = {{{"descriptor_register", 1}}, {}, {}};
+    c.events["bit_tests"] = {{{"engines", 1.0 / p}}, {{"pattern", 1.0 / p}}, {}};  // a test is a lane
+    c.events["point_rotations"] = {{}, {}, {}};  // inside the lanes (counted under bit_tests)
     return c;
 }
 

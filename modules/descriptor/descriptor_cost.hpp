@@ -1,12 +1,15 @@
 #pragma once
 #include "modules/accelerator/accel_config.hpp"
+#include "modules/common/rtl/synth_fit.hpp"
 #include "tlm/hw_cost.hpp"
 
 namespace orbvp {
-// The pattern ROM, the rotation of 2 points per test, 2 read ports per test into RB3 (2 x the
-// pattern's rotated reach + 1 lines and columns; each port a full window-to-byte multiplexer),
-// the comparators and the 256-bit descriptor register; descriptor.tests_per_cycle copies of the
-// per-test hardware per engine. LB3/RB3 are costed as their own module (synchronized) or RB3
-// here, loaded from the whole-image RAM (whole_image).
+// The descriptor engines (modules/descriptor/rtl/descriptor_engine.v: descriptor.tests_per_cycle
+// lanes, each rotating its test's 2 points and reading them from RB3 through 2 window-to-byte
+// multiplexers, then comparing) from their Yosys table, the descriptor registers, and the
+// pattern ROM. LB3/RB3 are costed as their own module (synchronized) or RB3 here, loaded from
+// the whole-image RAM (whole_image).
 HardwareCost descriptor_cost(const AccelConfig& cfg);
+// The least-squares fit of that table the model evaluates (T, F, H).
+const SynthFit& descriptor_synth_fit();
 }  // namespace orbvp

@@ -1,4 +1,5 @@
-// Resources from structure or from the blocks' Yosys tables (FAST, orientation unit): every block derives ALUTs, registers, DSP and M20K blocks from what it contains, and
+// Resources from structure or from the blocks' Yosys tables (FAST, orientation, descriptor
+// engine): every block derives ALUTs, registers, DSP and M20K blocks from what it contains, and
 // they move the right way with the parameters. The paper's Table I (orientation unit at N = 21
 // and N = 8) is a check of the model, not a fit.
 #define BOOST_TEST_MODULE test_resources
@@ -95,6 +96,27 @@ BOOST_AUTO_TEST_CASE(table_one_orientation_unit_is_a_check) {
     BOOST_TEST(n8.dsps == 2.0);  // the paper's two multipliers; Table I's third DSP is not in its stated structure
 }
 
+BOOST_AUTO_TEST_CASE(descriptor_engine_resources_are_the_yosys_table) {
+    const auto table = yosys_table("modules/descriptor/rtl/synth_results.csv", "T,F,H,aluts,registers,dsps,memory_bits");
+    bool has_32 = false;
+    for (const auto& row : table) {
+        BOOST_TEST_CONTEXT("T = " << row[0] << ", F = " << row[1] << ", H = " << row[2]) {
+            has_32 = has_32 || row[0] == 32;
+            const SynthResult fit = descriptor_synth_fit().at({int(row[0]), int(row[1]), int(row[2])});
+            BOOST_TEST(fit.aluts == row[3], boost::test_tools::tolerance(0.02));
+            BOOST_TEST(fit.registers == row[4], boost::test_tools::tolerance(0.02));
+            BOOST_TEST(row[5] == 0);  // the products are logic (-nodsp)
+        }
+    }
+    BOOST_TEST(has_32);  // the paper's 32 tests a cycle is a synthesized point
+    // The model's engines are the fit at the configured point, once per engine.
+    const HardwareCost d = descriptor_cost(config({"descriptor.pattern_region=disc", "descriptor.engines=2"}));
+    const Resources engines = CostModel(tech()).resources(*d.find_part("engines"));
+    BOOST_TEST(engines.aluts == 2 * descriptor_synth_fit().at({8, 14, 15}).aluts);
+    BOOST_TEST(engines.registers == 2 * descriptor_synth_fit().at({8, 14, 15}).registers);
+    BOOST_TEST(engines.dsps == 0.0);
+}
+
 BOOST_AUTO_TEST_CASE(descriptor_resources_follow_parallelism_and_pattern_region) {
     const Resources p8 = of(descriptor_cost(config()));
     const Resources p1 = of(descriptor_cost(config({"descriptor.tests_per_cycle=1"})));
@@ -103,8 +125,6 @@ BOOST_AUTO_TEST_CASE(descriptor_resources_follow_parallelism_and_pattern_region)
     BOOST_TEST(p8.aluts < p16.aluts);
     const Resources disc = of(descriptor_cost(config({"descriptor.pattern_region=disc"})));
     BOOST_TEST(disc.aluts < p8.aluts);  // 961:1 read multiplexers instead of 2025:1
-    // Descriptor register, test results, rotated coordinates, read-port registers (RB3 is LB3's).
-    BOOST_TEST(disc.registers == 256 + 8 + 2 * 8 * 2 * 7 + 2 * 8 * 8, boost::test_tools::tolerance(1e-9));
     const Resources lb3_disc = of(line_buffer_cost("lb3", 31, 640)), lb3_square = of(line_buffer_cost("lb3", 45, 640));
     BOOST_TEST(lb3_disc.registers < lb3_square.registers);  // RB3 31x31 instead of 45x45
     BOOST_TEST(lb3_disc.m20k_blocks < lb3_square.m20k_blocks);  // LB3 31 lines instead of 45
@@ -112,6 +132,10 @@ BOOST_AUTO_TEST_CASE(descriptor_resources_follow_parallelism_and_pattern_region)
     // whole_image: RB3 is the descriptor's own, loaded from the RAM.
     const Resources whole = of(descriptor_cost(config({"descriptor.pattern_region=disc", "descriptor.buffering=whole_image"})));
     BOOST_TEST(whole.registers == disc.registers + 31 * 31 * 8, boost::test_tools::tolerance(1e-9));
+    // Read ports beyond the lanes' own are idle multiplexers: more ALUTs, the same engines.
+    const HardwareCost spare = descriptor_cost(config({"descriptor.pattern_region=disc", "descriptor.rb3_read_ports=20"}));
+    BOOST_TEST_REQUIRE(spare.find_part("spare_read_ports"));
+    BOOST_TEST(of(spare).aluts > disc.aluts);
 }
 
 BOOST_AUTO_TEST_CASE(line_buffers_follow_the_frame_width) {

@@ -1,7 +1,8 @@
 // The committed Yosys tables against a fresh synthesis (the synth_* fixtures run the synth
-// targets into build/synth): the orientation unit at N = 8 and N = 21. And the table's own
-// structure: every word length 4..21, the two multipliers as the orientation unit's only DSP
-// blocks, registers growing with N as a pipeline's do.
+// targets into build/synth): the orientation unit at N = 8 and N = 21, the descriptor engine
+// at T = 1 (hierarchical: one lane and the shared part). And the tables' own structure: every
+// word length 4..21, the two multipliers as the orientation unit's only DSP blocks, registers
+// growing with N as a pipeline's do; the descriptor engine linear in its lanes.
 #define BOOST_TEST_MODULE rtl_synth
 #include <boost/test/unit_test.hpp>
 #include <fstream>
@@ -42,6 +43,7 @@ Table committed_table(const std::string& path, std::size_t params) {
 }
 
 Table orientation_table() { return committed_table("modules/orientation/rtl/synth_results.csv", 2); }
+Table descriptor_table() { return committed_table("modules/descriptor/rtl/synth_results.csv", 3); }
 
 nlohmann::json fresh(const std::string& name) {
     const std::string path = std::string(ORBVP_SYNTH_DIR) + "/" + name + ".json";
@@ -64,6 +66,11 @@ BOOST_AUTO_TEST_CASE(committed_tables_equal_a_fresh_synthesis) {
             BOOST_TEST(j["parameters"]["N"].get<long>() == n);
             check_equal(j, orientation.rows.at({n, 14}));
         }
+    }
+    BOOST_TEST_CONTEXT("descriptor T = 1 (regenerate: cmake --build build --target synth_table)") {
+        const nlohmann::json j = fresh("descriptor_t1");
+        BOOST_TEST(j["tool"].get<std::string>().find("-noflatten") != std::string::npos);
+        check_equal(j, descriptor_table().rows.at({1, 14, 15}));
     }
 }
 
@@ -90,4 +97,20 @@ BOOST_AUTO_TEST_CASE(orientation_table_covers_every_word_length_with_the_expecte
     // More fraction bits, a wider unit at every N.
     for (long n : {4L, 8L, 14L, 21L})
         BOOST_TEST(table.rows.at({n, 20}).at("aluts") > table.rows.at({n, 6}).at("aluts"), "N = " << n);
+}
+
+BOOST_AUTO_TEST_CASE(descriptor_table_is_linear_in_its_lanes) {
+    const Table table = descriptor_table();
+    const auto& t1 = table.rows.at({1, 14, 15});
+    const auto& t8 = table.rows.at({8, 14, 15});
+    const auto& t32 = table.rows.at({32, 14, 15});
+    // One lane's cost from T = 1 and 8 predicts T = 32 within a few cells (the shared part
+    // is the same; only constants at the lanes' ports may differ).
+    for (const char* r : {"aluts", "registers"}) {
+        const double lane = (t8.at(r) - t1.at(r)) / 7.0, shared = t1.at(r) - lane;
+        BOOST_TEST(double(t32.at(r)) == shared + 32 * lane, boost::test_tools::tolerance(0.01));
+        BOOST_TEST(lane > 0);
+    }
+    BOOST_TEST(table.rows.at({8, 14, 22}).at("aluts") > 1.5 * t8.at("aluts"));  // 2025:1 read ports instead of 961:1
+    BOOST_TEST(table.rows.at({8, 20, 15}).at("aluts") > table.rows.at({8, 6, 15}).at("aluts"));
 }

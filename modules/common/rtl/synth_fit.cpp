@@ -25,12 +25,18 @@ SynthFit::SynthFit(const std::vector<SynthResult>& rows, Basis basis) : basis_(s
         const std::vector<double> b = basis_(rows[i].parameters);
         for (Eigen::Index j = 0; j < terms; ++j) a(Eigen::Index(i), j) = b[std::size_t(j)];
     }
-    const auto qr = a.colPivHouseholderQr();
-    if (qr.rank() < terms) throw std::logic_error("synthesis fit: the table's points do not determine the basis");
+    if (a.colPivHouseholderQr().rank() < terms) throw std::logic_error("synthesis fit: the table's points do not determine the basis");
+    // Relative residuals: each row weighted by 1 / its value, so that a small point (T = 1 of
+    // a 32-lane table) counts as much as a large one.
     for (std::size_t k = 0; k < 4; ++k) {
+        Eigen::MatrixXd aw = a;
         Eigen::VectorXd y(a.rows());
-        for (std::size_t i = 0; i < rows.size(); ++i) y[Eigen::Index(i)] = resource(rows[i], k);
-        const Eigen::VectorXd c = qr.solve(y);
+        for (std::size_t i = 0; i < rows.size(); ++i) {
+            const double w = 1.0 / std::max(1.0, resource(rows[i], k));
+            aw.row(Eigen::Index(i)) *= w;
+            y[Eigen::Index(i)] = resource(rows[i], k) * w;
+        }
+        const Eigen::VectorXd c = aw.colPivHouseholderQr().solve(y);
         coefficients_[k].assign(c.data(), c.data() + c.size());
     }
     for (const SynthResult& r : rows) {

@@ -1,6 +1,7 @@
 // A block's resources as a least-squares fit (Eigen) over the rows of its committed Yosys table
-// (synth_result.hpp): each resource is a linear combination of basis terms of the parameter
-// point, which the block chooses from its RTL's structure (say, stages x widths for a pipeline).
+// (synth_result.hpp), in relative residuals: each resource is a linear combination of basis
+// terms of the parameter point, which the block chooses from its RTL's structure (say, stages
+// x widths for a pipeline).
 // Between and beyond the synthesized points the model follows the fitted form; at them it is
 // within the residual the fit reports.
 #pragma once
