@@ -76,6 +76,14 @@ void FastDetector::score_row(const GrayImage& img, int y, int* scores, FastActiv
 #ifdef __SSE2__
 namespace {
 
+// Set bits of a 16-bit lane mask (__builtin_popcount is a library call on baseline x86-64).
+unsigned lanes(unsigned m) {
+    m = m - ((m >> 1) & 0x5555u);
+    m = (m & 0x3333u) + ((m >> 2) & 0x3333u);
+    m = (m + (m >> 4)) & 0x0F0Fu;
+    return (m + (m >> 8)) & 0x1Fu;
+}
+
 // Lanes where every arc of 9 contiguous ring pixels holds a pixel of `n` (n[k]: 0xFF where ring
 // pixel k fails the polarity): no arc passes. Arc k..k+8 = k..k+3 | k+4..k+7 | k+8.
 __m128i no_arc(const __m128i* n) {
@@ -119,11 +127,11 @@ int score_blocks(const std::uint8_t* row, int w, const int* ofs, int t, int* sco
         const unsigned bright = ~unsigned(_mm_movemask_epi8(fail_b)) & 0xFFFFu;
         const unsigned dark = ~unsigned(_mm_movemask_epi8(fail_d)) & 0xFFFFu;
         if (!(bright | dark)) continue;
-        full += unsigned(__builtin_popcount(bright | dark));
+        full += lanes(bright | dark);
         unsigned corner = 0;
         if (bright) corner |= ~unsigned(_mm_movemask_epi8(no_arc(nb))) & bright;
         if (dark) corner |= ~unsigned(_mm_movemask_epi8(no_arc(nd))) & dark;
-        corners += unsigned(__builtin_popcount(corner));
+        corners += lanes(corner);
         for (; corner; corner &= corner - 1) {
             const int i = __builtin_ctz(corner);
             scores[x + i] = FastDetector::corner_score(p + i, ofs, t);
