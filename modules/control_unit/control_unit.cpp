@@ -66,6 +66,12 @@ void ControlUnit::declare_registers() {
 
 std::uint64_t ControlUnit::cycles_of(const sc_core::sc_time& t) const { return to_cycles(t, period_); }
 
+std::uint64_t ControlUnit::busy_cycles() const {
+    std::uint64_t n = 0;
+    for (const FrameTimeline& t : timelines_) n += t.cycles;  // a frame still running has 0
+    return n;
+}
+
 void ControlUnit::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay) { bank_.transport(gp, delay); }
 unsigned ControlUnit::transport_dbg(tlm::tlm_generic_payload& gp) { return bank_.transport_dbg(gp); }
 
@@ -203,7 +209,6 @@ void ControlUnit::run_frames() {
         for (int k = 0; k < reg::kMaxLevelRegisters; ++k) total_dropped += bank_.read(reg::DROPPED_L0 + 4 * k);
         const std::uint64_t cycles = cycles_of(sc_core::sc_time_stamp() - t0);
         timeline.cycles = cycles;
-        busy_cycles_ += cycles;
         bank_.write(reg::FEATURES_TOTAL, std::uint32_t(records));
         bank_.write(reg::DROPPED_TOTAL, std::uint32_t(total_dropped));
         bank_.write(reg::FRAME_CYCLES_LO, std::uint32_t(cycles));

@@ -52,7 +52,8 @@ public:
     bool busy() const { return busy_; }
     const bool& busy_ref() const { return busy_; }  // for sc_trace
     std::uint64_t frames_done() const { return frames_; }
-    std::uint64_t busy_cycles() const { return busy_cycles_; }
+    // START to BUSY clear, summed over the frames that finished (their timelines' cycles).
+    std::uint64_t busy_cycles() const;
     std::uint64_t commands_executed() const { return commands_; }
     // Shifting-buffer hold cycles of the frames so far (descriptor stalls, waits on detection).
     std::uint64_t hold_cycles() const { return hold_cycles_; }
@@ -119,7 +120,7 @@ private:
         const char* bound_by = "camera";
     } stream_;
     sc_core::sc_time busy_until_;  // the side timelines (stream, overlapped resize) end here
-    std::uint64_t frames_ = 0, busy_cycles_ = 0, commands_ = 0, hold_cycles_ = 0, detection_wait_cycles_ = 0,
+    std::uint64_t frames_ = 0, commands_ = 0, hold_cycles_ = 0, detection_wait_cycles_ = 0,
                   input_wait_cycles_ = 0;
 };
 
