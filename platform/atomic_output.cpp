@@ -126,8 +126,12 @@ void AtomicOutput::commit() {
 }
 
 void write_text_file(const std::string& path, const std::string& text) {
+    write_text_file(path, [&](std::ostream& out) { out << text; });
+}
+
+void write_text_file(const std::string& path, const std::function<void(std::ostream&)>& write) {
     std::ofstream out(path, std::ios::binary);
-    out << text;
+    write(out);
     out.close();
     if (!out) throw std::runtime_error(path + ": cannot write");
 }

@@ -10,6 +10,8 @@
 //   were killed beyond that are removed by the next run into the same folder.
 #pragma once
 #include <filesystem>
+#include <functional>
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -43,5 +45,8 @@ void check_replaceable_output(const std::filesystem::path& folder);
 
 // Writes text to a file or throws std::runtime_error naming it.
 void write_text_file(const std::string& path, const std::string& text);
+// The same for a file whose text `write` streams out (a long run's traces are too large to build
+// in memory first).
+void write_text_file(const std::string& path, const std::function<void(std::ostream&)>& write);
 
 }  // namespace orbvp

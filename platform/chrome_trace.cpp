@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <ostream>
 #include <type_traits>
 
 namespace orbvp {
@@ -35,11 +36,12 @@ struct Value {
 };
 using Args = std::initializer_list<std::pair<const char*, Value>>;
 
-// The trace-event array, written as text as it is built: an nlohmann::json document of tens of
-// thousands of events cost a third of a default run to build, print and free.
+// The trace-event array, written to the file as it is built: an nlohmann::json document of tens
+// of thousands of events cost a third of a default run to build, print and free, and a long
+// run's text held in memory grew with every frame.
 class Events {
 public:
-    explicit Events(double tick_s) : tick_us_(tick_s * 1e6) {}
+    Events(std::ostream& out, double tick_s) : out_(out), tick_us_(tick_s * 1e6) { out_ << "{\"traceEvents\":[\n"; }
     double us(std::uint64_t tick) const { return double(tick) * tick_us_; }
     void slice(const std::string& name, int tid, double start_us, double end_us, Args args = {}) {
         begin(name, "X", tid);
@@ -70,45 +72,36 @@ public:
         time(",\"ts\":", t_us);
         end({{key, v}});
     }
-    // The whole file: {"traceEvents": [...], then `tail` (more members, JSON text)}.
-    std::string take(const std::string& tail) { return "{\"traceEvents\":[\n" + out_ + "\n]," + tail + "}\n"; }
+    // Closes the file: {"traceEvents": [...], then `tail` (more members, JSON text)}.
+    void finish(const std::string& tail) { out_ << "\n]," << tail << "}\n"; }
 
 private:
     // Microseconds with the kernel's picoseconds: exact, and equal runs give equal text.
     void time(const char* key, double t_us) {
         char b[48];
         const auto r = std::to_chars(b, b + sizeof b, t_us, std::chars_format::fixed, 6);
-        out_ += key;
-        out_.append(b, r.ptr);
+        out_ << key;
+        out_.write(b, r.ptr - b);
     }
     void begin(const std::string& name, const char* ph, int tid) {
-        if (!out_.empty()) out_ += ",\n";
-        out_ += "{\"name\":";
-        out_ += Value::quoted(name);
-        out_ += ",\"ph\":\"";
-        out_ += ph;
-        out_ += "\",\"pid\":";
-        out_ += kPid;
-        if (tid >= 0) {
-            out_ += ",\"tid\":";
-            out_ += std::to_string(tid);
-        }
+        if (!first_) out_ << ",\n";
+        first_ = false;
+        out_ << "{\"name\":" << Value::quoted(name) << ",\"ph\":\"" << ph << "\",\"pid\":" << kPid;
+        if (tid >= 0) out_ << ",\"tid\":" << tid;
     }
     void end(Args args) {
-        out_ += ",\"args\":{";
+        out_ << ",\"args\":{";
         bool first = true;
         for (const auto& [k, v] : args) {
-            out_ += first ? "\"" : ",\"";
-            out_ += k;
-            out_ += "\":";
-            out_ += v.text;
+            out_ << (first ? "\"" : ",\"") << k << "\":" << v.text;
             first = false;
         }
-        out_ += "}}";
+        out_ << "}}";
     }
 
+    std::ostream& out_;
     double tick_us_;
-    std::string out_;
+    bool first_ = true;
 };
 
 std::string command_name(const CommandRecord& c) {
@@ -168,8 +161,13 @@ bool is_feature(BlockOp op) { return op == BlockOp::Describe || op == BlockOp::O
 template <class F>
 void per_command(const TraceRecorder::Block& b, const std::vector<TraceSpan>& commands,
                                      const std::vector<CommandName>& names, F f) {
-    std::vector<BlockRecord> recs = b.records;
-    std::stable_sort(recs.begin(), recs.end(), [](const BlockRecord& x, const BlockRecord& y) { return x.span.start < y.span.start; });
+    const auto by_start = [](const BlockRecord& x, const BlockRecord& y) { return x.span.start < y.span.start; };
+    std::deque<BlockRecord> sorted;  // a copy only when the block finished records out of order
+    if (!std::is_sorted(b.records.begin(), b.records.end(), by_start)) {
+        sorted = b.records;
+        std::stable_sort(sorted.begin(), sorted.end(), by_start);
+    }
+    const std::deque<BlockRecord>& recs = sorted.empty() ? b.records : sorted;
     std::size_t i = 0;
     for (std::size_t c = 0; c < commands.size() && c < names.size(); ++c) {
         const bool last = c + 1 == commands.size() || c + 1 == names.size();
@@ -185,7 +183,7 @@ void per_command(const TraceRecorder::Block& b, const std::vector<TraceSpan>& co
 // line batches, holds, bursts and stores.
 void block_track(Events& ev, int tid, const TraceRecorder::Block& b, const std::vector<TraceSpan>& commands,
                  const std::vector<CommandName>& names, std::vector<std::pair<double, int>>& fill) {
-    per_command(b, commands, names, [&](const std::vector<BlockRecord>& recs, std::size_t i, std::size_t j, std::size_t c) {
+    per_command(b, commands, names, [&](const std::deque<BlockRecord>& recs, std::size_t i, std::size_t j, std::size_t c) {
         TraceSpan whole{recs[i].span.start, recs[i].span.end};
         std::uint64_t cycles = 0;
         for (std::size_t k = i; k < j; ++k) {
@@ -253,7 +251,7 @@ void block_track(Events& ev, int tid, const TraceRecorder::Block& b, const std::
 // kDetailedFrames frames only the command's slice, with its shifts, holds and held time.
 void line_buffer_track(Events& ev, int tid, const TraceRecorder::Block& b, const std::vector<TraceSpan>& commands,
                        const std::vector<CommandName>& names) {
-    per_command(b, commands, names, [&](const std::vector<BlockRecord>& recs, std::size_t i, std::size_t j, std::size_t c) {
+    per_command(b, commands, names, [&](const std::deque<BlockRecord>& recs, std::size_t i, std::size_t j, std::size_t c) {
         TraceSpan whole = recs[i].span;
         int shifts = 0, holds = 0;
         std::uint64_t held_ticks = 0;
@@ -325,9 +323,9 @@ void power_counter(Events& ev, const std::vector<std::pair<double, double>>& pow
 
 }  // namespace
 
-std::string chrome_trace(const ChromeTraceInput& in) {
+void chrome_trace(std::ostream& out, const ChromeTraceInput& in) {
     const TraceRecorder& rec = in.recorder;
-    Events ev(rec.tick_s());
+    Events ev(out, rec.tick_s());
     ev.process("orbvp SoC");
     ev.track(kCpu, "cpu0 (ARM task)");
     ev.track(kAccelerator, "orb accelerator");
@@ -350,7 +348,7 @@ std::string chrome_trace(const ChromeTraceInput& in) {
     const nlohmann::json other = {{"source", "orbvp run"}, {"time", "simulated microseconds"},
                                   {"lines_per_batch", kLinesPerBatch}, {"detailed_frames", kDetailedFrames},
                                   {"feature_runs_per_slice", kFeatureRunsPerSlice}};
-    return ev.take("\"displayTimeUnit\":\"ms\",\"otherData\":" + other.dump());
+    ev.finish("\"displayTimeUnit\":\"ms\",\"otherData\":" + other.dump());
 }
 
 }  // namespace orbvp

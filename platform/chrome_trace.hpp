@@ -44,7 +44,7 @@ struct ChromeTraceInput {
     int camera_frames = 0;
 };
 
-// The file's text.
-std::string chrome_trace(const ChromeTraceInput& in);
+// Writes the file's text to `out`.
+void chrome_trace(std::ostream& out, const ChromeTraceInput& in);
 
 }  // namespace orbvp

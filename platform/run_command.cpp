@@ -145,7 +145,8 @@ int run_scenario(const RunOptions& o, const ArmTask& task, const std::string& pr
         plots.send(trace.gnuplot_script(power_windows, power_data, out.staging() + "/power.png"));
         const std::vector<std::pair<double, double>> power_totals = trace.totals(power_windows);
         const ChromeTraceInput traced{reports, soc->orb.cu.timelines(), timeline, power_totals, cfg.camera_fps, int(frames.size())};
-        write_text_file(out.staging() + "/trace.vcd", waveform_vcd(timeline, sc_core::sc_time_stamp().value()));
+        const std::uint64_t end_tick = sc_core::sc_time_stamp().value();
+        write_text_file(out.staging() + "/trace.vcd", [&](std::ostream& f) { waveform_vcd(f, timeline, end_tick); });
         char name[64];
         for (const auto& r : reports) {
             if (r.status != sw::FrameStatus::Ok) continue;  // no features: report.json says what happened
@@ -158,7 +159,7 @@ int run_scenario(const RunOptions& o, const ArmTask& task, const std::string& pr
         report["summary"]["peak_power_w"] = trace.peak_w(power_windows);
         write_text_file(out.staging() + "/report.json", report.dump(2) + "\n");
         write_text_file(out.staging() + "/power.csv", trace.csv(power_windows));
-        write_text_file(out.staging() + "/trace.json", chrome_trace(traced));
+        write_text_file(out.staging() + "/trace.json", [&](std::ostream& f) { chrome_trace(f, traced); });
         write_text_file(out.staging() + "/trace.csv", frame_trace_csv(facts));
         plots.finish();  // throws gnuplot's failure
         fs::remove(power_data);

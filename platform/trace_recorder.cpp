@@ -27,7 +27,7 @@ TraceRecorder::TraceRecorder(Soc& soc)
             BlockRecord r;
             r.span = {t.value(), t.value()};
             r.op = BlockOp::ShiftRow;
-            r.level = level_;
+            r.level = std::int8_t(level_);
             r.row = line;
             mine.records.push_back(r);
         });
@@ -35,7 +35,7 @@ TraceRecorder::TraceRecorder(Soc& soc)
             if (held) {
                 BlockRecord r;
                 r.span = {t.value(), t.value()};
-                r.level = level_;
+                r.level = std::int8_t(level_);
                 r.row = mine.records.empty() ? -1 : mine.records.back().row;  // the last line shifted in
                 r.hold = true;
                 mine.records.push_back(r);
@@ -69,7 +69,7 @@ void TraceRecorder::record(Block& b, const BlockCommand& c, std::uint64_t start,
     BlockRecord r;
     r.span = {start, end};
     r.op = c.op;
-    r.level = level;
+    r.level = std::int8_t(level);
     r.row = c.row;
     r.count = c.op == BlockOp::StoreFeatures ? c.count : 0;
     r.fill_first = c.count;

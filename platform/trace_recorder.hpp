@@ -7,6 +7,7 @@
 // (sc_time::value()), so the waveform is exact. Without a recorder the observers stay unset.
 #pragma once
 #include <cstdint>
+#include <deque>
 #include <string>
 #include <vector>
 
@@ -20,16 +21,17 @@ struct TraceSpan {
     std::uint64_t start = 0, end = 0;  // kernel ticks
 };
 
-// A block command, or a run of back-to-back Describe / Orient commands of one level.
+// A block command, or a run of back-to-back Describe / Orient commands of one level. 48 bytes,
+// the small fields last: a long run records every line of every frame.
 struct BlockRecord {
     TraceSpan span;
-    BlockOp op = BlockOp::BeginLevel;
-    int level = 0;
-    int row = 0;             // DetectRow, ShiftRow
-    int items = 1;           // commands in the run
-    int count = 0;           // StoreFeatures: records; LoadFrame: 0
-    int fill_first = 0, fill_last = 0;  // Describe: Output Buffer records before the first, after the last
     std::uint64_t cycles = 0;  // busy cycles of the block, summed over the run
+    int row = 0;               // DetectRow, ShiftRow
+    int items = 1;             // commands in the run
+    int count = 0;             // StoreFeatures: records; LoadFrame: 0
+    int fill_first = 0, fill_last = 0;  // Describe: Output Buffer records before the first, after the last
+    BlockOp op = BlockOp::BeginLevel;
+    std::int8_t level = 0;     // pyramid levels are few
     bool hold = false;         // a line buffer's hold (HOLD set over the span); its shifts are ShiftRow instants
 };
 
@@ -48,7 +50,9 @@ class TraceRecorder {
 public:
     struct Block {
         std::string name;
-        std::vector<BlockRecord> records;  // in the order the block finished them
+        // In the order the block finished them; a deque grows without a vector's copy of
+        // everything at each doubling (a long run's peak).
+        std::deque<BlockRecord> records;
         int level = 0;                     // of the last BeginLevel (line and feature commands carry none)
     };
 

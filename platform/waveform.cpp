@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <ostream>
 #include <tuple>
 
 namespace orbvp {
@@ -12,9 +13,9 @@ struct Signal {
     int width;
 };
 
-struct Change {
+struct Change {  // 16 bytes: a long run has millions
     std::uint64_t tick;
-    std::size_t signal;
+    std::uint32_t signal;
     std::uint32_t value;
 };
 
@@ -29,7 +30,7 @@ std::string vcd_id(std::size_t n) {
 }
 
 // A 1-bit signal high over the union of `spans` (touching spans merged: no glitch).
-void busy(std::vector<Change>& out, std::size_t sig, std::vector<TraceSpan> spans) {
+void busy(std::vector<Change>& out, std::uint32_t sig, std::vector<TraceSpan> spans) {
     std::sort(spans.begin(), spans.end(), [](const TraceSpan& a, const TraceSpan& b) { return a.start < b.start; });
     for (std::size_t i = 0; i < spans.size();) {
         TraceSpan u = spans[i++];
@@ -53,15 +54,15 @@ std::string timescale(double tick_s) {
 
 }  // namespace
 
-std::string waveform_vcd(const TraceRecorder& rec, std::uint64_t end_tick) {
+void waveform_vcd(std::ostream& out, const TraceRecorder& rec, std::uint64_t end_tick) {
     std::vector<Signal> sig;
     std::vector<Change> ch;
     auto add = [&](const std::string& name, int width) {
         sig.push_back({name, width});
-        return sig.size() - 1;
+        return std::uint32_t(sig.size() - 1);
     };
     auto edges = [&](const std::string& name, const std::vector<IrqEdge>& e) {
-        const std::size_t s = add(name, 1);
+        const std::uint32_t s = add(name, 1);
         for (const IrqEdge& x : e) ch.push_back({x.tick, s, x.level ? 1u : 0u});
     };
     edges("orb_irq", rec.orb_irq());
@@ -74,7 +75,7 @@ std::string waveform_vcd(const TraceRecorder& rec, std::uint64_t end_tick) {
         bool lines = false;
         for (const BlockRecord& r : b.records) lines = lines || r.op == BlockOp::DetectRow || r.op == BlockOp::ShiftRow;
         if (!lines) continue;
-        const std::size_t s = add(b.name + "_line", 16);
+        const std::uint32_t s = add(b.name + "_line", 16);
         for (const BlockRecord& r : b.records)
             if (r.op == BlockOp::DetectRow || r.op == BlockOp::ShiftRow) ch.push_back({r.span.start, s, std::uint32_t(r.row)});
     }
@@ -96,42 +97,42 @@ std::string waveform_vcd(const TraceRecorder& rec, std::uint64_t end_tick) {
         return std::tie(a.tick, a.signal) < std::tie(b.tick, b.signal);
     });
 
-    std::string out = "$version orbvp run $end\n$timescale " + timescale(rec.tick_s()) + " $end\n$scope module soc $end\n";
+    // Written as it goes: the text of a long run is several times the changes' size.
+    out << "$version orbvp run $end\n$timescale " << timescale(rec.tick_s()) << " $end\n$scope module soc $end\n";
     for (std::size_t s = 0; s < sig.size(); ++s) {
         std::string name = sig[s].name;
         std::replace(name.begin(), name.end(), '.', '_');
-        out += "$var wire " + std::to_string(sig[s].width) + " " + vcd_id(s) + " " + name +
-               (sig[s].width > 1 ? " [" + std::to_string(sig[s].width - 1) + ":0]" : "") + " $end\n";
+        out << "$var wire " << sig[s].width << " " << vcd_id(s) << " " << name
+            << (sig[s].width > 1 ? " [" + std::to_string(sig[s].width - 1) + ":0]" : "") << " $end\n";
     }
-    out += "$upscope $end\n$enddefinitions $end\n";
+    out << "$upscope $end\n$enddefinitions $end\n";
     std::vector<std::uint32_t> value(sig.size(), 0);
     auto emit = [&](std::size_t s, std::uint32_t v) {
         if (sig[s].width == 1) {
-            out += (v ? '1' : '0');
+            out << (v ? '1' : '0');
         } else {
             std::string bits;
             for (std::uint32_t x = v; x; x >>= 1) bits.insert(bits.begin(), char('0' + (x & 1)));
-            out += "b" + (bits.empty() ? std::string("0") : bits) + " ";
+            out << "b" << (bits.empty() ? std::string("0") : bits) << " ";
         }
-        out += vcd_id(s) + "\n";
+        out << vcd_id(s) << "\n";
     };
-    out += "#0\n$dumpvars\n";
+    out << "#0\n$dumpvars\n";
     for (std::size_t s = 0; s < sig.size(); ++s) emit(s, 0);
-    out += "$end\n";
+    out << "$end\n";
     std::uint64_t now = 0;
     for (std::size_t i = 0; i < ch.size(); ++i) {
         if (i + 1 < ch.size() && ch[i + 1].tick == ch[i].tick && ch[i + 1].signal == ch[i].signal) continue;
         const Change& c = ch[i];
         if (c.value == value[c.signal]) continue;
         if (c.tick != now) {
-            out += "#" + std::to_string(c.tick) + "\n";
+            out << "#" << c.tick << "\n";
             now = c.tick;
         }
         value[c.signal] = c.value;
         emit(c.signal, c.value);
     }
-    if (end_tick > now) out += "#" + std::to_string(end_tick) + "\n";
-    return out;
+    if (end_tick > now) out << "#" << end_tick << "\n";
 }
 
 }  // namespace orbvp

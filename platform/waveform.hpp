@@ -7,13 +7,13 @@
 // interrupt lines. No $date section, so
 // two equal runs give byte-identical files; time unit: the kernel's resolution.
 #pragma once
-#include <string>
+#include <iosfwd>
 
 #include "platform/trace_recorder.hpp"
 
 namespace orbvp {
 
-// The VCD text of everything `rec` recorded up to end_tick.
-std::string waveform_vcd(const TraceRecorder& rec, std::uint64_t end_tick);
+// Writes the VCD text of everything `rec` recorded up to end_tick to `out`.
+void waveform_vcd(std::ostream& out, const TraceRecorder& rec, std::uint64_t end_tick);
 
 }  // namespace orbvp
