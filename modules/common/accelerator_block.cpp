@@ -42,8 +42,9 @@ std::uint64_t AcceleratorBlock::access(tlm::tlm_fw_transport_if<>* target, tlm::
     // and handing back only what is left. Measuring on absolute times serves both.
     // A target that answers without waiting costs what it added to the delay, even when `at`
     // lies behind SystemC time (another access of the command waited meanwhile).
+    // SystemC time read once before the call: sc_time_stamp() is a library call on the per-access path.
     const sc_core::sc_time due = command_start_ + at, before = sc_core::sc_time_stamp();
-    const sc_core::sc_time d_in = local_from(at);
+    const sc_core::sc_time d_in = due > before ? due - before : sc_core::SC_ZERO_TIME;
     sc_core::sc_time d = d_in;
     target->b_transport(gp, d);
     if (!gp.is_response_ok()) c.error = true;

@@ -12,8 +12,8 @@ Ram1Ports::Ram1Ports(sc_core::sc_module_name name, const OnChipRam& ram1, int po
 }
 
 void Ram1Ports::b_transport(int, tlm::tlm_generic_payload& gp, sc_core::sc_time& delay) {
-    const std::uint64_t now = to_cycles(sc_core::sc_time_stamp(), period_);
-    const std::uint64_t at = to_cycles(sc_core::sc_time_stamp() + delay, period_);
+    const sc_core::sc_time t = sc_core::sc_time_stamp();
+    const std::uint64_t now = to_cycles(t, period_), at = to_cycles(t + delay, period_);
     const std::uint64_t length = ram1_.access_cycles(gp.get_data_length(), gp.is_write());
     std::size_t best = 0;
     std::uint64_t start = ~std::uint64_t(0);
