@@ -31,10 +31,6 @@ OnChipRam::OnChipRam(sc_core::sc_module_name name, std::uint64_t size_bytes, uns
     ev_write_bytes_ = activity_.declare("write_bytes");
 }
 
-unsigned OnChipRam::access_cycles(std::uint64_t len, bool write) const {
-    return (write ? write_cycles_ : read_cycles_) + unsigned((len + port_bytes_ - 1) / port_bytes_);
-}
-
 void OnChipRam::b_transport(int, tlm::tlm_generic_payload& gp, sc_core::sc_time& delay) {
     const std::uint64_t a = gp.get_address(), len = gp.get_data_length();
     if (gp.get_byte_enable_ptr()) {

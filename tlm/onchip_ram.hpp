@@ -27,7 +27,10 @@ public:
     std::uint8_t* data() { return mem_.data(); }
     const ActivityCounters& activity() const { return activity_; }
     // Cycles one access of len bytes occupies the port: latency + one cycle per port word.
-    unsigned access_cycles(std::uint64_t len, bool write) const;
+    // Inline: RAM1's port arbiter asks it on every access.
+    unsigned access_cycles(std::uint64_t len, bool write) const {
+        return (write ? write_cycles_ : read_cycles_) + unsigned((len + port_bytes_ - 1) / port_bytes_);
+    }
     // Blocks cannot write while the owner forbids it (e.g. the Instruction Memory while busy).
     void set_write_lock(bool locked) { write_locked_ = locked; }
     // Writes must be whole aligned words of `bytes` (e.g. the Instruction Memory's 32-bit
