@@ -98,3 +98,7 @@ orbvp_add_test(test_run_io SOURCES test_run_io.cpp LIBS orbvp_platform nlohmann_
 target_compile_definitions(test_run_io PRIVATE ORBVP_BIN="$<TARGET_FILE:orbvp>")
 add_dependencies(test_run_io orbvp)
 orbvp_add_test(test_frame_decoder SOURCES test_frame_decoder.cpp LIBS orbvp_platform)
+# A long run's peak memory against a short one's (two child runs of 20 and 100 VGA frames).
+orbvp_add_test(test_run_memory SOURCES test_run_memory.cpp LABELS cli)
+target_compile_definitions(test_run_memory PRIVATE ORBVP_BIN="$<TARGET_FILE:orbvp>")
+add_dependencies(test_run_memory orbvp)
