@@ -206,25 +206,31 @@ int main(int argc, char** argv) {
         for (std::string word; log >> word;)
             if (word == "decode_ms_per_frame") log >> cv_decode;
     }
-    PlatformRun best = runs.front();
-    for (const PlatformRun& r : runs) {
-        best.sim = std::min(best.sim, r.sim);
-        best.sim_without_decode = std::min(best.sim_without_decode, r.sim_without_decode);
-        best.whole.wall = std::min(best.whole.wall, r.whole.wall);
-    }
-    std::printf("orbvp run (SystemC platform, LT, %zu frames, a stream): %.2f ms simulated per frame; "
-                "ratio to OpenCV ORB's stream %.2f\n", frames.size(), best.sim, best.sim / opencv_stream);
-    std::printf("orbvp run, simulation without decoding the frame files: %.2f ms per frame; ratio to OpenCV ORB's "
-                "stream %.2f (target <= 2)\n", best.sim_without_decode, best.sim_without_decode / opencv_stream);
-    std::printf("orbvp run, whole process: %.2f ms wall per frame; ratio to OpenCV ORB's stream %.2f (target <= 2, goal <= 1)\n",
-                best.whole.wall, best.whole.wall / opencv_stream);
-    // Like for like: both whole processes, medians of the five runs.
     auto med = [&](auto field, const auto& v) {
         std::vector<double> x;
         for (const auto& r : v) x.push_back(field(r));
         std::nth_element(x.begin(), x.begin() + std::ptrdiff_t(x.size() / 2), x.end());
         return x[x.size() / 2];
     };
+    // The simulation's figures, best and median of the five runs: the decoding thread and the
+    // gnuplot session share the machine's cores with it, so single runs scatter.
+    PlatformRun best = runs.front();
+    for (const PlatformRun& r : runs) {
+        best.sim = std::min(best.sim, r.sim);
+        best.sim_without_decode = std::min(best.sim_without_decode, r.sim_without_decode);
+        best.whole.wall = std::min(best.whole.wall, r.whole.wall);
+    }
+    const double sim_med = med([](const PlatformRun& r) { return r.sim; }, runs);
+    const double sim_nd_med = med([](const PlatformRun& r) { return r.sim_without_decode; }, runs);
+    std::printf("orbvp run (SystemC platform, LT, %zu frames, a stream): %.2f ms simulated per frame, best of 5 "
+                "(median %.2f); ratio to OpenCV ORB's stream %.2f (median %.2f)\n",
+                frames.size(), best.sim, sim_med, best.sim / opencv_stream, sim_med / opencv_stream);
+    std::printf("orbvp run, simulation without decoding the frame files: %.2f ms per frame, best of 5 (median %.2f); "
+                "ratio to OpenCV ORB's stream %.2f (median %.2f; target <= 2)\n",
+                best.sim_without_decode, sim_nd_med, best.sim_without_decode / opencv_stream, sim_nd_med / opencv_stream);
+    std::printf("orbvp run, whole process: %.2f ms wall per frame, best of 5; ratio to OpenCV ORB's stream %.2f\n",
+                best.whole.wall, best.whole.wall / opencv_stream);
+    // Like for like: both whole processes, medians of the five runs.
     const double wall = med([](const PlatformRun& r) { return r.whole.wall; }, runs);
     const double cpu = med([](const PlatformRun& r) { return r.whole.cpu; }, runs);
     const double decode = med([](const PlatformRun& r) { return r.decode; }, runs);
