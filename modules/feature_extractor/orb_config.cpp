@@ -37,7 +37,7 @@ void OrbConfig::declare(ParamSet& p) {
                    "of 256 lines 'x1 y1 x2 y2'");
     p.declare_choice("descriptor.pattern_region", "square", {"square", "disc"},
                      "where the built-in pattern's points lie: square = the 31x31 patch (0.92-1.03 of OpenCV's "
-                     "correct matches on Oxford graf/boat; LB3/RB3 grow to 45 lines for the rotated reach), disc = "
+                     "correct matches on Oxford graf/boat; LB3/RB3 grow to the rotated reach: 43 lines for the built-in pattern), disc = "
                      "the radius-15 circle (fits the paper's 31-line LB3, 0.80-0.94 of OpenCV's matches)");
 }
 

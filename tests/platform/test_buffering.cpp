@@ -65,7 +65,7 @@ BOOST_AUTO_TEST_CASE(whole_image_and_synchronized_give_the_same_features) {
     BOOST_TEST(bw["m20k_blocks"].get<double>() > 5 * bs["m20k_blocks"].get<double>());
     // The synchronized stream holds for the descriptors; the whole-image one never does, but its
     // descriptors wait for the level: later, and each level bound by the descriptor pass, whose
-    // features wait for their patch from the RAM (45 lines of 45 bytes, 8 bytes a cycle) longer
+    // features wait for their patch from the RAM (43 lines of 43 bytes, 8 bytes a cycle) longer
     // than for their 256 tests (32 cycles + 6).
     BOOST_TEST(bs["stream_hold_cycles_per_frame"].get<double>() > 0);
     BOOST_TEST(bw["stream_hold_cycles_per_frame"].get<double>() == 0);

@@ -126,7 +126,7 @@ BOOST_AUTO_TEST_CASE(descriptor_resources_follow_parallelism_and_pattern_region)
     const Resources disc = of(descriptor_cost(config({"descriptor.pattern_region=disc"})));
     BOOST_TEST(disc.aluts < p8.aluts);  // 961:1 read multiplexers instead of 2025:1
     const Resources lb3_disc = of(line_buffer_cost("lb3", 31, 640)), lb3_square = of(line_buffer_cost("lb3", 45, 640));
-    BOOST_TEST(lb3_disc.registers < lb3_square.registers);  // RB3 31x31 instead of 45x45
+    BOOST_TEST(lb3_disc.registers < lb3_square.registers);  // RB3 31x31 instead of 43x43
     BOOST_TEST(lb3_disc.m20k_blocks < lb3_square.m20k_blocks);  // LB3 31 lines instead of 45
     BOOST_TEST(lb3_disc.registers >= 31 * 31 * 8);
     // whole_image: RB3 is the descriptor's own, loaded from the RAM.
