@@ -2,7 +2,7 @@
 // in order or not, a repeated file decoded once, a file that stops decoding reported by name,
 // and memory that stays a few frames however many frames go by.
 #define BOOST_TEST_MODULE test_frame_decoder
-#include <boost/test/unit_test.hpp>
+#include "tlm/testing/sc_test_main.hpp"
 
 #include <filesystem>
 #include <fstream>
