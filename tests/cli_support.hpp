@@ -13,6 +13,20 @@
 
 namespace orbvp::test {
 
+// True in the AddressSanitizer build (.ci/sanitize): its quarantine keeps freed memory resident
+// by design, so peak-RSS bounds do not hold there and the memory tests skip them.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressSanitizer = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kAddressSanitizer = true;
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+
 // A folder of its own under the system's temporary folder, removed when the process ends.
 struct ScratchDir {
     std::filesystem::path dir;

@@ -38,6 +38,10 @@ long peak_rss_kb() {
 // each, 110 MB together: two seconds of a 60 Hz camera) go through the decoder with the peak
 // resident size growing by a few frames only.
 BOOST_AUTO_TEST_CASE(memory_stays_a_few_frames_over_120_hd_frames) {
+    if (orbvp::test::kAddressSanitizer) {
+        BOOST_TEST_MESSAGE("skipped: ASan's quarantine keeps freed memory resident");
+        return;
+    }
     std::vector<std::string> cycled;
     const auto files = bundled(17);
     for (int i = 0; i < 120; ++i) cycled.push_back(files[std::size_t(i) % files.size()]);

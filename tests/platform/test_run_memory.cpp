@@ -45,6 +45,10 @@ double peak_mb(int frames) {
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(peak_memory_grows_slowly_with_the_frame_count) {
+    if (orbvp::test::kAddressSanitizer) {
+        BOOST_TEST_MESSAGE("skipped: ASan's quarantine keeps freed memory resident");
+        return;
+    }
     const double short_mb = peak_mb(20), long_mb = peak_mb(100);
     const double per_frame = (long_mb - short_mb) / 80;
     BOOST_TEST_MESSAGE("peak RSS: 20 frames " << short_mb << " MB, 100 frames " << long_mb << " MB: " << per_frame << " MB/frame");
