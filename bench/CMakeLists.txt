@@ -3,6 +3,7 @@
 # Not a test (timings depend on the machine); run it by hand: build/bench/orbvp_bench [reps].
 add_executable(orbvp_bench_opencv_process opencv_process.cpp)
 target_link_libraries(orbvp_bench_opencv_process PRIVATE ${OpenCV_LIBS})
+target_include_directories(orbvp_bench_opencv_process PRIVATE ${PROJECT_SOURCE_DIR})  # bench/opencv_orb.hpp
 target_compile_options(orbvp_bench_opencv_process PRIVATE -O3)
 
 add_executable(orbvp_bench orb_benchmark.cpp)

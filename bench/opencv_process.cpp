@@ -10,10 +10,11 @@
 #include <fstream>
 #include <opencv2/core.hpp>
 #include <opencv2/core/ocl.hpp>
-#include <opencv2/features2d.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <string>
 #include <vector>
+
+#include "bench/opencv_orb.hpp"
 
 namespace {
 
@@ -73,7 +74,7 @@ int main(int argc, char** argv) {
             return 2;
         }
         t0 = Clock::now();
-        const auto orb = cv::ORB::create(frames[i].first, 1.2f, 2, 31, 0, 2, cv::ORB::FAST_SCORE, 31, 20);
+        const auto orb = bench_orb(frames[i].first);
         orb->detectAndCompute(img, cv::noArray(), kps, desc);
         orb_ms += ms_since(t0);
         t0 = Clock::now();

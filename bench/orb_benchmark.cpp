@@ -21,12 +21,19 @@
 #include <string>
 #include <vector>
 
+#include "bench/opencv_orb.hpp"
 #include "modules/feature_extractor/orb_extractor.hpp"
 #include "platform/child_process.hpp"
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// The median of v (the upper one of an even count).
+double median(std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
+    return v[v.size() / 2];
+}
 
 // Median wall time in milliseconds of `reps` calls of f (after one warm-up call).
 double median_ms(int reps, const std::function<void()>& f) {
@@ -37,8 +44,7 @@ double median_ms(int reps, const std::function<void()>& f) {
         f();
         t.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
     }
-    std::nth_element(t.begin(), t.begin() + t.size() / 2, t.end());
-    return t[t.size() / 2];
+    return median(std::move(t));
 }
 
 struct Frame {
@@ -130,7 +136,7 @@ int main(int argc, char** argv) {
     for (std::size_t i = 0; i < frames.size(); ++i) {
         const Frame& f = frames[i];
         model.ms.push_back(median_ms(reps, [&] { features[i] = extractor.extract(f.gray).total_features(); }));
-        const auto orb = cv::ORB::create(features[i], 1.2f, 2, 31, 0, 2, cv::ORB::FAST_SCORE, 31, 20);
+        const auto orb = bench_orb(features[i]);
         std::vector<cv::KeyPoint> kps;
         cv::Mat desc;
         opencv.ms.push_back(median_ms(reps, [&] {
@@ -143,7 +149,7 @@ int main(int argc, char** argv) {
     // The same frames as a stream, each once per pass, as a camera delivers them (the per-frame
     // medians above repeat one frame, so its data stays in cache): median pass / frames.
     std::vector<cv::Ptr<cv::ORB>> orbs;
-    for (int f : features) orbs.push_back(cv::ORB::create(f, 1.2f, 2, 31, 0, 2, cv::ORB::FAST_SCORE, 31, 20));
+    for (int f : features) orbs.push_back(bench_orb(f));
     const double model_stream = median_ms(reps, [&] {
         for (const Frame& f : frames) extractor.extract(f.gray);
     }) / double(frames.size());
@@ -206,11 +212,10 @@ int main(int argc, char** argv) {
         for (std::string word; log >> word;)
             if (word == "decode_ms_per_frame") log >> cv_decode;
     }
-    auto med = [&](auto field, const auto& v) {
+    auto med = [](auto field, const auto& v) {
         std::vector<double> x;
         for (const auto& r : v) x.push_back(field(r));
-        std::nth_element(x.begin(), x.begin() + std::ptrdiff_t(x.size() / 2), x.end());
-        return x[x.size() / 2];
+        return median(std::move(x));
     };
     // The simulation's figures, best and median of the five runs: the decoding thread and the
     // gnuplot session share the machine's cores with it, so single runs scatter.
