@@ -48,10 +48,6 @@ add_subdirectory(platform)
 if(ORBVP_BUILD_TESTS)
   find_package(Boost REQUIRED COMPONENTS unit_test_framework)
   enable_testing()
-  # The benchmark is a timing program, of no use in the sanitizer build (.ci/sanitize sets
-  # ORBVP_FUZZ), where clang could not link it beside libsystemc's main.
-  if(NOT ORBVP_FUZZ)
-    add_subdirectory(bench)
-  endif()
+  add_subdirectory(bench)
   add_subdirectory(tests)
 endif()

@@ -6,8 +6,10 @@ target_link_libraries(orbvp_bench_opencv_process PRIVATE ${OpenCV_LIBS})
 target_include_directories(orbvp_bench_opencv_process PRIVATE ${PROJECT_SOURCE_DIR})  # bench/opencv_orb.hpp
 target_compile_options(orbvp_bench_opencv_process PRIVATE -O3)
 
-add_executable(orbvp_bench orb_benchmark.cpp)
-target_link_libraries(orbvp_bench PRIVATE orbvp_model orbvp_platform ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
+# child_process.cpp is compiled in rather than orbvp_platform linked: the bench is a plain
+# program, and the platform library would bring SystemC, whose libsystemc wants an sc_main.
+add_executable(orbvp_bench orb_benchmark.cpp ${PROJECT_SOURCE_DIR}/platform/child_process.cpp)
+target_link_libraries(orbvp_bench PRIVATE orbvp_model ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
 target_compile_definitions(orbvp_bench PRIVATE ORBVP_BIN="$<TARGET_FILE:orbvp>"
                            OPENCV_PROCESS_BIN="$<TARGET_FILE:orbvp_bench_opencv_process>")
 add_dependencies(orbvp_bench orbvp orbvp_bench_opencv_process)
