@@ -132,7 +132,7 @@ void PowerTrace::write_plot_data(const Windows& w, const std::string& path) cons
 
 std::string PowerTrace::gnuplot_script(const Windows& w, const std::string& data_path, const std::string& png_path) const {
     // Stacked areas: area a (0 .. areas-1) is the sum of the first a+1 columns, drawn largest
-    // first, each from its own block of plot_data (gnuplot reads only that block).
+    // first, each from its own block of write_plot_data's file (gnuplot reads only that block).
     const std::size_t areas = blocks_.size() + 3, n = w.w.size();
     auto area = [&](std::size_t a) {
         return "'" + data_path + "' binary record=" + std::to_string(n) + " skip=" + std::to_string(a * n * 2 * sizeof(double)) +
