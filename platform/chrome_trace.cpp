@@ -121,16 +121,16 @@ std::vector<CommandName> frame_tracks(Events& ev, const ChromeTraceInput& in) {
     double idle_from = 0;
     std::size_t c = 0;
     for (std::size_t i = 0; i < in.frames.size(); ++i) {
-        const sw::FrameReport& r = in.frames[i];
+        const RecordedFrame& r = in.frames[i];
         const std::string f = "frame " + std::to_string(r.index);
         ev.slice("wait for camera", kCpu, idle_from * 1e6, r.start_s * 1e6);
         ev.slice("program + run " + f, kCpu, r.start_s * 1e6, r.result.interrupt_s * 1e6);
-        ev.slice("read back " + f, kCpu, r.result.interrupt_s * 1e6, r.end_s * 1e6, {{"features", r.result.features.size()}});
+        ev.slice("read back " + f, kCpu, r.result.interrupt_s * 1e6, r.end_s * 1e6, {{"features", r.features}});
         ev.slice("track " + f, kCpu, r.end_s * 1e6, r.tracked_s * 1e6, {{"matches", r.tracking.matches}});
         idle_from = r.tracked_s;
         if (i >= in.timelines.size()) continue;  // ORB in software: no accelerator frame
         ev.slice(f, kAccelerator, r.start_s * 1e6, r.result.interrupt_s * 1e6,
-                 {{"accelerator_cycles", r.result.cycles}, {"features", r.result.features.size()}});
+                 {{"accelerator_cycles", r.result.cycles}, {"features", r.features}});
         ev.instant("orb interrupt (" + f + " done)", r.result.interrupt_s * 1e6);
         for (const CommandRecord& cmd : in.timelines[i].commands) {
             if (c >= spans.size()) break;
@@ -310,12 +310,12 @@ void bus_tracks(Events& ev, const TraceRecorder& rec) {
 
 // power.csv's total per window, a sample where it changes by more than power.csv's 6 digits
 // show (idle windows differ only by rounding), and the last window.
-void power_counter(Events& ev, const std::vector<std::pair<double, double>>& power) {
+void power_counter(Events& ev, const PowerTrace::Windows& power) {
     double shown = 0;
-    for (std::size_t k = 0; k < power.size(); ++k) {
-        const double w = power[k].second;
-        if (k == 0 || k + 1 == power.size() || std::abs(w - shown) > 1e-6 * std::abs(shown)) {
-            ev.counter("power_w", power[k].first * 1e3, "total_w", w);
+    for (std::size_t k = 0, n = power.count(); k < n; ++k) {
+        const double w = power.total(k);
+        if (k == 0 || k + 1 == n || std::abs(w - shown) > 1e-6 * std::abs(shown)) {
+            ev.counter("power_w", power.start_ms(k) * 1e3, "total_w", w);
             shown = w;
         }
     }

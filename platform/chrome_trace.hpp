@@ -22,8 +22,9 @@
 #include <vector>
 
 #include "modules/control_unit/command_timeline.hpp"
+#include "platform/power_trace.hpp"
+#include "platform/recorded_frame.hpp"
 #include "platform/trace_recorder.hpp"
-#include "sw/frame_task.hpp"
 
 namespace orbvp {
 
@@ -36,10 +37,10 @@ constexpr int kDetailedFrames = 8;
 constexpr int kFeatureRunsPerSlice = 32;
 
 struct ChromeTraceInput {
-    const std::vector<sw::FrameReport>& frames;    // as the task reported them
+    const std::vector<RecordedFrame>& frames;      // as the task reported them
     const std::vector<FrameTimeline>& timelines;   // the Control Unit's, one per frame run
     const TraceRecorder& recorder;
-    const std::vector<std::pair<double, double>>& power;  // PowerTrace::totals: window start (ms), W
+    const PowerTrace::Windows& power;              // power.csv's windows (their totals)
     double camera_fps = 30;
     int camera_frames = 0;
 };

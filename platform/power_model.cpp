@@ -109,12 +109,16 @@ double PowerModel::static_share_w(const std::string& block) const {
 
 EnergyBreakdown PowerModel::frame_energy(const std::vector<BlockActivity>& activity, double busy_s, double cpu_s,
                                          double period_s) const {
+    return frame_energy(event_pj(activity), busy_s, cpu_s, period_s);
+}
+
+EnergyBreakdown PowerModel::frame_energy(double events_pj, double busy_s, double cpu_s, double period_s) const {
     EnergyBreakdown e;
     if (!accelerator_) {  // ORB in software: a processor system without the FPGA
         e.cpu = cpu_active_w_ * cpu_s + cpu_idle_w_ * std::max(0.0, period_s - cpu_s);
         return e;
     }
-    e.events = event_pj(activity) * 1e-12;
+    e.events = events_pj * 1e-12;
     e.clocked = clocked_w() * (gated_ ? busy_s : period_s);
     e.device_static = static_w() * period_s;
     e.ddr_background = ddr_background_w() * period_s;

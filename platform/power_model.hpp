@@ -61,6 +61,8 @@ public:
     // of `period_s` (>= busy_s: the frame's latency at full rate, the camera period otherwise).
     EnergyBreakdown frame_energy(const std::vector<BlockActivity>& activity, double busy_s, double cpu_s,
                                  double period_s) const;
+    // The same from the activity's event_pj (what a run keeps of each frame).
+    EnergyBreakdown frame_energy(double events_pj, double busy_s, double cpu_s, double period_s) const;
 
     // {"blocks": {name: {aluts, registers, dsps, m20k_blocks, bram_bytes, m20k_bytes, parts, memories}},
     //  "total": {...}, "device": {...}}: the accelerator only (the bus and the DDR are the SoC's).

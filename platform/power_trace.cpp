@@ -30,20 +30,21 @@ void PowerTrace::capture(double start_s, double end_s) {
 
 void PowerTrace::capture_until(double now_s) { capture(std::min(last_end_s_, now_s), now_s); }
 
-PowerTrace::Windows PowerTrace::windows(const std::vector<sw::FrameReport>& frames, double window_s, double end_s) const {
+PowerTrace::Windows PowerTrace::windows(const std::vector<RecordedFrame>& frames, double window_s, double end_s) const {
     const std::size_t n = std::max<std::size_t>(1, std::size_t(std::ceil(end_s / window_s)));
     const std::size_t cols = blocks_.size() + 1;  // + ddr
-    std::vector<std::vector<double>> w(n, std::vector<double>(cols + 2, 0.0));  // + static, arm (joules)
+    const std::size_t stride = cols + 2;            // + static, arm (joules)
+    std::vector<double> w(n * stride, 0.0);
     // Adds `j` joules spread evenly over [a, b] to column c.
     auto spread = [&](std::size_t c, double a, double b, double j) {
         if (j == 0) return;
         if (b <= a) {
-            w[std::min(n - 1, std::size_t(a / window_s))][c] += j;
+            w[std::min(n - 1, std::size_t(a / window_s)) * stride + c] += j;
             return;
         }
         for (std::size_t k = std::size_t(a / window_s); k < n && k * window_s < b; ++k) {
             const double lo = std::max(a, k * window_s), hi = std::min(b, (k + 1) * window_s);
-            if (hi > lo) w[k][c] += j * (hi - lo) / (b - a);
+            if (hi > lo) w[k * stride + c] += j * (hi - lo) / (b - a);
         }
     };
     for (const Segment& s : segments_)
@@ -61,9 +62,8 @@ PowerTrace::Windows PowerTrace::windows(const std::vector<sw::FrameReport>& fram
     for (const auto& f : frames)  // active on top of idle while it reads back and tracks
         spread(cols + 1, f.result.interrupt_s, f.tracked_s,
                (power_.cpu_active_w() - power_.cpu_idle_w()) * (f.tracked_s - f.result.interrupt_s));
-    for (auto& row : w)
-        for (double& v : row) v /= window_s;  // joules -> watts
-    return {window_s, std::move(w)};
+    for (double& v : w) v /= window_s;  // joules -> watts
+    return {window_s, stride, std::move(w)};
 }
 
 namespace {
@@ -77,51 +77,49 @@ void append_g6(std::string& out, double v) {
 
 }  // namespace
 
-std::string PowerTrace::csv(const Windows& w) const {
-    std::string out = "time_ms";
-    for (const auto& b : blocks_) out += "," + b + "_w";
-    out += ",ddr_w,static_w,arm_w,total_w\n";
-    char cell[32];
-    for (std::size_t k = 0; k < w.w.size(); ++k) {
-        out.append(cell, std::to_chars(cell, cell + sizeof cell, k * w.window_s * 1e3, std::chars_format::fixed, 6).ptr);
-        double total = 0;
-        for (double v : w.w[k]) {
-            out += ',';
-            append_g6(out, v);
-            total += v;
-        }
-        out += ',';
-        append_g6(out, total);
-        out += '\n';
-    }
-    return out;
+double PowerTrace::Windows::total(std::size_t k) const {
+    double t = 0;
+    for (std::size_t c = 0; c < columns; ++c) t += row(k)[c];
+    return t;
 }
 
-std::vector<std::pair<double, double>> PowerTrace::totals(const Windows& w) const {
-    std::vector<std::pair<double, double>> out;
-    for (std::size_t k = 0; k < w.w.size(); ++k) {
-        double t = 0;
-        for (double v : w.w[k]) t += v;
-        out.push_back({k * w.window_s * 1e3, t});
+void PowerTrace::csv(std::ostream& out, const Windows& w) const {
+    std::string text = "time_ms";
+    for (const auto& b : blocks_) text += "," + b + "_w";
+    text += ",ddr_w,static_w,arm_w,total_w\n";
+    char cell[32];
+    for (std::size_t k = 0; k < w.count(); ++k) {
+        text.append(cell, std::to_chars(cell, cell + sizeof cell, w.start_ms(k), std::chars_format::fixed, 6).ptr);
+        for (std::size_t c = 0; c < w.columns; ++c) {
+            text += ',';
+            append_g6(text, w.row(k)[c]);
+        }
+        text += ',';
+        append_g6(text, w.total(k));
+        text += '\n';
+        if (text.size() > (1u << 16)) {  // written in pieces: the whole text of a long run is tens of MB
+            out << text;
+            text.clear();
+        }
     }
-    return out;
+    out << text;
 }
 
 double PowerTrace::peak_w(const Windows& w) const {
     double peak = 0;
-    for (const auto& [t, total] : totals(w)) peak = std::max(peak, total);
+    for (std::size_t k = 0; k < w.count(); ++k) peak = std::max(peak, w.total(k));
     return peak;
 }
 
 void PowerTrace::write_plot_data(const Windows& w, const std::string& path) const {
-    const std::size_t areas = blocks_.size() + 3, n = w.w.size();  // blocks, ddr, static, arm
+    const std::size_t areas = blocks_.size() + 3, n = w.count();  // blocks, ddr, static, arm
     std::ofstream out(path, std::ios::binary);
     std::vector<double> block(2 * n);  // one area at a time: a long run's windows are not copied whole
     for (std::size_t a = 0; a < areas; ++a) {
         for (std::size_t k = 0; k < n; ++k) {
             double top = 0;
-            for (std::size_t c = 0; c <= a; ++c) top += w.w[k][c];
-            block[2 * k] = k * w.window_s * 1e3;
+            for (std::size_t c = 0; c <= a; ++c) top += w.row(k)[c];
+            block[2 * k] = w.start_ms(k);
             block[2 * k + 1] = top;
         }
         out.write(reinterpret_cast<const char*>(block.data()), std::streamsize(block.size() * sizeof(double)));
@@ -133,7 +131,7 @@ void PowerTrace::write_plot_data(const Windows& w, const std::string& path) cons
 std::string PowerTrace::gnuplot_script(const Windows& w, const std::string& data_path, const std::string& png_path) const {
     // Stacked areas: area a (0 .. areas-1) is the sum of the first a+1 columns, drawn largest
     // first, each from its own block of write_plot_data's file (gnuplot reads only that block).
-    const std::size_t areas = blocks_.size() + 3, n = w.w.size();
+    const std::size_t areas = blocks_.size() + 3, n = w.count();
     auto area = [&](std::size_t a) {
         return "'" + data_path + "' binary record=" + std::to_string(n) + " skip=" + std::to_string(a * n * 2 * sizeof(double)) +
                " format='%2double' using 1:2";

@@ -4,11 +4,12 @@
 // device's static power, the DDR (its events and background) and the ARM (active while it
 // reads back and tracks a frame, idle otherwise).
 #pragma once
+#include <iosfwd>
 #include <string>
 #include <vector>
 
 #include "platform/power_model.hpp"
-#include "sw/frame_task.hpp"
+#include "platform/recorded_frame.hpp"
 
 namespace orbvp {
 
@@ -22,17 +23,22 @@ public:
     void capture_until(double now_s);
 
     // The power of each column in each window of window_s up to end_s (W): computed once,
-    // then printed, plotted and summed by the functions below.
+    // then printed, plotted and summed by the functions below. One array, window after window:
+    // a long run has hundreds of thousands of windows (a vector per window cost a third more).
     struct Windows {
         double window_s = 0;
-        std::vector<std::vector<double>> w;  // per window: the blocks, ddr, static, arm
+        std::size_t columns = 0;  // the blocks, ddr, static, arm
+        std::vector<double> w;    // w[k * columns + c]
+        std::size_t count() const { return columns ? w.size() / columns : 0; }
+        const double* row(std::size_t k) const { return w.data() + k * columns; }
+        double start_ms(std::size_t k) const { return double(k) * window_s * 1e3; }
+        double total(std::size_t k) const;  // the row's sum, in column order
     };
-    Windows windows(const std::vector<sw::FrameReport>& frames, double window_s, double end_s) const;
+    Windows windows(const std::vector<RecordedFrame>& frames, double window_s, double end_s) const;
 
-    // Header "time_ms,<block>_w...,static_w,ddr_w,arm_w,total_w", one row per window (its start).
-    std::string csv(const Windows& w) const;
-    // Per window its start (ms) and total (W); the largest total.
-    std::vector<std::pair<double, double>> totals(const Windows& w) const;
+    // Header "time_ms,<block>_w...,static_w,ddr_w,arm_w,total_w", one row per window (its start),
+    // written to `out` (a long run's text is tens of MB).
+    void csv(std::ostream& out, const Windows& w) const;
     double peak_w(const Windows& w) const;
     // The windows as gnuplot reads them fastest: native doubles, per stacked area (each area's
     // top is the running sum of the columns) a block of (window start in ms, top) records, so

@@ -5,8 +5,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "modules/feature_extractor/orb_extractor.hpp"
 #include "platform/atomic_output.hpp"
@@ -43,7 +45,7 @@ std::string fault_summary(const nlohmann::json& faults) {
 }
 
 // A timeout on a frame that was still running is no lost interrupt: the timeout is too short.
-void warn_if_timeout_too_short(const std::string& program, const std::vector<sw::FrameReport>& reports, const SocConfig& cfg) {
+void warn_if_timeout_too_short(const std::string& program, const std::vector<RecordedFrame>& reports, const SocConfig& cfg) {
     if (Verbosity::quiet()) return;
     for (const auto& r : reports)
         if (r.status == sw::FrameStatus::Timeout && (r.result.status & reg::STATUS_BUSY)) {
@@ -57,7 +59,7 @@ void warn_if_timeout_too_short(const std::string& program, const std::vector<sw:
 }  // namespace
 
 int run_scenario(const RunOptions& o, const ArmTask& task, const std::string& program) {
-    std::vector<sw::FrameReport> reports;
+    std::vector<RecordedFrame> reports;  // without their features, written as they arrive
     std::string outdir;
     try {
         Scenario sc = load_scenario(o.scenario, o.sets, &SocConfig::declare, o.params);
@@ -99,7 +101,7 @@ int run_scenario(const RunOptions& o, const ArmTask& task, const std::string& pr
         bool timeline_sent = false;
         auto send_timeline = [&] {
             timeline_sent = true;
-            const std::vector<std::pair<double, double>> no_power;  // the timeline draws none
+            const PowerTrace::Windows no_power;  // the timeline draws none
             const ChromeTraceInput first{reports, soc->orb.cu.timelines(), timeline, no_power, cfg.camera_fps, int(frames.size())};
             if (auto gp = timeline_gnuplot_script(first, 0, out.staging() + "/timeline.png"))
                 plots.send(*gp + "reset session\n");
@@ -107,16 +109,36 @@ int run_scenario(const RunOptions& o, const ArmTask& task, const std::string& pr
                 Verbosity::say(1, "no timeline.png: no frame ran on the accelerator\n");
         };
         int skipped = 0;
-        std::vector<std::vector<BlockActivity>> frame_activity;
         std::vector<BlockActivity> last = capture_activity(*soc);
+        // Outputs written while the simulation runs: a failure to write stops it and is reported
+        // after it (an exception inside the ARM's process would read as the task's own failure).
+        std::string output_error;
+        auto write_now = [&](const std::function<void()>& write) {
+            if (!output_error.empty()) return;
+            try {
+                write();
+            } catch (const std::exception& e) {
+                output_error = e.what();
+                sc_core::sc_stop();
+            }
+        };
+        char name[64];
+        std::optional<PowerModel> report_power;
         soc->cpu0.set_task([&](sw::BusIo& io) {
             TaskContext context{io, cfg, standard_task_config(cfg, frames.size(), width, height),
                                 scale,
                                 [&](const sw::FrameReport& r) {
-                                    reports.push_back(r);
+                                    if (r.status == sw::FrameStatus::Ok)  // no features otherwise: report.json says what happened
+                                        write_now([&] {
+                                            std::snprintf(name, sizeof name, "/features/frame_%04d.csv", r.index);
+                                            write_text_file(out.staging() + name, feature_csv(r.result.features, scale));
+                                        });
                                     trace.capture_until(sc_core::sc_time_stamp().to_seconds());
                                     std::vector<BlockActivity> now = capture_activity(*soc);
-                                    frame_activity.push_back(activity_diff(now, last));
+                                    // report.json's model: the bus counts its initiators at the end of
+                                    // elaboration, so `power` (made before it) costs its events otherwise.
+                                    if (!report_power) report_power.emplace(cfg, *soc, tech);
+                                    reports.emplace_back(r, report_power->event_pj(activity_diff(now, last)));
                                     last = std::move(now);
                                     if (reports.size() == 2) send_timeline();
                                 }};
@@ -133,6 +155,7 @@ int run_scenario(const RunOptions& o, const ArmTask& task, const std::string& pr
         const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         const double end_s = sc_core::sc_time_stamp().to_seconds();
         trace.capture_until(end_s);
+        if (!output_error.empty()) throw std::runtime_error(output_error);
         if (ProcessGuard::failed()) throw InputError("the simulation stopped: " + ProcessGuard::message());
         if (!soc->cpu0.finished()) throw std::runtime_error("the ARM task did not finish (simulation starved)");
 
@@ -143,22 +166,15 @@ int run_scenario(const RunOptions& o, const ArmTask& task, const std::string& pr
         const std::string power_data = out.staging() + "/power.bin";  // removed once plotted
         trace.write_plot_data(power_windows, power_data);
         plots.send(trace.gnuplot_script(power_windows, power_data, out.staging() + "/power.png"));
-        const std::vector<std::pair<double, double>> power_totals = trace.totals(power_windows);
-        const ChromeTraceInput traced{reports, soc->orb.cu.timelines(), timeline, power_totals, cfg.camera_fps, int(frames.size())};
+        const ChromeTraceInput traced{reports, soc->orb.cu.timelines(), timeline, power_windows, cfg.camera_fps, int(frames.size())};
         const std::uint64_t end_tick = sc_core::sc_time_stamp().value();
         write_text_file(out.staging() + "/trace.vcd", [&](std::ostream& f) { waveform_vcd(f, timeline, end_tick); });
-        char name[64];
-        for (const auto& r : reports) {
-            if (r.status != sw::FrameStatus::Ok) continue;  // no features: report.json says what happened
-            std::snprintf(name, sizeof name, "/features/frame_%04d.csv", r.index);
-            write_text_file(out.staging() + name, feature_csv(r.result.features, scale));
-        }
-        RunFacts facts{sc, cfg, *soc, reports, sc.frames, frame_activity, tech, skipped, wall_s, soc->camera.decode_seconds(),
+        RunFacts facts{sc, cfg, *soc, reports, sc.frames, tech, skipped, wall_s, soc->camera.decode_seconds(),
                        soc->camera.decode_wait_seconds(), faults.injected()};
         nlohmann::json report = run_report(facts);
         report["summary"]["peak_power_w"] = trace.peak_w(power_windows);
         write_text_file(out.staging() + "/report.json", report.dump(2) + "\n");
-        write_text_file(out.staging() + "/power.csv", trace.csv(power_windows));
+        write_text_file(out.staging() + "/power.csv", [&](std::ostream& f) { trace.csv(f, power_windows); });
         write_text_file(out.staging() + "/trace.json", [&](std::ostream& f) { chrome_trace(f, traced); });
         write_text_file(out.staging() + "/trace.csv", frame_trace_csv(facts));
         plots.finish();  // throws gnuplot's failure

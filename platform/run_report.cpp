@@ -79,8 +79,7 @@ nlohmann::json run_report(const RunFacts& f) {
                                std::to_string(f.frames.size()));
     for (const auto& r : f.frames) {
         const double frame_latency_s = r.latency_s();
-        features_sum += double(r.result.features.size());
-        const std::vector<BlockActivity>& act = f.frame_activity.at(frames.size());
+        features_sum += double(r.features);
         frames.push_back({{"index", r.index},
                           {"status", sw::status_name(r.status)},
                           {"source", f.sources.at(std::size_t(r.index))},
@@ -94,9 +93,9 @@ nlohmann::json run_report(const RunFacts& f) {
                           {"tracking_ms", (r.tracked_s - r.end_s) * 1e3},
                           {"descriptor_distances", r.tracking.distances},
                           {"cpu_active_ms", r.cpu_active_s() * 1e3},
-                          {"energy_mj", power.frame_energy(act, frame_latency_s, r.cpu_active_s(), frame_latency_s).total() * 1e3},
+                          {"energy_mj", power.frame_energy(r.event_pj, frame_latency_s, r.cpu_active_s(), frame_latency_s).total() * 1e3},
                           {"energy_camera_rate_mj",
-                           power.frame_energy(act, frame_latency_s, r.cpu_active_s(), std::max(camera_period_s, frame_latency_s)).total() * 1e3},
+                           power.frame_energy(r.event_pj, frame_latency_s, r.cpu_active_s(), std::max(camera_period_s, frame_latency_s)).total() * 1e3},
                           {"commands", timelines.empty() ? nlohmann::json::array() : commands_json(timelines[frames.size()])}});
         if (r.status != sw::FrameStatus::Ok)  // what the driver read before it reset the accelerator
             frames.back()["fault"] = {{"status_register", r.result.status},
@@ -200,7 +199,7 @@ std::string frame_trace_csv(const RunFacts& f) {
     char line[160];
     for (const auto& r : f.frames) {
         std::snprintf(line, sizeof line, "%d,%.6f,%.6f,%.6f,%.6f,%llu,%zu,%d\n", r.index, r.start_s * 1e3,
-                      r.result.interrupt_s * 1e3, r.end_s * 1e3, r.latency_s() * 1e3, (unsigned long long)r.result.cycles, r.result.features.size(),
+                      r.result.interrupt_s * 1e3, r.end_s * 1e3, r.latency_s() * 1e3, (unsigned long long)r.result.cycles, r.features,
                       r.tracking.matches);
         out += line;
     }

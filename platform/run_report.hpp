@@ -7,9 +7,9 @@
 
 #include "platform/fault_injector.hpp"
 #include "platform/power_model.hpp"
+#include "platform/recorded_frame.hpp"
 #include "platform/scenario.hpp"
 #include "platform/soc.hpp"
-#include "sw/frame_task.hpp"
 #include "tlm/technology.hpp"
 
 namespace orbvp {
@@ -18,9 +18,8 @@ struct RunFacts {
     const Scenario& scenario;
     const SocConfig& cfg;
     const Soc& soc;
-    const std::vector<sw::FrameReport>& frames;
+    const std::vector<RecordedFrame>& frames;
     const std::vector<std::string>& sources;
-    const std::vector<std::vector<BlockActivity>>& frame_activity;  // what each frame did
     const Technology& tech;
     int skipped_frames;
     double wall_seconds;

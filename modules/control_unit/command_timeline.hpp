@@ -1,7 +1,7 @@
 // What the Control Unit did in one frame, in clock cycles from its START: each command of the
-// command list with the block or resource that set its end, and each hold of the synchronized
-// line buffers (the descriptor working on a row's features). The report's frames[].commands
-// and trace viewers read it.
+// command list with the block or resource that set its end. The report's frames[].commands
+// and trace viewers read it. (The synchronized line buffers' holds are in the trace recorder:
+// a list per frame here grew a long run by 32 KB a frame, and nothing read it.)
 #pragma once
 #include <cstdint>
 #include <string>
@@ -17,14 +17,8 @@ struct CommandRecord {
     std::string bound_by;
 };
 
-struct HoldRecord {
-    int level = 0, row = 0, features = 0;  // the row at LB3's centre and its features
-    std::uint64_t start_cycle = 0, end_cycle = 0;
-};
-
 struct FrameTimeline {
     std::vector<CommandRecord> commands;
-    std::vector<HoldRecord> holds;
     std::uint64_t cycles = 0;  // START to BUSY clear
 };
 

@@ -519,8 +519,6 @@ bool ControlUnit::extract_level(const Job& j, int level, int& records, sc_core::
         shift_hold += held - row_out_wait;
         shift_out += row_out_wait;
         hold_cycles_ += held;
-        timelines_.back().holds.push_back(
-            {level, described, row_count[described], frame_cycle(hold_start), frame_cycle(t_sync)});
     }
     // whole_image: the descriptors start once the whole level is smoothed into the RAM and the
     // last sin/cos is in RAM2; the stream was never held.

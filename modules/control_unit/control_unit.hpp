@@ -61,7 +61,7 @@ public:
     // Cycles the synchronized stages waited for a line still on its way (a camera line with
     // input.path=camera_stream, a line the overlapped resize had not written yet).
     std::uint64_t input_wait_cycles() const { return input_wait_cycles_; }
-    // One timeline per frame run, in order: its commands and holds.
+    // One timeline per frame run, in order: its commands.
     const std::vector<FrameTimeline>& timelines() const { return timelines_; }
 
 private:
