@@ -100,6 +100,10 @@ void SocConfig::declare(ParamSet& p) {
     p.declare_choice("debug.protocol_check", "off", {"off", "on"},
                      "on: a base-protocol checker on every bus link; a violation stops the run naming the rule and "
                      "the link (exit 2)");
+    p.declare_choice("debug.dmi", "on", {"on", "off"},
+                     "loosely timed: the blocks reach their on-chip memories through DMI pointers, with the same cycles, "
+                     "port conflicts and counters as transactions (faster); off: every access a transaction. "
+                     "Approximately timed always uses transactions");
     p.declare_real("camera.fps", 30, 0.1, 1000, "rate at which the camera delivers the scenario's frames (TUM: 30 Hz)");
     p.declare_int("camera.vblank_lines", 45, 0, 10000,
                   "input.path=camera_stream: line periods of vertical blanking per frame, so lines come at camera.fps x "
@@ -183,6 +187,7 @@ SocConfig SocConfig::from(const ParamSet& p) {
     c.camera_vblank_lines = int(p.get_int("camera.vblank_lines"));
     c.l2 = L2Params::from(p);
     c.timing = p.get_text("timing.style") == "at" ? TimingStyle::ApproximatelyTimed : TimingStyle::LooselyTimed;
+    c.accel.dmi = p.get_text("debug.dmi") == "on" && c.timing == TimingStyle::LooselyTimed;
     c.quantum_ns = p.get_real("timing.quantum_ns");
     c.technology = p.get_text("power.technology");
     c.technology_origin = p.spec("power.technology").origin;

@@ -18,6 +18,7 @@ add_library(orbvp_tlm STATIC
   cost_model.cpp
   memory_costs.cpp
   onchip_ram.cpp
+  dmi_cache.cpp
   process_guard.cpp
 )
 target_link_libraries(orbvp_tlm

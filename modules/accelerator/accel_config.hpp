@@ -38,6 +38,9 @@ struct AccelConfig {
     int ram1_ports = 2;  // RAM1 ports the DMA, resize, LB1 and LB2 fills share
     DataPaths paths;        // input.path, output.path
     LevelSchedule schedule;  // schedule.levels
+    // The blocks' on-chip memory accesses through DMI (debug.dmi = on, loosely timed only; the
+    // platform's SocConfig decides): the same cycles and counters as their transactions.
+    bool dmi = false;
     int lb3_half = 15;  // LB3 holds 2*lb3_half+1 smoothed lines: the rotated pattern's reach (31 lines)
 
     static void declare(ParamSet& p);  // also declares the OrbConfig keys

@@ -33,10 +33,9 @@ sc_core::sc_time AcceleratorBlock::local_from(const sc_core::sc_time& at) const 
     return due > now ? due - now : sc_core::SC_ZERO_TIME;
 }
 
-std::uint64_t AcceleratorBlock::access(tlm::tlm_fw_transport_if<>* target, tlm::tlm_command command, std::uint64_t address, void* data,
-                                       unsigned length, BlockCommand& c, const sc_core::sc_time& at) {
-    tlm::tlm_generic_payload& gp = payload_;  // reused: a payload's construction allocates
-    prepare_payload(gp, command, address, data, length);
+std::uint64_t AcceleratorBlock::access(tlm::tlm_fw_transport_if<>& target, DmiCache& dmi, tlm::tlm_command command,
+                                       std::uint64_t address, void* data, unsigned length, BlockCommand& c,
+                                       const sc_core::sc_time& at) {
     // `at` is an offset from the command's start. A loosely-timed target returns at once with
     // the delay annotated; an approximately-timed bus may wait() inside, moving SystemC time on
     // and handing back only what is left. Measuring on absolute times serves both.
@@ -46,7 +45,12 @@ std::uint64_t AcceleratorBlock::access(tlm::tlm_fw_transport_if<>* target, tlm::
     const sc_core::sc_time due = command_start_ + at, before = sc_core::sc_time_stamp();
     const sc_core::sc_time d_in = due > before ? due - before : sc_core::SC_ZERO_TIME;
     sc_core::sc_time d = d_in;
-    target->b_transport(gp, d);
+    // Loosely timed, the access goes through the target's DMI grant where it gave one: the taps
+    // on the way add the same cycles and counts as the transaction would, and nothing waits.
+    if (cfg_.dmi && dmi.access(target, command, address, data, length, d)) return cycles_of(d - d_in);
+    tlm::tlm_generic_payload& gp = payload_;  // reused: a payload's construction allocates
+    prepare_payload(gp, command, address, data, length);
+    target.b_transport(gp, d);
     if (!gp.is_response_ok()) c.error = true;
     if (sc_core::sc_time_stamp() == before) return d > d_in ? cycles_of(d - d_in) : 0;
     const sc_core::sc_time done = sc_core::sc_time_stamp() + d;

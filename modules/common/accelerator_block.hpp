@@ -1,7 +1,8 @@
 // What every block of the Feature Extractor shares: a `cmd` target socket on which the Control
 // Unit sends BlockCommands, busy cycles and stall cycles by cause (what the block waited for:
 // a RAM port, the bus, the descriptor's hold...), activity counters for the energy model, and
-// memory access through its own initiator sockets.
+// memory access through its own initiator sockets: transactions, or loosely timed through DMI
+// (debug.dmi), with the same cycles and counters.
 #pragma once
 #include <cstdint>
 #include <functional>
@@ -13,15 +14,16 @@
 #include "modules/accelerator/accel_config.hpp"
 #include "modules/common/block_command.hpp"
 #include "tlm/activity_counters.hpp"
+#include "tlm/dmi_socket.hpp"
 #include "tlm/payload.hpp"
 
 namespace orbvp {
 
 class AcceleratorBlock : public sc_core::sc_module {
 public:
-    using MemorySocket = tlm_utils::simple_initiator_socket<AcceleratorBlock>;
+    using MemorySocket = DmiInitiatorSocket<>;
     // A memory the configuration may leave out (e.g. the whole-image RAM of descriptor.buffering).
-    using OptionalMemorySocket = tlm_utils::simple_initiator_socket_optional<AcceleratorBlock>;
+    using OptionalMemorySocket = DmiInitiatorSocket<sc_core::SC_ZERO_OR_MORE_BOUND>;
 
     tlm_utils::simple_target_socket<AcceleratorBlock> cmd;
 
@@ -49,11 +51,11 @@ protected:
     // sets c.error.
     std::uint64_t access(MemorySocket& s, tlm::tlm_command command, std::uint64_t address, void* data,
                          unsigned length, BlockCommand& c, const sc_core::sc_time& at = sc_core::SC_ZERO_TIME) {
-        return access(s.operator->(), command, address, data, length, c, at);
+        return access(*s.operator->(), s.dmi(), command, address, data, length, c, at);
     }
     std::uint64_t access(OptionalMemorySocket& s, tlm::tlm_command command, std::uint64_t address, void* data,
                          unsigned length, BlockCommand& c, const sc_core::sc_time& at = sc_core::SC_ZERO_TIME) {
-        return access(s.operator->(), command, address, data, length, c, at);
+        return access(*s.operator->(), s.dmi(), command, address, data, length, c, at);
     }
     std::uint64_t cycles_of(const sc_core::sc_time& t) const;
     std::size_t declare_stall(const std::string& cause) { return stalls_.declare(cause); }
@@ -75,8 +77,8 @@ protected:
     ActivityCounters stalls_;
 
 private:
-    std::uint64_t access(tlm::tlm_fw_transport_if<>* target, tlm::tlm_command command, std::uint64_t address, void* data,
-                         unsigned length, BlockCommand& c, const sc_core::sc_time& at);
+    std::uint64_t access(tlm::tlm_fw_transport_if<>& target, DmiCache& dmi, tlm::tlm_command command,
+                         std::uint64_t address, void* data, unsigned length, BlockCommand& c, const sc_core::sc_time& at);
     void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
     CommandObserver observer_;
     tlm::tlm_generic_payload payload_;  // for access(): a block has one memory access in flight

@@ -5,6 +5,8 @@
 // wait is counted. Blocks run on timelines ahead of SystemC time (temporal decoupling), so
 // accesses need not arrive in time order: each port keeps a calendar of its busy intervals,
 // not just a "free at" time. An access keeps the slot it was given (first come, first served).
+// A DMI grant through here carries its tap (tlm/dmi_taps.hpp), so an access served through the
+// pointer is booked on a port exactly as a transaction is.
 #pragma once
 #include <cstdint>
 #include <systemc>
@@ -14,11 +16,12 @@
 #include <vector>
 
 #include "modules/ram1/port_calendar.hpp"
+#include "tlm/dmi_taps.hpp"
 #include "tlm/onchip_ram.hpp"
 
 namespace orbvp {
 
-class Ram1Ports : public sc_core::sc_module {
+class Ram1Ports : public sc_core::sc_module, private DirectAccessTap {
 public:
     tlm_utils::multi_passthrough_target_socket<Ram1Ports> users;  // blocks bind here
     tlm_utils::simple_initiator_socket<Ram1Ports> ram;             // to RAM1
@@ -32,6 +35,11 @@ public:
 private:
     void b_transport(int id, tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
     unsigned transport_dbg(int id, tlm::tlm_generic_payload& gp);
+    bool get_direct_mem_ptr(int id, tlm::tlm_generic_payload& gp, tlm::tlm_dmi& dmi);
+    void invalidate_direct_mem_ptr(sc_dt::uint64 start, sc_dt::uint64 end);
+    void direct_access(bool write, unsigned length, sc_core::sc_time& delay) override { arbitrate(write, length, delay); }
+    // Books the access on the port free first at its time; a wait is a conflict, added to `delay`.
+    void arbitrate(bool write, unsigned length, sc_core::sc_time& delay);
 
     const OnChipRam& ram1_;
     sc_core::sc_time period_;

@@ -11,6 +11,7 @@ orbvp_add_test(test_resources    SOURCES test_resources.cpp    LIBS orbvp_platfo
 orbvp_add_test(test_energy_cli   SOURCES test_energy_cli.cpp   LIBS orbvp_platform LABELS cli)
 orbvp_add_test(test_input_checks SOURCES test_input_checks.cpp LIBS orbvp_platform LABELS cli)
 orbvp_add_test(test_line_buffers SOURCES test_line_buffers.cpp LIBS orbvp_platform LABELS tlm)
+orbvp_add_test(test_dmi          SOURCES test_dmi.cpp          LIBS orbvp_platform LABELS tlm)
 orbvp_add_test(test_buffering    SOURCES test_buffering.cpp    LIBS orbvp_platform LABELS cli)
 foreach(t test_register_map test_blocks test_end_to_end test_run_cli test_protocol test_output_safety test_resources test_energy_cli
           test_input_checks)
@@ -97,6 +98,10 @@ add_dependencies(test_alternatives_cli orbvp)
 orbvp_add_test(test_run_io SOURCES test_run_io.cpp LIBS orbvp_platform nlohmann_json::nlohmann_json LABELS cli)
 target_compile_definitions(test_run_io PRIVATE ORBVP_BIN="$<TARGET_FILE:orbvp>")
 add_dependencies(test_run_io orbvp)
+# debug.dmi: DMI and the transaction path give the same report and features on real frames.
+orbvp_add_test(test_dmi_cli SOURCES test_dmi_cli.cpp LIBS orbvp_platform LABELS cli)
+target_compile_definitions(test_dmi_cli PRIVATE ORBVP_BIN="$<TARGET_FILE:orbvp>")
+add_dependencies(test_dmi_cli orbvp)
 orbvp_add_test(test_frame_decoder SOURCES test_frame_decoder.cpp LIBS orbvp_platform)
 # A long run's peak memory against a short one's (two child runs of 20 and 100 VGA frames).
 orbvp_add_test(test_run_memory SOURCES test_run_memory.cpp LABELS cli)
