@@ -4,7 +4,12 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <nlohmann/json.hpp>
 #include <ostream>
+#include <stdexcept>
 #include <type_traits>
 
 namespace orbvp {
@@ -41,7 +46,10 @@ using Args = std::initializer_list<std::pair<const char*, Value>>;
 // run's text held in memory grew with every frame.
 class Events {
 public:
-    Events(std::ostream& out, double tick_s) : out_(out), tick_us_(tick_s * 1e6) { out_ << "{\"traceEvents\":[\n"; }
+    // The file's head opens the array; a section of it continues one.
+    Events(std::ostream& out, double tick_s, bool head) : out_(out), tick_us_(tick_s * 1e6), first_(head) {
+        if (head) out_ << "{\"traceEvents\":[\n";
+    }
     double us(std::uint64_t tick) const { return double(tick) * tick_us_; }
     void slice(const std::string& name, int tid, double start_us, double end_us, Args args = {}) {
         begin(name, "X", tid);
@@ -101,47 +109,11 @@ private:
 
     std::ostream& out_;
     double tick_us_;
-    bool first_ = true;
+    bool first_;
 };
 
 std::string command_name(const CommandRecord& c) {
     return c.command == "RESIZE" || c.command == "EXTRACT" ? c.command + " " + std::to_string(c.level) : c.command;
-}
-
-struct CommandName {
-    std::string name;
-    std::size_t frame;  // position in the run
-};
-
-// The ARM task's phases and the accelerator's frames with the Control Unit's commands; returns
-// the name and frame of every command span of the recorder, in order (for the block tracks).
-std::vector<CommandName> frame_tracks(Events& ev, const ChromeTraceInput& in) {
-    std::vector<CommandName> names;
-    const std::vector<TraceSpan>& spans = in.recorder.commands();
-    double idle_from = 0;
-    std::size_t c = 0;
-    for (std::size_t i = 0; i < in.frames.size(); ++i) {
-        const RecordedFrame& r = in.frames[i];
-        const std::string f = "frame " + std::to_string(r.index);
-        ev.slice("wait for camera", kCpu, idle_from * 1e6, r.start_s * 1e6);
-        ev.slice("program + run " + f, kCpu, r.start_s * 1e6, r.result.interrupt_s * 1e6);
-        ev.slice("read back " + f, kCpu, r.result.interrupt_s * 1e6, r.end_s * 1e6, {{"features", r.features}});
-        ev.slice("track " + f, kCpu, r.end_s * 1e6, r.tracked_s * 1e6, {{"matches", r.tracking.matches}});
-        idle_from = r.tracked_s;
-        if (i >= in.timelines.size()) continue;  // ORB in software: no accelerator frame
-        ev.slice(f, kAccelerator, r.start_s * 1e6, r.result.interrupt_s * 1e6,
-                 {{"accelerator_cycles", r.result.cycles}, {"features", r.features}});
-        ev.instant("orb interrupt (" + f + " done)", r.result.interrupt_s * 1e6);
-        for (const CommandRecord& cmd : in.timelines[i].commands) {
-            if (c >= spans.size()) break;
-            names.push_back({command_name(cmd), i});
-            ev.slice(names.back().name, kAccelerator, spans[c],
-                     {{"frame", r.index}, {"start_cycle", cmd.start_cycle}, {"end_cycle", cmd.end_cycle},
-                      {"bound_by", cmd.bound_by}});
-            ++c;
-        }
-    }
-    return names;
 }
 
 std::string nested_name(const BlockRecord& r, int runs) {
@@ -156,162 +128,293 @@ std::string nested_name(const BlockRecord& r, int runs) {
 bool is_line(BlockOp op) { return op == BlockOp::DetectRow || op == BlockOp::ShiftRow; }
 bool is_feature(BlockOp op) { return op == BlockOp::Describe || op == BlockOp::Orient; }
 
-// Sorts a block's records by start and calls f(records, i, j, c) for the records [i, j) of the
-// c-th Control Unit command (those that start before the next command does).
-template <class F>
-void per_command(const TraceRecorder::Block& b, const std::vector<TraceSpan>& commands,
-                                     const std::vector<CommandName>& names, F f) {
-    const auto by_start = [](const BlockRecord& x, const BlockRecord& y) { return x.span.start < y.span.start; };
-    std::deque<BlockRecord> sorted;  // a copy only when the block finished records out of order
-    if (!std::is_sorted(b.records.begin(), b.records.end(), by_start)) {
-        sorted = b.records;
-        std::stable_sort(sorted.begin(), sorted.end(), by_start);
+using Records = std::deque<BlockRecord>;
+
+// One command of a block's track: the span the block worked in it, and inside it line batches,
+// holds, bursts and stores; `fill` gets the Output Buffer's fill (time, records).
+template <class Fill>
+void block_command(Events& ev, int tid, const Records& recs, std::size_t i, std::size_t j, const std::string& name,
+                   bool detailed, Fill fill) {
+    TraceSpan whole{recs[i].span.start, recs[i].span.end};
+    std::uint64_t cycles = 0;
+    for (std::size_t k = i; k < j; ++k) {
+        whole.start = std::min(whole.start, recs[k].span.start);
+        whole.end = std::max(whole.end, recs[k].span.end);
+        cycles += recs[k].cycles;
     }
-    const std::deque<BlockRecord>& recs = sorted.empty() ? b.records : sorted;
-    std::size_t i = 0;
-    for (std::size_t c = 0; c < commands.size() && c < names.size(); ++c) {
-        const bool last = c + 1 == commands.size() || c + 1 == names.size();
-        std::size_t j = i;
-        while (j < recs.size() && (last || recs[j].span.start < commands[c + 1].start)) ++j;
-        if (j == i) continue;
-        f(recs, i, j, c);
-        i = j;
+    ev.slice(name, tid, whole, {{"busy_cycles", cycles}});
+    for (std::size_t k = i; k < j;) {
+        const BlockRecord& r = recs[k];
+        if (is_line(r.op)) {  // a batch: lines of one level in the same kLinesPerBatch block
+            std::size_t e = k + 1;
+            while (e < j && recs[e].op == r.op && recs[e].level == r.level && recs[e].row / kLinesPerBatch == r.row / kLinesPerBatch)
+                ++e;
+            TraceSpan s = r.span;
+            std::uint64_t cyc = 0;
+            for (std::size_t m = k; m < e; ++m) {
+                s.end = std::max(s.end, recs[m].span.end);
+                cyc += recs[m].cycles;
+            }
+            ev.slice("lines " + std::to_string(r.row) + "-" + std::to_string(recs[e - 1].row), tid, s,
+                     {{"level", r.level}, {"lines", e - k}, {"busy_cycles", cyc}});
+            k = e;
+            continue;
+        }
+        if (is_feature(r.op)) {  // a hold or burst, or kFeatureRunsPerSlice of them beyond the detailed frames
+            std::size_t e = k + 1;
+            BlockRecord sum = r;
+            while (!detailed && e < j && recs[e].op == r.op && e - k < std::size_t(kFeatureRunsPerSlice)) {
+                sum.span.end = std::max(sum.span.end, recs[e].span.end);
+                sum.items += recs[e].items;
+                sum.cycles += recs[e].cycles;
+                ++e;
+            }
+            ev.slice(nested_name(sum, int(e - k)), tid, sum.span, {{"level", r.level}, {"features", sum.items}, {"busy_cycles", sum.cycles}});
+            if (detailed && r.op == BlockOp::Describe) {
+                fill(ev.us(r.span.start), r.fill_first);
+                fill(ev.us(r.span.end), r.fill_last);
+            }
+            k = e;
+            continue;
+        }
+        if (r.op == BlockOp::StoreFeatures) {
+            ev.slice(nested_name(r, 1), tid, r.span, {{"records", r.count}, {"busy_cycles", r.cycles}});
+            if (detailed) fill(ev.us(r.span.start), 0);
+            else {  // a sawtooth through the stores: full at each store's start, empty at its end
+                fill(ev.us(r.span.start), r.count);
+                fill(ev.us(r.span.end), 0);
+            }
+        }
+        ++k;
     }
 }
 
-// One block's track: per Control Unit command the span the block worked in it, and inside it
-// line batches, holds, bursts and stores.
-void block_track(Events& ev, int tid, const TraceRecorder::Block& b, const std::vector<TraceSpan>& commands,
-                 const std::vector<CommandName>& names, std::vector<std::pair<double, int>>& fill) {
-    per_command(b, commands, names, [&](const std::deque<BlockRecord>& recs, std::size_t i, std::size_t j, std::size_t c) {
-        TraceSpan whole{recs[i].span.start, recs[i].span.end};
-        std::uint64_t cycles = 0;
-        for (std::size_t k = i; k < j; ++k) {
-            whole.start = std::min(whole.start, recs[k].span.start);
-            whole.end = std::max(whole.end, recs[k].span.end);
-            cycles += recs[k].cycles;
-        }
-        ev.slice(names[c].name, tid, whole, {{"busy_cycles", cycles}});
-        const bool detailed = names[c].frame < std::size_t(kDetailedFrames);
-        for (std::size_t k = i; k < j;) {
-            const BlockRecord& r = recs[k];
-            if (is_line(r.op)) {  // a batch: lines of one level in the same kLinesPerBatch block
-                std::size_t e = k + 1;
-                while (e < j && recs[e].op == r.op && recs[e].level == r.level &&
-                       recs[e].row / kLinesPerBatch == r.row / kLinesPerBatch)
-                    ++e;
-                TraceSpan s = r.span;
-                std::uint64_t cyc = 0;
-                for (std::size_t m = k; m < e; ++m) {
-                    s.end = std::max(s.end, recs[m].span.end);
-                    cyc += recs[m].cycles;
-                }
-                ev.slice("lines " + std::to_string(r.row) + "-" + std::to_string(recs[e - 1].row), tid, s,
-                         {{"level", r.level}, {"lines", e - k}, {"busy_cycles", cyc}});
-                k = e;
-                continue;
-            }
-            if (is_feature(r.op)) {  // a hold or burst, or kFeatureRunsPerSlice of them beyond the detailed frames
-                std::size_t e = k + 1;
-                BlockRecord sum = r;
-                while (!detailed && e < j && recs[e].op == r.op && e - k < std::size_t(kFeatureRunsPerSlice)) {
-                    sum.span.end = std::max(sum.span.end, recs[e].span.end);
-                    sum.items += recs[e].items;
-                    sum.cycles += recs[e].cycles;
-                    ++e;
-                }
-                ev.slice(nested_name(sum, int(e - k)), tid, sum.span,
-                         {{"level", r.level}, {"features", sum.items}, {"busy_cycles", sum.cycles}});
-                if (detailed && r.op == BlockOp::Describe) {
-                    fill.push_back({ev.us(r.span.start), r.fill_first});
-                    fill.push_back({ev.us(r.span.end), r.fill_last});
-                }
-                k = e;
-                continue;
-            }
-            if (r.op == BlockOp::StoreFeatures) {
-                ev.slice(nested_name(r, 1), tid, r.span, {{"records", r.count}, {"busy_cycles", r.cycles}});
-                if (detailed) fill.push_back({ev.us(r.span.start), 0});
-                else {  // a sawtooth through the stores: full at each store's start, empty at its end
-                    fill.push_back({ev.us(r.span.start), r.count});
-                    fill.push_back({ev.us(r.span.end), 0});
-                }
-            }
-            ++k;
-        }
-    });
-}
-
-// A line buffer's track: per command the span of its shifts and holds; inside it its shifts in
-// batches of kLinesPerBatch lines of a level (from the first shift to the last: a shift takes
+// One command of a line buffer's track: the span of its shifts and holds; inside it its shifts
+// in batches of kLinesPerBatch lines of a level (from the first shift to the last: a shift takes
 // no time of its own) and, inside each batch, its holds (HOLD set while the descriptor works on
 // the row at LB3's centre) as one slice from the first one's start to the last one's end with
 // their count and held time (each hold is on the descriptor's track). A hold lies between two
 // shifts; those after a level's last shift are the batch's too. Beyond the first
 // kDetailedFrames frames only the command's slice, with its shifts, holds and held time.
-void line_buffer_track(Events& ev, int tid, const TraceRecorder::Block& b, const std::vector<TraceSpan>& commands,
-                       const std::vector<CommandName>& names) {
-    per_command(b, commands, names, [&](const std::deque<BlockRecord>& recs, std::size_t i, std::size_t j, std::size_t c) {
-        TraceSpan whole = recs[i].span;
-        int shifts = 0, holds = 0;
+void line_buffer_command(Events& ev, int tid, const Records& recs, std::size_t i, std::size_t j, const std::string& name,
+                         bool detailed) {
+    TraceSpan whole = recs[i].span;
+    int shifts = 0, holds = 0;
+    std::uint64_t held_ticks = 0;
+    for (std::size_t k = i; k < j; ++k) {
+        whole.start = std::min(whole.start, recs[k].span.start);
+        whole.end = std::max(whole.end, recs[k].span.end);
+        ++(recs[k].hold ? holds : shifts);
+        if (recs[k].hold) held_ticks += recs[k].span.end - recs[k].span.start;
+    }
+    ev.slice(name, tid, whole, {{"shifts", shifts}, {"holds", holds}, {"held_us", ev.us(held_ticks)}});
+    if (!detailed) return;  // the batches repeat detection's and the Gaussian's
+    for (std::size_t k = i; k < j;) {
+        std::size_t e = k + 1;
+        while (e < j && (recs[e].hold || (recs[e].level == recs[k].level && recs[e].row / kLinesPerBatch == recs[k].row / kLinesPerBatch))) ++e;
+        TraceSpan lines_span{~std::uint64_t(0), 0}, held_span = lines_span;
+        int lines = 0, held = 0, first_row = 0, last_row = 0;
         std::uint64_t held_ticks = 0;
-        for (std::size_t k = i; k < j; ++k) {
-            whole.start = std::min(whole.start, recs[k].span.start);
-            whole.end = std::max(whole.end, recs[k].span.end);
-            ++(recs[k].hold ? holds : shifts);
-            if (recs[k].hold) held_ticks += recs[k].span.end - recs[k].span.start;
-        }
-        ev.slice(names[c].name, tid, whole, {{"shifts", shifts}, {"holds", holds}, {"held_us", ev.us(held_ticks)}});
-        if (names[c].frame >= std::size_t(kDetailedFrames)) return;  // the batches repeat detection's and the Gaussian's
-        for (std::size_t k = i; k < j;) {
-            std::size_t e = k + 1;
-            while (e < j && (recs[e].hold || (recs[e].level == recs[k].level && recs[e].row / kLinesPerBatch == recs[k].row / kLinesPerBatch))) ++e;
-            TraceSpan lines_span{~std::uint64_t(0), 0}, held_span = lines_span;
-            int lines = 0, held = 0, first_row = 0, last_row = 0;
-            std::uint64_t held_ticks = 0;
-            for (std::size_t m = k; m < e; ++m) {
-                const BlockRecord& r = recs[m];
-                TraceSpan& s = r.hold ? held_span : lines_span;
-                s.start = std::min(s.start, r.span.start);
-                s.end = std::max(s.end, r.span.end);
-                if (r.hold) {
-                    ++held;
-                    held_ticks += r.span.end - r.span.start;
-                } else {
-                    if (!lines++) first_row = r.row;
-                    last_row = r.row;
-                }
+        for (std::size_t m = k; m < e; ++m) {
+            const BlockRecord& r = recs[m];
+            TraceSpan& s = r.hold ? held_span : lines_span;
+            s.start = std::min(s.start, r.span.start);
+            s.end = std::max(s.end, r.span.end);
+            if (r.hold) {
+                ++held;
+                held_ticks += r.span.end - r.span.start;
+            } else {
+                if (!lines++) first_row = r.row;
+                last_row = r.row;
             }
-            if (lines) {
-                lines_span.end = std::max(lines_span.end, held_span.end);  // the holds nest inside
-                ev.slice("lines " + std::to_string(first_row) + "-" + std::to_string(last_row), tid, lines_span,
-                         {{"level", recs[k].level}, {"lines", lines}, {"holds", held}});
-            }
-            if (held)
-                ev.slice(std::to_string(held) + (held > 1 ? " holds" : " hold"), tid, held_span,
-                         {{"level", recs[k].level}, {"holds", held}, {"held_us", ev.us(held_ticks)}});
-            k = e;
         }
-    });
+        if (lines) {
+            lines_span.end = std::max(lines_span.end, held_span.end);  // the holds nest inside
+            ev.slice("lines " + std::to_string(first_row) + "-" + std::to_string(last_row), tid, lines_span,
+                     {{"level", recs[k].level}, {"lines", lines}, {"holds", held}});
+        }
+        if (held)
+            ev.slice(std::to_string(held) + (held > 1 ? " holds" : " hold"), tid, held_span,
+                     {{"level", recs[k].level}, {"holds", held}, {"held_us", ev.us(held_ticks)}});
+        k = e;
+    }
 }
 
-void bus_tracks(Events& ev, const TraceRecorder& rec) {
-    for (std::size_t p = 0; p < rec.bus().size(); ++p) {
-        const std::string who = p < rec.initiators().size() ? rec.initiators()[p] : "initiator " + std::to_string(p);
-        ev.track(kBus + int(p), "bus: " + who);
-        for (const BusRun& r : rec.bus()[p]) {
-            const std::string name = r.transactions == 1 ? std::string(r.reads ? "read " : "write ") + std::to_string(r.bytes) + " B"
-                                                         : std::to_string(r.transactions) + " transactions";
-            ev.slice(name, kBus + int(p), r.span,
-                     {{"transactions", r.transactions}, {"reads", r.reads}, {"writes", r.writes}, {"bytes", r.bytes}});
+}  // namespace
+
+struct ChromeTrace::Section {
+    std::string path;
+    std::ofstream file;
+    Events ev;
+    Section(std::string p, double tick_s, bool head) : path(std::move(p)), file(path, std::ios::binary), ev(file, tick_s, head) {
+        if (!file) throw std::runtime_error(path + ": cannot write");
+    }
+};
+
+// A block's or line buffer's records taken but not yet written (their command is not complete),
+// and the next command span to write.
+struct ChromeTrace::Track {
+    Records pending;
+    std::size_t command = 0;
+};
+
+ChromeTrace::ChromeTrace(const std::string& path, const TraceRecorder& rec, double camera_fps, int camera_frames)
+    : path_(path), rec_(rec), main_(std::make_unique<Section>(path, rec.tick_s(), true)),
+      tracks_(rec.blocks().size() + rec.line_buffers().size()) {
+    Events& ev = main_->ev;
+    ev.process("orbvp SoC");
+    ev.track(kCpu, "cpu0 (ARM task)");
+    ev.track(kAccelerator, "orb accelerator");
+    ev.track(kInterrupts, "interrupts");
+    for (int i = 0; i < camera_frames; ++i) ev.instant("camera frame " + std::to_string(i) + " due", i / camera_fps * 1e6);
+    for (std::size_t b = 0; b < rec.blocks().size(); ++b) section(b).ev.track(kBlocks + int(b), rec.blocks()[b].name);
+    for (std::size_t b = 0; b < rec.line_buffers().size(); ++b)
+        section(rec.blocks().size() + b).ev.track(kLineBuffers + int(b), rec.line_buffers()[b].name);
+    section(tracks_.size());  // the fill counter's
+}
+
+ChromeTrace::~ChromeTrace() {
+    for (auto& s : sections_) {
+        if (!s) continue;
+        s->file.close();
+        std::error_code ec;
+        std::filesystem::remove(s->path, ec);
+    }
+}
+
+ChromeTrace::Section& ChromeTrace::section(std::size_t i) {
+    if (i >= sections_.size()) sections_.resize(i + 1);
+    if (!sections_[i]) sections_[i] = std::make_unique<Section>(path_ + "." + std::to_string(i), rec_.tick_s(), false);
+    return *sections_[i];
+}
+
+ChromeTrace::Section& ChromeTrace::bus_section(std::size_t p) {
+    const std::size_t i = tracks_.size() + 1 + p;
+    if (i < sections_.size() && sections_[i]) return *sections_[i];
+    Section& s = section(i);
+    s.ev.track(kBus + int(p), "bus: " + (p < rec_.initiators().size() ? rec_.initiators()[p] : "initiator " + std::to_string(p)));
+    return s;
+}
+
+// The ARM task's phases and the accelerator's frames with the Control Unit's commands, frame by
+// frame up to `end`; names the command spans for the block tracks.
+void ChromeTrace::frames_until(std::size_t end, bool all, const std::vector<RecordedFrame>& frames,
+                               const std::vector<FrameTimeline>& timelines) {
+    Events& ev = main_->ev;
+    const std::vector<TraceSpan>& spans = rec_.commands();
+    for (; frame_ < end && frame_ < frames.size(); ++frame_) {
+        // During the run a frame waits for all its command spans (at the end, as many as there are).
+        if (!all && frame_ < timelines.size() && span_ + timelines[frame_].commands.size() > spans.size()) return;
+        const RecordedFrame& r = frames[frame_];
+        const std::string f = "frame " + std::to_string(r.index);
+        ev.slice("wait for camera", kCpu, idle_from_ * 1e6, r.start_s * 1e6);
+        ev.slice("program + run " + f, kCpu, r.start_s * 1e6, r.result.interrupt_s * 1e6);
+        ev.slice("read back " + f, kCpu, r.result.interrupt_s * 1e6, r.end_s * 1e6, {{"features", r.features}});
+        ev.slice("track " + f, kCpu, r.end_s * 1e6, r.tracked_s * 1e6, {{"matches", r.tracking.matches}});
+        idle_from_ = r.tracked_s;
+        if (frame_ >= timelines.size()) continue;  // ORB in software: no accelerator frame
+        ev.slice(f, kAccelerator, r.start_s * 1e6, r.result.interrupt_s * 1e6,
+                 {{"accelerator_cycles", r.result.cycles}, {"features", r.features}});
+        ev.instant("orb interrupt (" + f + " done)", r.result.interrupt_s * 1e6);
+        for (const CommandRecord& cmd : timelines[frame_].commands) {
+            if (span_ >= spans.size()) break;
+            names_.push_back({command_name(cmd), frame_});
+            ev.slice(names_.back().name, kAccelerator, spans[span_],
+                     {{"frame", r.index}, {"start_cycle", cmd.start_cycle}, {"end_cycle", cmd.end_cycle}, {"bound_by", cmd.bound_by}});
+            ++span_;
         }
     }
 }
 
-// power.csv's total per window, a sample where it changes by more than power.csv's 6 digits
-// show (idle windows differ only by rounding), and the last window.
-void power_counter(Events& ev, const PowerTrace::Windows& power) {
-    double shown = 0;
+// The blocks' and line buffers' records of `batch`, command by command: the records of a
+// command are those that start before the next command does, so a command is written once the
+// next one started by batch.until (all its records are taken), or at the end.
+void ChromeTrace::tracks(const TraceBatch& batch) {
+    const std::vector<TraceSpan>& commands = rec_.commands();
+    const std::size_t blocks = rec_.blocks().size(), named = names_base_ + names_.size();
+    for (std::size_t t = 0; t < tracks_.size(); ++t) {
+        Track& track = tracks_[t];
+        const bool lb = t >= blocks;
+        const std::vector<BlockRecord>& taken = lb ? batch.line_buffers.at(t - blocks) : batch.blocks.at(t);
+        track.pending.insert(track.pending.end(), taken.begin(), taken.end());
+        Events& ev = section(t).ev;
+        const int tid = lb ? kLineBuffers + int(t - blocks) : kBlocks + int(t);
+        for (; track.command < commands.size() && track.command < named; ++track.command) {
+            const std::size_t c = track.command;
+            const bool last = c + 1 == commands.size() || c + 1 == named;
+            if (!batch.last && (last || commands[c + 1].start > batch.until)) break;  // its records may still come
+            std::size_t j = 0;
+            while (j < track.pending.size() && (last || track.pending[j].span.start < commands[c + 1].start)) ++j;
+            if (j == 0) continue;
+            const CommandName& name = names_[c - names_base_];
+            const bool detailed = name.frame < std::size_t(kDetailedFrames);
+            if (lb)
+                line_buffer_command(ev, tid, track.pending, 0, j, name.name, detailed);
+            else
+                block_command(ev, tid, track.pending, 0, j, name.name, detailed,
+                              [&](double t_us, int records) { fill_.push_back({t_us, t, records}); });
+            track.pending.erase(track.pending.begin(), track.pending.begin() + std::ptrdiff_t(j));
+        }
+        if (batch.last) track.pending.clear();  // beyond the last command (the original dropped them too)
+    }
+    std::size_t needed = named;  // the names every track has passed are done with
+    for (const Track& track : tracks_) needed = std::min(needed, track.command);
+    for (; names_base_ < needed; ++names_base_) names_.pop_front();
+    for (std::size_t p = 0; p < batch.bus.size(); ++p) {
+        Section& s = bus_section(p);
+        for (const BusRun& r : batch.bus[p]) {
+            const std::string name = r.transactions == 1 ? std::string(r.reads ? "read " : "write ") + std::to_string(r.bytes) + " B"
+                                                         : std::to_string(r.transactions) + " transactions";
+            s.ev.slice(name, kBus + int(p), r.span,
+                       {{"transactions", r.transactions}, {"reads", r.reads}, {"writes", r.writes}, {"bytes", r.bytes}});
+        }
+    }
+}
+
+// The Output Buffer's fill in time order (at one time, in block order, then as written), up to
+// t_us: nothing written later comes before it.
+void ChromeTrace::fill_until(double t_us) {
+    std::stable_sort(fill_.begin(), fill_.end(), [](const Fill& a, const Fill& b) {
+        return a.t_us < b.t_us || (a.t_us == b.t_us && a.block < b.block);
+    });
+    Events& ev = section(tracks_.size()).ev;
+    std::size_t n = 0;
+    for (; n < fill_.size() && fill_[n].t_us < t_us; ++n) ev.counter("output_buffer_fill", fill_[n].t_us, "records", fill_[n].records);
+    fill_.erase(fill_.begin(), fill_.begin() + std::ptrdiff_t(n));
+}
+
+void ChromeTrace::add(const TraceBatch& batch, const std::vector<RecordedFrame>& frames, const std::vector<FrameTimeline>& timelines) {
+    if (!frames.empty()) frames_until(frames.size() - 1, false, frames, timelines);
+    tracks(batch);
+    // Fill comes from records starting at batch.until or later, or from those still pending.
+    std::uint64_t from = batch.until;
+    for (std::size_t t = 0; t < rec_.blocks().size(); ++t)
+        if (!tracks_[t].pending.empty()) from = std::min(from, tracks_[t].pending.front().span.start);
+    fill_until(main_->ev.us(from));
+}
+
+void ChromeTrace::finish(const TraceBatch& last, const std::vector<RecordedFrame>& frames, const std::vector<FrameTimeline>& timelines,
+                         const PowerTrace::Windows& power) {
+    frames_until(frames.size(), true, frames, timelines);
+    tracks(last);
+    fill_until(std::numeric_limits<double>::infinity());
+    for (std::size_t p = 0; p < rec_.bus().size(); ++p) bus_section(p);  // an initiator with no run has its track too
+    std::ofstream& out = main_->file;
+    auto append = [&](std::size_t i) {
+        Section& s = *sections_[i];
+        s.file.close();
+        if (!s.file) throw std::runtime_error(s.path + ": cannot write");
+        {
+            std::ifstream in(s.path, std::ios::binary);
+            if (in.peek() != std::ifstream::traits_type::eof()) out << in.rdbuf();
+        }
+        std::filesystem::remove(s.path);
+        sections_[i].reset();
+    };
+    for (std::size_t i = 0; i < tracks_.size(); ++i) append(i);
+    for (std::size_t i = tracks_.size() + 1; i < sections_.size(); ++i) append(i);
+    Events& ev = main_->ev;
+    double shown = 0;  // power.csv's total per window, a sample where it changes by more than its 6 digits show, and the last window
     for (std::size_t k = 0, n = power.count(); k < n; ++k) {
         const double w = power.total(k);
         if (k == 0 || k + 1 == n || std::abs(w - shown) > 1e-6 * std::abs(shown)) {
@@ -319,36 +422,13 @@ void power_counter(Events& ev, const PowerTrace::Windows& power) {
             shown = w;
         }
     }
-}
-
-}  // namespace
-
-void chrome_trace(std::ostream& out, const ChromeTraceInput& in) {
-    const TraceRecorder& rec = in.recorder;
-    Events ev(out, rec.tick_s());
-    ev.process("orbvp SoC");
-    ev.track(kCpu, "cpu0 (ARM task)");
-    ev.track(kAccelerator, "orb accelerator");
-    ev.track(kInterrupts, "interrupts");
-    for (int i = 0; i < in.camera_frames; ++i) ev.instant("camera frame " + std::to_string(i) + " due", i / in.camera_fps * 1e6);
-    const std::vector<CommandName> names = frame_tracks(ev, in);
-    std::vector<std::pair<double, int>> fill;
-    for (std::size_t b = 0; b < rec.blocks().size(); ++b) {
-        ev.track(kBlocks + int(b), rec.blocks()[b].name);
-        block_track(ev, kBlocks + int(b), rec.blocks()[b], rec.commands(), names, fill);
-    }
-    for (std::size_t b = 0; b < rec.line_buffers().size(); ++b) {
-        ev.track(kLineBuffers + int(b), rec.line_buffers()[b].name);
-        line_buffer_track(ev, kLineBuffers + int(b), rec.line_buffers()[b], rec.commands(), names);
-    }
-    bus_tracks(ev, rec);
-    power_counter(ev, in.power);
-    std::stable_sort(fill.begin(), fill.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-    for (const auto& [t, n] : fill) ev.counter("output_buffer_fill", t, "records", n);
+    append(tracks_.size());
     const nlohmann::json other = {{"source", "orbvp run"}, {"time", "simulated microseconds"},
                                   {"lines_per_batch", kLinesPerBatch}, {"detailed_frames", kDetailedFrames},
                                   {"feature_runs_per_slice", kFeatureRunsPerSlice}};
     ev.finish("\"displayTimeUnit\":\"ms\",\"otherData\":" + other.dump());
+    out.close();
+    if (!out) throw std::runtime_error(path_ + ": cannot write");
 }
 
 }  // namespace orbvp

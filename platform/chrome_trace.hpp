@@ -17,7 +17,8 @@
 //    output_buffer_fill (records in the Output Buffer at each hold's start and end and at each store).
 // Timestamps in microseconds of simulated time.
 #pragma once
-#include <nlohmann/json.hpp>
+#include <deque>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -36,16 +37,55 @@ constexpr int kLinesPerBatch = 16;
 constexpr int kDetailedFrames = 8;
 constexpr int kFeatureRunsPerSlice = 32;
 
-struct ChromeTraceInput {
-    const std::vector<RecordedFrame>& frames;      // as the task reported them
-    const std::vector<FrameTimeline>& timelines;   // the Control Unit's, one per frame run
-    const TraceRecorder& recorder;
-    const PowerTrace::Windows& power;              // power.csv's windows (their totals)
-    double camera_fps = 30;
-    int camera_frames = 0;
-};
+// Written while the run goes on: each add() writes what a TraceRecorder::take made final, so a
+// long run holds no more than a frame or two of trace. The file's order is the one a whole
+// run's trace had (tracks one after the other, the Output Buffer's fill in time order): the
+// frames' track goes straight into the file, every other track into a temporary file beside it
+// (its path + ".<n>"), and finish() appends them.
+class ChromeTrace {
+public:
+    ChromeTrace(const std::string& path, const TraceRecorder& rec, double camera_fps, int camera_frames);
+    ~ChromeTrace();  // removes the temporary files
+    ChromeTrace(const ChromeTrace&) = delete;
+    ChromeTrace& operator=(const ChromeTrace&) = delete;
 
-// Writes the file's text to `out`.
-void chrome_trace(std::ostream& out, const ChromeTraceInput& in);
+    // The frames reported so far but the last (its command spans may still be coming), and the
+    // blocks', line buffers' and bus records of `batch`.
+    void add(const TraceBatch& batch, const std::vector<RecordedFrame>& frames, const std::vector<FrameTimeline>& timelines);
+    // At the end, with TraceRecorder::take_all(): everything left, the power counter of
+    // power.csv's windows, and the file put together; throws std::runtime_error when a file
+    // cannot be written.
+    void finish(const TraceBatch& last, const std::vector<RecordedFrame>& frames, const std::vector<FrameTimeline>& timelines,
+                const PowerTrace::Windows& power);
+
+private:
+    struct Section;
+    struct Track;
+    void frames_until(std::size_t end, bool all, const std::vector<RecordedFrame>& frames, const std::vector<FrameTimeline>& timelines);
+    void tracks(const TraceBatch& batch);
+    void fill_until(double t_us);
+    Section& section(std::size_t i);
+    Section& bus_section(std::size_t p);
+
+    std::string path_;
+    const TraceRecorder& rec_;
+    std::unique_ptr<Section> main_;
+    std::vector<std::unique_ptr<Section>> sections_;  // blocks, line buffers, the fill counter, bus initiators
+    std::vector<Track> tracks_;                       // blocks, then line buffers
+    struct CommandName {
+        std::string name;
+        std::size_t frame;  // position in the run
+    };
+    std::deque<CommandName> names_;  // of the command spans names_base_...: those a track still needs
+    std::size_t names_base_ = 0;
+    std::size_t frame_ = 0, span_ = 0;  // the next frame and command span of the frames' track
+    double idle_from_ = 0;
+    struct Fill {
+        double t_us;
+        std::size_t block;
+        int records;
+    };
+    std::vector<Fill> fill_;  // the Output Buffer's fill not yet written (it is written in time order)
+};
 
 }  // namespace orbvp

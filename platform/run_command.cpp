@@ -99,11 +99,15 @@ int run_scenario(const RunOptions& o, const ArmTask& task, const std::string& pr
         // is recorded (all of frame 0, its bus transactions included, is in the recorder by
         // then), or after the run when it has one frame.
         bool timeline_sent = false;
+        // trace.json and trace.vcd are written as the run goes: at each frame reported, what the
+        // recorder holds from before the frame reported last (a whole frame back: nothing still
+        // in flight started before it) is taken out and written.
+        ChromeTrace chrome(out.staging() + "/trace.json", timeline, cfg.camera_fps, int(frames.size()));
+        Waveform vcd(out.staging() + "/trace.vcd", timeline);
+        std::uint64_t reported_tick = 0;  // when the last frame was reported
         auto send_timeline = [&] {
             timeline_sent = true;
-            const PowerTrace::Windows no_power;  // the timeline draws none
-            const ChromeTraceInput first{reports, soc->orb.cu.timelines(), timeline, no_power, cfg.camera_fps, int(frames.size())};
-            if (auto gp = timeline_gnuplot_script(first, 0, out.staging() + "/timeline.png"))
+            if (auto gp = timeline_gnuplot_script(reports, soc->orb.cu.timelines(), timeline, 0, out.staging() + "/timeline.png"))
                 plots.send(*gp + "reset session\n");
             else
                 Verbosity::say(1, "no timeline.png: no frame ran on the accelerator\n");
@@ -140,7 +144,14 @@ int run_scenario(const RunOptions& o, const ArmTask& task, const std::string& pr
                                     if (!report_power) report_power.emplace(cfg, *soc, tech);
                                     reports.emplace_back(r, report_power->event_pj(activity_diff(now, last)));
                                     last = std::move(now);
-                                    if (reports.size() == 2) send_timeline();
+                                    if (reports.size() == 2) send_timeline();  // before frame 0's records are taken
+                                    if (reports.size() >= 2)
+                                        write_now([&] {
+                                            const TraceBatch batch = timeline.take(reported_tick);
+                                            chrome.add(batch, reports, soc->orb.cu.timelines());
+                                            vcd.add(batch);
+                                        });
+                                    reported_tick = sc_core::sc_time_stamp().value();
                                 }};
             task(context);
             skipped = context.skipped_frames;
@@ -166,16 +177,18 @@ int run_scenario(const RunOptions& o, const ArmTask& task, const std::string& pr
         const std::string power_data = out.staging() + "/power.bin";  // removed once plotted
         trace.write_plot_data(power_windows, power_data);
         plots.send(trace.gnuplot_script(power_windows, power_data, out.staging() + "/power.png"));
-        const ChromeTraceInput traced{reports, soc->orb.cu.timelines(), timeline, power_windows, cfg.camera_fps, int(frames.size())};
-        const std::uint64_t end_tick = sc_core::sc_time_stamp().value();
-        write_text_file(out.staging() + "/trace.vcd", [&](std::ostream& f) { waveform_vcd(f, timeline, end_tick); });
+        const TraceBatch rest = timeline.take_all();
+        if (timeline.late())
+            throw std::runtime_error("trace.json, trace.vcd: a block, bus or line buffer record arrived after a frame and a "
+                                     "half, when its time was written already (the ARM task reports frames out of step)");
+        vcd.finish(rest, sc_core::sc_time_stamp().value());
+        chrome.finish(rest, reports, soc->orb.cu.timelines(), power_windows);
         RunFacts facts{sc, cfg, *soc, reports, sc.frames, tech, skipped, wall_s, soc->camera.decode_seconds(),
                        soc->camera.decode_wait_seconds(), faults.injected()};
         nlohmann::json report = run_report(facts);
         report["summary"]["peak_power_w"] = trace.peak_w(power_windows);
         write_text_file(out.staging() + "/report.json", report.dump(2) + "\n");
         write_text_file(out.staging() + "/power.csv", [&](std::ostream& f) { trace.csv(f, power_windows); });
-        write_text_file(out.staging() + "/trace.json", [&](std::ostream& f) { chrome_trace(f, traced); });
         write_text_file(out.staging() + "/trace.csv", frame_trace_csv(facts));
         plots.finish();  // throws gnuplot's failure
         fs::remove(power_data);

@@ -24,14 +24,14 @@ std::string fmt(const char* f, A... a) {
 
 }  // namespace
 
-std::optional<std::string> timeline_gnuplot_script(const ChromeTraceInput& in, std::size_t frame, const std::string& png_path) {
-    if (frame >= in.frames.size() || frame >= in.timelines.size()) return std::nullopt;
-    const TraceRecorder& rec = in.recorder;
+std::optional<std::string> timeline_gnuplot_script(const std::vector<RecordedFrame>& frames, const std::vector<FrameTimeline>& timelines,
+                                                   const TraceRecorder& rec, std::size_t frame, const std::string& png_path) {
+    if (frame >= frames.size() || frame >= timelines.size()) return std::nullopt;
     std::size_t first = 0;  // the frame's first command span
-    for (std::size_t i = 0; i < frame; ++i) first += in.timelines[i].commands.size();
-    const std::size_t n = in.timelines[frame].commands.size();
+    for (std::size_t i = 0; i < frame; ++i) first += timelines[i].commands.size();
+    const std::size_t n = timelines[frame].commands.size();
     if (n == 0 || first + n > rec.commands().size()) return std::nullopt;
-    const sw::FrameReport& r = in.frames[frame];
+    const sw::FrameReport& r = frames[frame];
     const double t0 = r.start_s;
     auto ms = [&](std::uint64_t tick) { return (double(tick) * rec.tick_s() - t0) * 1e3; };
     const std::uint64_t lo = rec.commands()[first].start, hi = rec.commands()[first + n - 1].end;
@@ -91,7 +91,7 @@ std::optional<std::string> timeline_gnuplot_script(const ChromeTraceInput& in, s
     for (const Box& b : boxes) gp += fmt("%.6f %.6f %d %d\n", b.lo_ms, std::max(b.hi_ms, b.lo_ms), b.row, b.colour);
     gp += "EOD\nplot $boxes using (($1+$2)/2):3:(($2-$1)/2):(0.38):4 with boxxyerror lc variable notitle";
     for (std::size_t k = 0; k < n && k < 8; ++k) {
-        const CommandRecord& c = in.timelines[frame].commands[k];
+        const CommandRecord& c = timelines[frame].commands[k];
         const std::string name = c.command == "RESIZE" || c.command == "EXTRACT" ? c.command + " " + std::to_string(c.level) : c.command;
         gp += ", NaN with boxes lc " + std::to_string(k + 1) + " title '" + name + "'";
     }

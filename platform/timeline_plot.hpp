@@ -5,13 +5,17 @@
 #pragma once
 #include <optional>
 #include <string>
+#include <vector>
 
-#include "platform/chrome_trace.hpp"
+#include "modules/control_unit/command_timeline.hpp"
+#include "platform/recorded_frame.hpp"
+#include "platform/trace_recorder.hpp"
 
 namespace orbvp {
 
-// The gnuplot script drawing frame `frame` (a position in in.frames) into png_path; nothing
-// when that frame did not run on the accelerator (ORB in software).
-std::optional<std::string> timeline_gnuplot_script(const ChromeTraceInput& in, std::size_t frame, const std::string& png_path);
+// The gnuplot script drawing frame `frame` (a position in `frames`, whose records `rec` still
+// holds) into png_path; nothing when that frame did not run on the accelerator (ORB in software).
+std::optional<std::string> timeline_gnuplot_script(const std::vector<RecordedFrame>& frames, const std::vector<FrameTimeline>& timelines,
+                                                   const TraceRecorder& rec, std::size_t frame, const std::string& png_path);
 
 }  // namespace orbvp

@@ -24,26 +24,30 @@ TraceRecorder::TraceRecorder(Soc& soc)
         line_buffers_.push_back({lb->basename(), {}});
         Block& mine = line_buffers_.back();
         lb->on_shift([this, &mine](int line, const sc_core::sc_time& t) {
+            late_ = late_ || t.value() < taken_until_;
             BlockRecord r;
             r.span = {t.value(), t.value()};
             r.op = BlockOp::ShiftRow;
             r.level = std::int8_t(level_);
-            r.row = line;
+            r.row = mine.last_row = line;
             mine.records.push_back(r);
         });
         lb->on_hold_change([this, &mine](bool held, const sc_core::sc_time& t) {
             if (held) {
+                late_ = late_ || t.value() < taken_until_;
                 BlockRecord r;
                 r.span = {t.value(), t.value()};
                 r.level = std::int8_t(level_);
-                r.row = mine.records.empty() ? -1 : mine.records.back().row;  // the last line shifted in
+                r.row = mine.last_row;  // the last line shifted in
                 r.hold = true;
                 mine.records.push_back(r);
-            } else if (!mine.records.empty() && mine.records.back().hold) {  // HOLD refuses shifts meanwhile
+            } else if (mine.held) {  // HOLD refuses shifts meanwhile: the hold is the last record
                 mine.records.back().span.end = std::max<std::uint64_t>(mine.records.back().span.start, t.value());
             }
+            mine.held = held;
         });
     }
+    bus_taken_end_.assign(bus_.size(), 0);
     soc.bus.on_transaction([this](unsigned ini, bool read, unsigned bytes, const sc_core::sc_time& a,
                                   const sc_core::sc_time& e) { transaction(ini, read, bytes, a.value(), e.value()); });
     soc.orb.irq.on_change([this](bool l) { orb_irq_.push_back({sc_core::sc_time_stamp().value(), l}); });
@@ -55,6 +59,8 @@ void TraceRecorder::record(Block& b, const BlockCommand& c, std::uint64_t start,
     if (c.op == BlockOp::BeginLevel || c.op == BlockOp::EndLevel) return;  // bookkeeping, no work
     const int level = c.op == BlockOp::ResizeLevel ? c.level : b.level;
     const bool feature = c.op == BlockOp::Describe || c.op == BlockOp::Orient;
+    // Before what was taken, or where it would have joined the last feature run taken.
+    late_ = late_ || start < taken_until_ || (feature && b.records.empty() && start <= b.taken_end && b.taken_end);
     if (feature && !b.records.empty()) {
         BlockRecord& last = b.records.back();
         // Back to back (or side by side on parallel engines): the same hold.
@@ -79,8 +85,12 @@ void TraceRecorder::record(Block& b, const BlockCommand& c, std::uint64_t start,
 }
 
 void TraceRecorder::transaction(unsigned initiator, bool read, unsigned bytes, std::uint64_t start, std::uint64_t end) {
-    if (initiator >= bus_.size()) bus_.resize(initiator + 1);
+    if (initiator >= bus_.size()) {
+        bus_.resize(initiator + 1);
+        bus_taken_end_.resize(initiator + 1, 0);
+    }
     std::vector<BusRun>& runs = bus_[initiator];
+    late_ = late_ || start < taken_until_ || (runs.empty() && bus_taken_end_[initiator] && start <= bus_taken_end_[initiator]);
     if (runs.empty() || start > runs.back().span.end) runs.push_back({{start, end}, 0, 0, 0, 0});
     BusRun& r = runs.back();
     r.span.start = std::min(r.span.start, start);
@@ -101,6 +111,50 @@ void TraceRecorder::transaction(unsigned initiator, bool read, unsigned bytes, s
         a.writes += b.writes;
         a.bytes += b.bytes;
     }
+}
+
+TraceBatch TraceRecorder::take(std::uint64_t until) { return take(until, false); }
+TraceBatch TraceRecorder::take_all() { return take(~std::uint64_t(0), true); }
+
+TraceBatch TraceRecorder::take(std::uint64_t until, bool last) {
+    const std::uint64_t promised = until;
+    for (const std::vector<BusRun>& runs : bus_)  // in order, disjoint: the first one reaching `promised` may grow
+        for (const BusRun& r : runs)
+            if (r.span.end >= promised) {
+                until = std::min(until, r.span.start);
+                break;
+            }
+    for (const Block& lb : line_buffers_)
+        if (lb.held) until = std::min(until, lb.records.back().span.start);
+    until = std::max(until, taken_until_);  // never back before what was taken (only a late record could ask it)
+    TraceBatch batch;
+    batch.until = until;
+    batch.last = last;
+    // Those starting before `until`, stably sorted by start; the rest keep their order.
+    auto take_records = [&](std::vector<Block>& blocks, std::vector<std::vector<BlockRecord>>& out) {
+        for (Block& b : blocks) {
+            std::vector<BlockRecord>& taken = out.emplace_back();
+            std::deque<BlockRecord> rest;
+            for (const BlockRecord& r : b.records) {
+                if (r.span.start < until) taken.push_back(r);
+                else rest.push_back(r);
+            }
+            b.records.swap(rest);
+            std::stable_sort(taken.begin(), taken.end(), [](const BlockRecord& x, const BlockRecord& y) { return x.span.start < y.span.start; });
+            for (const BlockRecord& r : taken) b.taken_end = std::max(b.taken_end, r.span.end);
+        }
+    };
+    take_records(blocks_, batch.blocks);
+    take_records(line_buffers_, batch.line_buffers);
+    for (std::size_t p = 0; p < bus_.size(); ++p) {
+        std::vector<BusRun>& runs = bus_[p];
+        std::size_t n = 0;
+        while (n < runs.size() && runs[n].span.start < until) bus_taken_end_[p] = std::max(bus_taken_end_[p], runs[n++].span.end);
+        batch.bus.emplace_back(runs.begin(), runs.begin() + std::ptrdiff_t(n));
+        runs.erase(runs.begin(), runs.begin() + std::ptrdiff_t(n));
+    }
+    taken_until_ = std::max(taken_until_, until);
+    return batch;
 }
 
 }  // namespace orbvp

@@ -46,30 +46,60 @@ struct IrqEdge {
     bool level = false;
 };
 
+// What became final (TraceRecorder::take): the records that start before `until`, per block and
+// line buffer in start order (records that start together in the order the block finished
+// them), and each initiator's bus runs that start before it.
+struct TraceBatch {
+    std::uint64_t until = 0;
+    bool last = false;  // the end of the run: everything recorded
+    std::vector<std::vector<BlockRecord>> blocks, line_buffers;
+    std::vector<std::vector<BusRun>> bus;
+};
+
 class TraceRecorder {
 public:
     struct Block {
         std::string name;
-        // In the order the block finished them; a deque grows without a vector's copy of
-        // everything at each doubling (a long run's peak).
+        // In the order the block finished them, those not yet taken; a deque grows without a
+        // vector's copy of everything at each doubling.
         std::deque<BlockRecord> records;
-        int level = 0;                     // of the last BeginLevel (line and feature commands carry none)
+        int level = 0;         // of the last BeginLevel (line and feature commands carry none)
+        int last_row = -1;     // line buffers: the last line shifted in
+        bool held = false;     // line buffers: HOLD set (its record is records.back())
+        std::uint64_t taken_end = 0;  // the latest end of a record taken
     };
 
     // Attaches to every accelerator block, the interconnect and both interrupt lines of `soc`.
     explicit TraceRecorder(Soc& soc);
 
     // A Control Unit command ran over [start, end] (forwarded from ControlUnit::on_command).
-    void command(std::uint64_t start, std::uint64_t end) { commands_.push_back({start, end}); }
+    void command(std::uint64_t start, std::uint64_t end) {
+        late_ = late_ || start < taken_until_;
+        commands_.push_back({start, end});
+    }
 
+    // Takes out what can no longer change, so that a long run's traces are written as it goes
+    // instead of held: the records that start before `until`, given that nothing recorded later
+    // starts before it (the caller's promise: `orbvp run` passes the time of the frame before
+    // the one just reported, a whole frame back). A bus run that may still grow (it reaches
+    // `until`) or a hold not yet released moves `until` back to its start. take_all() at the end.
+    TraceBatch take(std::uint64_t until);
+    TraceBatch take_all();
+    // A record arrived that starts before what was taken already: the promise was broken and the
+    // traces written would differ from the run's.
+    bool late() const { return late_; }
+
+    // The records not taken yet (timeline.png reads the first frame's before they are).
     const std::vector<Block>& blocks() const { return blocks_; }
     // LB1, LB2 and LB3 (when the configuration has it): each shift a ShiftRow record of no
     // length at its time (row: the level line), each hold a record with `hold` set.
     const std::vector<Block>& line_buffers() const { return line_buffers_; }
+    // Every command span of the run (16 bytes each, a few per frame).
     const std::vector<TraceSpan>& commands() const { return commands_; }
-    // Per interconnect initiator port; names from Soc::initiator_names().
+    // Per interconnect initiator port, the runs not taken yet; names from Soc::initiator_names().
     const std::vector<std::vector<BusRun>>& bus() const { return bus_; }
     const std::vector<std::string>& initiators() const { return initiators_; }
+    // Every edge of the run (two per frame).
     const std::vector<IrqEdge>& orb_irq() const { return orb_irq_; }
     const std::vector<IrqEdge>& camera_irq() const { return camera_irq_; }
     // Seconds per kernel tick.
@@ -78,14 +108,18 @@ public:
 private:
     void record(Block& b, const BlockCommand& c, std::uint64_t start, std::uint64_t end);
     void transaction(unsigned initiator, bool read, unsigned bytes, std::uint64_t start, std::uint64_t end);
+    TraceBatch take(std::uint64_t until, bool last);
 
     std::vector<Block> blocks_, line_buffers_;
     int level_ = 0;  // of the last BeginLevel any block finished: the line buffers' level
     std::vector<TraceSpan> commands_;
     std::vector<std::vector<BusRun>> bus_;
+    std::vector<std::uint64_t> bus_taken_end_;  // per initiator: the latest end of a run taken
     std::vector<std::string> initiators_;
     std::vector<IrqEdge> orb_irq_, camera_irq_;
     double tick_s_;
+    std::uint64_t taken_until_ = 0;
+    bool late_ = false;
 };
 
 }  // namespace orbvp
