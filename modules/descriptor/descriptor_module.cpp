@@ -44,11 +44,9 @@ const std::uint8_t* DescriptorModule::window_at(int x, int y, int& stride, std::
     load = 0;
     if (!cfg_.descriptor.whole_image) {
         // The Control Unit holds the buffers with the feature's row at LB3's centre.
-        namespace map = line_buffer_map;
         std::uint32_t last = 0, valid = 0;
         const std::uint8_t* w = nullptr;
-        if (!lb3.read_register(map::LAST_LINE, last) || !lb3.read_register(map::VALID_LINES, valid) ||
-            int(valid) != 2 * half + 1 || int(last) - half != y || !(w = lb3.window()))
+        if (!lb3.status(last, valid) || int(valid) != 2 * half + 1 || int(last) - half != y || !(w = lb3.window()))
             return nullptr;
         stride = width_;
         return w + std::size_t(half) * width_ + x;

@@ -97,6 +97,7 @@ __m128i no_arc(const __m128i* n) {
 
 // The segment test of 16 centres at a time, lane for lane the scalar test of score_line (same
 // corners, scores and counters), from x = 3 while 16 centres fit; returns the first x left.
+// Each block's 16 scores are cleared as it goes (one pass over the line, no separate fill).
 // Per ring pixel k two masks: nb[k] (not brighter than v + t) and nd[k] (not darker than
 // v - t). A polarity fails the opposite-pair test where a pair (k, k+8) has both pixels failing.
 // The compass pairs 0/8 and 4/12 go first: where both polarities fail them for all 16
@@ -106,6 +107,7 @@ int score_blocks(const std::uint8_t* row, int w, const int* ofs, int t, int* sco
     const __m128i tv = _mm_set1_epi8(char(t)), zero = _mm_setzero_si128();
     int x = 3;
     for (; x + 16 <= w - 3; x += 16) {
+        for (int i = 0; i < 16; i += 4) _mm_storeu_si128(reinterpret_cast<__m128i*>(scores + x + i), zero);
         const std::uint8_t* p = row + x;
         const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
         const __m128i hi = _mm_adds_epu8(v, tv), lo = _mm_subs_epu8(v, tv);  // saturation = no such pixel
@@ -144,7 +146,7 @@ int score_blocks(const std::uint8_t* row, int w, const int* ofs, int t, int* sco
 #endif
 
 void FastDetector::score_line(const std::uint8_t* row, int w, int* scores, FastActivity* act) const {
-    std::fill(scores, scores + w, 0);
+    std::fill(scores, scores + std::min(w, 3), 0);  // [3, x) is cleared by the blocks, [x, w) below
     int ofs[25];
     ring_offsets(w, ofs);
     unsigned long long full = 0, corners = 0;
@@ -180,6 +182,7 @@ void FastDetector::score_line(const std::uint8_t* row, int w, int* scores, FastA
 #ifdef __SSE2__
     x = score_blocks(row, w, ofs, t, scores, full, corners);
 #endif
+    if (x < w) std::fill(scores + x, scores + w, 0);
     for (; x < w - 3; ++x) classify(x);  // the last centres (and every centre without SSE2)
     if (act) {
         act->pixels_tested += (unsigned long long)(w - 6);

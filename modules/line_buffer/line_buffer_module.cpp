@@ -22,15 +22,15 @@ LineBufferModule::LineBufferModule(sc_core::sc_module_name name, int rows, int m
     bank_.add("WIDTH", map::WIDTH, 0).describe("width of the level's lines; a write starts a level").on_write(
         [this](std::uint32_t, std::uint32_t w) {
             store_.begin(int(w));
-            bank_.write(map::LAST_LINE, map::kNoLine);
-            bank_.write(map::VALID_LINES, 0);
+            last_line_->set(map::kNoLine);
+            valid_lines_->set(0);
             invalidate_window();
         });
-    bank_.add("HOLD", map::HOLD, 0, Access::ReadWrite, 0x1)
+    hold_ = &bank_.add("HOLD", map::HOLD, 0, Access::ReadWrite, 0x1)
         .describe("bit0: hold the buffer (shifts refused) while a block works on the window")
         .on_write([this](std::uint32_t old_value, std::uint32_t value) { on_hold(old_value, value); });
-    bank_.add("LAST_LINE", map::LAST_LINE, map::kNoLine, Access::ReadOnly).describe("level line shifted in last");
-    bank_.add("VALID_LINES", map::VALID_LINES, 0, Access::ReadOnly).describe("window lines filled so far");
+    last_line_ = &bank_.add("LAST_LINE", map::LAST_LINE, map::kNoLine, Access::ReadOnly).describe("level line shifted in last");
+    valid_lines_ = &bank_.add("VALID_LINES", map::VALID_LINES, 0, Access::ReadOnly).describe("window lines filled so far");
     ev_shifts_ = activity_.declare("shifts");
     ev_bytes_ = activity_.declare("bytes");
     ev_window_reads_ = activity_.declare("window_reads");
@@ -74,8 +74,8 @@ void LineBufferModule::shift(tlm::tlm_generic_payload& gp, std::uint64_t line) {
     if (gp.get_data_length() != unsigned(store_.width())) return gp.set_response_status(tlm::TLM_BURST_ERROR_RESPONSE);
     if (line >= map::kNoLine) return gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
     store_.shift_in(gp.get_data_ptr());
-    bank_.write(map::LAST_LINE, std::uint32_t(line));
-    bank_.write(map::VALID_LINES, std::uint32_t(store_.filled()));
+    last_line_->set(std::uint32_t(line));
+    valid_lines_->set(std::uint32_t(store_.filled()));
     activity_.add(ev_shifts_);
     activity_.add(ev_bytes_, std::uint64_t(store_.width()));
     if (shift_observer_) shift_observer_(int(line), access_time_);

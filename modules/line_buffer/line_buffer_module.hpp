@@ -26,7 +26,7 @@ public:
 
     int rows() const { return store_.rows(); }
     int max_width() const { return store_.max_width(); }
-    bool held() const { return bank_.read(line_buffer_map::HOLD) & 1u; }
+    bool held() const { return hold_->get() & 1u; }
     const ActivityCounters& activity() const { return activity_; }
     const RegisterBank& bank() const { return bank_; }
     const LineBuffer& contents() const { return store_; }  // for inspection (tests); blocks use the socket
@@ -46,6 +46,7 @@ private:
 
     LineBuffer store_;
     RegisterBank bank_;
+    Register *hold_, *last_line_, *valid_lines_;  // the registers a shift reads and sets, found once
     sc_core::sc_time period_, access_time_, held_since_;
     ActivityCounters activity_;
     std::size_t ev_shifts_, ev_bytes_, ev_window_reads_, ev_holds_, ev_hold_cycles_;

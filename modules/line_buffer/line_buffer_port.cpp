@@ -11,7 +11,10 @@ LineBufferPort::LineBufferPort(const char* name) : socket(name) {
 }
 
 void LineBufferPort::invalidate(sc_dt::uint64 start, sc_dt::uint64 end) {
-    if (start <= map::kWindow && end >= map::kWindow) window_ = nullptr;
+    if (start <= map::kWindow && end >= map::kWindow) {
+        window_ = nullptr;
+        status_known_ = false;
+    }
 }
 
 bool LineBufferPort::transport(tlm::tlm_command command, std::uint64_t address, void* data, unsigned length,
@@ -39,6 +42,16 @@ bool LineBufferPort::hold(bool on, const sc_core::sc_time& delay) {
 
 bool LineBufferPort::read_register(std::uint32_t offset, std::uint32_t& value) {
     return transport(tlm::TLM_READ_COMMAND, map::kRegisters + offset, &value, 4, sc_core::SC_ZERO_TIME);
+}
+
+bool LineBufferPort::status(std::uint32_t& last_line, std::uint32_t& valid_lines) {
+    if (!status_known_) {
+        if (!read_register(map::LAST_LINE, last_line_) || !read_register(map::VALID_LINES, valid_lines_)) return false;
+        status_known_ = true;
+    }
+    last_line = last_line_;
+    valid_lines = valid_lines_;
+    return true;
 }
 
 const std::uint8_t* LineBufferPort::window() {

@@ -26,6 +26,10 @@ public:
     bool shift_in(int line, const std::uint8_t* data, int width, const sc_core::sc_time& delay = sc_core::SC_ZERO_TIME);
     bool hold(bool on, const sc_core::sc_time& delay = sc_core::SC_ZERO_TIME);
     bool read_register(std::uint32_t offset, std::uint32_t& value);
+    // LAST_LINE and VALID_LINES, read by transaction once per window and kept with its DMI
+    // pointer: only a shift or a new level changes them, and the buffer withdraws the window's
+    // DMI at each, which drops them too.
+    bool status(std::uint32_t& last_line, std::uint32_t& valid_lines);
     // Line 0 (the oldest) of the window, lines at stride `width`; nullptr if DMI is refused.
     const std::uint8_t* window();
 
@@ -36,6 +40,8 @@ private:
 
     tlm::tlm_generic_payload gp_;  // reused: a payload's construction allocates
     const std::uint8_t* window_ = nullptr;
+    bool status_known_ = false;
+    std::uint32_t last_line_ = 0, valid_lines_ = 0;
 };
 
 }  // namespace orbvp

@@ -37,6 +37,8 @@ private:
     using Interval = std::pair<std::uint64_t, std::uint64_t>;  // start cycle, end cycle
     // Index of the first live interval starting after t.
     std::size_t after(std::uint64_t t) const {
+        // Most accesses come after every booking (one timeline at a time): no search then.
+        if (head_ == busy_.size() || busy_.back().first <= t) return busy_.size();
         return std::size_t(std::upper_bound(busy_.begin() + std::ptrdiff_t(head_), busy_.end(), t,
                                             [](std::uint64_t v, const Interval& x) { return v < x.first; }) -
                            busy_.begin());
