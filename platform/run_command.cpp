@@ -116,15 +116,20 @@ int run_scenario(const RunOptions& o, const ArmTask& task, const std::string& pr
         std::vector<BlockActivity> last = capture_activity(*soc);
         // Outputs written while the simulation runs: a failure to write stops it and is reported
         // after it (an exception inside the ARM's process would read as the task's own failure).
+        // Their wall time is kept apart: writing files is not simulating (report.json's
+        // simulation_ms_per_frame leaves it out and says it as output_write_ms_per_frame).
         std::string output_error;
+        double output_write_s = 0;
         auto write_now = [&](const std::function<void()>& write) {
             if (!output_error.empty()) return;
+            const auto w0 = std::chrono::steady_clock::now();
             try {
                 write();
             } catch (const std::exception& e) {
                 output_error = e.what();
                 sc_core::sc_stop();
             }
+            output_write_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
         };
         char name[64];
         std::optional<PowerModel> report_power;
@@ -163,7 +168,8 @@ int run_scenario(const RunOptions& o, const ArmTask& task, const std::string& pr
             if (soc->protocol_violations() == 0) throw;
             throw InputError("protocol violation (debug.protocol_check=on): " + soc->first_violation());
         }
-        const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const double wall_s =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() - output_write_s;
         const double end_s = sc_core::sc_time_stamp().to_seconds();
         trace.capture_until(end_s);
         if (!output_error.empty()) throw std::runtime_error(output_error);
@@ -184,7 +190,7 @@ int run_scenario(const RunOptions& o, const ArmTask& task, const std::string& pr
         vcd.finish(rest, sc_core::sc_time_stamp().value());
         chrome.finish(rest, reports, soc->orb.cu.timelines(), power_windows);
         RunFacts facts{sc, cfg, *soc, reports, sc.frames, tech, skipped, wall_s, soc->camera.decode_seconds(),
-                       soc->camera.decode_wait_seconds(), faults.injected()};
+                       soc->camera.decode_wait_seconds(), output_write_s, faults.injected()};
         nlohmann::json report = run_report(facts);
         report["summary"]["peak_power_w"] = trace.peak_w(power_windows);
         write_text_file(out.staging() + "/report.json", report.dump(2) + "\n");

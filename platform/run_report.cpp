@@ -143,6 +143,7 @@ nlohmann::json run_report(const RunFacts& f) {
         {"simulation_ms_per_frame", f.wall_seconds * 1e3 / n},
         {"frame_decode_ms_per_frame", f.decode_seconds * 1e3 / n},
         {"frame_decode_wait_ms_per_frame", f.decode_wait_seconds * 1e3 / n},
+        {"output_write_ms_per_frame", f.output_write_seconds * 1e3 / n},
         {"paper_targets", {{"latency_ms", 14.8}, {"throughput_fps", 67}, {"energy_per_frame_mj", 68},
                            {"aluts", 25648}, {"registers", 21791}, {"bram_bytes", 1180000}, {"dsps", 8}}}};
     nlohmann::json bus = nlohmann::json::array();

@@ -39,6 +39,15 @@ struct ScratchDir {
     std::string operator/(const std::string& name) const { return (dir / name).string(); }
 };
 
+// report.json's summary keys that measure the host (wall times), not the platform: what two
+// runs of the same scenario may differ in.
+inline const std::vector<const char*>& host_timing_keys() {
+    static const std::vector<const char*> keys = {"simulation_wall_s", "simulation_ms_per_frame",
+                                                  "frame_decode_ms_per_frame", "frame_decode_wait_ms_per_frame",
+                                                  "output_write_ms_per_frame"};
+    return keys;
+}
+
 inline std::string slurp(const std::filesystem::path& p) {
     std::ifstream in(p, std::ios::binary);
     std::ostringstream os;

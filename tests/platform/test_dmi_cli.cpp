@@ -37,8 +37,7 @@ std::string scenario() {
 // The report without what measures the host (wall times) and without debug.dmi itself.
 nlohmann::json figures(const orbvp::test::ReportRun& r) {
     nlohmann::json j = r.report;
-    for (const char* k : {"simulation_wall_s", "simulation_ms_per_frame", "frame_decode_ms_per_frame",
-                          "frame_decode_wait_ms_per_frame"}) {
+    for (const char* k : orbvp::test::host_timing_keys()) {
         BOOST_TEST_REQUIRE(j["summary"].contains(k), k);
         j["summary"].erase(k);
     }

@@ -16,6 +16,7 @@
 #include "platform/image_io.hpp"
 #include "platform/soc.hpp"
 #include "platform/scenario_run.hpp"
+#include "tests/cli_support.hpp"
 
 using namespace orbvp;
 namespace fs = std::filesystem;
@@ -161,9 +162,7 @@ BOOST_AUTO_TEST_CASE(two_runs_give_identical_reports) {
         BOOST_TEST(decode > 0.0);
         BOOST_TEST(wait >= 0.0);
         BOOST_TEST(wait < reports[i]["summary"]["simulation_ms_per_frame"].get<double>());
-        for (const char* host : {"simulation_wall_s", "simulation_ms_per_frame", "frame_decode_ms_per_frame",
-                                 "frame_decode_wait_ms_per_frame"})
-            reports[i]["summary"].erase(host);
+        for (const char* host : orbvp::test::host_timing_keys()) reports[i]["summary"].erase(host);
         BOOST_TEST(reports[i]["frames"].size() == 3u);
     }
     BOOST_TEST(reports[0] == reports[1]);

@@ -60,8 +60,7 @@ BOOST_AUTO_TEST_CASE(two_runs_write_byte_identical_files_and_nothing_else) {
     // report.json differs only in the host's timings.
     auto without_wall_times = [](std::string text) {
         auto j = nlohmann::json::parse(text);
-        for (const char* k : {"simulation_wall_s", "simulation_ms_per_frame", "frame_decode_ms_per_frame", "frame_decode_wait_ms_per_frame"})
-            j["summary"].erase(k);
+        for (const char* k : orbvp::test::host_timing_keys()) j["summary"].erase(k);
         return j.dump();
     };
     BOOST_TEST(without_wall_times(fa.at("report.json")) == without_wall_times(fb.at("report.json")));
@@ -119,6 +118,7 @@ BOOST_AUTO_TEST_CASE(decoded_ahead_frames_give_the_features_of_orbvp_extract) {
     BOOST_TEST(s["frame_decode_ms_per_frame"].get<double>() > 0.0);
     BOOST_TEST(s["frame_decode_wait_ms_per_frame"].get<double>() >= 0.0);
     BOOST_TEST(s["frame_decode_wait_ms_per_frame"].get<double>() <= s["simulation_ms_per_frame"].get<double>());
+    BOOST_TEST(s["output_write_ms_per_frame"].get<double>() > 0.0);  // its feature CSVs, written as frames came
 }
 
 // A frame file that is damaged inside (its pixels are decoded only when the camera needs them)
