@@ -289,7 +289,7 @@ ChromeTrace::Section& ChromeTrace::section(std::size_t i) {
 }
 
 ChromeTrace::Section& ChromeTrace::bus_section(std::size_t p) {
-    const std::size_t i = tracks_.size() + 1 + p;
+    const std::size_t i = tracks_.size() + 2 + p;
     if (i < sections_.size() && sections_[i]) return *sections_[i];
     Section& s = section(i);
     s.ev.track(kBus + int(p), "bus: " + (p < rec_.initiators().size() ? rec_.initiators()[p] : "initiator " + std::to_string(p)));
@@ -393,14 +393,21 @@ void ChromeTrace::add(const TraceBatch& batch, const std::vector<RecordedFrame>&
     fill_until(main_->ev.us(from));
 }
 
-void ChromeTrace::finish(const TraceBatch& last, const std::vector<RecordedFrame>& frames, const std::vector<FrameTimeline>& timelines,
-                         const PowerTrace::Windows& power) {
+void ChromeTrace::power(double start_ms, double total_w, bool first_or_last) {
+    if (first_or_last || std::abs(total_w - power_shown_) > 1e-6 * std::abs(power_shown_)) {  // idle windows differ only by rounding
+        section(tracks_.size() + 1).ev.counter("power_w", start_ms * 1e3, "total_w", total_w);
+        power_shown_ = total_w;
+    }
+}
+
+void ChromeTrace::finish(const TraceBatch& last, const std::vector<RecordedFrame>& frames, const std::vector<FrameTimeline>& timelines) {
     frames_until(frames.size(), true, frames, timelines);
     tracks(last);
     fill_until(std::numeric_limits<double>::infinity());
     for (std::size_t p = 0; p < rec_.bus().size(); ++p) bus_section(p);  // an initiator with no run has its track too
     std::ofstream& out = main_->file;
     auto append = [&](std::size_t i) {
+        if (i >= sections_.size() || !sections_[i]) return;
         Section& s = *sections_[i];
         s.file.close();
         if (!s.file) throw std::runtime_error(s.path + ": cannot write");
@@ -411,22 +418,15 @@ void ChromeTrace::finish(const TraceBatch& last, const std::vector<RecordedFrame
         std::filesystem::remove(s.path);
         sections_[i].reset();
     };
+    // The blocks and line buffers, the bus initiators, the power counter, the fill counter.
     for (std::size_t i = 0; i < tracks_.size(); ++i) append(i);
-    for (std::size_t i = tracks_.size() + 1; i < sections_.size(); ++i) append(i);
-    Events& ev = main_->ev;
-    double shown = 0;  // power.csv's total per window, a sample where it changes by more than its 6 digits show, and the last window
-    for (std::size_t k = 0, n = power.count(); k < n; ++k) {
-        const double w = power.total(k);
-        if (k == 0 || k + 1 == n || std::abs(w - shown) > 1e-6 * std::abs(shown)) {
-            ev.counter("power_w", power.start_ms(k) * 1e3, "total_w", w);
-            shown = w;
-        }
-    }
+    for (std::size_t i = tracks_.size() + 2; i < sections_.size(); ++i) append(i);
+    append(tracks_.size() + 1);
     append(tracks_.size());
     const nlohmann::json other = {{"source", "orbvp run"}, {"time", "simulated microseconds"},
                                   {"lines_per_batch", kLinesPerBatch}, {"detailed_frames", kDetailedFrames},
                                   {"feature_runs_per_slice", kFeatureRunsPerSlice}};
-    ev.finish("\"displayTimeUnit\":\"ms\",\"otherData\":" + other.dump());
+    main_->ev.finish("\"displayTimeUnit\":\"ms\",\"otherData\":" + other.dump());
     out.close();
     if (!out) throw std::runtime_error(path_ + ": cannot write");
 }

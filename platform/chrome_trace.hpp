@@ -23,7 +23,6 @@
 #include <vector>
 
 #include "modules/control_unit/command_timeline.hpp"
-#include "platform/power_trace.hpp"
 #include "platform/recorded_frame.hpp"
 #include "platform/trace_recorder.hpp"
 
@@ -52,11 +51,12 @@ public:
     // The frames reported so far but the last (its command spans may still be coming), and the
     // blocks', line buffers' and bus records of `batch`.
     void add(const TraceBatch& batch, const std::vector<RecordedFrame>& frames, const std::vector<FrameTimeline>& timelines);
-    // At the end, with TraceRecorder::take_all(): everything left, the power counter of
-    // power.csv's windows, and the file put together; throws std::runtime_error when a file
-    // cannot be written.
-    void finish(const TraceBatch& last, const std::vector<RecordedFrame>& frames, const std::vector<FrameTimeline>& timelines,
-                const PowerTrace::Windows& power);
+    // power.csv's windows in order, for the power counter (a sample where the total changes by
+    // more than power.csv's 6 digits show, and the first and last windows).
+    void power(double start_ms, double total_w, bool first_or_last);
+    // At the end, with TraceRecorder::take_all(): everything left, and the file put together;
+    // throws std::runtime_error when a file cannot be written.
+    void finish(const TraceBatch& last, const std::vector<RecordedFrame>& frames, const std::vector<FrameTimeline>& timelines);
 
 private:
     struct Section;
@@ -70,7 +70,7 @@ private:
     std::string path_;
     const TraceRecorder& rec_;
     std::unique_ptr<Section> main_;
-    std::vector<std::unique_ptr<Section>> sections_;  // blocks, line buffers, the fill counter, bus initiators
+    std::vector<std::unique_ptr<Section>> sections_;  // blocks, line buffers, the fill counter, the power counter, bus initiators
     std::vector<Track> tracks_;                       // blocks, then line buffers
     struct CommandName {
         std::string name;
@@ -86,6 +86,7 @@ private:
         int records;
     };
     std::vector<Fill> fill_;  // the Output Buffer's fill not yet written (it is written in time order)
+    double power_shown_ = 0;  // the power counter's last sample
 };
 
 }  // namespace orbvp

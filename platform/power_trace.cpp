@@ -4,19 +4,30 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 
 namespace orbvp {
 
-PowerTrace::PowerTrace(const Soc& soc, const PowerModel& power) : soc_(soc), power_(power), last_(capture_activity(soc)) {
+PowerTrace::PowerTrace(const Soc& soc, const PowerModel& power, double window_s, std::string scratch)
+    : soc_(soc), power_(power), window_s_(window_s), scratch_(std::move(scratch)), settled_(scratch_, std::ios::binary),
+      last_(capture_activity(soc)) {
+    if (!settled_) throw std::runtime_error(scratch_ + ": cannot write");
     for (std::size_t i = 0; i < last_.size(); ++i) {
         if (last_[i].name == "ddr") ddr_index_ = i;
         else blocks_.push_back(last_[i].name);
     }
 }
 
+PowerTrace::~PowerTrace() {
+    settled_.close();
+    std::error_code ec;
+    std::filesystem::remove(scratch_, ec);  // gone already after finish()
+}
+
 void PowerTrace::capture(double start_s, double end_s) {
+    late_ = late_ || (settled_windows_ && std::size_t(start_s / window_s_) < settled_windows_);
     std::vector<BlockActivity> now = capture_activity(soc_);
     const std::vector<BlockActivity> d = activity_diff(now, last_);
     Segment s{start_s, std::max(end_s, start_s), {}};
@@ -30,40 +41,67 @@ void PowerTrace::capture(double start_s, double end_s) {
 
 void PowerTrace::capture_until(double now_s) { capture(std::min(last_end_s_, now_s), now_s); }
 
-PowerTrace::Windows PowerTrace::windows(const std::vector<RecordedFrame>& frames, double window_s, double end_s) const {
-    const std::size_t n = std::max<std::size_t>(1, std::size_t(std::ceil(end_s / window_s)));
+PowerTrace::Partial PowerTrace::sum(const std::vector<RecordedFrame>& frames, std::size_t first, std::size_t end, std::size_t n) const {
     const std::size_t cols = blocks_.size() + 1;  // + ddr
     const std::size_t stride = cols + 2;            // + static, arm (joules)
-    std::vector<double> w(n * stride, 0.0);
-    // Adds `j` joules spread evenly over [a, b] to column c.
-    auto spread = [&](std::size_t c, double a, double b, double j) {
+    Partial p{first, end - first, std::vector<double>((end - first) * stride, 0.0), std::vector<std::vector<double>>(end - first)};
+    // Adds `j` joules spread evenly over [a, b] to column c (add(k, j) of window k), as a sum of
+    // the whole run would (the zero-length case goes to the last window once n is known).
+    auto spread = [&](double a, double b, double j, const auto& add) {
         if (j == 0) return;
         if (b <= a) {
-            w[std::min(n - 1, std::size_t(a / window_s)) * stride + c] += j;
+            std::size_t k = std::size_t(a / window_s_);
+            if (n) k = std::min(n - 1, k);
+            if (k >= first && k < end) add(k - first, j);
             return;
         }
-        for (std::size_t k = std::size_t(a / window_s); k < n && k * window_s < b; ++k) {
-            const double lo = std::max(a, k * window_s), hi = std::min(b, (k + 1) * window_s);
-            if (hi > lo) w[k * stride + c] += j * (hi - lo) / (b - a);
+        for (std::size_t k = std::max(first, std::size_t(a / window_s_)); k < end && k * window_s_ < b; ++k) {
+            const double lo = std::max(a, k * window_s_), hi = std::min(b, (k + 1) * window_s_);
+            if (hi > lo) add(k - first, j * (hi - lo) / (b - a));
         }
     };
+    auto to = [&](std::size_t c) { return [&p, stride, c](std::size_t k, double j) { p.w[k * stride + c] += j; }; };
     for (const Segment& s : segments_)
-        for (std::size_t c = 0; c < cols; ++c) spread(c, s.start_s, s.end_s, s.pj[c] * 1e-12);
-    // Clock trees: all the time, or while a frame is in the accelerator.
-    for (std::size_t c = 0; c < blocks_.size(); ++c) {
-        const double p = power_.clocked_w(blocks_[c]);
-        if (!power_.clock_gated_when_idle()) spread(c, 0, end_s, p * end_s);
-        else
-            for (const auto& f : frames) spread(c, f.start_s, f.result.interrupt_s, p * (f.result.interrupt_s - f.start_s));
+        for (std::size_t c = 0; c < cols; ++c) spread(s.start_s, s.end_s, s.pj[c] * 1e-12, to(c));
+    // Clock trees while a frame is in the accelerator (all the time: a run-long term, at the end).
+    if (power_.clock_gated_when_idle())
+        for (std::size_t c = 0; c < blocks_.size(); ++c) {
+            const double w = power_.clocked_w(blocks_[c]);
+            for (std::size_t f = frames_from_; f < frames.size(); ++f)
+                spread(frames[f].start_s, frames[f].result.interrupt_s, w * (frames[f].result.interrupt_s - frames[f].start_s), to(c));
+        }
+    for (std::size_t f = frames_from_; f < frames.size(); ++f)  // active on top of idle while it reads back and tracks
+        spread(frames[f].result.interrupt_s, frames[f].tracked_s,
+               (power_.cpu_active_w() - power_.cpu_idle_w()) * (frames[f].tracked_s - frames[f].result.interrupt_s),
+               [&p](std::size_t k, double j) { p.active[k].push_back(j); });
+    return p;
+}
+
+void PowerTrace::settle(const std::vector<RecordedFrame>& frames, double t_s) {
+    for (; frames_seen_ < frames.size(); ++frames_seen_)
+        late_ = late_ || (settled_windows_ && std::size_t(frames[frames_seen_].start_s / window_s_) < settled_windows_);
+    // One window short of t_s: the run's last window (where a capture of no length at its very
+    // end goes) is never settled.
+    const std::size_t end = std::size_t(t_s / window_s_);
+    if (end < settled_windows_ + 2) return;
+    const Partial p = sum(frames, settled_windows_, end - 1, 0);
+    const std::size_t stride = blocks_.size() + 3;
+    for (std::size_t k = 0; k < p.count; ++k) {
+        settled_.write(reinterpret_cast<const char*>(&p.w[k * stride]), std::streamsize(stride * sizeof(double)));
+        const std::uint64_t actives = p.active[k].size();
+        settled_.write(reinterpret_cast<const char*>(&actives), sizeof actives);
+        settled_.write(reinterpret_cast<const char*>(p.active[k].data()), std::streamsize(actives * sizeof(double)));
     }
-    spread(cols - 1, 0, end_s, power_.ddr_background_w() * end_s);
-    spread(cols, 0, end_s, power_.static_w() * end_s);
-    spread(cols + 1, 0, end_s, power_.cpu_idle_w() * end_s);
-    for (const auto& f : frames)  // active on top of idle while it reads back and tracks
-        spread(cols + 1, f.result.interrupt_s, f.tracked_s,
-               (power_.cpu_active_w() - power_.cpu_idle_w()) * (f.tracked_s - f.result.interrupt_s));
-    for (double& v : w) v /= window_s;  // joules -> watts
-    return {window_s, stride, std::move(w)};
+    if (!settled_) throw std::runtime_error(scratch_ + ": cannot write");
+    settled_windows_ = end - 1;
+    // What reaches no window beyond the settled ones is done with.
+    const double from_s = double(settled_windows_) * window_s_;
+    auto reaches = [&](double a, double b) { return b <= a ? std::size_t(a / window_s_) >= settled_windows_ : from_s < b; };
+    segments_.erase(std::remove_if(segments_.begin(), segments_.end(), [&](const Segment& s) { return !reaches(s.start_s, s.end_s); }),
+                    segments_.end());
+    while (frames_from_ < frames.size() && !reaches(frames[frames_from_].start_s, frames[frames_from_].result.interrupt_s) &&
+           !reaches(frames[frames_from_].result.interrupt_s, frames[frames_from_].tracked_s))
+        ++frames_from_;
 }
 
 namespace {
@@ -77,61 +115,98 @@ void append_g6(std::string& out, double v) {
 
 }  // namespace
 
-double PowerTrace::Windows::total(std::size_t k) const {
-    double t = 0;
-    for (std::size_t c = 0; c < columns; ++c) t += row(k)[c];
-    return t;
-}
-
-void PowerTrace::csv(std::ostream& out, const Windows& w) const {
+PowerTrace::Written PowerTrace::finish(const std::vector<RecordedFrame>& frames, double end_s, const std::string& csv_path,
+                                       const std::string& plot_path, const std::function<void(double, double, bool)>& total) {
+    const std::size_t n = std::max<std::size_t>(1, std::size_t(std::ceil(end_s / window_s_)));
+    const std::size_t cols = blocks_.size() + 1, stride = cols + 2;
+    const Partial rest = sum(frames, settled_windows_, n, n);
+    settled_.close();
+    if (!settled_) throw std::runtime_error(scratch_ + ": cannot write");
+    std::ifstream settled(scratch_, std::ios::binary);
+    std::ofstream csv(csv_path, std::ios::binary);
+    // One stream per stacked area, each writing its own block of the file.
+    std::vector<std::ofstream> areas(stride);
+    areas[0].open(plot_path, std::ios::binary | std::ios::trunc);
+    for (std::size_t a = 1; a < stride; ++a) {
+        areas[a].open(plot_path, std::ios::binary | std::ios::in | std::ios::out);
+        areas[a].seekp(std::streamoff(a * n * 2 * sizeof(double)));
+    }
     std::string text = "time_ms";
     for (const auto& b : blocks_) text += "," + b + "_w";
     text += ",ddr_w,static_w,arm_w,total_w\n";
+    // The run-long terms: clock trees when not gated, the DDR's background, static power and
+    // the ARM's idle power, spread over [0, end_s] as a whole-run sum spreads them.
+    std::vector<double> run_long(stride, 0.0);
+    if (!power_.clock_gated_when_idle())
+        for (std::size_t c = 0; c < blocks_.size(); ++c) run_long[c] = power_.clocked_w(blocks_[c]) * end_s;
+    run_long[cols - 1] = power_.ddr_background_w() * end_s;
+    run_long[cols] = power_.static_w() * end_s;
+    run_long[cols + 1] = power_.cpu_idle_w() * end_s;
+    std::vector<double> row(stride), actives;
+    Written out{n, 0};
     char cell[32];
-    for (std::size_t k = 0; k < w.count(); ++k) {
-        text.append(cell, std::to_chars(cell, cell + sizeof cell, w.start_ms(k), std::chars_format::fixed, 6).ptr);
-        for (std::size_t c = 0; c < w.columns; ++c) {
+    for (std::size_t k = 0; k < n; ++k) {
+        if (k < settled_windows_) {
+            std::uint64_t count = 0;
+            settled.read(reinterpret_cast<char*>(row.data()), std::streamsize(stride * sizeof(double)));
+            settled.read(reinterpret_cast<char*>(&count), sizeof count);
+            actives.resize(count);
+            settled.read(reinterpret_cast<char*>(actives.data()), std::streamsize(count * sizeof(double)));
+            if (!settled) throw std::runtime_error(scratch_ + ": cannot read back");
+        } else {
+            std::copy_n(rest.w.begin() + std::ptrdiff_t((k - rest.first) * stride), stride, row.begin());
+            actives = rest.active[k - rest.first];
+        }
+        if (k * window_s_ < end_s) {
+            const double lo = std::max(0.0, k * window_s_), hi = std::min(end_s, (k + 1) * window_s_);
+            if (hi > lo)
+                for (std::size_t c = 0; c < stride; ++c)
+                    if (run_long[c] != 0) row[c] += run_long[c] * (hi - lo) / (end_s - 0.0);
+        }
+        for (double a : actives) row[cols + 1] += a;
+        double sum = 0;
+        for (double& v : row) {
+            v /= window_s_;  // joules -> watts
+            sum += v;
+        }
+        const double start_ms = double(k) * window_s_ * 1e3;
+        text.append(cell, std::to_chars(cell, cell + sizeof cell, start_ms, std::chars_format::fixed, 6).ptr);
+        for (double v : row) {
             text += ',';
-            append_g6(text, w.row(k)[c]);
+            append_g6(text, v);
         }
         text += ',';
-        append_g6(text, w.total(k));
+        append_g6(text, sum);
         text += '\n';
         if (text.size() > (1u << 16)) {  // written in pieces: the whole text of a long run is tens of MB
-            out << text;
+            csv << text;
             text.clear();
         }
-    }
-    out << text;
-}
-
-double PowerTrace::peak_w(const Windows& w) const {
-    double peak = 0;
-    for (std::size_t k = 0; k < w.count(); ++k) peak = std::max(peak, w.total(k));
-    return peak;
-}
-
-void PowerTrace::write_plot_data(const Windows& w, const std::string& path) const {
-    const std::size_t areas = blocks_.size() + 3, n = w.count();  // blocks, ddr, static, arm
-    std::ofstream out(path, std::ios::binary);
-    std::vector<double> block(2 * n);  // one area at a time: a long run's windows are not copied whole
-    for (std::size_t a = 0; a < areas; ++a) {
-        for (std::size_t k = 0; k < n; ++k) {
-            double top = 0;
-            for (std::size_t c = 0; c <= a; ++c) top += w.row(k)[c];
-            block[2 * k] = w.start_ms(k);
-            block[2 * k + 1] = top;
+        double top = 0;
+        for (std::size_t a = 0; a < stride; ++a) {
+            top += row[a];
+            const double record[2] = {start_ms, top};
+            areas[a].write(reinterpret_cast<const char*>(record), sizeof record);
         }
-        out.write(reinterpret_cast<const char*>(block.data()), std::streamsize(block.size() * sizeof(double)));
+        total(start_ms, sum, k == 0 || k + 1 == n);
+        out.peak_w = std::max(out.peak_w, sum);
     }
-    out.close();
-    if (!out) throw std::runtime_error(path + ": cannot write");
+    csv << text;
+    csv.close();
+    if (!csv) throw std::runtime_error(csv_path + ": cannot write");
+    for (std::ofstream& a : areas) {
+        a.close();
+        if (!a) throw std::runtime_error(plot_path + ": cannot write");
+    }
+    settled.close();
+    std::filesystem::remove(scratch_);
+    return out;
 }
 
-std::string PowerTrace::gnuplot_script(const Windows& w, const std::string& data_path, const std::string& png_path) const {
+std::string PowerTrace::gnuplot_script(std::size_t n, const std::string& data_path, const std::string& png_path) const {
     // Stacked areas: area a (0 .. areas-1) is the sum of the first a+1 columns, drawn largest
-    // first, each from its own block of write_plot_data's file (gnuplot reads only that block).
-    const std::size_t areas = blocks_.size() + 3, n = w.count();
+    // first, each from its own block of the plot data finish() wrote (gnuplot reads only that block).
+    const std::size_t areas = blocks_.size() + 3;
     auto area = [&](std::size_t a) {
         return "'" + data_path + "' binary record=" + std::to_string(n) + " skip=" + std::to_string(a * n * 2 * sizeof(double)) +
                " format='%2double' using 1:2";

@@ -3,8 +3,15 @@
 // happened in, then summed into windows of power.window_us with each block's clock tree, the
 // device's static power, the DDR (its events and background) and the ARM (active while it
 // reads back and tracks a frame, idle otherwise).
+//
+// A long run has hundreds of thousands of windows. Those nothing recorded later can reach are
+// summed while the run goes on (settle) and set aside in a temporary file; the background
+// terms, spread over the whole run, are added at the end (its length is known only then), in
+// the order a whole-run sum adds them, so every window is the same double.
 #pragma once
-#include <iosfwd>
+#include <cstdint>
+#include <fstream>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -15,52 +22,70 @@ namespace orbvp {
 
 class PowerTrace {
 public:
-    PowerTrace(const Soc& soc, const PowerModel& power);
+    // `scratch`: the temporary file of the settled windows (removed by finish and on destruction).
+    PowerTrace(const Soc& soc, const PowerModel& power, double window_s, std::string scratch);
+    ~PowerTrace();
+    PowerTrace(const PowerTrace&) = delete;
+    PowerTrace& operator=(const PowerTrace&) = delete;
 
     // The activity since the last capture happened during [start_s, end_s].
     void capture(double start_s, double end_s);
     // ... during [the end of the last capture, now_s].
     void capture_until(double now_s);
 
-    // The power of each column in each window of window_s up to end_s (W): computed once,
-    // then printed, plotted and summed by the functions below. One array, window after window:
-    // a long run has hundreds of thousands of windows (a vector per window cost a third more).
-    struct Windows {
-        double window_s = 0;
-        std::size_t columns = 0;  // the blocks, ddr, static, arm
-        std::vector<double> w;    // w[k * columns + c]
-        std::size_t count() const { return columns ? w.size() / columns : 0; }
-        const double* row(std::size_t k) const { return w.data() + k * columns; }
-        double start_ms(std::size_t k) const { return double(k) * window_s * 1e3; }
-        double total(std::size_t k) const;  // the row's sum, in column order
-    };
-    Windows windows(const std::vector<RecordedFrame>& frames, double window_s, double end_s) const;
+    // Sums the windows before `t_s` (all `frames` reported so far, and nothing captured or
+    // reported later starts before t_s) and sets them aside.
+    void settle(const std::vector<RecordedFrame>& frames, double t_s);
+    // A capture or frame reached a window set aside already: the windows would differ from the
+    // run's.
+    bool late() const { return late_; }
 
-    // Header "time_ms,<block>_w...,static_w,ddr_w,arm_w,total_w", one row per window (its start),
-    // written to `out` (a long run's text is tens of MB).
-    void csv(std::ostream& out, const Windows& w) const;
-    double peak_w(const Windows& w) const;
-    // The windows as gnuplot reads them fastest: native doubles, per stacked area (each area's
-    // top is the running sum of the columns) a block of (window start in ms, top) records, so
-    // each area reads only its own block. Parsing power.csv's text once per area cost more than
-    // the whole simulation; reading every column per area still cost a third of gnuplot's time.
-    void write_plot_data(const Windows& w, const std::string& path) const;
-    // A stacked plot of the plot data of w (written at data_path) into png_path: the gnuplot script.
-    std::string gnuplot_script(const Windows& w, const std::string& data_path, const std::string& png_path) const;
+    struct Written {
+        std::size_t windows = 0;
+        double peak_w = 0;  // the largest total
+    };
+    // At the end (end_s: the run's length): every window in order into power.csv at csv_path
+    // (header "time_ms,<block>_w...,ddr_w,static_w,arm_w,total_w", one row per window: its
+    // start) and the plot data at plot_path (native doubles, per stacked area, whose top is the
+    // running sum of the columns, a block of (window start in ms, top) records, so gnuplot reads
+    // only its own block: parsing power.csv's text once per area cost more than the whole
+    // simulation). Throws
+    // std::runtime_error naming a file that cannot be written. `total` gets each window's start
+    // (ms), total (W) and whether it is the first or the last window.
+    Written finish(const std::vector<RecordedFrame>& frames, double end_s, const std::string& csv_path,
+                   const std::string& plot_path, const std::function<void(double, double, bool)>& total);
+    // A stacked plot of `windows` windows of plot data (written at data_path) into png_path: the gnuplot script.
+    std::string gnuplot_script(std::size_t windows, const std::string& data_path, const std::string& png_path) const;
 
 private:
     struct Segment {
         double start_s, end_s;
-        std::vector<double> pj;  // per block column
+        std::vector<double> pj;  // per block column, then the DDR
     };
+    // The sums of windows [first, first + count) of the segments and frames still held: every
+    // column but the run-long terms, and the ARM's active terms apart (they come after its idle
+    // term); n: the run's window count once known (0 during the run).
+    struct Partial {
+        std::size_t first = 0, count = 0;
+        std::vector<double> w;                     // per window: the blocks, ddr, static, arm (joules)
+        std::vector<std::vector<double>> active;   // per window: the ARM's active terms in frame order
+    };
+    Partial sum(const std::vector<RecordedFrame>& frames, std::size_t first, std::size_t end, std::size_t n) const;
 
     const Soc& soc_;
     const PowerModel& power_;
+    double window_s_;
+    std::string scratch_;
+    std::ofstream settled_;      // the windows [0, settled_windows_): Partial rows, active count, active terms
+    std::size_t settled_windows_ = 0;
+    std::size_t frames_from_ = 0;  // frames before it reach no window beyond the settled ones
+    std::size_t frames_seen_ = 0;  // frames reported at the last settle
     std::vector<std::string> blocks_;  // every block but the DDR, which has its own column
     std::size_t ddr_index_ = 0;
     std::vector<BlockActivity> last_;
     double last_end_s_ = 0;
-    std::vector<Segment> segments_;
+    std::vector<Segment> segments_;  // those reaching a window not settled
+    bool late_ = false;
 };
 
 }  // namespace orbvp

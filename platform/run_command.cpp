@@ -87,7 +87,7 @@ int run_scenario(const RunOptions& o, const ArmTask& task, const std::string& pr
         auto soc = std::make_unique<Soc>("soc", cfg, frames);
         const FaultInjector faults(*soc, cfg.fault);
         const PowerModel power(cfg, *soc, tech);
-        PowerTrace trace(*soc, power);
+        PowerTrace trace(*soc, power, cfg.power_window_us * 1e-6, out.staging() + "/power.windows");  // removed once summed
         TraceRecorder timeline(*soc);  // trace.json, trace.vcd
         soc->orb.cu.on_command([&](const sc_core::sc_time& a, const sc_core::sc_time& b) {
             trace.capture(a.to_seconds(), b.to_seconds());
@@ -155,6 +155,7 @@ int run_scenario(const RunOptions& o, const ArmTask& task, const std::string& pr
                                             const TraceBatch batch = timeline.take(reported_tick);
                                             chrome.add(batch, reports, soc->orb.cu.timelines());
                                             vcd.add(batch);
+                                            trace.settle(reports, double(reported_tick) * timeline.tick_s());
                                         });
                                     reported_tick = sc_core::sc_time_stamp().value();
                                 }};
@@ -178,23 +179,22 @@ int run_scenario(const RunOptions& o, const ArmTask& task, const std::string& pr
 
         // gnuplot draws power.png on another core while the rest is written.
         if (!timeline_sent) send_timeline();
-        const double window_s = cfg.power_window_us * 1e-6;
-        const PowerTrace::Windows power_windows = trace.windows(reports, window_s, end_s);
         const std::string power_data = out.staging() + "/power.bin";  // removed once plotted
-        trace.write_plot_data(power_windows, power_data);
-        plots.send(trace.gnuplot_script(power_windows, power_data, out.staging() + "/power.png"));
+        const PowerTrace::Written power_windows =
+            trace.finish(reports, end_s, out.staging() + "/power.csv", power_data,
+                         [&](double start_ms, double total_w, bool edge) { chrome.power(start_ms, total_w, edge); });
+        plots.send(trace.gnuplot_script(power_windows.windows, power_data, out.staging() + "/power.png"));
         const TraceBatch rest = timeline.take_all();
-        if (timeline.late())
-            throw std::runtime_error("trace.json, trace.vcd: a block, bus or line buffer record arrived after a frame and a "
-                                     "half, when its time was written already (the ARM task reports frames out of step)");
+        if (timeline.late() || trace.late())
+            throw std::runtime_error("trace.json, trace.vcd, power.csv: a record arrived after a frame and a half, when its "
+                                     "time was written already (the ARM task reports frames out of step)");
         vcd.finish(rest, sc_core::sc_time_stamp().value());
-        chrome.finish(rest, reports, soc->orb.cu.timelines(), power_windows);
+        chrome.finish(rest, reports, soc->orb.cu.timelines());
         RunFacts facts{sc, cfg, *soc, reports, sc.frames, tech, skipped, wall_s, soc->camera.decode_seconds(),
                        soc->camera.decode_wait_seconds(), output_write_s, faults.injected()};
         nlohmann::json report = run_report(facts);
-        report["summary"]["peak_power_w"] = trace.peak_w(power_windows);
+        report["summary"]["peak_power_w"] = power_windows.peak_w;
         write_text_file(out.staging() + "/report.json", report.dump(2) + "\n");
-        write_text_file(out.staging() + "/power.csv", [&](std::ostream& f) { trace.csv(f, power_windows); });
         write_text_file(out.staging() + "/trace.csv", frame_trace_csv(facts));
         plots.finish();  // throws gnuplot's failure
         fs::remove(power_data);

@@ -2,7 +2,7 @@
 // run of 100 VGA frames exceeds that of 20 frames by less than a bound per extra frame. Each run
 // is a child process of its own, so wait4 gives its peak alone (gnuplot's, its child, included).
 //  - With power.window_us = 10000 the power windows are few and the growth left is what orbvp
-//    keeps per frame: measured 0.004 MB/frame since the traces are written as the run goes
+//    keeps per frame: measured 0.004-0.007 MB/frame since the traces are written as the run goes
 //    (0.69 MB/frame when trace.json and trace.vcd were written from records of the whole run).
 //  - With the default 100 µs windows the peak is gnuplot's, drawing power.png from every window
 //    of every stacked area: measured 0.45 MB/frame (0.74 before).
