@@ -12,6 +12,7 @@ orbvp_add_test(test_energy_cli   SOURCES test_energy_cli.cpp   LIBS orbvp_platfo
 orbvp_add_test(test_input_checks SOURCES test_input_checks.cpp LIBS orbvp_platform LABELS cli)
 orbvp_add_test(test_line_buffers SOURCES test_line_buffers.cpp LIBS orbvp_platform LABELS tlm)
 orbvp_add_test(test_dmi          SOURCES test_dmi.cpp          LIBS orbvp_platform LABELS tlm)
+orbvp_add_test(test_feature_csv  SOURCES test_feature_csv.cpp  LIBS orbvp_platform)
 orbvp_add_test(test_buffering    SOURCES test_buffering.cpp    LIBS orbvp_platform LABELS cli)
 foreach(t test_register_map test_blocks test_end_to_end test_run_cli test_protocol test_output_safety test_resources test_energy_cli
           test_input_checks)
