@@ -186,8 +186,9 @@ int run_scenario(const RunOptions& o, const ArmTask& task, const std::string& pr
         plots.send(trace.gnuplot_script(power_windows.windows, power_data, out.staging() + "/power.png"));
         const TraceBatch rest = timeline.take_all();
         if (timeline.late() || trace.late())
-            throw std::runtime_error("trace.json, trace.vcd, power.csv: a record arrived after a frame and a half, when its "
-                                     "time was written already (the ARM task reports frames out of step)");
+            throw std::runtime_error("trace.json, trace.vcd, power.csv: a record arrived after its time was written (they are "
+                                     "written up to the frame reported before the last: the ARM task reported frames out of "
+                                     "step with its work)");
         vcd.finish(rest, sc_core::sc_time_stamp().value());
         chrome.finish(rest, reports, soc->orb.cu.timelines());
         RunFacts facts{sc, cfg, *soc, reports, sc.frames, tech, skipped, wall_s, soc->camera.decode_seconds(),

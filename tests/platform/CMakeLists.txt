@@ -67,6 +67,8 @@ add_dependencies(test_sweep_slurm orbvp)
 
 # trace.json (trace-event format) and trace.vcd of orbvp run: structure, tracks, times, determinism.
 orbvp_add_test(test_trace SOURCES test_trace.cpp LIBS orbvp_platform LABELS cli)
+# Written as the run goes: a task reporting frames out of step fails the run rather than the traces.
+orbvp_add_test(test_trace_streaming SOURCES test_trace_streaming.cpp LIBS orbvp_platform LABELS cli)
 target_compile_definitions(test_trace PRIVATE ORBVP_BIN="$<TARGET_FILE:orbvp>")
 add_dependencies(test_trace orbvp)
 
