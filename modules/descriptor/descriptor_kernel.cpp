@@ -2,7 +2,12 @@
 #include "modules/common/simd_clones.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <iterator>
+
+#ifdef ORBVP_TARGET_DISPATCH
+#include <immintrin.h>
+#endif
 
 namespace orbvp {
 
@@ -12,16 +17,61 @@ RotatedPattern rotate_pattern(const BriefPattern& p, const SinCos& sc, int frac_
     return out;
 }
 
-ORBVP_SIMD_CLONES
+namespace {
+
+#ifdef ORBVP_TARGET_DISPATCH
+// Eight points a step with AVX2's 16-bit multiply-add: a point (x, y) and the pairs (c, -s),
+// (s, c) give x c - y s and x s + y c in one instruction each, exact in 32 bits, as the scalar
+// loop computes them. Needs c, s and -s in 16 bits (orientation.frac_bits <= 14; the default
+// is 14) and coordinates in 16 bits (|coordinate| <= 15). Returns the pairs it did (a multiple
+// of 4); the caller does the rest.
+__attribute__((target("avx2"))) std::size_t rotate_avx2(const PointPair* q, std::size_t pairs, std::int32_t c,
+                                                        std::int32_t s, int frac_bits, PixelOffset* o) {
+    const auto pair = [](std::int32_t lo, std::int32_t hi) {  // two 16-bit lanes of one 32-bit lane
+        return std::int32_t(std::uint32_t(std::uint16_t(lo)) | std::uint32_t(std::uint16_t(hi)) << 16);
+    };
+    const __m256i for_dx = _mm256_set1_epi32(pair(c, -s)), for_dy = _mm256_set1_epi32(pair(s, c));
+    const __m256i half = _mm256_set1_epi32(std::int32_t(1) << (frac_bits - 1));
+    const __m128i shift = _mm_cvtsi32_si128(frac_bits);
+    std::size_t i = 0;
+    for (; i + 4 <= pairs; i += 4, o += 8) {
+        // Two pairs (four points) per load; packing keeps 128-bit lanes: lane 0 holds points
+        // 0, 1, 4, 5 and lane 1 points 2, 3, 6, 7, which the unpacks put back in order.
+        const __m256i a = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(q + i));
+        const __m256i b = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(q + i + 2));
+        const __m256i xy = _mm256_packs_epi32(a, b);
+        const __m256i dx = _mm256_sra_epi32(_mm256_add_epi32(_mm256_madd_epi16(xy, for_dx), half), shift);
+        const __m256i dy = _mm256_sra_epi32(_mm256_add_epi32(_mm256_madd_epi16(xy, for_dy), half), shift);
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(o), _mm256_unpacklo_epi32(dx, dy));
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(o + 4), _mm256_unpackhi_epi32(dx, dy));
+    }
+    return i;
+}
+
+bool fits_16_bits(std::int32_t v) { return v >= -32767 && v <= 32767; }
+#endif
+
+}  // namespace
+
 void rotate_pattern(const BriefPattern& p, const SinCos& sc, int frac_bits, RotationSense sense, RotatedPattern& out) {
     // |coordinate| <= 15 (load_pattern and the generator enforce it) and |sin|, |cos| <= 2^20
     // (orientation.frac_bits <= 20): every product and sum fits in 32 bits.
+    static_assert(sizeof(PointPair) == 4 * sizeof(int) && sizeof(PixelOffset) == 2 * sizeof(int));
     const std::int32_t c = sc.cos_q, s = sense == RotationSense::Steer ? sc.sin_q : -sc.sin_q;
     const std::int32_t half = std::int32_t(1) << (frac_bits - 1);
     // Filled by index into a buffer the caller reuses: this runs 512 times per feature.
     out.resize(2 * p.size());
     PixelOffset* o = out.data();
-    for (const PointPair& q : p) {
+    std::size_t i = 0;
+#ifdef ORBVP_TARGET_DISPATCH
+    static const bool avx2 = __builtin_cpu_supports("avx2");
+    if (avx2 && fits_16_bits(c) && fits_16_bits(s)) {
+        i = rotate_avx2(p.data(), p.size(), c, s, frac_bits, o);
+        o += 2 * i;
+    }
+#endif
+    for (; i < p.size(); ++i) {
+        const PointPair& q = p[i];
         *o++ = {(q.x1 * c - q.y1 * s + half) >> frac_bits, (q.x1 * s + q.y1 * c + half) >> frac_bits};
         *o++ = {(q.x2 * c - q.y2 * s + half) >> frac_bits, (q.x2 * s + q.y2 * c + half) >> frac_bits};
     }

@@ -39,7 +39,14 @@ public:
 
 private:
     std::vector<ResizeTap> x_taps_, y_taps_;
-    mutable std::vector<std::uint16_t> vertical_;  // the vertical pass over a source line, Q8
+    int src_width_;
+    // The vertical pass over a source line, Q8, and one sample beyond it (0): the AVX2 pass
+    // reads samples index0 and index0 + 1 with one 32-bit load.
+    mutable std::vector<std::uint16_t> vertical_;
+    // The horizontal taps as arrays for that pass, which needs every tap's index1 to be index0 + 1
+    // or weightless (true of both rules: only a clamped tap has index1 == index0, with weight 0).
+    std::vector<std::int32_t> x_index0_, x_weight0_, x_weight1_;
+    bool adjacent_taps_ = true;
 };
 
 // Level sizes exactly as OpenCV's ORB rounds them: cvRound(size0 / scale^k) with float scale.

@@ -134,6 +134,33 @@ BOOST_AUTO_TEST_CASE(rotation_rounds_half_up) {
     BOOST_TEST((t[1].dx == -5 && t[1].dy == 9));
 }
 
+BOOST_AUTO_TEST_CASE(rotation_is_the_fixed_point_formula_at_every_angle_and_width) {
+    // rotate_pattern takes AVX2's 16-bit multiply-adds where sin/cos fit 16 bits (frac_bits <=
+    // 14) and the scalar loop elsewhere and for a pattern's last pairs: point for point the
+    // Q.F formula, on the default pattern and on one whose length is no multiple of four.
+    const BriefPattern full = gaussian_pattern();
+    const BriefPattern patterns[] = {full, BriefPattern(full.begin(), full.begin() + 7)};
+    int mismatches = 0, checked = 0;
+    for (const BriefPattern& p : patterns)
+        for (int f : {6, 8, 14, 15, 20})
+            for (int a = 0; a < 360; a += 7)
+                for (RotationSense sense : {RotationSense::Steer, RotationSense::PaperLiteral}) {
+                    const double r = a * 3.14159265358979 / 180, one = double(1 << f);
+                    const SinCos sc{std::int32_t(std::lround(std::sin(r) * one)), std::int32_t(std::lround(std::cos(r) * one))};
+                    const auto out = rotate_pattern(p, sc, f, sense);
+                    const std::int32_t c = sc.cos_q, s = sense == RotationSense::Steer ? sc.sin_q : -sc.sin_q, h = 1 << (f - 1);
+                    for (std::size_t i = 0; i < p.size(); ++i) {
+                        const int xs[2] = {p[i].x1, p[i].x2}, ys[2] = {p[i].y1, p[i].y2};
+                        for (int k = 0; k < 2; ++k, ++checked) {
+                            const PixelOffset& o = out[2 * i + std::size_t(k)];
+                            if (o.dx != (xs[k] * c - ys[k] * s + h) >> f || o.dy != (xs[k] * s + ys[k] * c + h) >> f) ++mismatches;
+                        }
+                    }
+                }
+    BOOST_TEST(mismatches == 0);
+    BOOST_TEST(checked > 100000);
+}
+
 BOOST_AUTO_TEST_CASE(tests_polarity_and_byte_layout) {
     // Horizontal ramp: I(x) = x. Pair i compares (1, 0) with (-1, 0) only for i = 9, elsewhere
     // the two points are equal (I(A) == I(B)).
