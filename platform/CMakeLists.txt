@@ -26,6 +26,7 @@ add_library(orbvp_platform STATIC
   calibration_fit.cpp
   calibrate_command.cpp
   run_report.cpp
+  report_frames.cpp
   buffering_report.cpp
   scenario_run.cpp
   command_report.cpp

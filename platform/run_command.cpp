@@ -19,6 +19,7 @@
 #include "platform/gnuplot.hpp"
 #include "platform/image_io.hpp"
 #include "platform/power_trace.hpp"
+#include "platform/report_frames.hpp"
 #include "platform/run_report.hpp"
 #include "platform/scenario.hpp"
 #include "platform/scenario_run.hpp"
@@ -105,6 +106,7 @@ int run_scenario(const RunOptions& o, const ArmTask& task, const std::string& pr
         ChromeTrace chrome(out.staging() + "/trace.json", timeline, cfg.camera_fps, int(frames.size()));
         Waveform vcd(out.staging() + "/trace.vcd", timeline);
         std::uint64_t reported_tick = 0;  // when the last frame was reported
+        ReportFrames report_frames(out.staging() + "/report.frames");  // report.json's frames[], a frame behind
         auto send_timeline = [&] {
             timeline_sent = true;
             if (auto gp = timeline_gnuplot_script(reports, soc->orb.cu.timelines(), timeline, 0, out.staging() + "/timeline.png"))
@@ -156,6 +158,8 @@ int run_scenario(const RunOptions& o, const ArmTask& task, const std::string& pr
                                             chrome.add(batch, reports, soc->orb.cu.timelines());
                                             vcd.add(batch);
                                             trace.settle(reports, double(reported_tick) * timeline.tick_s());
+                                            for (std::size_t i = report_frames.size(); i + 1 < reports.size(); ++i)
+                                                report_frames.add(reports[i], i, soc->orb.cu.timelines(), cfg, *report_power, sc.frames);
                                         });
                                     reported_tick = sc_core::sc_time_stamp().value();
                                 }};
@@ -191,11 +195,14 @@ int run_scenario(const RunOptions& o, const ArmTask& task, const std::string& pr
                                      "step with its work)");
         vcd.finish(rest, sc_core::sc_time_stamp().value());
         chrome.finish(rest, reports, soc->orb.cu.timelines());
-        RunFacts facts{sc, cfg, *soc, reports, sc.frames, tech, skipped, wall_s, soc->camera.decode_seconds(),
+        if (!report_power) report_power.emplace(cfg, *soc, tech);  // no frame reported
+        for (std::size_t i = report_frames.size(); i < reports.size(); ++i)
+            report_frames.add(reports[i], i, soc->orb.cu.timelines(), cfg, *report_power, sc.frames);
+        RunFacts facts{sc, cfg, *soc, reports, tech, skipped, wall_s, soc->camera.decode_seconds(),
                        soc->camera.decode_wait_seconds(), output_write_s, faults.injected()};
         nlohmann::json report = run_report(facts);
         report["summary"]["peak_power_w"] = power_windows.peak_w;
-        write_text_file(out.staging() + "/report.json", report.dump(2) + "\n");
+        report_frames.write_report(out.staging() + "/report.json", report);
         write_text_file(out.staging() + "/trace.csv", frame_trace_csv(facts));
         plots.finish();  // throws gnuplot's failure
         fs::remove(power_data);

@@ -4,7 +4,6 @@
 #include <filesystem>
 
 #include "platform/buffering_report.hpp"
-#include "platform/command_report.hpp"
 #include "platform/power_model.hpp"
 
 namespace orbvp {
@@ -12,7 +11,6 @@ namespace orbvp {
 nlohmann::json run_report(const RunFacts& f) {
     const SocConfig& c = f.cfg;
     const Soc& soc = f.soc;
-    const double period_s = 1.0 / c.accel.clock_hz;
     const double n = double(std::max<std::size_t>(f.frames.size(), 1));
     const PowerModel power(c, soc, f.tech);
     const nlohmann::json resources = power.resources_json();
@@ -71,39 +69,13 @@ nlohmann::json run_report(const RunFacts& f) {
     modules["control_unit"]["detection_wait_cycles"] = orb.cu.detection_wait_cycles();
     modules["control_unit"]["input_wait_cycles"] = orb.cu.input_wait_cycles();
 
-    nlohmann::json frames = nlohmann::json::array();
+    // frames[] is ReportFrames' (written as the frames arrive).
     const std::vector<FrameTimeline>& timelines = orb.cu.timelines();
     // With extractor.engine=arm the accelerator runs no frame, so frames have no commands.
     if (!timelines.empty() && timelines.size() != f.frames.size())
         throw std::logic_error("the Control Unit ran " + std::to_string(timelines.size()) + " frames, the ARM reported " +
                                std::to_string(f.frames.size()));
-    for (const auto& r : f.frames) {
-        const double frame_latency_s = r.latency_s();
-        features_sum += double(r.features);
-        frames.push_back({{"index", r.index},
-                          {"status", sw::status_name(r.status)},
-                          {"source", f.sources.at(std::size_t(r.index))},
-                          {"latency_ms", frame_latency_s * 1e3},
-                          {"readback_ms", (r.end_s - r.result.interrupt_s) * 1e3},
-                          {"accelerator_cycles", r.result.cycles},
-                          {"accelerator_ms", double(r.result.cycles) * period_s * 1e3},
-                          {"features_per_level", r.result.features_per_level},
-                          {"dropped_per_level", r.result.dropped_per_level},
-                          {"tracked_matches", r.tracking.matches},
-                          {"tracking_ms", (r.tracked_s - r.end_s) * 1e3},
-                          {"descriptor_distances", r.tracking.distances},
-                          {"cpu_active_ms", r.cpu_active_s() * 1e3},
-                          {"energy_mj", power.frame_energy(r.event_pj, frame_latency_s, r.cpu_active_s(), frame_latency_s).total() * 1e3},
-                          {"energy_camera_rate_mj",
-                           power.frame_energy(r.event_pj, frame_latency_s, r.cpu_active_s(), std::max(camera_period_s, frame_latency_s)).total() * 1e3},
-                          {"commands", timelines.empty() ? nlohmann::json::array() : commands_json(timelines[frames.size()])}});
-        if (r.status != sw::FrameStatus::Ok)  // what the driver read before it reset the accelerator
-            frames.back()["fault"] = {{"status_register", r.result.status},
-                                      {"error_code", r.result.error_code},
-                                      {"error", sw::error_code_name(r.result.error_code)},
-                                      {"interrupt", !r.result.timed_out},
-                                      {"recovery", "SOFT_RESET"}};
-    }
+    for (const auto& r : f.frames) features_sum += double(r.features);
     // Mean frame: the run's activity over its frames. At full rate a frame takes its latency (the
     // ARM works on the previous one meanwhile); at camera rate the camera period, idle after.
     const EnergyBreakdown full = power.frame_energy(total, latency_s * n, cpu_s * n, latency_s * n);
@@ -178,7 +150,6 @@ nlohmann::json run_report(const RunFacts& f) {
     for (const auto& e : soc.l2.activity().entries()) l2[e.event] = e.count;
     return {{"scenario", f.scenario.path},
             {"summary", summary},
-            {"frames", frames},
             {"modules", modules},
             {"bus", bus},
             {"memory", memory},

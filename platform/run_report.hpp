@@ -19,7 +19,6 @@ struct RunFacts {
     const SocConfig& cfg;
     const Soc& soc;
     const std::vector<RecordedFrame>& frames;
-    const std::vector<std::string>& sources;
     const Technology& tech;
     int skipped_frames;
     double wall_seconds;
@@ -29,6 +28,7 @@ struct RunFacts {
     FaultCounts faults_injected;
 };
 
+// report.json but its frames[] (platform/report_frames).
 nlohmann::json run_report(const RunFacts& f);
 std::string frame_trace_csv(const RunFacts& f);
 
