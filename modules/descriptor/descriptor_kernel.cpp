@@ -78,11 +78,38 @@ void rotate_pattern(const BriefPattern& p, const SinCos& sc, int frac_bits, Rota
 }
 
 Descriptor describe(const GrayImage& smoothed, int x, int y, const RotatedPattern& pts, BitPolarity polarity) {
-    return describe(smoothed.row(y) + x, smoothed.width, pts, polarity);
+    return describe(smoothed.row(y) + x, smoothed.width, pts, polarity, smoothed.pixels.data() + smoothed.pixels.size());
 }
 
+namespace {
+
+#ifdef ORBVP_TARGET_DISPATCH
+// The tests eight at a time: the offsets (A0 B0 A1 B1 ...) split into A's and B's, each pixel
+// read with a 32-bit gather (its byte and the three after it, which the caller made sure are
+// readable) and masked, and the eight comparisons' signs are the byte. Paper polarity is
+// I(A) >= I(B), that is not I(B) > I(A); OpenCV's is I(B) > I(A).
+__attribute__((target("avx2"))) Descriptor tests_avx2(const std::uint8_t* c, const int* off, BitPolarity polarity) {
+    Descriptor d{};
+    const int* base = reinterpret_cast<const int*>(c);
+    const __m256i low8 = _mm256_set1_epi32(0xFF), evens_first = _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7);
+    const unsigned flip = polarity == BitPolarity::Paper ? 0xFFu : 0u;
+    for (std::size_t b = 0; b < d.size(); ++b) {
+        const __m256i lo = _mm256_permutevar8x32_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(off + 16 * b)), evens_first);
+        const __m256i hi = _mm256_permutevar8x32_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(off + 16 * b + 8)), evens_first);
+        const __m256i a = _mm256_and_si256(_mm256_i32gather_epi32(base, _mm256_permute2x128_si256(lo, hi, 0x20), 1), low8);
+        const __m256i bb = _mm256_and_si256(_mm256_i32gather_epi32(base, _mm256_permute2x128_si256(lo, hi, 0x31), 1), low8);
+        const unsigned b_greater = unsigned(_mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpgt_epi32(bb, a))));
+        d[b] = std::uint8_t(b_greater ^ flip);
+    }
+    return d;
+}
+#endif
+
+}  // namespace
+
 ORBVP_SIMD_CLONES
-Descriptor describe(const std::uint8_t* c, int stride, const RotatedPattern& pts, BitPolarity polarity) {
+Descriptor describe(const std::uint8_t* c, int stride, const RotatedPattern& pts, BitPolarity polarity,
+                    const std::uint8_t* end) {
     Descriptor d{};
     const std::size_t n = std::min<std::size_t>(pts.size() / 2, kDescriptorBits);
     // Addresses first (a vector loop), then the tests, eight to a byte, each byte's bits
@@ -90,14 +117,26 @@ Descriptor describe(const std::uint8_t* c, int stride, const RotatedPattern& pts
     // test through memory). Pairs past the pattern's n test the centre against itself and
     // are cleared after.
     int off[2 * kDescriptorBits];
-    for (std::size_t k = 0; k < 2 * n; ++k) off[k] = pts[k].dy * stride + pts[k].dx;
+    int reach = 0;  // the largest offset
+    for (std::size_t k = 0; k < 2 * n; ++k) {
+        off[k] = pts[k].dy * stride + pts[k].dx;
+        reach = std::max(reach, off[k]);
+    }
     std::fill(off + 2 * n, std::end(off), 0);
-    const unsigned flip = polarity == BitPolarity::Paper ? 0u : 0xFFu;
-    for (std::size_t b = 0; b < d.size(); ++b) {
-        const int* o = off + 16 * b;
-        unsigned byte = 0;
-        for (int j = 0; j < 8; ++j) byte |= unsigned(c[o[2 * j]] >= c[o[2 * j + 1]]) << j;
-        d[b] = std::uint8_t(byte ^ flip);
+#ifdef ORBVP_TARGET_DISPATCH
+    static const bool avx2 = __builtin_cpu_supports("avx2");
+    if (avx2 && end && end - c >= std::ptrdiff_t(reach) + 4) {
+        d = tests_avx2(c, off, polarity);
+    } else
+#endif
+    {
+        const unsigned flip = polarity == BitPolarity::Paper ? 0u : 0xFFu;
+        for (std::size_t b = 0; b < d.size(); ++b) {
+            const int* o = off + 16 * b;
+            unsigned byte = 0;
+            for (int j = 0; j < 8; ++j) byte |= unsigned(c[o[2 * j]] >= c[o[2 * j + 1]]) << j;
+            d[b] = std::uint8_t(byte ^ flip);
+        }
     }
     for (std::size_t i = n; i < kDescriptorBits; ++i) d[i >> 3] &= std::uint8_t(~(1u << (i & 7)));
     return d;

@@ -41,6 +41,9 @@ void rotate_pattern(const BriefPattern& p, const SinCos& sc, int frac_bits, Rota
 // Needs every rotated point inside the image (the border rule guarantees it).
 Descriptor describe(const GrayImage& smoothed, int x, int y, const RotatedPattern& points, BitPolarity polarity);
 // The same on a window of lines (RB3): `centre` points at the feature, rows `stride` apart.
-Descriptor describe(const std::uint8_t* centre, int stride, const RotatedPattern& points, BitPolarity polarity);
+// `end`, when given, is one past the last byte that may be read: with 3 bytes readable after
+// the farthest sampled pixel, AVX2 reads the pixels with 32-bit gathers (same bits).
+Descriptor describe(const std::uint8_t* centre, int stride, const RotatedPattern& points, BitPolarity polarity,
+                    const std::uint8_t* end = nullptr);
 
 }  // namespace orbvp

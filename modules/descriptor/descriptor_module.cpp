@@ -39,7 +39,8 @@ void DescriptorModule::execute(BlockCommand& c) {
     }
 }
 
-const std::uint8_t* DescriptorModule::window_at(int x, int y, int& stride, std::uint64_t& load, BlockCommand& c) {
+const std::uint8_t* DescriptorModule::window_at(int x, int y, int& stride, const std::uint8_t*& end,
+                                                std::uint64_t& load, BlockCommand& c) {
     const int half = cfg_.lb3_half;
     load = 0;
     if (!cfg_.descriptor.whole_image) {
@@ -49,6 +50,7 @@ const std::uint8_t* DescriptorModule::window_at(int x, int y, int& stride, std::
         if (!lb3.status(last, valid) || int(valid) != 2 * half + 1 || int(last) - half != y || !(w = lb3.window()))
             return nullptr;
         stride = width_;
+        end = w + std::size_t(2 * half + 1) * width_;  // the window LB3's DMI grant covers
         return w + std::size_t(half) * width_ + x;
     }
     // RB3 is loaded from the RAM one patch line per access on its single read port, after the
@@ -65,6 +67,7 @@ const std::uint8_t* DescriptorModule::window_at(int x, int y, int& stride, std::
     activity_.add(ev_patch_bytes_, std::uint64_t(side) * side);
     stalls_.add(stall_image_ram_, load);
     stride = side;
+    end = patch_.data() + patch_.size();
     return &patch_[std::size_t(half) * side + half];
 }
 
@@ -83,7 +86,8 @@ void DescriptorModule::describe_feature(BlockCommand& c) {
     f.cos_q = sincos[1];
     int stride = 0;
     std::uint64_t load = 0;
-    const std::uint8_t* centre = window_at(f.x, f.y, stride, load, c);
+    const std::uint8_t* end = nullptr;
+    const std::uint8_t* centre = window_at(f.x, f.y, stride, end, load, c);
     if (!centre) {
         c.error = true;
         return;
@@ -96,7 +100,7 @@ void DescriptorModule::describe_feature(BlockCommand& c) {
     } else {
         rotate_pattern(cfg_.orb.pattern, {f.sin_q, f.cos_q}, cfg_.orb.orientation.frac_bits, cfg_.orb.rotation,
                        points_);
-        f.descriptor = describe(centre, stride, points_, cfg_.orb.polarity);
+        f.descriptor = describe(centre, stride, points_, cfg_.orb.polarity, end);
     }
     std::uint8_t record[kFeatureRecordBytes];
     encode_record(f, record);

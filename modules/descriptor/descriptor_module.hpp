@@ -25,9 +25,11 @@ public:
 private:
     void execute(BlockCommand& c) override;
     void describe_feature(BlockCommand& c);
-    // The window centred on (x, y), at `stride`: from LB3, or loaded from the whole-image RAM
-    // (its port cycles in `load`). nullptr if the buffer does not hold it.
-    const std::uint8_t* window_at(int x, int y, int& stride, std::uint64_t& load, BlockCommand& c);
+    // The window centred on (x, y), at `stride`, and the end of what may be read of it: from
+    // LB3, or loaded from the whole-image RAM (its port cycles in `load`). nullptr if the
+    // buffer does not hold it.
+    const std::uint8_t* window_at(int x, int y, int& stride, const std::uint8_t*& end, std::uint64_t& load,
+                                  BlockCommand& c);
 
     RotatedPattern points_;  // the rotated pattern of the current feature
     std::unique_ptr<DescriptorRtl> rtl_;  // descriptor.impl = rtl: the clocked Verilated engine

@@ -161,6 +161,36 @@ BOOST_AUTO_TEST_CASE(rotation_is_the_fixed_point_formula_at_every_angle_and_widt
     BOOST_TEST(checked > 100000);
 }
 
+BOOST_AUTO_TEST_CASE(tests_read_with_gathers_give_the_same_bits) {
+    // describe() gathers its pixels (AVX2) when told how far it may read, and loads them one by
+    // one otherwise: the same descriptor on noise at every angle, both polarities, a full
+    // pattern and a short one, and at the buffer's very end (the farthest pixel 3 bytes from it).
+    GrayImage noise(96, 96);
+    std::uint32_t state = 12345;
+    for (auto& p : noise.pixels) p = std::uint8_t((state = state * 1664525u + 1013904223u) >> 24);
+    const BriefPattern full = gaussian_pattern();
+    const BriefPattern patterns[] = {full, BriefPattern(full.begin(), full.begin() + 77)};
+    const std::uint8_t* end = noise.pixels.data() + noise.pixels.size();
+    int differ = 0, compared = 0;
+    for (const BriefPattern& p : patterns)
+        for (int a = 0; a < 360; a += 5) {
+            const double r = a * 3.14159265358979 / 180;
+            const SinCos sc{std::int32_t(std::lround(std::sin(r) * 16384)), std::int32_t(std::lround(std::cos(r) * 16384))};
+            const auto pts = rotate_pattern(p, sc, 14, RotationSense::Steer);
+            for (BitPolarity pol : {BitPolarity::Paper, BitPolarity::OpenCv}) {
+                const std::uint8_t* c = noise.row(48) + 48;
+                differ += describe(c, 96, pts, pol) != describe(c, 96, pts, pol, end);
+                int reach = 0;  // the farthest pixel as an offset: place it 3 bytes before the end
+                for (const PixelOffset& o : pts) reach = std::max(reach, o.dy * 96 + o.dx);
+                const std::uint8_t* last = end - 4 - reach;
+                differ += describe(last, 96, pts, pol) != describe(last, 96, pts, pol, end);
+                compared += 2;
+            }
+        }
+    BOOST_TEST(differ == 0);
+    BOOST_TEST(compared == 576);
+}
+
 BOOST_AUTO_TEST_CASE(tests_polarity_and_byte_layout) {
     // Horizontal ramp: I(x) = x. Pair i compares (1, 0) with (-1, 0) only for i = 9, elsewhere
     // the two points are equal (I(A) == I(B)).
