@@ -118,12 +118,6 @@ TraceBatch TraceRecorder::take_all() { return take(~std::uint64_t(0), true); }
 
 TraceBatch TraceRecorder::take(std::uint64_t until, bool last) {
     const std::uint64_t promised = until;
-    for (const std::vector<BusRun>& runs : bus_)  // in order, disjoint: the first one reaching `promised` may grow
-        for (const BusRun& r : runs)
-            if (r.span.end >= promised) {
-                until = std::min(until, r.span.start);
-                break;
-            }
     for (const Block& lb : line_buffers_)
         if (lb.held) until = std::min(until, lb.records.back().span.start);
     until = std::max(until, taken_until_);  // never back before what was taken (only a late record could ask it)
@@ -146,11 +140,14 @@ TraceBatch TraceRecorder::take(std::uint64_t until, bool last) {
     };
     take_records(blocks_, batch.blocks);
     take_records(line_buffers_, batch.line_buffers);
+    // The runs that end before `promised` (in start order, disjoint: a prefix); the next one may
+    // still grow, its start cannot move.
     for (std::size_t p = 0; p < bus_.size(); ++p) {
         std::vector<BusRun>& runs = bus_[p];
         std::size_t n = 0;
-        while (n < runs.size() && runs[n].span.start < until) bus_taken_end_[p] = std::max(bus_taken_end_[p], runs[n++].span.end);
+        while (n < runs.size() && runs[n].span.end < promised) bus_taken_end_[p] = std::max(bus_taken_end_[p], runs[n++].span.end);
         batch.bus.emplace_back(runs.begin(), runs.begin() + std::ptrdiff_t(n));
+        batch.bus_open.push_back(n < runs.size() && runs[n].span.start < until ? runs[n].span.start : TraceBatch::kNone);
         runs.erase(runs.begin(), runs.begin() + std::ptrdiff_t(n));
     }
     taken_until_ = std::max(taken_until_, until);

@@ -48,12 +48,15 @@ struct IrqEdge {
 
 // What became final (TraceRecorder::take): the records that start before `until`, per block and
 // line buffer in start order (records that start together in the order the block finished
-// them), and each initiator's bus runs that start before it.
+// them), and each initiator's bus runs that can no longer grow; of a run that still may, and
+// began before `until`, its start.
 struct TraceBatch {
+    static constexpr std::uint64_t kNone = ~std::uint64_t(0);
     std::uint64_t until = 0;
     bool last = false;  // the end of the run: everything recorded
     std::vector<std::vector<BlockRecord>> blocks, line_buffers;
     std::vector<std::vector<BusRun>> bus;
+    std::vector<std::uint64_t> bus_open;  // per initiator: that start, or kNone
 };
 
 class TraceRecorder {
@@ -81,8 +84,9 @@ public:
     // Takes out what can no longer change, so that a long run's traces are written as it goes
     // instead of held: the records that start before `until`, given that nothing recorded later
     // starts before it (the caller's promise: `orbvp run` passes the time of the frame before
-    // the one just reported, a whole frame back). A bus run that may still grow (it reaches
-    // `until`) or a hold not yet released moves `until` back to its start. take_all() at the end.
+    // the one just reported, a whole frame back). A hold not yet released moves `until` back to
+    // its start; a bus run that may still grow (it reaches `until`: a busy initiator's may span
+    // frames) stays, only its start is told. take_all() at the end.
     TraceBatch take(std::uint64_t until);
     TraceBatch take_all();
     // A record arrived that starts before what was taken already: the promise was broken and the

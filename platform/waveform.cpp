@@ -141,6 +141,8 @@ void Waveform::add(const TraceBatch& batch) {
     for (std::size_t p = 0; p < batch.bus.size(); ++p) {
         const std::uint32_t s = bus_signal(p);
         for (const BusRun& r : batch.bus[p]) busy(s, r.span);
+        // A run still growing: high from its start at least to `until`.
+        if (batch.bus_open.at(p) != TraceBatch::kNone) busy(s, {batch.bus_open[p], until});
     }
     // A union ending before `until` is complete (later spans start at `until` or after); one
     // reaching it rose before it.
