@@ -109,7 +109,7 @@ __attribute__((target("avx2"))) Descriptor tests_avx2(const std::uint8_t* c, con
 
 ORBVP_SIMD_CLONES
 Descriptor describe(const std::uint8_t* c, int stride, const RotatedPattern& pts, BitPolarity polarity,
-                    const std::uint8_t* end) {
+                    [[maybe_unused]] const std::uint8_t* end) {  // unused where nothing gathers
     Descriptor d{};
     const std::size_t n = std::min<std::size_t>(pts.size() / 2, kDescriptorBits);
     // Addresses first (a vector loop), then the tests, eight to a byte, each byte's bits
@@ -117,7 +117,7 @@ Descriptor describe(const std::uint8_t* c, int stride, const RotatedPattern& pts
     // test through memory). Pairs past the pattern's n test the centre against itself and
     // are cleared after.
     int off[2 * kDescriptorBits];
-    int reach = 0;  // the largest offset
+    [[maybe_unused]] int reach = 0;  // the largest offset
     for (std::size_t k = 0; k < 2 * n; ++k) {
         off[k] = pts[k].dy * stride + pts[k].dx;
         reach = std::max(reach, off[k]);
