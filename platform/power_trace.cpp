@@ -124,13 +124,20 @@ PowerTrace::Written PowerTrace::finish(const std::vector<RecordedFrame>& frames,
     if (!settled_) throw std::runtime_error(scratch_ + ": cannot write");
     std::ifstream settled(scratch_, std::ios::binary);
     std::ofstream csv(csv_path, std::ios::binary);
+    // The plot takes groups of `group` windows, each drawn at its first window's start with every
+    // area's top the largest of the group: what a pixel column of the 1100-pixel-wide picture
+    // showed when every window was drawn (the filled area reached the column's largest point),
+    // while gnuplot, which holds every point of every area, stays bounded on a long run.
+    const std::size_t group = (n + kPlotPoints - 1) / kPlotPoints, points = (n + group - 1) / group;
     // One stream per stacked area, each writing its own block of the file.
     std::vector<std::ofstream> areas(stride);
     areas[0].open(plot_path, std::ios::binary | std::ios::trunc);
     for (std::size_t a = 1; a < stride; ++a) {
         areas[a].open(plot_path, std::ios::binary | std::ios::in | std::ios::out);
-        areas[a].seekp(std::streamoff(a * n * 2 * sizeof(double)));
+        areas[a].seekp(std::streamoff(a * points * 2 * sizeof(double)));
     }
+    std::vector<double> tops(stride);
+    double group_ms = 0;
     std::string text = "time_ms";
     for (const auto& b : blocks_) text += "," + b + "_w";
     text += ",ddr_w,static_w,arm_w,total_w\n";
@@ -143,7 +150,7 @@ PowerTrace::Written PowerTrace::finish(const std::vector<RecordedFrame>& frames,
     run_long[cols] = power_.static_w() * end_s;
     run_long[cols + 1] = power_.cpu_idle_w() * end_s;
     std::vector<double> row(stride), actives;
-    Written out{n, 0};
+    Written out{n, points, 0};
     char cell[32];
     for (std::size_t k = 0; k < n; ++k) {
         if (k < settled_windows_) {
@@ -182,10 +189,13 @@ PowerTrace::Written PowerTrace::finish(const std::vector<RecordedFrame>& frames,
             csv << text;
             text.clear();
         }
+        if (k % group == 0) group_ms = start_ms;
         double top = 0;
         for (std::size_t a = 0; a < stride; ++a) {
             top += row[a];
-            const double record[2] = {start_ms, top};
+            tops[a] = k % group == 0 ? top : std::max(tops[a], top);
+            if ((k + 1) % group && k + 1 != n) continue;
+            const double record[2] = {group_ms, tops[a]};
             areas[a].write(reinterpret_cast<const char*>(record), sizeof record);
         }
         total(start_ms, sum, k == 0 || k + 1 == n);

@@ -40,22 +40,24 @@ public:
     // run's.
     bool late() const { return late_; }
 
+    // power.png draws at most this many points per stacked area (groups of windows beyond it).
+    static constexpr std::size_t kPlotPoints = 4096;
     struct Written {
         std::size_t windows = 0;
-        double peak_w = 0;  // the largest total
+        std::size_t plot_points = 0;  // records per area in the plot data
+        double peak_w = 0;            // the largest total
     };
     // At the end (end_s: the run's length): every window in order into power.csv at csv_path
     // (header "time_ms,<block>_w...,ddr_w,static_w,arm_w,total_w", one row per window: its
-    // start) and the plot data at plot_path (native doubles, per stacked area, whose top is the
-    // running sum of the columns, a block of (window start in ms, top) records, so gnuplot reads
-    // only its own block: parsing power.csv's text once per area cost more than the whole
-    // simulation). Throws
-    // std::runtime_error naming a file that cannot be written. `total` gets each window's start
-    // (ms), total (W) and whether it is the first or the last window.
+    // start) and the plot data at plot_path: native doubles, per stacked area (whose top is the
+    // running sum of the columns) a block of at most kPlotPoints (start in ms, top) records, so
+    // gnuplot reads only its own block (parsing power.csv's text once per area cost more than the
+    // whole simulation). Throws std::runtime_error naming a file that cannot be written. `total`
+    // gets each window's start (ms), total (W) and whether it is the first or the last window.
     Written finish(const std::vector<RecordedFrame>& frames, double end_s, const std::string& csv_path,
                    const std::string& plot_path, const std::function<void(double, double, bool)>& total);
-    // A stacked plot of `windows` windows of plot data (written at data_path) into png_path: the gnuplot script.
-    std::string gnuplot_script(std::size_t windows, const std::string& data_path, const std::string& png_path) const;
+    // A stacked plot of `points` records per area of plot data (written at data_path) into png_path: the gnuplot script.
+    std::string gnuplot_script(std::size_t points, const std::string& data_path, const std::string& png_path) const;
 
 private:
     struct Segment {

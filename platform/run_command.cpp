@@ -187,7 +187,7 @@ int run_scenario(const RunOptions& o, const ArmTask& task, const std::string& pr
         const PowerTrace::Written power_windows =
             trace.finish(reports, end_s, out.staging() + "/power.csv", power_data,
                          [&](double start_ms, double total_w, bool edge) { chrome.power(start_ms, total_w, edge); });
-        plots.send(trace.gnuplot_script(power_windows.windows, power_data, out.staging() + "/power.png"));
+        plots.send(trace.gnuplot_script(power_windows.plot_points, power_data, out.staging() + "/power.png"));
         const TraceBatch rest = timeline.take_all();
         if (timeline.late() || trace.late())
             throw std::runtime_error("trace.json, trace.vcd, power.csv: a record arrived after its time was written (they are "

@@ -4,8 +4,9 @@
 //  - With power.window_us = 10000 the power windows are few and the growth left is what orbvp
 //    keeps per frame: measured 0.004-0.007 MB/frame since the traces are written as the run goes
 //    (0.69 MB/frame when trace.json and trace.vcd were written from records of the whole run).
-//  - With the default 100 µs windows the peak is gnuplot's, drawing power.png from every window
-//    of every stacked area: measured 0.45 MB/frame (0.74 before).
+//  - With the default 100 µs windows the peak was gnuplot's, drawing power.png from every window
+//    of every stacked area (0.45 MB/frame); it now draws at most PowerTrace::kPlotPoints points
+//    an area: measured 0.00-0.01 MB/frame (0.74 before the traces were streamed).
 #define BOOST_TEST_MODULE test_run_memory
 #include <boost/test/unit_test.hpp>
 
@@ -65,6 +66,6 @@ BOOST_AUTO_TEST_CASE(what_orbvp_keeps_per_frame_is_a_few_kilobytes) {
     if (!skipped()) BOOST_TEST(growth_mb_per_frame(10000) < 0.05);
 }
 
-BOOST_AUTO_TEST_CASE(with_the_default_windows_the_peak_grows_only_by_the_plot_of_power) {
-    if (!skipped()) BOOST_TEST(growth_mb_per_frame(100) < 0.6);
+BOOST_AUTO_TEST_CASE(with_the_default_windows_the_plot_of_power_is_bounded_too) {
+    if (!skipped()) BOOST_TEST(growth_mb_per_frame(100) < 0.05);
 }
