@@ -1,8 +1,17 @@
+// GCC 12 reports a false -Wmaybe-uninitialized inside Eigen's triangular product, which the
+// Levenberg-Marquardt solver instantiates: the warning is about Eigen's code, not ours.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include "platform/calibration_fit.hpp"
 
 #include <cmath>
 #include <limits>
 #include <unsupported/Eigen/LevenbergMarquardt>
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 
 namespace orbvp {
 namespace {
