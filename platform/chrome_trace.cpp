@@ -43,12 +43,18 @@ using Args = std::initializer_list<std::pair<const char*, Value>>;
 
 // The trace-event array, written to the file as it is built: an nlohmann::json document of tens
 // of thousands of events cost a third of a default run to build, print and free, and a long
-// run's text held in memory grew with every frame.
+// run's text held in memory grew with every frame. Events are put together in a buffer written
+// out every 64 KB: a stream insertion per field was most of a run's trace writing, now on the
+// simulation's thread. flush() before anything else writes to the stream.
 class Events {
 public:
     // The file's head opens the array; a section of it continues one.
     Events(std::ostream& out, double tick_s, bool head) : out_(out), tick_us_(tick_s * 1e6), first_(head) {
-        if (head) out_ << "{\"traceEvents\":[\n";
+        if (head) buf_ = "{\"traceEvents\":[\n";
+    }
+    void flush() {
+        out_.write(buf_.data(), std::streamsize(buf_.size()));
+        buf_.clear();
     }
     double us(std::uint64_t tick) const { return double(tick) * tick_us_; }
     void slice(const std::string& name, int tid, double start_us, double end_us, Args args = {}) {
@@ -81,33 +87,53 @@ public:
         end({{key, v}});
     }
     // Closes the file: {"traceEvents": [...], then `tail` (more members, JSON text)}.
-    void finish(const std::string& tail) { out_ << "\n]," << tail << "}\n"; }
+    void finish(const std::string& tail) {
+        buf_ += "\n],";
+        buf_ += tail;
+        buf_ += "}\n";
+        flush();
+    }
 
 private:
     // Microseconds with the kernel's picoseconds: exact, and equal runs give equal text.
     void time(const char* key, double t_us) {
         char b[48];
         const auto r = std::to_chars(b, b + sizeof b, t_us, std::chars_format::fixed, 6);
-        out_ << key;
-        out_.write(b, r.ptr - b);
+        buf_ += key;
+        buf_.append(b, r.ptr);
     }
     void begin(const std::string& name, const char* ph, int tid) {
-        if (!first_) out_ << ",\n";
+        if (!first_) buf_ += ",\n";
         first_ = false;
-        out_ << "{\"name\":" << Value::quoted(name) << ",\"ph\":\"" << ph << "\",\"pid\":" << kPid;
-        if (tid >= 0) out_ << ",\"tid\":" << tid;
+        buf_ += "{\"name\":";
+        buf_ += Value::quoted(name);
+        buf_ += ",\"ph\":\"";
+        buf_ += ph;
+        buf_ += "\",\"pid\":";
+        buf_ += kPid;
+        if (tid >= 0) {
+            char b[16];
+            buf_ += ",\"tid\":";
+            buf_.append(b, std::to_chars(b, b + sizeof b, tid).ptr);
+        }
     }
     void end(Args args) {
-        out_ << ",\"args\":{";
+        buf_ += ",\"args\":{";
         bool first = true;
         for (const auto& [k, v] : args) {
-            out_ << (first ? "\"" : ",\"") << k << "\":" << v.text;
+            buf_ += first ? "\"" : ",\"";
+            buf_ += k;
+            buf_ += "\":";
+            buf_ += v.text;
             first = false;
         }
-        out_ << "}}";
+        buf_ += "}}";
+        if (buf_.size() >= kFlushBytes) flush();
     }
 
+    static constexpr std::size_t kFlushBytes = 1 << 16;
     std::ostream& out_;
+    std::string buf_;
     double tick_us_;
     bool first_;
 };
@@ -406,9 +432,11 @@ void ChromeTrace::finish(const TraceBatch& last, const std::vector<RecordedFrame
     fill_until(std::numeric_limits<double>::infinity());
     for (std::size_t p = 0; p < rec_.bus().size(); ++p) bus_section(p);  // an initiator with no run has its track too
     std::ofstream& out = main_->file;
+    main_->ev.flush();
     auto append = [&](std::size_t i) {
         if (i >= sections_.size() || !sections_[i]) return;
         Section& s = *sections_[i];
+        s.ev.flush();
         s.file.close();
         if (!s.file) throw std::runtime_error(s.path + ": cannot write");
         {
