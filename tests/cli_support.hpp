@@ -74,6 +74,17 @@ inline CliRun run_program(const std::string& program, const std::string& args, c
     return r;
 }
 
+// A scenario file `file` in `scratch`: the first `count` bundled TUM fr3 office frames (the
+// default scenario's sequence) under `name`, then `extra` YAML (e.g. "parameters:\n  ...").
+inline std::string tum_scenario(const ScratchDir& scratch, const std::string& file, const std::string& name, int count,
+                                const std::string& extra = "") {
+    const std::string p = scratch / file;
+    std::ofstream(p) << "name: " << name << "\nframes:\n  folder: "
+                     << std::filesystem::absolute("scenarios/frames/tum_fr3_office").string() << "\n  count: " << count << "\n"
+                     << extra;
+    return p;
+}
+
 // The i-th frame of the bundled TUM sequence (scenarios/frames/tum_fr3_office, by name), as an
 // absolute path; the tests run from the repository's root.
 inline std::string bundled_frame(std::size_t i) {

@@ -24,9 +24,7 @@ const orbvp::test::ScratchDir& tmp() {
 
 // Three TUM frames (the default scenario's first ones), both pyramid levels.
 json run(const std::string& name, const std::string& set) {
-    const fs::path sc = fs::path(tmp() / "three.yaml");
-    std::ofstream(sc) << "name: three\nframes:\n  folder: " << fs::absolute("scenarios/frames/tum_fr3_office").string()
-                      << "\n  count: 3\n";
+    const fs::path sc = orbvp::test::tum_scenario(tmp(), "three.yaml", "three", 3);
     const std::string out = tmp() / name;
     const CliRun r = orbvp::test::run_program(ORBVP_BIN, "run '" + sc.string() + "' -q -o '" + out + "' " + set, tmp());
     BOOST_REQUIRE_MESSAGE(r.code == 0, r.output());
@@ -98,10 +96,9 @@ BOOST_AUTO_TEST_CASE(same_features_with_the_disc_pattern_and_approximately_timed
 }
 
 BOOST_AUTO_TEST_CASE(a_whole_image_ram_smaller_than_the_largest_level_is_refused) {
-    const fs::path sc = fs::path(tmp() / "small_ram.yaml");
-    std::ofstream(sc) << "name: small_ram\nframes:\n  folder: " << fs::absolute("scenarios/frames/tum_fr3_office").string()
-                      << "\n  count: 1\nparameters:\n  descriptor.buffering: whole_image\n"
-                         "  descriptor.image_ram_bytes: 300000\n";
+    const fs::path sc = orbvp::test::tum_scenario(tmp(), "small_ram.yaml", "small_ram", 1,
+                                                  "parameters:\n  descriptor.buffering: whole_image\n"
+                                                  "  descriptor.image_ram_bytes: 300000\n");
     const std::string out = tmp() / "small_out";
     const CliRun r = orbvp::test::run_program(ORBVP_BIN, "run '" + sc.string() + "' -o '" + out + "'", tmp());
     BOOST_TEST(r.code == 2);

@@ -5,15 +5,11 @@
 #define BOOST_TEST_MODULE test_dmi_cli
 #include "tlm/testing/sc_test_main.hpp"
 
-#include <filesystem>
-#include <fstream>
-
 #include <nlohmann/json.hpp>
 
 #include "tests/cli_support.hpp"
 #include "tests/platform/report_runs.hpp"
 
-namespace fs = std::filesystem;
 using orbvp::test::features;
 
 namespace {
@@ -25,12 +21,7 @@ const orbvp::test::ScratchDir& tmp() {
 
 // Two real VGA frames of the default scenario's sequence.
 std::string scenario() {
-    static const std::string path = [] {
-        const std::string p = tmp() / "two_frames.yaml";
-        std::ofstream(p) << "name: two\nframes:\n  folder: " << fs::absolute("scenarios/frames/tum_fr3_office").string()
-                         << "\n  count: 2\n";
-        return p;
-    }();
+    static const std::string path = orbvp::test::tum_scenario(tmp(), "two_frames.yaml", "two", 2);
     return path;
 }
 

@@ -23,12 +23,7 @@ const orbvp::test::ScratchDir& tmp() {
 }
 
 std::string scenario() {
-    static const std::string p = [] {
-        const std::string path = tmp() / "two.yaml";
-        std::ofstream(path) << "name: two\nframes:\n  folder: " << fs::absolute("scenarios/frames/tum_fr3_office").string()
-                            << "\n  count: 2\n";
-        return path;
-    }();
+    static const std::string p = orbvp::test::tum_scenario(tmp(), "two.yaml", "two", 2);
     return p;
 }
 
@@ -82,9 +77,8 @@ BOOST_AUTO_TEST_CASE(energy_follows_the_work) {
     BOOST_TEST(disc["resources"]["total"]["registers"].get<double>() < base["resources"]["total"]["registers"].get<double>());
     BOOST_TEST(get(disc, "clocked_power_w") < get(base, "clocked_power_w"));
     // Resolution: the same frames at 1280x720 (line buffers sized for it) cost more a frame.
-    const std::string hd = tmp() / "hd.yaml";
-    std::ofstream(hd) << "name: hd\nframes:\n  folder: " << fs::absolute("scenarios/frames/tum_fr3_office").string()
-                      << "\n  count: 2\n  resize: 1280x720\nparameters:\n  frame.max_width: 1280\n  frame.max_height: 720\n";
+    const std::string hd = orbvp::test::tum_scenario(
+        tmp(), "hd.yaml", "hd", 2, "  resize: 1280x720\nparameters:\n  frame.max_width: 1280\n  frame.max_height: 720\n");
     const orbvp::test::CliRun r = orbvp::test::run_program(ORBVP_BIN, "run " + hd + " -o " + (tmp() / "out_hd"), tmp());
     BOOST_TEST_REQUIRE(r.code == 0, r.output());
     const nlohmann::json big = nlohmann::json::parse(orbvp::test::slurp(tmp() / "out_hd/report.json"));

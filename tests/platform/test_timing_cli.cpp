@@ -35,12 +35,8 @@ orbvp::test::CliRun orbvp_cli(const std::string& args) { return orbvp::test::run
 
 // Two real VGA frames of the default scenario's sequence.
 std::string scenario() {
-    static const std::string path = [] {
-        const std::string p = tmp() / "two_frames.yaml";
-        std::ofstream(p) << "name: two\nframes:\n  folder: " << fs::absolute("scenarios/frames/tum_fr3_office").string()
-                         << "\n  count: 2\nparameters:\n  clock.hz: 203e6\n";
-        return p;
-    }();
+    static const std::string path =
+        orbvp::test::tum_scenario(tmp(), "two_frames.yaml", "two", 2, "parameters:\n  clock.hz: 203e6\n");
     return path;
 }
 
