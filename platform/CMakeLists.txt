@@ -7,6 +7,7 @@ add_library(orbvp_platform STATIC
   frame_sequence.cpp
   frame_decoder.cpp
   atomic_output.cpp
+  output_lock.cpp
   atomic_files.cpp
   feature_csv.cpp
   model_params.cpp

@@ -5,32 +5,23 @@
 #include <fcntl.h>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <iostream>
 #include <set>
 #include <stdexcept>
+#include <unistd.h>
 
 #include "platform/image_io.hpp"
 #include "platform/interrupt_cleanup.hpp"
+#include "platform/output_lock.hpp"
 #include "platform/output_paths.hpp"
 
 namespace orbvp {
 namespace fs = std::filesystem;
 namespace {
 
-void write_marker(const fs::path& folder, const std::vector<std::string>& files) {
+void write_marker(const fs::path& folder, const std::string& command, const std::vector<std::string>& files) {
     write_text_file((folder / kOutputMarker).string(),
-                    nlohmann::json{{"written_by", "orbvp"}, {"files", files}}.dump(1) + "\n");
-}
-
-// The files an earlier output's marker lists; false when there is no readable marker.
-bool marker_files(const fs::path& folder, std::set<std::string>& files) {
-    std::ifstream in(folder / kOutputMarker);
-    if (!in) return false;
-    const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-    if (!j.is_object() || j.value("written_by", "") != "orbvp" || !j.contains("files") || !j["files"].is_array())
-        return false;
-    for (const auto& f : j["files"])
-        if (f.is_string()) files.insert(f.get<std::string>());
-    return true;
+                    nlohmann::json{{"written_by", command}, {"files", files}}.dump(1) + "\n");
 }
 
 // rename(2) with Linux's flags (RENAME_EXCHANGE, RENAME_NOREPLACE); 0 or an errno.
@@ -40,64 +31,122 @@ int rename_flags(const fs::path& from, const fs::path& to, unsigned flags) {
 
 }  // namespace
 
-void check_replaceable_output(const fs::path& folder) {
+std::optional<OutputMarker> read_output_marker(const fs::path& folder) {
+    std::error_code ec;
+    if (!fs::is_regular_file(fs::symlink_status(folder / kOutputMarker, ec))) return std::nullopt;
+    std::ifstream in(folder / kOutputMarker);
+    const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+    if (!j.is_object() || !j.contains("written_by") || !j["written_by"].is_string() || !j.contains("files") ||
+        !j["files"].is_array())
+        return std::nullopt;
+    OutputMarker m{j["written_by"].get<std::string>(), {}};
+    if (m.written_by != "orbvp" && m.written_by.rfind("orbvp ", 0) != 0) return std::nullopt;
+    for (const auto& f : j["files"])
+        if (f.is_string()) m.files.insert(f.get<std::string>());
+    return m;
+}
+
+void check_marker_owner(const fs::path& folder, const std::optional<OutputMarker>& marker, const std::string& command,
+                        const std::string& signature) {
+    if (!marker || marker->written_by == command) return;
+    if (marker->written_by == "orbvp" && marker->files.count(signature)) return;
+    const std::string by = marker->written_by == "orbvp" ? "an orbvp command other than `" + command + "`" : "`" + marker->written_by + "`";
+    throw InputError(folder.string() + ": was written by " + by + "; `" + command +
+                     "` replaces only its own outputs: choose another folder");
+}
+
+void AtomicOutput::check_replaceable() const {
+    const fs::path folder(target_);
     std::error_code ec;
     const fs::file_status st = fs::symlink_status(folder, ec);
     if (!fs::exists(st)) return;
-    const std::string name = folder.string();
     if (fs::is_symlink(st))
-        throw InputError(name + ": is a symbolic link; orbvp writes only into a new folder or one it wrote before");
-    if (!fs::is_directory(st)) throw InputError(name + ": exists and is not a folder; orbvp will not replace it");
+        throw InputError(target_ + ": is a symbolic link; orbvp writes only into a new folder or one it wrote before");
+    if (!fs::is_directory(st)) throw InputError(target_ + ": exists and is not a folder; orbvp will not replace it");
     if (fs::is_empty(folder, ec)) return;
-    std::set<std::string> listed;
-    if (!marker_files(folder, listed))
-        throw InputError(name + ": exists and is not an orbvp output (no " + kOutputMarker +
+    const std::optional<OutputMarker> marker = read_output_marker(folder);
+    if (!marker)
+        throw InputError(target_ + ": exists and is not an orbvp output (no " + kOutputMarker +
                          " marker); orbvp replaces only folders it wrote: choose a new folder");
+    check_marker_owner(folder, marker, command_, signature_);
     std::vector<std::string> foreign;
     for (const auto& f : output_paths::tree(folder))
-        if (f != kOutputMarker && !listed.count(f)) foreign.push_back(f);
+        if (f != kOutputMarker && !marker->files.count(f)) foreign.push_back(f);
     if (!foreign.empty()) {
         std::string list;
         for (std::size_t i = 0; i < foreign.size() && i < 5; ++i) list += (i ? ", " : "") + foreign[i];
         if (foreign.size() > 5) list += ", ...";
-        throw InputError(name + ": an earlier orbvp output that now also holds files orbvp did not write (" + list +
+        throw InputError(target_ + ": an earlier orbvp output that now also holds files orbvp did not write (" + list +
                          "); orbvp will not delete them: move them out or choose another folder");
     }
+    // Replacing the earlier output removes it: check now that it can be, not after the swap.
+    for (const std::string& f : output_paths::tree(folder)) {
+        const fs::path p = folder / f;
+        if (fs::is_directory(fs::symlink_status(p, ec)) && ::access(p.c_str(), W_OK) != 0) {
+            throw InputError(p.string() + ": is read-only, so orbvp could not remove the earlier output it would replace: "
+                                          "make it writable (chmod -R u+w) or choose another folder");
+        }
+    }
+    if (::access(folder.c_str(), W_OK) != 0)
+        throw InputError(target_ + ": is read-only, so orbvp could not remove the earlier output it would replace: "
+                                   "make it writable (chmod -R u+w) or choose another folder");
 }
 
-AtomicOutput::AtomicOutput(const std::string& target) {
+AtomicOutput::AtomicOutput(const std::string& target, const std::string& command, const std::string& signature)
+    : command_(command), signature_(signature) {
     const fs::path t = output_paths::normalized(target);
     target_ = t.string();
     output_paths::check_not_root_or_cwd(t);
-    check_replaceable_output(t);
+    check_replaceable();
     created_parents_ = output_paths::make_parents(t);
+    if (!created_parents_.empty())
+        InterruptCleanup::add_folders(created_parents_.back().string(), created_parents_.front().string());
+    try {
+        lock_ = std::make_unique<OutputLock>(t);
+        check_replaceable();  // under the lock: what a writer that just ended left
+    } catch (...) {
+        lock_.reset();
+        forget_parents();
+        throw;
+    }
     output_paths::remove_stale(t.parent_path(), kOutputMarker);
     const fs::path staging = fs::absolute(output_paths::staging_path(t));
     staging_ = staging.string();
     std::error_code ec;
     fs::remove_all(staging, ec);  // this process's own leftover, if any
     if (!fs::create_directory(staging, ec)) {
-        output_paths::remove_created(created_parents_);
+        lock_.reset();
+        forget_parents();
         throw InputError(staging.parent_path().string() + ": cannot write the output folder here (" +
                          ec.message() + ")");
     }
     InterruptCleanup::add(staging_);
-    write_marker(staging, {});  // marks the staging tree as orbvp's, for the stale-tree cleanup
+    write_marker(staging, command_, {});  // marks the staging tree as orbvp's, for the stale-tree cleanup
+}
+
+void AtomicOutput::forget_parents() {
+    if (created_parents_.empty()) return;
+    InterruptCleanup::remove(created_parents_.back().string());
+    output_paths::remove_created(created_parents_);
+    created_parents_.clear();
 }
 
 AtomicOutput::~AtomicOutput() {
-    if (committed_) return;
-    std::error_code ec;
-    fs::remove_all(staging_, ec);
-    InterruptCleanup::remove(staging_);
-    output_paths::remove_created(created_parents_);
+    if (!committed_) {
+        std::error_code ec;
+        fs::remove_all(staging_, ec);
+        InterruptCleanup::remove(staging_);
+    }
+    lock_.reset();
+    if (!committed_) forget_parents();
+    else if (!created_parents_.empty()) InterruptCleanup::remove(created_parents_.back().string());
 }
 
 void AtomicOutput::commit() {
     std::vector<std::string> files = output_paths::tree(staging_);
     files.erase(std::remove(files.begin(), files.end(), kOutputMarker), files.end());
-    write_marker(staging_, files);
-    check_replaceable_output(target_);  // it may have changed while the run worked
+    write_marker(staging_, command_, files);
+    check_replaceable();  // it may have changed while the run worked (by hand: writers hold the lock)
     const fs::path staging(staging_), target(target_);
     {
         SignalsHeld held;
@@ -117,6 +166,9 @@ void AtomicOutput::commit() {
             if (!err && replace) fs::remove_all(old, ec);
         } else if (!err && replace) {
             fs::remove_all(staging, ec);  // the exchange left the earlier output here
+            if (ec)  // the new output is in place; say what is left rather than leave it unsaid
+                std::cerr << "orbvp: warning: the earlier output of " << target_ << " could not be removed (" << ec.message()
+                          << "); it is left as " << staging_ << "\n";
         }
         if (err == EEXIST) throw InputError(target_ + ": appeared while orbvp was running; nothing was replaced");
         if (err) throw InputError(target_ + ": cannot put the output in place (" + std::strerror(err) + ")");

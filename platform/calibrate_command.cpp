@@ -129,7 +129,7 @@ std::string spec_at(const CalibrationSpec& s, int line, const std::string& key) 
 int run_calibrate(const CalibrateOptions& o) {
     try {
         const CalibrationSpec spec = load_calibration_spec(o.spec);  // every spec error before anything runs
-        AtomicOutput out(o.outdir);
+        AtomicOutput out(o.outdir, "orbvp calibrate", "calibration.json");
         const unsigned jobs = o.jobs > 0 ? unsigned(o.jobs) : std::max(1u, std::thread::hardware_concurrency());
         fs::create_directories(out.staging() + "/runs");
         Evaluator ev(spec, out.staging() + "/runs", jobs);

@@ -22,7 +22,7 @@ std::string self_executable() {
 }
 
 int start_child(const std::vector<std::string>& argv, const std::string& stdout_file, const std::string& stderr_file,
-                int stdin_fd, std::string& error) {
+                int stdin_fd, std::string& error, const std::string& cwd) {
     if (argv.empty()) {
         error = "no program given";
         return -1;
@@ -37,6 +37,7 @@ int start_child(const std::vector<std::string>& argv, const std::string& stdout_
         posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
     else if (!stderr_file.empty())
         posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, stderr_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (!cwd.empty()) posix_spawn_file_actions_addchdir_np(&actions, cwd.c_str());
     std::vector<char*> args;
     for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
     args.push_back(nullptr);

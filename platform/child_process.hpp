@@ -22,9 +22,10 @@ ChildExit run_child(const std::vector<std::string>& argv, const std::string& std
 
 // The two halves of run_child, for a child that runs while the parent works: start_child
 // returns its pid (-1 with `error` set when it cannot start); its stdin is `stdin_fd` (-1:
-// /dev/null), a descriptor the child gets as fd 0 and the parent keeps. wait_child reaps it.
+// /dev/null), a descriptor the child gets as fd 0 and the parent keeps; it runs in the folder
+// `cwd` (empty: the parent's), entered after its output files are opened. wait_child reaps it.
 int start_child(const std::vector<std::string>& argv, const std::string& stdout_file, const std::string& stderr_file,
-                int stdin_fd, std::string& error);
+                int stdin_fd, std::string& error, const std::string& cwd = "");
 ChildExit wait_child(int pid, const std::string& program);
 
 }  // namespace orbvp

@@ -33,6 +33,7 @@ int run_extract(const ExtractOptions& o) {
         ParamSet params = model_params(o.sets);
         const OrbConfig cfg = OrbConfig::from(params);
         // The outputs are checked (and their folder proved writable) before the work.
+        if (o.output.back() == '/') throw InputError(o.output + ": names a folder; extract writes a file: give -o OUT.csv");
         const std::string csv = output_paths::normalized(o.output).string();
         AtomicFiles out({{csv, [](const std::filesystem::path& p) { return starts_with_line(p, kFeatureCsvHeader); }},
                          {sidecar_path(csv), is_extract_sidecar}},

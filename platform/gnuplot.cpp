@@ -1,6 +1,8 @@
 #include "platform/gnuplot.hpp"
 
+#include <cctype>
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -9,49 +11,81 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
-#include "platform/atomic_output.hpp"
 #include "platform/child_process.hpp"
+#include "platform/interrupt_cleanup.hpp"
 
 namespace orbvp {
+namespace fs = std::filesystem;
 
-void run_gnuplot(const std::string& script) {
-    const ChildExit e = run_child({"gnuplot", script}, script + ".log", script + ".log");
-    if (!e.error.empty() || e.code != 0)
-        throw std::runtime_error("gnuplot failed on " + script + (e.error.empty() ? "" : ": " + e.error) + " (see " +
-                                 script + ".log; is gnuplot installed? run ./bootstrap.sh)");
+std::string gnuplot_text(const std::string& text) {
+    std::string s;
+    for (const char c : text) {
+        const bool plain = c >= ' ' && c <= '~' && !std::strchr("'\"\\`$@", c);
+        s += plain ? c : '?';
+    }
+    return s;
 }
 
-void plot_with_gnuplot(const std::string& script, const std::string& text) {
-    write_text_file(script, text);
-    run_gnuplot(script);
-    std::filesystem::remove(script);
-    std::filesystem::remove(script + ".log");
+bool GnuplotSession::fixed_name(const std::string& name) {
+    if (name.empty() || name[0] == '.') return false;
+    for (const char c : name)
+        if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.')) return false;
+    return true;
 }
 
-GnuplotSession::GnuplotSession(std::string log) : log_(std::move(log)) {
+namespace {
+
+std::string private_folder() {
+    std::error_code ec;
+    fs::path base = fs::temp_directory_path(ec);
+    if (ec) base = "/tmp";
+    std::string t = (fs::absolute(base, ec) / "orbvp-gnuplot.XXXXXX").string();
+    if (!::mkdtemp(t.data()))
+        throw std::runtime_error("gnuplot: cannot make a private folder in " + base.string() + " (" + std::strerror(errno) + ")");
+    return t;
+}
+
+}  // namespace
+
+GnuplotSession::GnuplotSession() : folder_(private_folder()), log_(folder_ + "/gnuplot.log") {
+    InterruptCleanup::add(folder_);
     // A socket rather than a pipe: send() with MSG_NOSIGNAL reports a gnuplot that died as an
     // error instead of killing orbvp with SIGPIPE.
     int fds[2];
-    if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, fds) != 0)
-        throw std::runtime_error(std::string("gnuplot: cannot create its input (") + std::strerror(errno) + ")");
+    if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, fds) != 0) {
+        const int err = errno;
+        stop();
+        throw std::runtime_error(std::string("gnuplot: cannot create its input (") + std::strerror(err) + ")");
+    }
     std::string error;
-    pid_ = start_child({"gnuplot"}, log_, log_, fds[1], error);
+    pid_ = start_child({"gnuplot"}, log_, log_, fds[1], error, folder_);
     ::close(fds[1]);
     input_ = fds[0];
     if (pid_ < 0) {
-        close_input();
+        stop();
         throw std::runtime_error(error + " (is gnuplot installed? run ./bootstrap.sh)");
     }
 }
 
-GnuplotSession::~GnuplotSession() {
+GnuplotSession::~GnuplotSession() { stop(); }
+
+void GnuplotSession::stop() {
     close_input();
     if (pid_ >= 0) wait_child(pid_, "gnuplot");
+    pid_ = -1;
+    std::error_code ec;
+    fs::remove_all(folder_, ec);
+    InterruptCleanup::remove(folder_);
 }
 
 void GnuplotSession::close_input() {
     if (input_ >= 0) ::close(input_);
     input_ = -1;
+}
+
+std::string GnuplotSession::file(const std::string& name) const {
+    if (!fixed_name(name)) throw std::logic_error("gnuplot: not a fixed file name: " + name);
+    return folder_ + "/" + name;
 }
 
 void GnuplotSession::send(const std::string& commands) {
@@ -66,15 +100,23 @@ void GnuplotSession::finish() {
     close_input();  // end of input: gnuplot draws what it has and exits
     const ChildExit e = wait_child(pid_, "gnuplot");
     pid_ = -1;
-    if (e.error.empty() && e.code == 0 && !lost_) {
-        std::filesystem::remove(log_);
-        return;
-    }
+    if (e.error.empty() && e.code == 0 && !lost_) return;
     std::ifstream in(log_);
     std::string said((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if (said.size() > 2000) said = said.substr(0, 2000) + "...";
     throw std::runtime_error("gnuplot failed" + (e.error.empty() ? " (exit " + std::to_string(e.code) + ")" : ": " + e.error) +
                              (said.empty() ? std::string() : ": " + said));
+}
+
+bool GnuplotSession::take(const std::string& name, const std::string& destination) const {
+    const std::string from = file(name);
+    std::error_code ec;
+    if (!fs::is_regular_file(from, ec)) return false;
+    fs::rename(from, destination, ec);
+    if (ec == std::errc::cross_device_link)  // the temporary folder is often another file system
+        fs::copy_file(from, destination, fs::copy_options::overwrite_existing, ec);
+    if (ec) throw std::runtime_error(destination + ": cannot write (" + ec.message() + ")");
+    return true;
 }
 
 }  // namespace orbvp

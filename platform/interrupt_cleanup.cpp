@@ -22,6 +22,9 @@ constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP};
 struct Slot {
     char path[kPathMax];
     volatile std::sig_atomic_t used;
+    // Not 0: `path` is the innermost of folders to remove when empty, up to its first
+    // `folders_from` characters (the outermost).
+    std::size_t folders_from;
 };
 Slot g_slots[kSlots];
 std::mutex g_mutex;  // between registering threads; the handler never takes it
@@ -69,7 +72,17 @@ bool remove_tree(int parent, const char* name, int depth) {
 extern "C" void on_signal(int sig) {
     const int saved = errno;
     for (auto& s : g_slots)
-        if (s.used) remove_tree(AT_FDCWD, s.path, 0);
+        if (s.used && !s.folders_from) remove_tree(AT_FDCWD, s.path, 0);
+    for (auto& s : g_slots) {
+        if (!s.used || !s.folders_from) continue;
+        // Each folder, then the one holding it: cut the path at its last '/' (in place: the
+        // process ends after this).
+        for (std::size_t n = std::strlen(s.path); n >= s.folders_from && ::unlinkat(AT_FDCWD, s.path, AT_REMOVEDIR) == 0;) {
+            while (n > 0 && s.path[n - 1] != '/') --n;
+            if (n == 0) break;
+            s.path[--n] = '\0';
+        }
+    }
     // The signal is blocked while its handler runs: restoring the default action and raising it
     // ends the process as the signal would have, once this returns.
     std::signal(sig, SIG_DFL);
@@ -86,7 +99,15 @@ sigset_t held_signals() {
 
 }  // namespace
 
-void InterruptCleanup::add(const std::string& path) {
+void InterruptCleanup::add(const std::string& path) { add_slot(path, 0); }
+
+void InterruptCleanup::add_folders(const std::string& innermost, const std::string& outermost) {
+    if (outermost.empty() || innermost.compare(0, outermost.size(), outermost) != 0)
+        throw std::logic_error("InterruptCleanup: " + innermost + " is not below " + outermost);
+    add_slot(innermost, outermost.size());
+}
+
+void InterruptCleanup::add_slot(const std::string& path, std::size_t folders_from) {
     if (path.empty() || path[0] != '/' || path.size() >= kPathMax)
         throw std::logic_error("InterruptCleanup: needs an absolute path: " + path);
     std::lock_guard<std::mutex> lock(g_mutex);
@@ -105,6 +126,7 @@ void InterruptCleanup::add(const std::string& path) {
     for (auto& s : g_slots)
         if (!s.used) {
             std::memcpy(s.path, path.c_str(), path.size() + 1);
+            s.folders_from = folders_from;
             s.used = 1;
             return;
         }

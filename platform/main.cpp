@@ -15,18 +15,22 @@ int sc_main(int argc, char** argv) {
     CLI::App app{"orbvp - virtual platform of the FPGA ORB feature extractor (Fang et al. 2017)"};
     app.require_subcommand(1);
 
+    // An empty -o would otherwise read as "not given" (run's default out/NAME)
+    const auto not_empty = [](const std::string& s) { return s.empty() ? std::string("an empty path: give a folder, e.g. -o out/run1") : std::string(); };
+
     orbvp::ExtractOptions ex;
     auto* extract = app.add_subcommand("extract", "run the bit-accurate reference model on one image, write its CSV");
     extract->add_option("IMAGE", ex.image, "input image (PNG, JPEG or binary PGM; colour is converted to gray)")
         ->required();
     extract->add_option("-o,--output", ex.output, "feature CSV to write (parameters go to OUT.json beside it)")
-        ->required();
+        ->required()
+        ->check(not_empty);
     extract->add_option("--set", ex.sets, "override a parameter: key=value (repeatable)");
 
     orbvp::RunOptions run;
     auto* runcmd = app.add_subcommand("run", "simulate the platform on a scenario's frames");
     runcmd->add_option("SCENARIO", run.scenario, "scenario file (YAML), e.g. scenarios/default.yaml")->required();
-    runcmd->add_option("-o,--output", run.outdir, "output folder (default out/<scenario name>)");
+    runcmd->add_option("-o,--output", run.outdir, "output folder (default out/<scenario name>)")->check(not_empty);
     runcmd->add_option("--params", run.params, "parameter file (parameters: {key: value}), e.g. a calibrated.yaml; "
                                                "repeatable, applied after the scenario and before --set");
     runcmd->add_option("--set", run.sets, "override a parameter: key=value (repeatable)");
@@ -34,18 +38,18 @@ int sc_main(int argc, char** argv) {
     orbvp::WordlengthOptions wl;
     auto* wordlength = app.add_subcommand("wordlength", "orientation word-length study (paper Fig. 5): CSV + PNG");
     wordlength->add_option("INPUTS", wl.inputs, "images or folders of images")->required();
-    wordlength->add_option("-o,--output", wl.outdir, "output folder")->required();
+    wordlength->add_option("-o,--output", wl.outdir, "output folder")->required()->check(not_empty);
     wordlength->add_option("--set", wl.sets, "override a parameter: key=value (repeatable)");
 
     orbvp::SweepOptions sw;
     orbvp::CalibrateOptions cal;
     auto* calibrate = app.add_subcommand("calibrate", "fit parameters to measured figures: calibration.json, calibrated.yaml");
     calibrate->add_option("SPEC", cal.spec, "calibration spec (YAML): scenario, fit, measurements")->required();
-    calibrate->add_option("-o,--output", cal.outdir, "output folder (calibration.json, calibrated.yaml)")->required();
+    calibrate->add_option("-o,--output", cal.outdir, "output folder (calibration.json, calibrated.yaml)")->required()->check(not_empty);
     calibrate->add_option("-j,--jobs", cal.jobs, "runs at once (default: the machine's cores)")->check(CLI::Range(1, 1024));
     auto* sweep = app.add_subcommand("sweep", "run a design-space sweep or a deadline question: results.csv, plots");
     sweep->add_option("SPEC", sw.spec, "sweep spec (YAML): scenario, set, grid, random, objectives or find");
-    sweep->add_option("-o,--output", sw.outdir, "output folder (runs/, results.csv, results.json, plots)");
+    sweep->add_option("-o,--output", sw.outdir, "output folder (runs/, results.csv, results.json, plots)")->check(not_empty);
     sweep->add_option("-j,--jobs", sw.jobs, "points run at once (default: the machine's cores)")->check(CLI::Range(1, 1024));
     sweep->add_option("--backend", sw.backend, "local (this machine) or slurm (one sbatch job array)")
         ->check(CLI::IsMember({"local", "slurm"}));

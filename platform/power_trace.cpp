@@ -8,6 +8,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "platform/gnuplot.hpp"
+
 namespace orbvp {
 
 PowerTrace::PowerTrace(const Soc& soc, const PowerModel& power, double window_s, std::string scratch)
@@ -213,15 +215,15 @@ PowerTrace::Written PowerTrace::finish(const std::vector<RecordedFrame>& frames,
     return out;
 }
 
-std::string PowerTrace::gnuplot_script(std::size_t n, const std::string& data_path, const std::string& png_path) const {
+std::string PowerTrace::gnuplot_script(std::size_t n, const std::string& data_name, const std::string& png_name) const {
     // Stacked areas: area a (0 .. areas-1) is the sum of the first a+1 columns, drawn largest
     // first, each from its own block of the plot data finish() wrote (gnuplot reads only that block).
     const std::size_t areas = blocks_.size() + 3;
     auto area = [&](std::size_t a) {
-        return "'" + data_path + "' binary record=" + std::to_string(n) + " skip=" + std::to_string(a * n * 2 * sizeof(double)) +
+        return "'" + gnuplot_text(data_name) + "' binary record=" + std::to_string(n) + " skip=" + std::to_string(a * n * 2 * sizeof(double)) +
                " format='%2double' using 1:2";
     };
-    std::string gp = "set terminal pngcairo size 1100,560\nset output '" + png_path +
+    std::string gp = "set terminal pngcairo size 1100,560\nset output '" + gnuplot_text(png_name) +
                      "'\nset termoption noenhanced\nset title 'Power over time (stacked)'\n"
                      "set xlabel 'simulated time (ms)'\nset ylabel 'power (W)'\nset grid\nset key outside right top\n"
                      "set style fill solid 0.85 noborder\nplot ";
@@ -232,7 +234,7 @@ std::string PowerTrace::gnuplot_script(std::size_t n, const std::string& data_pa
                                      "#7f7f7f", "#bcbd22", "#17becf", "#aec7e8", "#ffbb78", "#98df8a", "#ff9896",
                                      "#c5b0d5", "#c49c94", "#f7b6d2", "#dbdb8d", "#9edae5", "#393b79"};
     for (std::size_t a = areas; a-- > 0;)
-        gp += area(a) + " with filledcurves x1 lc rgb '" + kColours[a % 20] + "' title '" + names[a] + "'" + (a > 0 ? ", " : "\n");
+        gp += area(a) + " with filledcurves x1 lc rgb '" + kColours[a % 20] + "' title '" + gnuplot_text(names[a]) + "'" + (a > 0 ? ", " : "\n");
     return gp;
 }
 

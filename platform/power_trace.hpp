@@ -56,8 +56,9 @@ public:
     // gets each window's start (ms), total (W) and whether it is the first or the last window.
     Written finish(const std::vector<RecordedFrame>& frames, double end_s, const std::string& csv_path,
                    const std::string& plot_path, const std::function<void(double, double, bool)>& total);
-    // A stacked plot of `points` records per area of plot data (written at data_path) into png_path: the gnuplot script.
-    std::string gnuplot_script(std::size_t points, const std::string& data_path, const std::string& png_path) const;
+    // A stacked plot of `points` records per area of the plot data `data_name` into `png_name`
+    // (fixed names in gnuplot's folder, GnuplotSession::file): the gnuplot script.
+    std::string gnuplot_script(std::size_t points, const std::string& data_name, const std::string& png_name) const;
 
 private:
     struct Segment {

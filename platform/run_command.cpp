@@ -67,7 +67,7 @@ int run_scenario(const RunOptions& o, const ArmTask& task, const std::string& pr
         const SocConfig cfg = SocConfig::from(sc.params);
         const Technology tech = load_technology(cfg);  // bad file or a clock above the device's: before simulating
         cfg.fault.check(sc.params, int(sc.frames.size()));
-        AtomicOutput out(o.outdir.empty() ? "out/" + sc.name : o.outdir);  // checked before any work
+        AtomicOutput out(o.outdir.empty() ? "out/" + sc.name : o.outdir, "orbvp run", "report.json");  // checked before any work
         outdir = out.target();
         Verbosity::say(1, "%s: %zu frames, parameters checked, technology %s, output %s\n", sc.path.c_str(),
                        sc.frames.size(), tech.file().c_str(), outdir.c_str());
@@ -95,7 +95,7 @@ int run_scenario(const RunOptions& o, const ArmTask& task, const std::string& pr
             timeline.command(a.value(), b.value());
         });
         fs::create_directories(out.staging() + "/features");
-        GnuplotSession plots(out.staging() + "/gnuplot.log");  // starts while the SoC elaborates; draws the PNGs
+        GnuplotSession plots;  // starts while the SoC elaborates; draws the PNGs
         // timeline.png shows frame 0: gnuplot draws it while the simulation goes on, once frame 1
         // is recorded (all of frame 0, its bus transactions included, is in the recorder by
         // then), or after the run when it has one frame.
@@ -109,7 +109,7 @@ int run_scenario(const RunOptions& o, const ArmTask& task, const std::string& pr
         ReportFrames report_frames(out.staging() + "/report.frames");  // report.json's frames[], a frame behind
         auto send_timeline = [&] {
             timeline_sent = true;
-            if (auto gp = timeline_gnuplot_script(reports, soc->orb.cu.timelines(), timeline, 0, out.staging() + "/timeline.png"))
+            if (auto gp = timeline_gnuplot_script(reports, soc->orb.cu.timelines(), timeline, 0, "timeline.png"))
                 plots.send(*gp + "reset session\n");
             else
                 Verbosity::say(1, "no timeline.png: no frame ran on the accelerator\n");
@@ -183,11 +183,10 @@ int run_scenario(const RunOptions& o, const ArmTask& task, const std::string& pr
 
         // gnuplot draws power.png on another core while the rest is written.
         if (!timeline_sent) send_timeline();
-        const std::string power_data = out.staging() + "/power.bin";  // removed once plotted
         const PowerTrace::Written power_windows =
-            trace.finish(reports, end_s, out.staging() + "/power.csv", power_data,
+            trace.finish(reports, end_s, out.staging() + "/power.csv", plots.file("power.bin"),
                          [&](double start_ms, double total_w, bool edge) { chrome.power(start_ms, total_w, edge); });
-        plots.send(trace.gnuplot_script(power_windows.plot_points, power_data, out.staging() + "/power.png"));
+        plots.send(trace.gnuplot_script(power_windows.plot_points, "power.bin", "power.png"));
         const TraceBatch rest = timeline.take_all();
         if (timeline.late() || trace.late())
             throw std::runtime_error("trace.json, trace.vcd, power.csv: a record arrived after its time was written (they are "
@@ -205,7 +204,8 @@ int run_scenario(const RunOptions& o, const ArmTask& task, const std::string& pr
         report_frames.write_report(out.staging() + "/report.json", report);
         write_text_file(out.staging() + "/trace.csv", frame_trace_csv(facts));
         plots.finish();  // throws gnuplot's failure
-        fs::remove(power_data);
+        plots.take("timeline.png", out.staging() + "/timeline.png");
+        plots.take("power.png", out.staging() + "/power.png");
         const nlohmann::json& summary = report["summary"];
         out.commit();
         warn_if_timeout_too_short(program, reports, cfg);

@@ -43,10 +43,9 @@ std::string parameter_value(const fs::path& file_dir, const std::string& key, co
 
 // A scenario's name names its default OUTDIR (out/NAME): it must stay one folder name there.
 void check_name(const std::string& name, const std::string& at) {
-    const bool control = std::any_of(name.begin(), name.end(), [](char c) { return (unsigned char)c < 0x20; });
-    if (name.empty() || name == "." || name == ".." || name.find_first_of("/\\") != std::string::npos || control)
-        throw ParamError(at + ": 'name' = '" + name +
-                         "': expected a plain name (not empty, no '/', '\\', control characters, not '.' or '..')");
+    // The default OUTDIR is out/NAME: any name a folder may have, but one folder.
+    if (name.empty() || name == "." || name == ".." || name.find_first_of(std::string("/\0", 2)) != std::string::npos)
+        throw ParamError(at + ": 'name': expected a plain name (not empty, no '/' or NUL byte, not '.' or '..')");
 }
 
 // The file as given or, for a relative path that is not there, the bundled scenario of that name

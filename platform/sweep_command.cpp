@@ -16,6 +16,7 @@
 #include "platform/verbosity.hpp"
 #include "platform/commands.hpp"
 #include "platform/image_io.hpp"
+#include "platform/output_lock.hpp"
 #include "platform/sweep_backend.hpp"
 #include "platform/sweep_find.hpp"
 #include "platform/sweep_outdir.hpp"
@@ -46,7 +47,8 @@ int run_sweep(SweepOptions o) {
         if (spec.find && (!o.wait || !o.collect.empty()))
             throw InputError(o.spec + ": a find: spec decides each round from the last: it cannot --no-wait or --collect");
         const std::vector<SweepPoint> points = spec.find ? std::vector<SweepPoint>{} : spec.points();
-        claim_sweep_outdir(o.outdir, spec, o.collect.empty());  // a foreign folder is refused before anything runs
+        // a foreign folder is refused before anything runs
+        const std::unique_ptr<OutputLock> lock = claim_sweep_outdir(o.outdir, spec, o.collect.empty());
         if (o.collect.empty()) {
             AtomicFiles plan({{plan_file(o.outdir), rewritten_by_sweep}}, {});
             write_text_file(plan.staging(0),

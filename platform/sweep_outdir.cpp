@@ -8,6 +8,7 @@
 #include "platform/atomic_files.hpp"
 #include "platform/atomic_output.hpp"
 #include "platform/image_io.hpp"
+#include "platform/output_lock.hpp"
 
 namespace orbvp {
 namespace fs = std::filesystem;
@@ -19,19 +20,8 @@ constexpr const char* kWrittenBy = "orbvp sweep";
 // write of the same name.
 bool orbvp_temporary(const std::string& name) {
     return !name.empty() && name[0] == '.' &&
-           (name.find(".orbvp-tmp.") != std::string::npos || name.find(".orbvp-old.") != std::string::npos);
-}
-
-// The marker's list, or false when there is no marker of a sweep.
-bool sweep_marker(const fs::path& dir, std::set<std::string>& files) {
-    std::ifstream in(dir / kOutputMarker);
-    if (!in) return false;
-    const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-    if (!j.is_object() || j.value("written_by", "") != kWrittenBy || !j.contains("files") || !j["files"].is_array())
-        return false;
-    for (const auto& f : j["files"])
-        if (f.is_string()) files.insert(f.get<std::string>());
-    return true;
+           (name.find(".orbvp-tmp.") != std::string::npos || name.find(".orbvp-old.") != std::string::npos ||
+            (name.size() > 11 && name.compare(name.size() - 11, 11, ".orbvp-lock") == 0));
 }
 
 void refuse(const fs::path& dir, const std::vector<std::string>& foreign) {
@@ -44,7 +34,7 @@ void refuse(const fs::path& dir, const std::vector<std::string>& foreign) {
 
 }  // namespace
 
-void claim_sweep_outdir(const std::string& outdir, const SweepSpec& spec, bool write) {
+std::unique_ptr<OutputLock> claim_sweep_outdir(const std::string& outdir, const SweepSpec& spec, bool write) {
     const fs::path dir(outdir);
     std::error_code ec;
     const fs::file_status st = fs::symlink_status(dir, ec);
@@ -52,9 +42,12 @@ void claim_sweep_outdir(const std::string& outdir, const SweepSpec& spec, bool w
     if (fs::exists(st)) {
         if (fs::is_symlink(st)) throw InputError(outdir + ": is a symbolic link; orbvp sweep writes only into a folder");
         if (!fs::is_directory(st)) throw InputError(outdir + ": exists and is not a folder");
-        if (!fs::is_empty(dir, ec) && !sweep_marker(dir, listed))
+        const std::optional<OutputMarker> marker = read_output_marker(dir);
+        if (!fs::is_empty(dir, ec) && !marker)
             throw InputError(outdir + ": exists and is not an orbvp sweep output (no " + kOutputMarker + " marker of " +
                              kWrittenBy + "); orbvp writes only into a new folder or one a sweep wrote: choose another");
+        check_marker_owner(dir, marker, kWrittenBy, "results.csv");
+        if (marker) listed = marker->files;
         std::vector<std::string> foreign;
         for (const auto& e : fs::directory_iterator(dir)) {
             const std::string name = e.path().filename().string();
@@ -69,17 +62,25 @@ void claim_sweep_outdir(const std::string& outdir, const SweepSpec& spec, bool w
             }
         if (!foreign.empty()) refuse(dir, foreign);
     }
-    if (!write) return;
+    if (!write) return nullptr;
+    std::unique_ptr<OutputLock> lock;
+    try {
+        fs::create_directories(fs::absolute(dir).parent_path());
+        lock = std::make_unique<OutputLock>(dir);
+        fs::create_directories(dir / "runs");
+    } catch (const fs::filesystem_error& e) {
+        throw InputError(outdir + ": cannot create it (" + e.code().message() + ")");
+    }
     for (const char* n : {"sweep.json", "runs", "plots", "slurm", "results.csv", "results.json", "answer.json", "pareto.png"})
         listed.insert(n);
     for (const auto& k : spec.varied_keys()) listed.insert(k + ".png");
-    fs::create_directories(dir / "runs");
     AtomicFiles marker({{(dir / kOutputMarker).string(), rewritten_by_sweep}}, {});
     write_text_file(marker.staging(0),
                     nlohmann::json{{"written_by", kWrittenBy}, {"files", std::vector<std::string>(listed.begin(), listed.end())}}
                             .dump(1) +
                         "\n");
     marker.commit();
+    return lock;
 }
 
 }  // namespace orbvp

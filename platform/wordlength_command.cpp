@@ -22,13 +22,25 @@ namespace orbvp {
 namespace fs = std::filesystem;
 namespace {
 
-std::vector<std::string> expand_inputs(const std::vector<std::string>& inputs) {
+// True when `file` lies inside the folder `outdir` (which this command replaces).
+bool inside(const fs::path& file, const fs::path& outdir) {
+    std::error_code ec;
+    const fs::path f = fs::weakly_canonical(fs::absolute(file), ec), d = fs::weakly_canonical(fs::absolute(outdir), ec);
+    const auto m = std::mismatch(d.begin(), d.end(), f.begin(), f.end());
+    return m.first == d.end();
+}
+
+// The images given and those of the folders given, leaving out the output folder's own (an
+// earlier wordlength.png is no input frame).
+std::vector<std::string> expand_inputs(const std::vector<std::string>& inputs, const std::string& outdir) {
     std::vector<std::string> files;
     for (const auto& in : inputs) {
+        if (inside(in, outdir)) throw InputError(in + ": is inside the output folder " + outdir + ", which this command replaces");
         if (fs::is_directory(in)) {
             std::set<std::string> sorted;
             for (const auto& e : fs::directory_iterator(in))
-                if (e.is_regular_file() && (e.path().extension() == ".png" || e.path().extension() == ".jpg"))
+                if (e.is_regular_file() && (e.path().extension() == ".png" || e.path().extension() == ".jpg") &&
+                    !inside(e.path(), outdir))
                     sorted.insert(e.path().string());
             if (sorted.empty()) throw InputError(in + ": folder holds no .png or .jpg image");
             files.insert(files.end(), sorted.begin(), sorted.end());
@@ -45,7 +57,9 @@ int run_wordlength(const WordlengthOptions& o) {
     try {
         ParamSet params = model_params(o.sets);
         OrbConfig cfg = OrbConfig::from(params);
-        const auto files = expand_inputs(o.inputs);
+        const auto files = expand_inputs(o.inputs, o.outdir);
+        AtomicOutput out(o.outdir, "orbvp wordlength", "wordlength.csv");  // checked before the work
+        GnuplotSession plot;
         std::vector<Moments> moments;
         for (const auto& f : files) {
             const GrayImage frame = load_gray_image(f);
@@ -85,20 +99,19 @@ int run_wordlength(const WordlengthOptions& o) {
             if (n == 8) at8 = worst * corner;
         }
 
-        AtomicOutput out(o.outdir);
-        fs::create_directories(out.staging());
-        const std::string csv_path = out.staging() + "/wordlength.csv";
-        write_text_file(csv_path, csv);
-        plot_with_gnuplot(out.staging() + "/wordlength.gp",
-                        "set terminal pngcairo size 800,500\n"
-                        "set output '" + out.staging() + "/wordlength.png'\n"
-                        "set datafile separator ','\n"
-                        "set title 'Orientation word length vs rotation error (" + std::to_string(moments.size()) +
-                            " keypoints, " + std::to_string(files.size()) + " frames)'\n"
-                        "set xlabel 'word length N (bits)'\nset ylabel 'error (pixels)'\n"
-                        "set logscale y\nset grid\nset key top right\n"
-                        "plot '" + csv_path + "' every ::1 using 1:2 with linespoints title 'max error', "
-                        "'' every ::1 using 1:3 with linespoints title 'mean error'\n");
+        write_text_file(out.staging() + "/wordlength.csv", csv);
+        write_text_file(plot.file("wordlength.csv"), csv);
+        plot.send("set terminal pngcairo size 800,500\n"
+                  "set output 'wordlength.png'\n"
+                  "set datafile separator ','\n"
+                  "set title 'Orientation word length vs rotation error (" + std::to_string(moments.size()) +
+                      " keypoints, " + std::to_string(files.size()) + " frames)'\n"
+                  "set xlabel 'word length N (bits)'\nset ylabel 'error (pixels)'\n"
+                  "set logscale y\nset grid\nset key top right\n"
+                  "plot 'wordlength.csv' every ::1 using 1:2 with linespoints title 'max error', "
+                  "'' every ::1 using 1:3 with linespoints title 'mean error'\n");
+        plot.finish();
+        plot.take("wordlength.png", out.staging() + "/wordlength.png");
         out.commit();
         Verbosity::say(0, "wordlength: %zu keypoints from %zu frames; N=8: max error %.4f px -> %s/wordlength.{csv,png}\n",
                     moments.size(), files.size(), at8, o.outdir.c_str());

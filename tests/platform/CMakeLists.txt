@@ -6,7 +6,7 @@ orbvp_add_test(test_blocks       SOURCES test_blocks.cpp       LIBS orbvp_platfo
 orbvp_add_test(test_end_to_end   SOURCES test_end_to_end.cpp   LIBS orbvp_platform)
 orbvp_add_test(test_run_cli      SOURCES test_run_cli.cpp      LIBS orbvp_platform LABELS cli)
 orbvp_add_test(test_protocol     SOURCES test_protocol.cpp     LIBS orbvp_platform)
-orbvp_add_test(test_output_safety SOURCES test_output_safety.cpp LIBS orbvp_platform LABELS cli)
+orbvp_add_test(test_output_safety SOURCES test_output_safety.cpp LIBS orbvp_platform LABELS cli reliability)
 orbvp_add_test(test_resources    SOURCES test_resources.cpp    LIBS orbvp_platform)
 orbvp_add_test(test_energy_cli   SOURCES test_energy_cli.cpp   LIBS orbvp_platform LABELS cli)
 orbvp_add_test(test_input_checks SOURCES test_input_checks.cpp LIBS orbvp_platform LABELS cli)
@@ -110,3 +110,8 @@ orbvp_add_test(test_frame_decoder SOURCES test_frame_decoder.cpp LIBS orbvp_plat
 orbvp_add_test(test_run_memory SOURCES test_run_memory.cpp LABELS cli)
 target_compile_definitions(test_run_memory PRIVATE ORBVP_BIN="$<TARGET_FILE:orbvp>")
 add_dependencies(test_run_memory orbvp)
+
+# No name a user types is executed: every command under hostile file, folder and scenario names.
+orbvp_add_test(test_hostile_names SOURCES test_hostile_names.cpp LIBS orbvp_platform LABELS cli reliability)
+target_compile_definitions(test_hostile_names PRIVATE ORBVP_BIN="$<TARGET_FILE:orbvp>")
+add_dependencies(test_hostile_names orbvp)

@@ -17,6 +17,7 @@
 
 #include "platform/atomic_output.hpp"
 #include "platform/image_io.hpp"
+#include "platform/output_lock.hpp"
 #include "platform/scenario.hpp"
 #include "platform/soc_config.hpp"
 #include "tests/cli_support.hpp"
@@ -142,7 +143,7 @@ BOOST_AUTO_TEST_CASE(a_scenario_name_is_a_name_not_a_path) {
         BOOST_TEST((snapshot(cwd) == std::map<std::string, std::string>{{"out", "<dir>"}, {"out/keep.txt", "keep\n"}}));
     }
     // The other shapes of a path, through the same parser the program uses.
-    for (const std::string name : {"'.'", "'..'", "'a/b'", "'a\\\\b'", "\"tab\\there\""}) {
+    for (const std::string name : {"'.'", "'..'", "'a/b'", "\"nul\\0here\""}) {
         const fs::path sc = scenario("name" + std::to_string(i++) + ".yaml", 1, "name: " + name + "\n");
         BOOST_TEST_CONTEXT(name) {
             try {
@@ -167,7 +168,7 @@ BOOST_AUTO_TEST_CASE(an_earlier_output_is_replaced_whole) {
     BOOST_TEST_REQUIRE(run("run " + q(two) + " -o " + q(out)).code == 0);
     BOOST_TEST(fs::is_regular_file(out / "features" / "frame_0001.csv"));
     const auto marker = nlohmann::json::parse(slurp(out / orbvp::kOutputMarker));
-    BOOST_TEST(marker["written_by"] == "orbvp");
+    BOOST_TEST(marker["written_by"] == "orbvp run");
     const auto listed = marker["files"].get<std::vector<std::string>>();
     BOOST_TEST((std::find(listed.begin(), listed.end(), "report.json") != listed.end()));
     BOOST_TEST((std::find(listed.begin(), listed.end(), "features/frame_0001.csv") != listed.end()));
@@ -214,6 +215,73 @@ BOOST_AUTO_TEST_CASE(stale_temporary_trees_of_dead_runs_are_removed) {
     BOOST_TEST(fs::exists(live));
 }
 
+BOOST_AUTO_TEST_CASE(each_command_replaces_only_its_own_output) {
+    const fs::path one = scenario("one.yaml");
+    const fs::path ran = tmp().dir / "owned_run", studied = tmp().dir / "owned_wordlength";
+    BOOST_TEST_REQUIRE(run("run " + q(one) + " -o " + q(ran)).code == 0);
+    BOOST_TEST_REQUIRE(run("wordlength " + frame(0) + " -o " + q(studied)).code == 0);
+    BOOST_TEST(nlohmann::json::parse(slurp(studied / orbvp::kOutputMarker))["written_by"] == "orbvp wordlength");
+    expect_refused("wordlength " + frame(0) + " -o " + q(ran), "was written by `orbvp run`; `orbvp wordlength` replaces only", ran);
+    expect_refused("run " + q(one) + " -o " + q(studied), "was written by `orbvp wordlength`", studied);
+    const fs::path cal = tmp().dir / "cal.yaml";
+    std::ofstream(cal) << "scenario: one.yaml\nfit:\n  clock.hz: {min: 100e6, max: 400e6}\nmeasurements:\n  - name: m\n    latency_ms: 5\n";
+    expect_refused("calibrate " + q(cal) + " -o " + q(ran), "was written by `orbvp run`; `orbvp calibrate`", ran);
+    // A sweep's folder, named as such (not "no marker").
+    const fs::path swept = tmp().dir / "owned_sweep";
+    fs::create_directories(swept);
+    std::ofstream(swept / orbvp::kOutputMarker) << R"({"written_by": "orbvp sweep", "files": ["results.csv"]})";
+    std::ofstream(swept / "results.csv") << "x\n";
+    expect_refused("run " + q(one) + " -o " + q(swept), "was written by `orbvp sweep`", swept);
+    // An output of a version whose marker named no command is its command's by what it holds.
+    const fs::path legacy = tmp().dir / "legacy";
+    fs::create_directories(legacy);
+    std::ofstream(legacy / orbvp::kOutputMarker) << R"({"written_by": "orbvp", "files": ["report.json"]})";
+    std::ofstream(legacy / "report.json") << "{}\n";
+    expect_refused("wordlength " + frame(0) + " -o " + q(legacy), "an orbvp command other than `orbvp wordlength`", legacy);
+    const CliRun r = run("run " + q(one) + " -o " + q(legacy));
+    BOOST_TEST(r.code == 0, r.output());
+    BOOST_TEST(nlohmann::json::parse(slurp(legacy / orbvp::kOutputMarker))["written_by"] == "orbvp run");
+}
+
+BOOST_AUTO_TEST_CASE(a_live_writer_keeps_its_output) {
+    const fs::path one = scenario("one.yaml");
+    const fs::path out = tmp().dir / "locked";
+    BOOST_TEST_REQUIRE(run("run " + q(one) + " -o " + q(out)).code == 0);
+    {
+        const orbvp::OutputLock live(out);  // as a run writing it now holds it
+        expect_refused("run " + q(one) + " -o " + q(out),
+                       "another orbvp (pid " + std::to_string(::getpid()) + ") is writing this output now", out);
+        expect_refused("run " + q(one) + " -o " + q(out.string() + "/"), "is writing this output now", out);
+    }
+    // The lock file of a run killed beyond cleanup: nobody holds it, the next run takes it over.
+    const fs::path stale = tmp().dir / ".locked.orbvp-lock";
+    std::ofstream(stale) << dead_pid() << "\n";
+    const CliRun r = run("run " + q(one) + " -o " + q(out));
+    BOOST_TEST(r.code == 0, r.output());
+    BOOST_TEST(!fs::exists(stale));
+    BOOST_TEST(!has_temporary(tmp().dir));
+}
+
+BOOST_AUTO_TEST_CASE(a_read_only_earlier_output_is_refused_before_the_run) {
+    const fs::path one = scenario("one.yaml");
+    const fs::path out = tmp().dir / "read_only";
+    BOOST_TEST_REQUIRE(run("run " + q(one) + " -o " + q(out)).code == 0);
+    fs::permissions(out / "features", fs::perms::owner_write, fs::perm_options::remove);
+    if (::geteuid() != 0)  // root removes it all the same: nothing to refuse
+        expect_refused("run " + q(one) + " -o " + q(out), "features: is read-only", out);
+    else
+        BOOST_TEST(run("run " + q(one) + " -o " + q(out)).code == 0);
+    fs::permissions(out / "features", fs::perms::owner_write, fs::perm_options::add);
+    BOOST_TEST(!has_temporary(tmp().dir));
+}
+
+BOOST_AUTO_TEST_CASE(an_empty_output_path_is_refused) {
+    const fs::path one = scenario("one.yaml");
+    const fs::path here = users_folder("empty_o");
+    expect_refused("run " + q(one) + " -o ''", "an empty path", here, here.string());
+    BOOST_TEST(!fs::exists(here / "out"));
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(extract_command)
@@ -233,6 +301,7 @@ BOOST_AUTO_TEST_CASE(never_replaces_a_folder_the_input_or_a_users_file) {
     std::ofstream(dir / "side.json") << "{}\n";  // the sidecar's name is taken by the user's file
     expect_refused("extract " + q(image) + " -o " + q(dir / "side.csv"), "side.json: exists and was not written", dir);
     expect_refused("extract " + q(image) + " -o /sys/orbvp_unwritable/f.csv", "cannot create", dir);
+    expect_refused("extract " + q(image) + " -o " + q(dir.string() + "/newdir/"), "names a folder", dir);
 }
 
 BOOST_AUTO_TEST_CASE(replaces_its_own_earlier_pair) {
@@ -241,7 +310,7 @@ BOOST_AUTO_TEST_CASE(replaces_its_own_earlier_pair) {
     const CliRun a = run("extract " + kImage + " -o " + q(dir / "f.csv"));
     BOOST_TEST_REQUIRE(a.code == 0, a.output());
     const std::string first = slurp(dir / "f.csv");
-    const CliRun b = run("extract " + kImage + " --set fast.threshold=40 -o " + q(dir / "f.csv/"));
+    const CliRun b = run("extract " + kImage + " --set fast.threshold=40 -o " + q(dir / "f.csv"));
     BOOST_TEST_REQUIRE(b.code == 0, b.output());
     BOOST_TEST(slurp(dir / "f.csv") != first);
     BOOST_TEST(nlohmann::json::parse(slurp(dir / "f.json"))["parameters"]["fast.threshold"] == 40);
@@ -252,6 +321,9 @@ BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(atomic_output)
 
+// What `orbvp run` takes (C++17 returns the uncopyable object in place).
+orbvp::AtomicOutput run_output(const std::string& target) { return orbvp::AtomicOutput(target, "orbvp run", "report.json"); }
+
 void write_output(const orbvp::AtomicOutput& out, const std::string& text) {
     fs::create_directories(out.staging() + "/features");
     orbvp::write_text_file(out.staging() + "/report.json", text);
@@ -260,19 +332,19 @@ void write_output(const orbvp::AtomicOutput& out, const std::string& text) {
 BOOST_AUTO_TEST_CASE(the_earlier_output_stays_until_the_new_one_is_whole) {
     const fs::path target = tmp().dir / "swap";
     {
-        orbvp::AtomicOutput out(target.string());
+        orbvp::AtomicOutput out = run_output(target.string());
         write_output(out, "first");
         out.commit();
     }
     {
-        orbvp::AtomicOutput out(target.string() + "/");
+        orbvp::AtomicOutput out = run_output(target.string() + "/");
         BOOST_TEST(out.target() == target.string());
         write_output(out, "second, never committed");
         BOOST_TEST(slurp(target / "report.json") == "first");
     }  // a failure: destroyed uncommitted
     BOOST_TEST(slurp(target / "report.json") == "first");
     {
-        orbvp::AtomicOutput out(target.string());
+        orbvp::AtomicOutput out = run_output(target.string());
         write_output(out, "third");
         out.commit();
     }
@@ -285,13 +357,13 @@ BOOST_AUTO_TEST_CASE(the_earlier_output_stays_until_the_new_one_is_whole) {
 void killed_while_writing(int sig) {
     const fs::path target = tmp().dir / ("killed" + std::to_string(sig));
     {
-        orbvp::AtomicOutput out(target.string());
+        orbvp::AtomicOutput out = run_output(target.string());
         write_output(out, "earlier");
         out.commit();
     }
     const pid_t child = ::fork();
     if (child == 0) {
-        orbvp::AtomicOutput out(target.string());
+        orbvp::AtomicOutput out = run_output(target.string());
         write_output(out, "never finished");
         ::kill(::getpid(), sig);
         ::_exit(0);  // not reached: the signal's default action ends the process
@@ -309,18 +381,34 @@ BOOST_AUTO_TEST_CASE(sigint_and_sigterm_remove_the_temporary_tree) {
     killed_while_writing(SIGTERM);
 }
 
+BOOST_AUTO_TEST_CASE(a_signal_removes_the_folders_made_for_the_output) {
+    const fs::path made = tmp().dir / "made";
+    const pid_t child = ::fork();
+    if (child == 0) {
+        orbvp::AtomicOutput out = run_output((made / "a" / "b" / "out").string());
+        write_output(out, "never finished");
+        ::kill(::getpid(), SIGINT);
+        ::_exit(0);
+    }
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    BOOST_TEST((WIFSIGNALED(status) && WTERMSIG(status) == SIGINT));
+    BOOST_TEST(!fs::exists(made));
+    BOOST_TEST(!has_temporary(tmp().dir));
+}
+
 BOOST_AUTO_TEST_CASE(an_empty_folder_is_taken_a_full_one_refused) {
     const fs::path empty = tmp().dir / "empty";
     fs::create_directories(empty);
     {
-        orbvp::AtomicOutput out(empty.string());
+        orbvp::AtomicOutput out = run_output(empty.string());
         write_output(out, "x");
         out.commit();
     }
     BOOST_TEST(fs::is_regular_file(empty / "report.json"));
     const fs::path mine = users_folder("full");
-    BOOST_CHECK_THROW(orbvp::AtomicOutput(mine.string()), orbvp::InputError);
-    BOOST_CHECK_THROW(orbvp::AtomicOutput(""), orbvp::InputError);
+    BOOST_CHECK_THROW(run_output(mine.string()), orbvp::InputError);
+    BOOST_CHECK_THROW(run_output(""), orbvp::InputError);
 }
 
 BOOST_AUTO_TEST_SUITE_END()
