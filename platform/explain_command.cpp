@@ -2,7 +2,6 @@
 // command list its mean cycles, milliseconds, share of the frame and what bound it; then where
 // the blocks stalled, by cause. Markdown tables, so they paste into a design note.
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -10,6 +9,8 @@
 #include <vector>
 
 #include "platform/commands.hpp"
+#include "platform/point_runner.hpp"
+#include "tlm/config/input_file.hpp"
 
 namespace orbvp {
 namespace {
@@ -30,6 +31,13 @@ struct Row {
     std::map<std::string, int> bound_by;  // votes over the frames
 };
 
+// A report's pyramid level, refused unless it is one (a float beyond int's range cannot be cast).
+int pyramid_level(const nlohmann::json& j, const std::string& where) {
+    if (!j.is_number_integer() || j.get<long long>() < 0 || j.get<long long>() > 255)
+        throw InputFault(where + ": expected a pyramid level, an integer in [0, 255]");
+    return int(j.get<long long>());
+}
+
 std::string with_level(const Row& r) {
     return r.command == "LOAD_FRAME" || r.command == "SIGNAL" ? r.command : r.command + " " + std::to_string(r.level);
 }
@@ -39,11 +47,15 @@ std::string with_level(const Row& r) {
 int run_explain(const ExplainOptions& o) {
     const std::string path = o.outdir + "/report.json";
     try {
-        std::ifstream in(path);
-        if (!in) throw InputFault(path + ": cannot read (is " + o.outdir + " the output folder of `orbvp run`?)");
+        std::string text;
+        try {
+            text = read_input_file(path, "file", kMaxReportBytes);
+        } catch (const FileError& e) {
+            throw InputFault(std::string(e.what()) + " (is " + o.outdir + " the output folder of `orbvp run`?)");
+        }
         nlohmann::json report;
         try {
-            report = nlohmann::json::parse(in);
+            report = nlohmann::json::parse(text);
         } catch (const nlohmann::json::parse_error& e) {
             throw InputFault(path + ": not JSON: " + e.what());
         }
@@ -69,7 +81,7 @@ int run_explain(const ExplainOptions& o) {
                 const std::string cw = where + ".commands[" + std::to_string(k) + "]";
                 Row& r = rows[k];
                 const std::string name = field(cmds[k], "command", cw).get<std::string>();
-                const int level = field(cmds[k], "level", cw).get<int>();
+                const int level = pyramid_level(field(cmds[k], "level", cw), cw + ".level");
                 if (first) r.command = name, r.level = level;
                 else if (name != r.command || level != r.level)
                     throw InputFault(cw + ": " + name + " differs from the first good frame's " + with_level(r));

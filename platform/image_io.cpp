@@ -4,8 +4,6 @@
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <iterator>
 #include <memory>
 #include <spng.h>
@@ -14,24 +12,24 @@
 #include <jpeglib.h>
 #include <zlib.h>
 
+#include "tlm/config/input_file.hpp"
+
 namespace orbvp {
-namespace fs = std::filesystem;
 namespace {
 
 enum class Format { Png, Jpeg, Pgm };
 
+// The largest image file read: a 16-bit PGM of kMaxDecodedSide a side, with room for its header.
+constexpr std::uintmax_t kMaxImageFileBytes = 2ull * kMaxDecodedSide * kMaxDecodedSide + (1u << 20);
+
 std::vector<unsigned char> read_bytes(const std::string& path) {
-    std::error_code ec;
-    if (!fs::exists(path, ec)) throw InputError(path + ": no such file");
-    if (fs::is_directory(path, ec)) throw InputError(path + ": is a folder, expected an image file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path + ": cannot be read (permissions?)");
-    // One read of the whole file: an istreambuf_iterator copy goes byte by byte (a few % of a run).
-    const auto size = fs::file_size(path, ec);
-    if (ec || size == 0) throw InputError(path + ": file is empty");
-    std::vector<unsigned char> bytes(size);
-    if (!in.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(size)))
-        throw InputError(path + ": cannot be read whole");
+    std::vector<unsigned char> bytes;
+    try {
+        bytes = read_input_bytes(path, "file", kMaxImageFileBytes);
+    } catch (const FileError& e) {
+        throw InputError(e.what());
+    }
+    if (bytes.empty()) throw InputError(path + ": file is empty");
     return bytes;
 }
 

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "platform/child_process.hpp"
+#include "tlm/config/input_file.hpp"
 
 namespace orbvp {
 namespace fs = std::filesystem;
@@ -18,10 +19,10 @@ std::string last_line(const std::string& file) {
 }
 
 nlohmann::json read_run_report(const std::string& run_dir) {
-    std::ifstream in(fs::path(run_dir) / "report.json");
-    if (!in) return nullptr;
     try {
-        return nlohmann::json::parse(in);
+        return nlohmann::json::parse(read_input_file((fs::path(run_dir) / "report.json").string(), "file", kMaxReportBytes));
+    } catch (const FileError&) {
+        return nullptr;
     } catch (const nlohmann::json::exception&) {
         return nullptr;
     }

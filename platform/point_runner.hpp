@@ -2,6 +2,7 @@
 // scenario, its --set list, a run folder; the figures come back from the run's report.json,
 // never from its printed lines. Used by `orbvp sweep` and `orbvp calibrate`.
 #pragma once
+#include <cstdint>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -24,6 +25,9 @@ struct PointResult {
 };
 
 PointResult run_point(const PointRequest& p);
+
+// The largest report.json read: a run of a million frames writes about 200 MB.
+constexpr std::uintmax_t kMaxReportBytes = 1ull << 30;
 
 // The report.json of a finished run folder, or null when there is none (or it does not parse).
 nlohmann::json read_run_report(const std::string& run_dir);

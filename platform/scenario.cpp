@@ -4,14 +4,13 @@
 
 #include <algorithm>
 #include <charconv>
-#include <cstdio>
 #include <filesystem>
 #include <set>
 #include <yaml-cpp/yaml.h>
 
 #include "platform/data_paths.hpp"
-#include "tlm/yaml_checks.hpp"
 #include "platform/yaml_file.hpp"
+#include "tlm/config/input_file.hpp"
 
 namespace orbvp {
 namespace fs = std::filesystem;
@@ -45,14 +44,15 @@ std::string parameter_value(const fs::path& file_dir, const std::string& key, co
 void check_name(const std::string& name, const std::string& at) {
     // The default OUTDIR is out/NAME: any name a folder may have, but one folder.
     if (name.empty() || name == "." || name == ".." || name.find_first_of(std::string("/\0", 2)) != std::string::npos)
-        throw ParamError(at + ": 'name': expected a plain name (not empty, no '/' or NUL byte, not '.' or '..')");
+        throw ParamError(at + ": 'name' = '" + printable(name) +
+                         "': expected a plain name (not empty, no '/' or NUL byte, not '.' or '..')");
 }
 
 // The file as given or, for a relative path that is not there, the bundled scenario of that name
 // ("default", "default.yaml" or "scenarios/default.yaml" from any folder).
 std::string scenario_file(const std::string& given) {
     std::error_code ec;
-    if (fs::is_regular_file(given, ec)) return given;
+    if (fs::exists(given, ec) || ec) return given;  // reading it says what else is wrong
     fs::path rel = fs::path(given).lexically_normal();
     if (rel.is_relative() && !rel.empty()) {
         if (*rel.begin() == "scenarios") rel = rel.lexically_relative("scenarios");
@@ -63,14 +63,14 @@ std::string scenario_file(const std::string& given) {
     throw ParamError(given + ": no such scenario file");
 }
 
-// A positive count in base 10 ("020" is 20), or 0.
-long decimal(const YAML::Node& n) {
-    if (!n.IsScalar()) return 0;
-    const std::string& text = n.Scalar();
+// A count in base 10 ("020" is 20), or 0 for anything else (spaces, a fraction, beyond a long).
+long decimal(const std::string& text) {
     long v = 0;
     const auto [end, err] = std::from_chars(text.data(), text.data() + text.size(), v, 10);
     return err == std::errc() && end == text.data() + text.size() ? v : 0;
 }
+
+long decimal(const YAML::Node& n) { return n.IsScalar() ? decimal(n.Scalar()) : 0; }
 
 }  // namespace
 
@@ -81,16 +81,7 @@ Scenario load_scenario(const std::string& given, const std::vector<std::string>&
     s.path = path;
     s.name = fs::path(path).stem().string();
     declare(s.params);
-    std::error_code ec;
-    YAML::Node root;
-    try {
-        root = YAML::LoadFile(path);
-    } catch (const YAML::ParserException& e) {
-        throw ParamError(path + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
-    }
-    // yaml-cpp keeps a duplicated key silently, and a structured key fails later without a name
-    if (const auto p = find_key_problem(root))
-        throw ParamError(path + ":" + std::to_string(p->line) + ": '" + p->key + "': " + p->what);
+    const YAML::Node root = load_yaml_file(path, "scenario file");
     if (!root.IsMap()) throw ParamError(path + ": expected a mapping with 'frames' and 'parameters'");
     const fs::path dir = fs::path(path).parent_path();
     bool have_frames = false, named = false;
@@ -123,8 +114,8 @@ Scenario load_scenario(const std::string& given, const std::vector<std::string>&
                             throw ParamError(where(path, file) + ": 'frames.files': expected a path in each item, not " +
                                              (file.IsSequence() ? "a list" : file.IsMap() ? "a mapping" : "an empty item"));
                         const fs::path p = dir / file.as<std::string>();
-                        if (!fs::is_regular_file(p, ec))
-                            throw ParamError(where(path, file) + ": frames.files: no such file '" + p.string() + "'");
+                        if (const std::string why = input_file_problem(p.string(), "file"); !why.empty())
+                            throw ParamError(where(path, file) + ": frames.files: '" + p.string() + "': " + why);
                         s.frames.push_back(p.string());
                     }
                 } else if (fk == "count") {
@@ -136,14 +127,13 @@ Scenario load_scenario(const std::string& given, const std::vector<std::string>&
                     if (repeat < 1 || repeat > 1000000) throw ParamError(fat + ": 'frames.repeat': expected a positive integer (frames to deliver)");
                 } else if (fk == "resize") {
                     const std::string v = f.second.IsScalar() ? f.second.as<std::string>() : "";
-                    int w = 0, h = 0;
-                    char tail = 0;
-                    if (std::sscanf(v.c_str(), "%dx%d%c", &w, &h, &tail) != 2 || w < kMinImageSide || h < kMinImageSide ||
-                        w > kMaxImageSide || h > kMaxImageSide)
+                    const std::size_t x = std::min(v.find('x'), v.size());
+                    const long w = decimal(v.substr(0, x)), h = x < v.size() ? decimal(v.substr(x + 1)) : 0;
+                    if (w < kMinImageSide || h < kMinImageSide || w > kMaxImageSide || h > kMaxImageSide)
                         throw ParamError(fat + ": 'frames.resize': expected WxH, e.g. 1280x720, each side " +
                                          std::to_string(kMinImageSide) + ".." + std::to_string(kMaxImageSide));
-                    s.resize_width = w;
-                    s.resize_height = h;
+                    s.resize_width = int(w);
+                    s.resize_height = int(h);
                 } else {
                     throw ParamError(fat + ": unknown key 'frames." + fk + "' (expected folder, files, count, repeat, resize)");
                 }

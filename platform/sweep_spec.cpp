@@ -1,16 +1,16 @@
 #include "platform/sweep_spec.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <random>
-#include <sstream>
 #include <yaml-cpp/yaml.h>
 
 #include "platform/scenario.hpp"
 #include "platform/soc_config.hpp"
 #include "platform/yaml_file.hpp"
+#include "tlm/config/input_file.hpp"
 
 namespace orbvp {
 namespace fs = std::filesystem;
@@ -46,13 +46,6 @@ std::string fnv1a(const std::string& s) {
     char b[20];
     std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
     return b;
-}
-
-std::string file_text(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream os;
-    os << in.rdbuf();
-    return os.str();
 }
 
 // A value as results.csv shows it and --set passes it: the parameter's canonical text, with
@@ -106,7 +99,7 @@ SweepPoint SweepSpec::point(std::vector<std::pair<std::string, std::string>> val
         throw ParamError(path + ": point {" + named + "}: " + e.what());
     }
     SweepPoint p;
-    std::string key = "scenario=" + fs::weakly_canonical(scenario).string() + "\n" + file_text(scenario) + "\n";
+    std::string key = "scenario=" + fs::weakly_canonical(scenario).string() + "\n" + read_input_file(scenario, "scenario file", kMaxYamlBytes) + "\n";
     for (const auto& [k, v] : fixed) {
         p.fixed.push_back(k + "=" + shown(sc.params.spec(k)));
         key += p.fixed.back() + "\n";
@@ -161,16 +154,10 @@ std::vector<SweepPoint> SweepSpec::points() const {
 SweepSpec load_sweep_spec(const std::string& path) {
     SweepSpec s;
     s.path = path;
-    std::error_code ec;
-    if (!fs::is_regular_file(path, ec)) throw ParamError(path + ": no such sweep spec file");
-    YAML::Node root;
-    try {
-        root = YAML::LoadFile(path);
-    } catch (const YAML::ParserException& e) {
-        throw ParamError(path + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
-    }
+    const YAML::Node root = load_yaml_file(path, "sweep spec file");
     if (!root.IsMap()) throw ParamError(path + ": expected a mapping with 'scenario' and 'grid', 'random' or 'find'");
-    const ParamSet params = declared();
+    ParamSet params = declared();  // each value is set into it once, to check it against its range
+    std::string grid_at, random_at;
     const fs::path dir = fs::path(path).parent_path();
     bool have_random = false;
     for (const auto& kv : root) {
@@ -180,17 +167,20 @@ SweepSpec load_sweep_spec(const std::string& path) {
         if (key == "scenario") {
             if (!v.IsScalar()) throw ParamError(where + ": scenario: expected a path");
             s.scenario = (dir / v.as<std::string>()).lexically_normal().string();
-            if (!fs::is_regular_file(s.scenario, ec)) throw ParamError(where + ": scenario: no such file '" + s.scenario + "'");
+            if (const std::string why = input_file_problem(s.scenario, "file"); !why.empty())
+                throw ParamError(where + ": scenario: '" + s.scenario + "': " + why);
         } else if (key == "set") {
             if (!v.IsMap()) throw ParamError(where + ": set: expected a mapping of key: value");
             for (const auto& p : v) {
                 const std::string k = p.first.as<std::string>();
                 check_key(params, k, at(path, p.first) + ": set");
                 if (!p.second.IsScalar()) throw ParamError(at(path, p.first) + ": set." + k + ": expected a single value");
+                params.set(k, p.second.Scalar(), at(path, p.second) + ": set." + k);
                 s.fixed.emplace_back(k, p.second.as<std::string>());
             }
         } else if (key == "grid") {
             if (!v.IsMap() || v.size() == 0) throw ParamError(where + ": grid: expected a mapping of parameter: values");
+            grid_at = where;
             for (const auto& g : v) {
                 const std::string k = g.first.as<std::string>();
                 const std::string gw = at(path, g.first);
@@ -199,6 +189,7 @@ SweepSpec load_sweep_spec(const std::string& path) {
                 if (g.second.IsSequence()) {
                     for (const auto& x : g.second) {
                         if (!x.IsScalar()) throw ParamError(at(path, x) + ": grid." + k + ": expected single values");
+                        params.set(k, x.Scalar(), at(path, x) + ": grid." + k);
                         values.push_back(x.as<std::string>());
                     }
                 } else if (g.second.IsMap()) {
@@ -214,10 +205,13 @@ SweepSpec load_sweep_spec(const std::string& path) {
                         throw ParamError(gw + ": grid." + k + ": expected from, to and step");
                     if (step <= 0) throw ParamError(gw + ": grid." + k + ".step: expected a positive number");
                     if (from > to) throw ParamError(gw + ": grid." + k + ": bounds reversed (from " + format_number(from) + " > to " + format_number(to) + ")");
-                    for (long i = 0; from + double(i) * step <= to + 1e-9 * step; ++i) {
-                        if (i >= 100000) throw ParamError(gw + ": grid." + k + ": more than 100000 values");
-                        values.push_back(format_number(from + double(i) * step));
-                    }
+                    const double count = std::floor((to - from) / step + 1e-9) + 1;
+                    if (count > double(kMaxSweepPoints))
+                        throw ParamError(gw + ": grid." + k + ": " + format_number(count) + " values; a sweep runs at most " +
+                                         std::to_string(kMaxSweepPoints) + " points");
+                    for (long i = 0; i < long(count); ++i) values.push_back(format_number(from + double(i) * step));
+                    params.set(k, values.front(), gw + ": grid." + k + ".from");
+                    params.set(k, values.back(), gw + ": grid." + k + ".to");
                 } else {
                     throw ParamError(gw + ": grid." + k + ": expected a list of values or {from, to, step}");
                 }
@@ -227,6 +221,7 @@ SweepSpec load_sweep_spec(const std::string& path) {
         } else if (key == "random") {
             if (!v.IsMap()) throw ParamError(where + ": random: expected {samples, seed, ranges}");
             have_random = true;
+            random_at = where;
             bool have_samples = false;
             for (const auto& r : v) {
                 const std::string rk = r.first.as<std::string>();
@@ -235,6 +230,9 @@ SweepSpec load_sweep_spec(const std::string& path) {
                     const double x = yaml_number(path, r.second, "random." + rk);
                     if (x < (rk == "samples" ? 1 : 0) || x != std::floor(x) || x > 1e9)
                         throw ParamError(rw + ": random." + rk + ": expected a " + (rk == "samples" ? "positive" : "non-negative") + " integer");
+                    if (rk == "samples" && x > double(kMaxSweepPoints))
+                        throw ParamError(rw + ": random.samples: " + format_number(x) + " samples; a sweep runs at most " +
+                                         std::to_string(kMaxSweepPoints) + " points");
                     if (rk == "samples") {
                         s.samples = int(x);
                         have_samples = true;
@@ -256,6 +254,10 @@ SweepSpec load_sweep_spec(const std::string& path) {
                         const double lo = yaml_number(path, g.second[0], "random.ranges." + k);
                         const double hi = yaml_number(path, g.second[1], "random.ranges." + k);
                         if (lo > hi) throw ParamError(gw + ": random.ranges." + k + ": bounds reversed (" + format_number(lo) + " > " + format_number(hi) + ")");
+                        if (lo < params.spec(k).min || hi > params.spec(k).max)
+                            throw ParamError(gw + ": random.ranges." + k + ": [" + format_number(lo) + ", " + format_number(hi) +
+                                             "] outside the parameter's range [" + format_number(params.spec(k).min) + ", " +
+                                             format_number(params.spec(k).max) + "]");
                         s.ranges.emplace_back(k, std::make_pair(lo, hi));
                     }
                 } else {
@@ -315,6 +317,15 @@ SweepSpec load_sweep_spec(const std::string& path) {
     for (const auto& k : s.varied_keys())
         for (const auto& [fk, fv] : s.fixed)
             if (k == fk) throw ParamError(path + ": '" + k + "' is both fixed (set) and varied");
+    double points = std::max(1, s.samples);
+    std::string factors = s.samples > 0 ? std::to_string(s.samples) + " samples" : "";
+    for (const auto& [k, values] : s.grid) {
+        points *= double(values.size());
+        factors += (factors.empty() ? "" : " x ") + std::to_string(values.size()) + " " + k;
+    }
+    if (points > double(kMaxSweepPoints))
+        throw ParamError((grid_at.empty() ? random_at : grid_at) + ": " + format_number(points) + " points (" + factors +
+                         "); a sweep runs at most " + std::to_string(kMaxSweepPoints));
     if (s.objectives.empty()) s.objectives = {"latency_ms", "energy_per_frame_mj", "aluts"};
     if (s.find) {  // both ends must be values the parameter accepts
         s.point({{s.find->parameter, format_number(s.find->min)}});

@@ -24,6 +24,10 @@
 
 namespace orbvp {
 
+// The most points a sweep may name, grid and random samples crossed: checked on the spec,
+// before a point is made (each is a simulation).
+constexpr long kMaxSweepPoints = 100000;
+
 // The figures a point yields (results.csv columns, `require` names, objectives).
 const std::vector<std::string>& sweep_figures();
 bool figure_is_maximized(const std::string& figure);  // throughput, sustained rate, features

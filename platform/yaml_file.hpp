@@ -1,13 +1,12 @@
-// Reads a YAML input file (scenario, parameter file, calibration spec): a missing file or a
-// syntax error is a ParamError naming the file (and the line), as every bad input is.
+// Values of the YAML input files (read by tlm/yaml_checks.hpp's load_yaml_file): a bad one is a
+// ParamError naming the file, the line and the key, as every bad input is.
 #pragma once
 #include <string>
 #include <yaml-cpp/yaml.h>
 
-namespace orbvp {
+#include "tlm/yaml_checks.hpp"
 
-// `what` names the kind of file in the message ("scenario file", "calibration spec").
-YAML::Node load_yaml_file(const std::string& path, const std::string& what);
+namespace orbvp {
 
 // The number node `n` of file `path` holds (a decimal or scientific literal, finite), or a
 // ParamError "path:line: key: expected a number".

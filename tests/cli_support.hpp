@@ -5,7 +5,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -61,12 +63,13 @@ struct CliRun {
     std::string output() const { return out + err; }
 };
 
-// `program args`, with stdout and stderr captured in files of `scratch`; run in folder `cwd` if given.
+// `program args`, with stdout and stderr captured in files of `scratch`; run in folder `cwd` if
+// given, under the command `wrapper` if given (e.g. "setpriv --reuid=65534 ").
 inline CliRun run_program(const std::string& program, const std::string& args, const ScratchDir& scratch,
-                          const std::string& cwd = "") {
+                          const std::string& cwd = "", const std::string& wrapper = "") {
     const std::string out = scratch / "stdout.txt", err = scratch / "stderr.txt";
     const std::string cd = cwd.empty() ? "" : "cd '" + cwd + "' && ";
-    const int st = std::system((cd + "'" + program + "' " + args + " >'" + out + "' 2>'" + err + "'").c_str());
+    const int st = std::system((cd + wrapper + "'" + program + "' " + args + " >'" + out + "' 2>'" + err + "'").c_str());
     CliRun r;
     r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
     r.out = slurp(out);
@@ -82,6 +85,18 @@ inline std::string tum_scenario(const ScratchDir& scratch, const std::string& fi
     std::ofstream(p) << "name: " << name << "\nframes:\n  folder: "
                      << std::filesystem::absolute("scenarios/frames/tum_fr3_office").string() << "\n  count: " << count << "\n"
                      << extra;
+    return p;
+}
+
+// The bundled technology file with the first match of `pattern` replaced, written to `file` in
+// `scratch`; the path. Throws when nothing matched (the test would check the bundled file).
+inline std::string technology_variant(const ScratchDir& scratch, const std::string& file, const std::string& pattern,
+                                      const std::string& replacement) {
+    const std::string text = slurp("scenarios/tech/stratix_v.yaml");
+    const std::string changed = std::regex_replace(text, std::regex(pattern), replacement, std::regex_constants::format_first_only);
+    if (changed == text) throw std::logic_error("technology_variant: '" + pattern + "' is not in the bundled file");
+    const std::string p = scratch / file;
+    std::ofstream(p, std::ios::binary) << changed;
     return p;
 }
 

@@ -22,5 +22,5 @@ add_library(orbvp_tlm STATIC
   process_guard.cpp
 )
 target_link_libraries(orbvp_tlm
-  PUBLIC PkgConfig::SYSTEMC nlohmann_json::nlohmann_json
+  PUBLIC PkgConfig::SYSTEMC nlohmann_json::nlohmann_json orbvp_config
   PRIVATE yaml-cpp)

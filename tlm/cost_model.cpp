@@ -38,12 +38,9 @@ M20kMapping CostModel::m20k(const MemoryPart& m) const {
     M20kMapping best;
     const auto& widths = t_.list("m20k.widths");
     const auto& depths = t_.list("m20k.depths");
-    if (widths.size() != depths.size())
-        throw TechnologyFileError(t_.file(), 0, "m20k.depths", "expected one depth per width of m20k.widths");
     for (std::size_t i = 0; i < widths.size(); ++i) {
-        const int w = int(widths[i]);
+        const int w = int(widths[i]);  // whole and positive: Technology checked them
         const std::uint64_t depth = std::uint64_t(depths[i]);
-        if (w <= 0 || depth == 0) continue;
         const int across = int((m.width_bits + w - 1) / w);
         const int down = int((m.depth + depth - 1) / depth);
         if (best.blocks == 0 || across * down < best.blocks) best = {w, int(depth), across * down, across};

@@ -1,36 +1,70 @@
 #include "tlm/technology.hpp"
 
+#include "tlm/config/input_file.hpp"
 #include "tlm/yaml_checks.hpp"
 
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 namespace orbvp {
 namespace {
 
-// The coefficients a technology file gives, and which are lists. A key here that the file
-// lacks, or a key in the file that is not here, is an error: a silent default would hide a
-// missing cost.
+// The coefficients a technology file gives, which are lists, and their ranges. A key here that
+// the file lacks, or a key in the file that is not here, is an error: a silent default would
+// hide a missing cost. A coefficient something divides by has a positive minimum; those counted
+// in whole units (bits, DSP widths, M20K modes) are integers; and no coefficient is so large that
+// the resources computed from it leave the range of a 64-bit count.
 struct KeySpec {
     const char* key;
-    bool list;
+    bool list = false;
+    double min = 0, max = 1e9;
+    bool integer = false;
 };
+constexpr double kMaxHz = 1e12;
 constexpr KeySpec kSchema[] = {
-    {"device.max_clock_hz", false},     {"device.static_w", false},          {"device.aluts", false},
-    {"device.m20k_blocks", false},      {"device.dsps", false},              {"area.m20k_in_aluts", false},
-    {"area.dsp_in_aluts", false},       {"logic.aluts_per_adder_bit", false}, {"logic.mux_inputs_per_alut", false},
-    {"logic.toggle_rate", false},       {"logic.alut_toggle_pj", false},     {"logic.register_toggle_pj", false},
-    {"dsp.max_width", false},           {"dsp.multiply_pj", false},          {"m20k.bits", false},
-    {"m20k.widths", true},              {"m20k.depths", true},              {"m20k.access_pj", false},           {"m20k.bit_pj", false},
-    {"clock.register_pj", false},       {"clock.m20k_pj", false},            {"clock.dsp_pj", false},
-    {"io.pj_per_byte", false},          {"ddr.pj_per_byte", false},          {"ddr.pj_per_transaction", false},
-    {"ddr.background_w", false},        {"l2.pj_per_byte", false},           {"cpu.krait.active_w", false},       {"cpu.krait.idle_w", false},
-    {"cpu.krait.nominal_hz", false},    {"cpu.core_i5.active_w", false},     {"cpu.core_i5.idle_w", false},
-    {"cpu.core_i5.nominal_hz", false},
+    {"device.max_clock_hz", false, 1, kMaxHz},
+    {"device.static_w"},
+    {"device.aluts", false, 1, 1e9},              // a block's static power is its share of the device's area
+    {"device.m20k_blocks"},
+    {"device.dsps"},
+    {"area.m20k_in_aluts"},
+    {"area.dsp_in_aluts"},
+    {"logic.aluts_per_adder_bit"},
+    {"logic.mux_inputs_per_alut", false, 2, 64},  // an N:1 tree of k:1 LUTs: (N-1)/(k-1) of them
+    {"logic.toggle_rate", false, 0, 1},
+    {"logic.alut_toggle_pj"},
+    {"logic.register_toggle_pj"},
+    {"dsp.max_width", false, 1, 1024, true},      // a multiplier takes ceil(width / max_width) DSPs a side
+    {"dsp.multiply_pj"},
+    {"m20k.bits", false, 1, 1 << 30, true},
+    {"m20k.widths", true, 1, 1 << 16, true},
+    {"m20k.depths", true, 1, 1 << 24, true},
+    {"m20k.access_pj"},
+    {"m20k.bit_pj"},
+    {"clock.register_pj"},
+    {"clock.m20k_pj"},
+    {"clock.dsp_pj"},
+    {"io.pj_per_byte"},
+    {"ddr.pj_per_byte"},
+    {"ddr.pj_per_transaction"},
+    {"ddr.background_w"},
+    {"l2.pj_per_byte"},
+    {"cpu.krait.active_w"},
+    {"cpu.krait.idle_w"},
+    {"cpu.krait.nominal_hz", false, 1, kMaxHz},   // the core's power scales by clock / nominal_hz
+    {"cpu.core_i5.active_w"},
+    {"cpu.core_i5.idle_w"},
+    {"cpu.core_i5.nominal_hz", false, 1, kMaxHz},
 };
+
+std::string shown(double v) {
+    std::ostringstream os;
+    os.precision(12);
+    os << v;
+    return os.str();
+}
 
 const KeySpec* spec_of(const std::string& key) {
     for (const KeySpec& s : kSchema)
@@ -38,33 +72,40 @@ const KeySpec* spec_of(const std::string& key) {
     return nullptr;
 }
 
-double number(const YAML::Node& n, const std::string& file, const std::string& key) {
+double number(const YAML::Node& n, const std::string& file, const KeySpec& s) {
     double v = 0;
     try {
         if (!n.IsScalar()) throw YAML::BadConversion(n.Mark());
         v = n.as<double>();
     } catch (const YAML::BadConversion&) {
-        throw TechnologyFileError(file, yaml_line(n), key, "expected a number");
+        throw TechnologyFileError(file, yaml_line(n), s.key, "expected a number");
     }
-    if (!std::isfinite(v) || v < 0) throw TechnologyFileError(file, yaml_line(n), key, "expected a number >= 0 (a cost cannot be negative)");
+    if (!std::isfinite(v)) throw TechnologyFileError(file, yaml_line(n), s.key, "expected a finite number, not " + n.Scalar());
+    if (v < 0) throw TechnologyFileError(file, yaml_line(n), s.key, "expected a number >= 0 (a cost cannot be negative)");
+    if (v < s.min || v > s.max || (s.integer && v != std::floor(v)))
+        throw TechnologyFileError(file, yaml_line(n), s.key,
+                                  "expected " + std::string(s.integer ? "an integer" : "a number") + " in [" + shown(s.min) +
+                                      ", " + shown(s.max) + "]" + (s.min > 0 ? " (orbvp divides by it)" : ""));
     return v;
 }
 
-Technology::Coefficient entry(const YAML::Node& n, const std::string& file, const std::string& key, bool list) {
+Technology::Coefficient entry(const YAML::Node& n, const std::string& file, const KeySpec& s) {
+    const std::string key = s.key;
     if (!n.IsMap())
         throw TechnologyFileError(file, yaml_line(n), key, "expected {value: ..., source: ...} or {value: ..., assumption: ...}");
     Technology::Coefficient c;
+    c.line = yaml_line(n);
     bool has_value = false;
     for (const auto& kv : n) {
         const std::string f = kv.first.as<std::string>();
         if (f == "value") {
             has_value = true;
-            if (list) {
+            if (s.list) {
                 if (!kv.second.IsSequence() || kv.second.size() == 0)
                     throw TechnologyFileError(file, yaml_line(kv.second), key, "expected a list of numbers");
-                for (const auto& v : kv.second) c.values.push_back(number(v, file, key));
+                for (const auto& v : kv.second) c.values.push_back(number(v, file, s));
             } else {
-                c.values.push_back(number(kv.second, file, key));
+                c.values.push_back(number(kv.second, file, s));
             }
         } else if (f == "source" || f == "assumption") {
             if (!c.provenance.empty())
@@ -90,21 +131,22 @@ TechnologyFileError::TechnologyFileError(const std::string& file, int line, cons
                          (key.empty() ? "" : ": key '" + key + "'") + ": " + what) {}
 
 Technology Technology::load(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw TechnologyFileError(path, 0, "", "cannot open file");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return parse(ss.str(), path);
+    std::string text;
+    try {
+        text = read_input_file(path, "file", kMaxYamlBytes);
+    } catch (const FileError& e) {
+        throw TechnologyFileError(e.file, e.line, e.key, e.problem);
+    }
+    return parse(text, path);
 }
 
 Technology Technology::parse(const std::string& text, const std::string& file) {
     YAML::Node root;
     try {
-        root = YAML::Load(text);
-    } catch (const YAML::ParserException& e) {
-        throw TechnologyFileError(file, e.mark.line + 1, "", "YAML syntax error: " + e.msg);
+        root = parse_yaml(text, file);
+    } catch (const FileError& e) {
+        throw TechnologyFileError(e.file, e.line, e.key, e.problem);
     }
-    if (const auto p = find_key_problem(root)) throw TechnologyFileError(file, p->line, p->key, p->what);
     if (!root.IsMap()) throw TechnologyFileError(file, yaml_line(root), "", "expected a mapping of groups");
     Technology t;
     t.file_ = file;
@@ -128,12 +170,18 @@ Technology Technology::parse(const std::string& text, const std::string& file) {
                 const KeySpec* s = spec_of(key);
                 if (!s) throw TechnologyFileError(file, yaml_line(node), key, "unknown key");
                 if (t.coefficients_.count(key)) throw TechnologyFileError(file, yaml_line(node), key, "given twice");
-                t.coefficients_[key] = entry(node, file, key, s->list);
+                t.coefficients_[key] = entry(node, file, *s);
             }
         }
     }
     for (const KeySpec& s : kSchema)
         if (!t.coefficients_.count(s.key)) throw TechnologyFileError(file, 0, s.key, "missing");
+    const Coefficient& widths = t.coefficients_["m20k.widths"];
+    const Coefficient& depths = t.coefficients_["m20k.depths"];
+    if (widths.values.size() != depths.values.size())  // mode i is widths[i] x depths[i]
+        throw TechnologyFileError(file, depths.line, "m20k.depths",
+                                  std::to_string(depths.values.size()) + " depths for " + std::to_string(widths.values.size()) +
+                                      " widths: expected one depth per width of m20k.widths");
     return t;
 }
 

@@ -9,9 +9,9 @@
 //   m20k:
 //     widths: {value: [40, 20, 10, 5, 2, 1], source: "..."}
 //
-// Keys are "group.name". Each entry has a `value` (a number >= 0, or a list of them where the
-// schema says so) and exactly one of `source` (where it comes from) or `assumption` (why it is
-// what it is). Every key of the schema (technology.cpp) must be present and no other: a
+// Keys are "group.name". Each entry has a `value` (a number in the key's range, or a list of
+// them where the schema says so) and exactly one of `source` (where it comes from) or
+// `assumption` (why it is what it is). Every key of the schema (technology.cpp) must be present and no other: a
 // malformed file throws TechnologyFileError naming the file, the line and the key.
 #pragma once
 #include <map>
@@ -33,6 +33,7 @@ public:
         std::vector<double> values;  // one for a scalar
         std::string provenance;      // the source, or the assumption's reasoning
         bool assumption = false;
+        int line = 0;                // of the file, for messages
     };
 
     static Technology load(const std::string& path);

@@ -3,12 +3,19 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <random>
 #include <sstream>
 #include <stdexcept>
 
+#include "tlm/config/input_file.hpp"
+
 namespace orbvp {
+namespace {
+
+// 256 lines of four coordinates are 4 KB; the rest is room for comments.
+constexpr std::uintmax_t kMaxPatternFileBytes = 1u << 20;
+
+}  // namespace
 
 BriefPattern gaussian_pattern(std::uint32_t seed, PatternRegion region) {
     std::mt19937 rng(seed);
@@ -47,8 +54,7 @@ BriefPattern gaussian_pattern(std::uint32_t seed, PatternRegion region) {
 }
 
 BriefPattern load_pattern(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw std::runtime_error(path + ": cannot open the BRIEF pattern file");
+    std::istringstream in(read_input_file(path, "BRIEF pattern file", kMaxPatternFileBytes));
     BriefPattern p;
     std::string line;
     for (int lineno = 1; std::getline(in, line); ++lineno) {

@@ -85,7 +85,7 @@ BOOST_AUTO_TEST_CASE(load_pattern_round_trip_with_comments) {
 }
 
 BOOST_AUTO_TEST_CASE(load_pattern_errors_name_file_and_line) {
-    BOOST_TEST(message_of("/nonexistent/p.txt").find("/nonexistent/p.txt: cannot open") != std::string::npos);
+    BOOST_TEST(message_of("/nonexistent/p.txt").find("/nonexistent/p.txt: no such BRIEF pattern file") != std::string::npos);
     {
         TempFile f("1 2 3 4\n");
         BOOST_TEST(message_of(f.path).find("1 point pairs, expected 256") != std::string::npos);

@@ -126,7 +126,7 @@ BOOST_AUTO_TEST_CASE(config_cross_checks_name_the_key) {
     ParamSet p = model();
     p.set("descriptor.pattern", "/nonexistent/pattern.txt", "--set");
     std::string m = error_of([&] { OrbConfig::from(p); });
-    BOOST_TEST(contains(m, "descriptor.pattern: /nonexistent/pattern.txt: cannot open"), m);
+    BOOST_TEST(contains(m, "descriptor.pattern: /nonexistent/pattern.txt: no such BRIEF pattern file"), m);
     // A pattern reaching (15, 15), radius 21.2: rotated, it needs a border of 22.
     const std::string path = "/tmp/orbvp_param_test_pattern_" + std::to_string(::getpid()) + ".txt";
     {

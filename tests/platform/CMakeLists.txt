@@ -14,11 +14,12 @@ orbvp_add_test(test_line_buffers SOURCES test_line_buffers.cpp LIBS orbvp_platfo
 orbvp_add_test(test_dmi          SOURCES test_dmi.cpp          LIBS orbvp_platform LABELS tlm)
 orbvp_add_test(test_feature_csv  SOURCES test_feature_csv.cpp  LIBS orbvp_platform)
 orbvp_add_test(test_buffering    SOURCES test_buffering.cpp    LIBS orbvp_platform LABELS cli)
+orbvp_add_test(test_hostile_inputs SOURCES test_hostile_inputs.cpp LIBS orbvp_platform LABELS cli reliability)
 foreach(t test_register_map test_blocks test_end_to_end test_run_cli test_protocol test_output_safety test_resources test_energy_cli
           test_input_checks)
   target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 endforeach()
-foreach(t test_end_to_end test_run_cli test_output_safety test_energy_cli test_input_checks test_buffering)
+foreach(t test_end_to_end test_run_cli test_output_safety test_energy_cli test_input_checks test_buffering test_hostile_inputs)
   target_compile_definitions(${t} PRIVATE ORBVP_BIN="$<TARGET_FILE:orbvp>")
   add_dependencies(${t} orbvp)
 endforeach()

@@ -12,7 +12,6 @@
 #include <iostream>
 #include <sstream>
 #include <nlohmann/json.hpp>
-#include <regex>
 
 #include "platform/scenario_run.hpp"
 #include "tests/cli_support.hpp"
@@ -53,15 +52,8 @@ void expect_refused(const std::string& what, const fs::path& scenario, const std
     }
 }
 
-// The bundled technology file with the first match of `pattern` replaced.
 fs::path technology(const std::string& name, const std::string& pattern, const std::string& replacement) {
-    std::ifstream in("scenarios/tech/stratix_v.yaml");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    const std::string text = std::regex_replace(ss.str(), std::regex(pattern), replacement,
-                                                std::regex_constants::format_first_only);
-    BOOST_REQUIRE(text != ss.str());
-    return write(name, text);
+    return orbvp::test::technology_variant(tmp(), name, pattern, replacement);
 }
 
 }  // namespace
@@ -80,7 +72,7 @@ BOOST_AUTO_TEST_CASE(parameters_that_do_not_fit_the_hardware) {
 BOOST_AUTO_TEST_CASE(a_bad_technology_file_is_named_with_line_and_key) {
     const fs::path sc = write("one.yaml", kOneFrame);
     expect_refused("tech_missing", sc, "--set power.technology=/nonexistent/tech.yaml",
-                   {"technology file /nonexistent/tech.yaml", "cannot open"});
+                   {"technology file /nonexistent/tech.yaml", "no such file"});
     const fs::path syntax = write("syntax.yaml", "device:\n  static_w: [1, 2\n");
     expect_refused("tech_syntax", sc, "--set power.technology=" + q(syntax), {"syntax.yaml:", "YAML syntax error"});
     const fs::path twice = technology("twice.yaml", "(\ndevice:\n)", "$1  static_w: {value: 9, assumption: \"again\"}\n");
@@ -139,11 +131,11 @@ BOOST_AUTO_TEST_CASE(technology_path_relative_to_the_scenario) {
     BOOST_TEST(fs::equivalent(report["technology"]["file"].get<std::string>(), project / "tech" / "mine.yaml"));
     // The same relative name from --set is the current folder's: not there, so refused.
     expect_refused("tech_set_relative", project / "sc.yaml", "--set power.technology=tech/mine.yaml",
-                   {"technology file tech/mine.yaml", "cannot open"});
+                   {"technology file tech/mine.yaml", "no such file"});
     // A missing one named in the scenario: its resolved path and the scenario's line.
     std::ofstream(project / "missing.yaml") << kOneFrame << "parameters:\n  power.technology: tech/none.yaml\n";
     expect_refused("tech_relative_missing", project / "missing.yaml", "",
-                   {"missing.yaml:5: power.technology: technology file " + (project / "tech" / "none.yaml").string(), "cannot open"});
+                   {"missing.yaml:5: power.technology: technology file " + (project / "tech" / "none.yaml").string(), "no such file"});
 }
 
 BOOST_AUTO_TEST_CASE(runs_from_any_folder) {

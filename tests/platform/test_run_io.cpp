@@ -133,7 +133,7 @@ BOOST_AUTO_TEST_CASE(a_damaged_or_missing_frame_is_refused_before_the_simulation
     std::ofstream(first, std::ios::binary) << good;
     const std::string missing = tmp() / "missing.png";
     for (const auto& [frame, said] : {std::pair{damaged, damaged + ": corrupt PNG (the CRC of its IDAT chunk"},
-                                      std::pair{missing, "frames.files: no such file '" + missing + "'"}}) {
+                                      std::pair{missing, "frames.files: '" + missing + "': no such file"}}) {
         const fs::path scenario = tmp().dir / "bad_frames.yaml";
         std::ofstream(scenario) << "name: bad\nframes:\n  files: [" << first << ", " << first << ", " << frame << "]\n";
         const fs::path out = tmp().dir / "bad";

@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <sstream>
 
@@ -38,7 +39,7 @@ bool parse_real(const std::string& text, double& out) {
 
 ParamError error(const std::string& origin, const std::string& key, const std::string& value,
                  const std::string& expected) {
-    return ParamError(origin + ": parameter '" + key + "' = '" + value + "': expected " + expected);
+    return ParamError(origin + ": parameter '" + printable(key) + "' = '" + printable(value) + "': expected " + expected);
 }
 
 std::string join(const std::vector<std::string>& v, const char* sep) {
@@ -48,6 +49,20 @@ std::string join(const std::vector<std::string>& v, const char* sep) {
 }
 
 }  // namespace
+
+std::string printable(const std::string& text) {
+    std::string out;
+    for (const unsigned char c : text) {
+        if (c == '\n') out += "\\n";
+        else if (c == '\t') out += "\\t";
+        else if (c < 0x20 || c == 0x7f) {
+            char hex[5];
+            std::snprintf(hex, sizeof hex, "\\x%02x", c);
+            out += hex;
+        } else out += char(c);
+    }
+    return out;
+}
 
 void ParamSet::add(Spec s) {
     if (lookup(s.key)) throw std::logic_error("parameter declared twice: " + s.key);

@@ -16,6 +16,10 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+// `text` as a message quotes it: control bytes written \n, \t or \xNN, so a NUL cannot cut the
+// message short nor a newline or an escape sequence forge a line of it.
+std::string printable(const std::string& text);
+
 class ParamSet {
 public:
     enum class Kind { Int, Real, Choice, Text };
