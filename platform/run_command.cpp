@@ -84,6 +84,7 @@ int run_scenario(const RunOptions& o, const ArmTask& task, const std::string& pr
         } catch (const std::invalid_argument& e) {
             throw InputError(sc.frames.front() + ": " + e.what());
         }
+        cfg.check_frame_time(width, height);
         const std::vector<double> scale = level_scales(cfg);
         auto soc = std::make_unique<Soc>("soc", cfg, frames);
         const FaultInjector faults(*soc, cfg.fault);

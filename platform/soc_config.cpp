@@ -1,5 +1,8 @@
 #include "platform/soc_config.hpp"
 
+#include <cmath>
+#include <cstdio>
+
 namespace orbvp {
 namespace {
 
@@ -214,6 +217,21 @@ SocConfig SocConfig::from(const ParamSet& p) {
         throw p.invalid("ddr.size_mb", "at least " + std::to_string((needed >> 20) + 1) +
                                            " MB: two frame buffers, the output buffer and the background traffic region");
     return c;
+}
+
+void SocConfig::check_frame_time(int width, int height) const {
+    if (software_orb) return;
+    // A lower bound: level 0 alone streams through the accelerator row by row.
+    const double seconds = double(height) * accel.streaming_row_cycles(width) / accel.clock_hz;
+    if (seconds <= driver_irq_timeout_s) return;
+    char b[320];
+    std::snprintf(b, sizeof b,
+                  "driver.irq_timeout_ms = %g: a frame of %dx%d takes at least %.1f ms on the accelerator (its level 0 at "
+                  "pipeline.pixels_per_clock %g, clock.hz %.0f), so every frame would time out; raise "
+                  "driver.irq_timeout_ms (5x the frame, as its default is: %.0f)",
+                  driver_irq_timeout_s * 1e3, width, height, seconds * 1e3, accel.pixels_per_clock, accel.clock_hz,
+                  std::ceil(5 * seconds * 1e3));
+    throw ParamError(b);
 }
 
 }  // namespace orbvp

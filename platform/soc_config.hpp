@@ -58,6 +58,10 @@ struct SocConfig {
 
     static void declare(ParamSet& p);
     static SocConfig from(const ParamSet& p);
+    // Throws ParamError, before a simulation, when a width x height frame cannot finish within
+    // driver.irq_timeout_ms: every frame would time out, and one stopped by SOFT_RESET amid a
+    // command of hundreds of milliseconds outlasts the driver's wait for it.
+    void check_frame_time(int width, int height) const;
 };
 
 }  // namespace orbvp

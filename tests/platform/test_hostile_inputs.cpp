@@ -244,3 +244,12 @@ BOOST_AUTO_TEST_CASE(messages_say_what_is_wrong) {
     const std::string nul = write("nul.yaml", "name: \"a\\0b\"\nframes:\n  folder: x\n");
     expect_run_refused("nul_in_name", nul, "", {nul + ":1: 'name' = 'a\\x00b': expected a plain name"});
 }
+
+// The documented maximum frame with a timeout it cannot meet: refused before the simulation,
+// with the timeout to raise, instead of a SOFT_RESET that cannot stop a frame mid-command.
+BOOST_AUTO_TEST_CASE(a_frame_longer_than_the_driver_timeout_is_refused_before_simulating) {
+    const std::string sc = scenario("max_frame", "  resize: 8192x8192\n");
+    expect_run_refused("8192_frame", sc, "--set ddr.size_mb=256 --set frame.max_width=8192 --set frame.max_height=8192",
+                       {"driver.irq_timeout_ms = 50: a frame of 8192x8192 takes at least 330.7 ms on the accelerator",
+                        "raise driver.irq_timeout_ms (5x the frame, as its default is: 1654)"});
+}
