@@ -1,11 +1,13 @@
 // orbvp: the virtual platform's command-line program.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdlib>
 #include <iostream>
 #include <systemc>
 
 #include "platform/commands.hpp"
 #include "platform/verbosity.hpp"
+#include "tlm/config/param_set.hpp"
 
 // SystemC prints a banner before sc_main runs unless told not to, before main.
 static const int kQuietSystemC = ::setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 0);
@@ -69,11 +71,21 @@ int sc_main(int argc, char** argv) {
 
     int verbose = 0;
     bool quiet = false;
-    for (CLI::App* command : app.get_subcommands([](CLI::App*) { return true; })) {
+    const std::vector<CLI::App*> commands = app.get_subcommands([](CLI::App*) { return true; });
+    for (CLI::App* command : commands) {
         CLI::Option* v = command->add_flag("-v,--verbose", verbose, "say more: what was checked, SystemC's reports (-vv: debug)");
         command->add_flag("-q,--quiet", quiet, "errors only: no summary line, no SystemC warnings")->excludes(v);
     }
 
+    // CLI11 would say "A subcommand is required" of a misspelt one.
+    if (argc > 1 && argv[1][0] != '-' &&
+        std::none_of(commands.begin(), commands.end(), [&](const CLI::App* c) { return c->check_name(argv[1]); })) {
+        std::string known;
+        for (const CLI::App* c : commands)
+            if (!c->get_group().empty()) known += (known.empty() ? "" : ", ") + c->get_name();
+        std::cerr << "orbvp: unknown command '" << orbvp::printable(argv[1]) << "' (expected one of: " << known << ")\n";
+        return orbvp::kExitBadInput;
+    }
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

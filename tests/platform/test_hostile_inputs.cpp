@@ -243,6 +243,10 @@ BOOST_AUTO_TEST_CASE(messages_say_what_is_wrong) {
     // A NUL byte in the name is shown escaped, and the message goes on past it.
     const std::string nul = write("nul.yaml", "name: \"a\\0b\"\nframes:\n  folder: x\n");
     expect_run_refused("nul_in_name", nul, "", {nul + ":1: 'name' = 'a\\x00b': expected a plain name"});
+    const CliRun r = orbvp::test::run_program(ORBVP_BIN, "frobnicate", tmp());
+    BOOST_TEST(r.code == 2);
+    BOOST_TEST(r.err.find("orbvp: unknown command 'frobnicate' (expected one of: extract, run,") != std::string::npos, r.err);
+    BOOST_TEST(r.err.find("sweep-task") == std::string::npos, r.err);
 }
 
 // The documented maximum frame with a timeout it cannot meet: refused before the simulation,
