@@ -158,6 +158,19 @@ SweepSpec load_sweep_spec(const std::string& path) {
     if (!root.IsMap()) throw ParamError(path + ": expected a mapping with 'scenario' and 'grid', 'random' or 'find'");
     ParamSet params = declared();  // each value is set into it once, to check it against its range
     std::string grid_at, random_at;
+    // The points named so far, checked as each axis and the samples are read: the values kept
+    // until a spec is refused stay under twice the cap.
+    const auto check_points = [&] {
+        double points = std::max(1, s.samples);
+        std::string factors = s.samples > 0 ? std::to_string(s.samples) + " samples" : "";
+        for (const auto& [k, values] : s.grid) {
+            points *= double(values.size());
+            factors += (factors.empty() ? "" : " x ") + std::to_string(values.size()) + " " + k;
+        }
+        if (points > double(kMaxSweepPoints))
+            throw ParamError((grid_at.empty() ? random_at : grid_at) + ": " + format_number(points) + " points (" + factors +
+                             "); a sweep runs at most " + std::to_string(kMaxSweepPoints));
+    };
     const fs::path dir = fs::path(path).parent_path();
     bool have_random = false;
     for (const auto& kv : root) {
@@ -217,6 +230,7 @@ SweepSpec load_sweep_spec(const std::string& path) {
                 }
                 if (values.empty()) throw ParamError(gw + ": grid." + k + ": empty list of values");
                 s.grid.emplace_back(k, std::move(values));
+                check_points();
             }
         } else if (key == "random") {
             if (!v.IsMap()) throw ParamError(where + ": random: expected {samples, seed, ranges}");
@@ -265,6 +279,7 @@ SweepSpec load_sweep_spec(const std::string& path) {
                 }
             }
             if (!have_samples || s.ranges.empty()) throw ParamError(where + ": random: expected samples and ranges");
+            check_points();
         } else if (key == "objectives") {
             if (!v.IsSequence() || v.size() == 0) throw ParamError(where + ": objectives: expected a list of figures");
             for (const auto& o : v) {
@@ -317,15 +332,6 @@ SweepSpec load_sweep_spec(const std::string& path) {
     for (const auto& k : s.varied_keys())
         for (const auto& [fk, fv] : s.fixed)
             if (k == fk) throw ParamError(path + ": '" + k + "' is both fixed (set) and varied");
-    double points = std::max(1, s.samples);
-    std::string factors = s.samples > 0 ? std::to_string(s.samples) + " samples" : "";
-    for (const auto& [k, values] : s.grid) {
-        points *= double(values.size());
-        factors += (factors.empty() ? "" : " x ") + std::to_string(values.size()) + " " + k;
-    }
-    if (points > double(kMaxSweepPoints))
-        throw ParamError((grid_at.empty() ? random_at : grid_at) + ": " + format_number(points) + " points (" + factors +
-                         "); a sweep runs at most " + std::to_string(kMaxSweepPoints));
     if (s.objectives.empty()) s.objectives = {"latency_ms", "energy_per_frame_mj", "aluts"};
     if (s.find) {  // both ends must be values the parameter accepts
         s.point({{s.find->parameter, format_number(s.find->min)}});

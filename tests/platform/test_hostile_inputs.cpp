@@ -226,6 +226,10 @@ BOOST_AUTO_TEST_CASE(sweep_sizes_are_capped_on_the_product_before_anything_runs)
          {std::tuple{"product", head + "grid:\n  fast.threshold: {from: 1, to: 160, step: 1}\n  features.max_per_level: {from: 1, to: 160, step: 1}\n"
                                        "random: {samples: 1000, ranges: {clock.hz: [100e6, 200e6]}}\n",
                      ":2: 25600000 points (1000 samples x 160 fast.threshold x 160 features.max_per_level); a sweep runs at most 100000"},
+          // Refused at its second axis, before a third could be expanded.
+          std::tuple{"axes", head + "grid:\n  features.max_per_level: {from: 1, to: 100000, step: 1}\n"
+                                    "  camera.vblank_lines: {from: 0, to: 9999, step: 1}\n  fast.threshold: {from: 0, to: 255, step: 1}\n",
+                     ":2: 1000000000 points (100000 features.max_per_level x 10000 camera.vblank_lines); a sweep runs at most 100000"},
           std::tuple{"samples", head + "random: {samples: 1000000000, ranges: {clock.hz: [100e6, 200e6]}}\n",
                      ":2: random.samples: 1000000000 samples; a sweep runs at most 100000 points"},
           std::tuple{"axis", head + "grid:\n  clock.hz: {from: 1e6, to: 1e9, step: 1}\n", ":3: grid.clock.hz: 999000001 values"},
