@@ -1,0 +1,3 @@
+parameters:
+  fast.threshold: 30
+  fast.threshold: 40

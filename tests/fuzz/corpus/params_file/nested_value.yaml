@@ -1,0 +1,2 @@
+parameters:
+  fast.threshold: [1, 2]

@@ -1,0 +1,3 @@
+parameters:
+  fast.thresold: 30
+extra: 1

@@ -1,0 +1,3 @@
+name: "a\0b"
+frames:
+  folder: x
