@@ -283,7 +283,7 @@ SweepSpec load_sweep_spec(const std::string& path) {
         } else if (key == "objectives") {
             if (!v.IsSequence() || v.size() == 0) throw ParamError(where + ": objectives: expected a list of figures");
             for (const auto& o : v) {
-                const std::string f = o.as<std::string>();
+                const std::string f = yaml_text(path, o, "objectives");
                 bool known = false;
                 for (const auto& k : sweep_figures()) known = known || k == f;
                 if (!known) throw ParamError(at(path, o) + ": objectives: unknown figure '" + f + "'");
@@ -297,7 +297,7 @@ SweepSpec load_sweep_spec(const std::string& path) {
             for (const auto& f : v) {
                 const std::string fk = f.first.as<std::string>();
                 if (fk == "parameter") {
-                    parameter = f.second.as<std::string>();
+                    parameter = yaml_text(path, f.second, "find.parameter");
                     check_key(params, parameter, at(path, f.second) + ": find.parameter");
                     const auto kind = params.spec(parameter).kind;
                     if (kind != ParamSet::Kind::Int && kind != ParamSet::Kind::Real)
@@ -306,7 +306,7 @@ SweepSpec load_sweep_spec(const std::string& path) {
                 else if (fk == "max") hi = yaml_number(path, f.second, "find.max");
                 else if (fk == "tolerance") tol = yaml_number(path, f.second, "find.tolerance");
                 else if (fk == "require") {
-                    require = f.second.as<std::string>();
+                    require = yaml_text(path, f.second, "find.require");
                     require_node = f.second;
                 } else throw ParamError(at(path, f.first) + ": unknown key 'find." + fk + "' (expected parameter, min, max, tolerance, require)");
             }

@@ -17,4 +17,9 @@ double yaml_number(const std::string& path, const YAML::Node& n, const std::stri
     throw ParamError(path + ":" + std::to_string(yaml_line(n)) + ": " + key + ": expected a number");
 }
 
+std::string yaml_text(const std::string& path, const YAML::Node& n, const std::string& key) {
+    if (!n.IsScalar()) throw ParamError(path + ":" + std::to_string(yaml_line(n)) + ": " + key + ": expected text");
+    return n.Scalar();
+}
+
 }  // namespace orbvp

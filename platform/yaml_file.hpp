@@ -12,4 +12,7 @@ namespace orbvp {
 // ParamError "path:line: key: expected a number".
 double yaml_number(const std::string& path, const YAML::Node& n, const std::string& key);
 
+// The text node `n` holds (a scalar), or a ParamError "path:line: key: expected text".
+std::string yaml_text(const std::string& path, const YAML::Node& n, const std::string& key);
+
 }  // namespace orbvp

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <sys/socket.h>
 #include <sys/stat.h>
@@ -202,6 +203,21 @@ BOOST_AUTO_TEST_CASE(duplicate_keys_are_refused_in_every_yaml_file) {
     const std::string out = tmp() / "out_cal_twice";
     expect_refused("calibrate_fit_twice", "calibrate " + q(cal) + " -o " + q(out), out,
                    {cal + ":4: 'fit.clock.hz': given twice (first at line 3)"});
+}
+
+BOOST_AUTO_TEST_CASE(a_value_of_the_wrong_type_is_named_with_line_and_key) {
+    const std::string head = "scenario: " + scenario("types_base") + "\n";
+    const std::string find = "find: {parameter: clock.hz, min: 50e6, max: 400e6, tolerance: 1e6, require: \"latency_ms <= 17\"}\n";
+    for (const auto& [name, text, said] :
+         {std::tuple{"objective_mapping", head + "grid: {fast.threshold: [20]}\nobjectives: [{a: 1}]\n", ":3: objectives: expected text"},
+          std::tuple{"find_parameter_list", head + std::regex_replace(find, std::regex("clock.hz"), "[clock.hz]"),
+                     ":2: find.parameter: expected text"},
+          std::tuple{"find_require_mapping", head + std::regex_replace(find, std::regex("\"latency_ms <= 17\""), "{a: 1}"),
+                     ":2: find.require: expected text"}}) {
+        const std::string spec = write(std::string("types_") + name + ".yaml", text);
+        const std::string out = tmp() / (std::string("out_types_") + name);
+        expect_refused(name, "sweep " + q(spec) + " -o " + q(out), out, {spec + said});
+    }
 }
 
 BOOST_AUTO_TEST_CASE(technology_coefficients_are_checked_against_their_ranges) {

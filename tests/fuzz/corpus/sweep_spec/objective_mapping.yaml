@@ -1,0 +1,3 @@
+scenario: /proc/self/cwd/scenarios/default.yaml
+grid: {fast.threshold: [20]}
+objectives: [{a: 1}]
