@@ -7,7 +7,6 @@
 // the points already done, and a folder orbvp did not write is refused (sweep_outdir.hpp).
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <thread>
 
@@ -17,11 +16,13 @@
 #include "platform/commands.hpp"
 #include "platform/image_io.hpp"
 #include "platform/output_lock.hpp"
+#include "platform/point_runner.hpp"
 #include "platform/sweep_backend.hpp"
 #include "platform/sweep_find.hpp"
 #include "platform/sweep_outdir.hpp"
 #include "platform/sweep_plots.hpp"
 #include "platform/slurm_backend.hpp"
+#include "tlm/config/input_file.hpp"
 
 namespace orbvp {
 namespace fs = std::filesystem;
@@ -36,9 +37,14 @@ std::string plan_file(const std::string& outdir) { return (fs::path(outdir) / "s
 int run_sweep(SweepOptions o) {
     try {
         if (!o.collect.empty()) {
-            std::ifstream in(plan_file(o.collect));
-            if (!in) throw InputError(o.collect + ": not a sweep folder (no sweep.json)");
-            o.spec = nlohmann::json::parse(in).at("spec").get<std::string>();
+            const std::string plan = plan_file(o.collect);
+            try {
+                o.spec = nlohmann::json::parse(read_input_file(plan, "file", kMaxReportBytes)).at("spec").get<std::string>();
+            } catch (const FileError& e) {
+                throw InputError(o.collect + ": not a sweep folder (sweep.json: " + e.problem + ")");
+            } catch (const nlohmann::json::exception& e) {
+                throw InputError(plan + ": not a sweep plan (" + e.what() + ")");
+            }
             o.outdir = o.collect;
         }
         if (o.spec.empty() || o.outdir.empty()) throw InputError("expected SPEC and -o OUTDIR, or --collect OUTDIR");

@@ -160,6 +160,15 @@ BOOST_AUTO_TEST_CASE(only_regular_files_are_read) {
         const std::string csv = tmp() / ("extract_" + n + ".csv");
         expect_refused("extract_" + n, "extract " + q(path) + " -o " + q(csv), csv, {path + ": " + kind});
     }
+    // A sweep folder whose sweep.json is a FIFO, or no JSON: --collect reads nothing, or says so.
+    const std::string sweep_dir = tmp() / "fifo_sweep";
+    fs::create_directories(sweep_dir);
+    fifo("fifo_sweep/sweep.json");
+    expect_refused("collect_fifo", "sweep --collect " + q(sweep_dir), "", {sweep_dir + ": not a sweep folder (sweep.json: is a FIFO)"});
+    const std::string garbage_dir = tmp() / "garbage_sweep";
+    fs::create_directories(garbage_dir);
+    write("garbage_sweep/sweep.json", "{\"spec\": [");
+    expect_refused("collect_garbage", "sweep --collect " + q(garbage_dir), "", {garbage_dir + "/sweep.json: not a sweep plan"});
     // A report.json that is a FIFO: explain reads nothing and says what it is.
     const std::string run_dir = tmp() / "fifo_run";
     fs::create_directories(run_dir);
