@@ -45,8 +45,8 @@ public:
 private:
     struct Level {
         bool map = false;
-        bool want_key = true;        // a map's next scalar is a key
-        std::string key;             // a map's current key
+        bool want_key = true;             // a map's next scalar is a key
+        std::string key;                  // a map's current key
         std::map<std::string, int> seen;  // key -> line
     };
 

@@ -61,8 +61,8 @@ Bytes read_file(const std::string& path, const std::string& what, std::uintmax_t
         if (n < 0 && errno == EINTR) continue;
         if (n < 0) throw fail(system_reason(errno, what));
         if (n == 0) break;
-        if (sized) have += std::size_t(n);
-        else out.insert(out.end(), more, more + n), have = out.size();
+        if (!sized) out.insert(out.end(), more, more + n);
+        have += std::size_t(n);
         if (have > max_bytes) throw too_big();
     }
     out.resize(have);
