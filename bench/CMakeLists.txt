@@ -8,7 +8,7 @@ target_compile_options(orbvp_bench_opencv_process PRIVATE -O3)
 
 # child_process.cpp is compiled in rather than orbvp_platform linked: the bench is a plain
 # program, and the platform library would bring SystemC, whose libsystemc wants an sc_main.
-add_executable(orbvp_bench orb_benchmark.cpp ${PROJECT_SOURCE_DIR}/platform/child_process.cpp)
+add_executable(orbvp_bench orb_benchmark.cpp ${PROJECT_SOURCE_DIR}/platform/host/child_process.cpp)
 target_link_libraries(orbvp_bench PRIVATE orbvp_model ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
 target_compile_definitions(orbvp_bench PRIVATE ORBVP_BIN="$<TARGET_FILE:orbvp>"
                            OPENCV_PROCESS_BIN="$<TARGET_FILE:orbvp_bench_opencv_process>")

@@ -23,7 +23,7 @@
 
 #include "bench/opencv_orb.hpp"
 #include "modules/feature_extractor/orb_extractor.hpp"
-#include "platform/child_process.hpp"
+#include "platform/host/child_process.hpp"
 
 namespace {
 

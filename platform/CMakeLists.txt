@@ -1,74 +1,55 @@
-# The SoC assembly and the orbvp program.
-add_library(orbvp_platform STATIC
-  data_paths.cpp
-  image_io.cpp
-  interrupt_cleanup.cpp
-  output_paths.cpp
-  frame_sequence.cpp
-  frame_decoder.cpp
-  atomic_output.cpp
-  output_lock.cpp
-  atomic_files.cpp
-  feature_csv.cpp
-  model_params.cpp
-  extract_command.cpp
-  wordlength_command.cpp
-  scenario.cpp
-  soc_config.cpp
-  soc.cpp
-  arm_core.cpp
-  frame_source.cpp
-  fault_injector.cpp
-  traffic_generator.cpp
-  power_model.cpp
-  power_trace.cpp
-  yaml_file.cpp
-  calibration_spec.cpp
-  calibration_fit.cpp
-  calibrate_command.cpp
-  run_report.cpp
-  report_frames.cpp
-  buffering_report.cpp
-  scenario_run.cpp
-  command_report.cpp
-  explain_command.cpp
-  run_command.cpp
-  info_commands.cpp
-  verbosity.cpp
-  child_process.cpp
-  gnuplot.cpp
-  point_runner.cpp
-  require_expr.cpp
-  sweep_spec.cpp
-  sweep_progress.cpp
-  sweep_results.cpp
-  sweep_plots.cpp
-  sweep_backend.cpp
-  sweep_find.cpp
-  sweep_outdir.cpp
-  sweep_command.cpp
-  slurm_backend.cpp
-  chrome_trace.cpp
-  trace_recorder.cpp
-  waveform.cpp
-  timeline_plot.cpp
-)
-# The build tree's fallback for the bundled data (platform/data_paths.hpp).
-set_source_files_properties(data_paths.cpp PROPERTIES COMPILE_DEFINITIONS ORBVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# No OpenCV here: frames are decoded with libspng and libjpeg-turbo (platform/image_io.cpp).
-target_link_libraries(orbvp_platform PUBLIC orbvp_modules orbvp_sw yaml-cpp Threads::Threads PRIVATE PkgConfig::SPNG JPEG::JPEG ZLIB::ZLIB)
+# The SoC assembly and the orbvp program, in rooms by job, bottom to top: host services, output
+# safety, configuration, frames, the SoC, traces, power, reports, then run, sweep, calibrate and
+# the command line. Each room is a library linking only the room below it (and so the rooms below
+# that); tests/platform/test_layering fails when a file includes a room above its own.
+function(orbvp_room name)
+  cmake_parse_arguments(R "" "" "LINKS" ${ARGN})
+  add_library(orbvp_platform_${name} STATIC ${R_UNPARSED_ARGUMENTS})
+  target_link_libraries(orbvp_platform_${name} PUBLIC ${R_LINKS})
+endfunction()
+orbvp_room(host host/child_process.cpp host/bundled_data.cpp host/gnuplot.cpp host/interrupt_cleanup.cpp host/verbosity.cpp
+  LINKS orbvp_modules orbvp_sw yaml-cpp Threads::Threads)
+orbvp_room(output output/atomic_files.cpp output/atomic_output.cpp output/output_lock.cpp output/output_paths.cpp
+  LINKS orbvp_platform_host)
+orbvp_room(config config/model_params.cpp config/scenario.cpp config/yaml_file.cpp
+  LINKS orbvp_platform_output)
+orbvp_room(frames frames/frame_decoder.cpp frames/frame_sequence.cpp frames/image_io.cpp
+  LINKS orbvp_platform_config PRIVATE PkgConfig::SPNG JPEG::JPEG ZLIB::ZLIB)
+orbvp_room(soc soc/arm_core.cpp soc/fault_injector.cpp soc/frame_source.cpp soc/soc.cpp soc/soc_config.cpp soc/traffic_generator.cpp
+  LINKS orbvp_platform_frames)
+orbvp_room(trace trace/chrome_trace.cpp trace/timeline_plot.cpp trace/trace_recorder.cpp trace/waveform.cpp
+  LINKS orbvp_platform_soc)
+orbvp_room(power power/power_model.cpp power/power_trace.cpp
+  LINKS orbvp_platform_trace)
+orbvp_room(report report/buffering_report.cpp report/command_report.cpp report/feature_csv.cpp report/report_frames.cpp report/run_report.cpp
+  LINKS orbvp_platform_power)
+orbvp_room(run run/explain_command.cpp run/point_runner.cpp run/run_command.cpp run/scenario_run.cpp
+  LINKS orbvp_platform_report)
+orbvp_room(sweep sweep/require_expr.cpp sweep/slurm_backend.cpp sweep/sweep_backend.cpp sweep/sweep_command.cpp sweep/sweep_find.cpp sweep/sweep_outdir.cpp sweep/sweep_plots.cpp sweep/sweep_progress.cpp sweep/sweep_results.cpp sweep/sweep_spec.cpp
+  LINKS orbvp_platform_run)
+orbvp_room(calibrate calibrate/calibrate_command.cpp calibrate/calibration_fit.cpp calibrate/calibration_spec.cpp
+  LINKS orbvp_platform_sweep)
+orbvp_room(cli cli/extract_command.cpp cli/info_commands.cpp cli/wordlength_command.cpp
+  LINKS orbvp_platform_calibrate)
+
+# The build tree's fallback for the bundled data (platform/host/bundled_data.hpp).
+set_source_files_properties(host/bundled_data.cpp PROPERTIES COMPILE_DEFINITIONS ORBVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# No OpenCV here: frames are decoded with libspng and libjpeg-turbo (platform/frames/image_io.cpp).
 # Eigen (header-only) for orbvp calibrate's least squares; include path only, so the exported
 # targets do not depend on Eigen's CMake package.
-target_include_directories(orbvp_platform PRIVATE ${EIGEN3_INCLUDE_DIRS})
+target_include_directories(orbvp_platform_calibrate PRIVATE ${EIGEN3_INCLUDE_DIRS})
+# Every room, for the tests and for a consumer's orbvp::platform.
+add_library(orbvp_platform INTERFACE)
+target_link_libraries(orbvp_platform INTERFACE orbvp_platform_cli)
 
-add_executable(orbvp main.cpp)
+add_executable(orbvp cli/main.cpp)
 target_link_libraries(orbvp PRIVATE orbvp_platform CLI11::CLI11)
 
 # Headers are included by their path from the repository root ("modules/resize/resize_kernel.hpp"),
 # in the build tree and, installed, below include/orbvp.
 include(GNUInstallDirs)
 set(ORBVP_MODEL_LIBRARIES orbvp_config orbvp_model orbvp_sw)
-set(ORBVP_PLATFORM_LIBRARIES orbvp_tlm orbvp_orientation_rtl orbvp_fast_rtl orbvp_descriptor_rtl orbvp_modules orbvp_platform)
+set(ORBVP_PLATFORM_LIBRARIES orbvp_tlm orbvp_orientation_rtl orbvp_fast_rtl orbvp_descriptor_rtl orbvp_modules orbvp_platform_host orbvp_platform_output orbvp_platform_config orbvp_platform_frames orbvp_platform_soc orbvp_platform_trace orbvp_platform_power orbvp_platform_report orbvp_platform_run orbvp_platform_sweep orbvp_platform_calibrate orbvp_platform_cli orbvp_platform)
 foreach(verilated orbvp_orientation_verilated orbvp_fast_verilated orbvp_descriptor_verilated)
   if(TARGET ${verilated})
     # Verilator's generated headers serve only the build of the RTL models: installed, the library
@@ -81,8 +62,13 @@ foreach(verilated orbvp_orientation_verilated orbvp_fast_verilated orbvp_descrip
   endif()
 endforeach()
 foreach(lib ${ORBVP_MODEL_LIBRARIES} ${ORBVP_PLATFORM_LIBRARIES})
-  target_include_directories(${lib} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-                                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/orbvp>)
+  get_target_property(type ${lib} TYPE)
+  set(scope PUBLIC)
+  if(type STREQUAL "INTERFACE_LIBRARY")
+    set(scope INTERFACE)
+  endif()
+  target_include_directories(${lib} ${scope} $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/orbvp>)
   string(REPLACE "orbvp_" "" short ${lib})
   set_target_properties(${lib} PROPERTIES EXPORT_NAME ${short})
   add_library(orbvp::${short} ALIAS ${lib})

@@ -13,7 +13,7 @@
 #include <cstdlib>
 #include <systemc>
 
-#include "platform/scenario_run.hpp"
+#include "platform/run/run_command.hpp"
 
 namespace {
 

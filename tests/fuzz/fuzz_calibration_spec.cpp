@@ -5,8 +5,8 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "platform/calibration_spec.hpp"
-#include "platform/image_io.hpp"
+#include "platform/calibrate/calibration_spec.hpp"
+#include "platform/host/input_error.hpp"
 #include "tests/fuzz/memory_file.hpp"
 #include "tlm/config/param_set.hpp"
 

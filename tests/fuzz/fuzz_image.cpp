@@ -1,4 +1,4 @@
-// Fuzz target: the frame decoders (platform/image_io: PNG, JPEG, PGM), as `orbvp run` checks a
+// Fuzz target: the frame decoders (platform/frames/image_io: PNG, JPEG, PGM), as `orbvp run` checks a
 // user's file before simulating (read_image_header) and decodes it (load_gray_image). Any input
 // either decodes to a gray image of the size its header claims or is refused with InputError;
 // anything else escaping, or a memory error, is a bug.
@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <cstdlib>
 
-#include "platform/image_io.hpp"
+#include "platform/frames/image_io.hpp"
 #include "tests/fuzz/memory_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

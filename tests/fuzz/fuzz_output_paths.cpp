@@ -1,4 +1,4 @@
-// Fuzz target: the checks every output path (-o) goes through (platform/output_paths.hpp):
+// Fuzz target: the checks every output path (-o) goes through (platform/output/output_paths.hpp):
 // normalized, check_not_root_or_cwd, and the temporary names beside the target. Only what reads
 // the file system is called, nothing that creates or removes. The input is the path as given.
 // A path that names the root, the current folder or one above it must be refused; the
@@ -8,8 +8,8 @@
 #include <cstdint>
 #include <string>
 
-#include "platform/image_io.hpp"
-#include "platform/output_paths.hpp"
+#include "platform/host/input_error.hpp"
+#include "platform/output/output_paths.hpp"
 
 namespace op = orbvp::output_paths;
 

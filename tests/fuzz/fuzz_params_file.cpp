@@ -4,8 +4,8 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "platform/scenario.hpp"
-#include "platform/soc_config.hpp"
+#include "platform/config/scenario.hpp"
+#include "platform/soc/soc_config.hpp"
 #include "tests/fuzz/memory_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

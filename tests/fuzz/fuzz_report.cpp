@@ -8,9 +8,10 @@
 #include <fstream>
 #include <unistd.h>
 
-#include "platform/commands.hpp"
-#include "platform/point_runner.hpp"
-#include "platform/sweep_results.hpp"
+#include "platform/host/input_error.hpp"
+#include "platform/run/explain_command.hpp"
+#include "platform/run/point_runner.hpp"
+#include "platform/sweep/sweep_results.hpp"
 
 namespace {
 

@@ -4,9 +4,9 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "platform/image_io.hpp"
-#include "platform/scenario.hpp"
-#include "platform/soc_config.hpp"
+#include "platform/host/input_error.hpp"
+#include "platform/config/scenario.hpp"
+#include "platform/soc/soc_config.hpp"
 #include "tests/fuzz/memory_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

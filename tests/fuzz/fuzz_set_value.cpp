@@ -7,7 +7,7 @@
 #include <sstream>
 #include <string>
 
-#include "platform/soc_config.hpp"
+#include "platform/soc/soc_config.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     orbvp::ParamSet params;

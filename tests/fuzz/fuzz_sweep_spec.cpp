@@ -7,8 +7,8 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "platform/image_io.hpp"
-#include "platform/sweep_spec.hpp"
+#include "platform/host/input_error.hpp"
+#include "platform/sweep/sweep_spec.hpp"
 #include "tests/fuzz/memory_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -16,7 +16,7 @@
 #include "modules/line_buffer/line_buffer_cost.hpp"
 #include "modules/orientation/orientation_cost.hpp"
 #include "modules/resize/resize_cost.hpp"
-#include "platform/soc_config.hpp"
+#include "platform/soc/soc_config.hpp"
 #include "tests/fuzz/memory_file.hpp"
 #include "tlm/cost_model.hpp"
 #include "tlm/memory_costs.hpp"

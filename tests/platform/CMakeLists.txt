@@ -116,3 +116,6 @@ add_dependencies(test_run_memory orbvp)
 orbvp_add_test(test_hostile_names SOURCES test_hostile_names.cpp LIBS orbvp_platform LABELS cli reliability)
 target_compile_definitions(test_hostile_names PRIVATE ORBVP_BIN="$<TARGET_FILE:orbvp>")
 add_dependencies(test_hostile_names orbvp)
+
+# platform/'s rooms include only the rooms below them (the order of platform/CMakeLists.txt).
+orbvp_add_test(test_layering SOURCES test_layering.cpp)

@@ -1,6 +1,6 @@
 // Shared bench of the platform suites: an OrbAccelerator, a DDR and the AXI interconnect, with a
 // test initiator on the ARM side. ProtocolCheckers sit between the test initiator and the bus and
-// between the accelerator's DMA and the bus. Address map as in platform/soc.hpp.
+// between the accelerator's DMA and the bus. Address map as in platform/soc/soc.hpp.
 #pragma once
 #include <cstdint>
 #include <cstring>
@@ -16,7 +16,7 @@
 #include "modules/common/feature_record.hpp"
 #include "modules/control_unit/command_list.hpp"
 #include "modules/control_unit/register_map.hpp"
-#include "platform/image_io.hpp"
+#include "platform/frames/image_io.hpp"
 #include "tlm/axi_interconnect.hpp"
 #include "tlm/config/param_set.hpp"
 #include "tlm/ddr_memory.hpp"

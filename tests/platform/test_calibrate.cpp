@@ -9,8 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "platform/calibration_fit.hpp"
-#include "platform/calibration_spec.hpp"
+#include "platform/calibrate/calibration_fit.hpp"
+#include "platform/calibrate/calibration_spec.hpp"
 #include "tests/cli_support.hpp"
 
 namespace fs = std::filesystem;

@@ -1,4 +1,4 @@
-// The camera (platform/frame_source): it writes frame i of 3 real TUM frames into DDR buffer
+// The camera (platform/soc/frame_source): it writes frame i of 3 real TUM frames into DDR buffer
 // i mod 2 at i / camera.fps, then names it in BUFFER_ADDR, counts it in SEQUENCE and raises its
 // interrupt; an injected overrun writes the sensor's next image into the buffer it last handed
 // out, counts it in OVERRUNS and raises nothing; it is served after the last frame too.
@@ -8,8 +8,8 @@
 #include <cstring>
 #include <tlm_utils/simple_initiator_socket.h>
 
-#include "platform/frame_source.hpp"
-#include "platform/image_io.hpp"
+#include "platform/soc/frame_source.hpp"
+#include "platform/frames/image_io.hpp"
 #include "sw/camera_driver.hpp"
 #include "tlm/ddr_memory.hpp"
 #include "tlm/payload.hpp"

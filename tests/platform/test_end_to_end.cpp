@@ -13,9 +13,9 @@
 #include <nlohmann/json.hpp>
 
 #include "modules/feature_extractor/orb_extractor.hpp"
-#include "platform/image_io.hpp"
-#include "platform/soc.hpp"
-#include "platform/scenario_run.hpp"
+#include "platform/frames/image_io.hpp"
+#include "platform/soc/soc.hpp"
+#include "platform/run/scenario_run.hpp"
 #include "tests/cli_support.hpp"
 
 using namespace orbvp;

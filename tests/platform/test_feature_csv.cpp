@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "modules/orientation/orientation_kernel.hpp"
-#include "platform/feature_csv.hpp"
+#include "platform/report/feature_csv.hpp"
 
 using namespace orbvp;
 

@@ -1,4 +1,4 @@
-// The camera's decode-ahead (platform/frame_decoder): frames equal to decoding each file alone,
+// The camera's decode-ahead (platform/frames/frame_decoder): frames equal to decoding each file alone,
 // in order or not, a repeated file decoded once, a file that stops decoding reported by name,
 // and memory that stays a few frames however many frames go by.
 #define BOOST_TEST_MODULE test_frame_decoder
@@ -9,9 +9,9 @@
 #include <sys/resource.h>
 
 #include "modules/resize/resize_kernel.hpp"
-#include "platform/frame_decoder.hpp"
-#include "platform/frame_sequence.hpp"
-#include "platform/image_io.hpp"
+#include "platform/frames/frame_decoder.hpp"
+#include "platform/frames/frame_sequence.hpp"
+#include "platform/frames/image_io.hpp"
 #include "tests/cli_support.hpp"
 
 namespace fs = std::filesystem;

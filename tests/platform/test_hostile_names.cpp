@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "platform/child_process.hpp"
+#include "platform/host/child_process.hpp"
 #include "tests/cli_support.hpp"
 
 namespace fs = std::filesystem;

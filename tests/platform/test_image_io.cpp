@@ -13,8 +13,8 @@
 #include "modules/resize/resize_kernel.hpp"
 #include <nlohmann/json.hpp>
 
-#include "platform/frame_sequence.hpp"
-#include "platform/image_io.hpp"
+#include "platform/frames/frame_sequence.hpp"
+#include "platform/frames/image_io.hpp"
 #include "tests/cli_support.hpp"
 
 namespace fs = std::filesystem;

@@ -13,7 +13,7 @@
 #include <sstream>
 #include <nlohmann/json.hpp>
 
-#include "platform/scenario_run.hpp"
+#include "platform/run/run_command.hpp"
 #include "tests/cli_support.hpp"
 
 namespace fs = std::filesystem;

@@ -62,24 +62,25 @@ void install_once() {
 
 BOOST_AUTO_TEST_CASE(install_tree) {
     install_once();
-    for (const char* f : {"bin/orbvp", "include/orbvp/platform/scenario_run.hpp", "include/orbvp/sw/hal/bus_io.hpp",
+    for (const char* f : {"bin/orbvp", "include/orbvp/platform/run/scenario_run.hpp", "include/orbvp/sw/hal/bus_io.hpp",
                           "include/orbvp/modules/feature_extractor/orb_extractor.hpp",
                           "share/orbvp/scenarios/default.yaml", "share/orbvp/scenarios/tech/stratix_v.yaml",
                           "share/orbvp/scenarios/frames/PROVENANCE.md"})
         BOOST_TEST(fs::is_regular_file(prefix() / f), f);
     BOOST_TEST(fs::is_directory(prefix() / "share/orbvp/scenarios/frames/tum_fr3_office"));
-    bool config = false, version = false, model = false, platform = false;
+    bool config = false, version = false, model = false;
+    int rooms = 0;  // platform/'s rooms, a library each: host at the bottom to cli at the top
     for (const auto& e : fs::recursive_directory_iterator(prefix())) {
         const std::string n = e.path().filename().string();
         config |= n == "orbvpConfig.cmake";
         version |= n == "orbvpConfigVersion.cmake";
         model |= n == "liborbvp_model.a";
-        platform |= n == "liborbvp_platform.a";
+        rooms += n == "liborbvp_platform_host.a" || n == "liborbvp_platform_cli.a";
     }
     BOOST_TEST(config);
     BOOST_TEST(version);
     BOOST_TEST(model);
-    BOOST_TEST(platform);
+    BOOST_TEST(rooms == 2);
     // The installed program runs the installed default scenario from any folder.
     const fs::path cwd = scratch().dir / "anywhere", out = scratch().dir / "orbvp_out";
     fs::create_directories(cwd);

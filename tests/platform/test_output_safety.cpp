@@ -15,11 +15,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "platform/atomic_output.hpp"
-#include "platform/image_io.hpp"
-#include "platform/output_lock.hpp"
-#include "platform/scenario.hpp"
-#include "platform/soc_config.hpp"
+#include "platform/output/atomic_output.hpp"
+#include "platform/host/input_error.hpp"
+#include "platform/output/output_lock.hpp"
+#include "platform/config/scenario.hpp"
+#include "platform/soc/soc_config.hpp"
 #include "tests/cli_support.hpp"
 
 namespace fs = std::filesystem;

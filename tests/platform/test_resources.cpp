@@ -17,7 +17,7 @@
 #include "modules/gaussian/gaussian_cost.hpp"
 #include "modules/line_buffer/line_buffer_cost.hpp"
 #include "modules/orientation/orientation_cost.hpp"
-#include "platform/soc_config.hpp"
+#include "platform/soc/soc_config.hpp"
 #include "tlm/cost_model.hpp"
 #include "tlm/memory_costs.hpp"
 

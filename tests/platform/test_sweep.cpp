@@ -9,8 +9,8 @@
 #include <fstream>
 #include <unistd.h>
 
-#include "platform/sweep_find.hpp"
-#include "platform/sweep_results.hpp"
+#include "platform/sweep/sweep_find.hpp"
+#include "platform/sweep/sweep_results.hpp"
 #include "tests/cli_support.hpp"
 
 namespace fs = std::filesystem;

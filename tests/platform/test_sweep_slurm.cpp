@@ -13,7 +13,7 @@
 #include <thread>
 #include <unistd.h>
 
-#include "platform/child_process.hpp"
+#include "platform/host/child_process.hpp"
 #include "tests/cli_support.hpp"
 
 namespace fs = std::filesystem;

@@ -11,7 +11,7 @@ if(ORBVP_RTL)
   add_dependencies(test_rtl_platform orbvp)
   # orbvp as a build without Verilator links it: the same program with the RTL registries
   # compiled against their empty variants (none/), so the Verilated models are never linked.
-  add_executable(orbvp_without_verilator ${PROJECT_SOURCE_DIR}/platform/main.cpp
+  add_executable(orbvp_without_verilator ${PROJECT_SOURCE_DIR}/platform/cli/main.cpp
                  ${PROJECT_SOURCE_DIR}/modules/orientation/rtl/orientation_rtl_models.cpp
                  ${PROJECT_SOURCE_DIR}/modules/feature_detection/rtl/fast_rtl_models.cpp
                  ${PROJECT_SOURCE_DIR}/modules/descriptor/rtl/descriptor_rtl_models.cpp)

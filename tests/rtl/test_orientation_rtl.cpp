@@ -12,7 +12,7 @@
 #include "modules/feature_extractor/orb_extractor.hpp"
 #include "modules/orientation/orientation_kernel.hpp"
 #include "modules/orientation/rtl/orientation_rtl.hpp"
-#include "platform/image_io.hpp"
+#include "platform/frames/image_io.hpp"
 #include "tlm/config/param_set.hpp"
 
 using namespace orbvp;

@@ -1,0 +1,31 @@
+// `orbvp params` and `orbvp regmap`: the parameter table and the register map as Markdown,
+// generated from the declarations themselves so the README cannot drift from the code.
+#include <cstdio>
+
+#include "modules/control_unit/control_unit.hpp"
+#include "platform/cli/commands.hpp"
+#include "platform/soc/soc_config.hpp"
+
+namespace orbvp {
+
+int print_params() {
+    ParamSet p;
+    SocConfig::declare(p);
+    std::fputs(p.to_markdown().c_str(), stdout);
+    return 0;
+}
+
+int print_regmap() {
+    ParamSet p;
+    SocConfig::declare(p);
+    const SocConfig cfg = SocConfig::from(p);
+    IrqLine irq;
+    ControlUnit cu("control_unit", cfg.accel, irq, cfg.ddr_base, cfg.ddr_bytes);
+    std::printf("| offset | register | access | reset | meaning |\n|---|---|---|---|---|\n");
+    for (const Register* r : cu.bank().registers())
+        std::printf("| 0x%03X | %s | %s | 0x%X | %s |\n", r->offset(), r->name().c_str(), to_string(r->access()),
+                    r->reset_value(), r->description().c_str());
+    return 0;
+}
+
+}  // namespace orbvp

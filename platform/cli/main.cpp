@@ -1,0 +1,113 @@
+// orbvp: the virtual platform's command-line program.
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cstdlib>
+#include <iostream>
+#include <systemc>
+
+#include "platform/calibrate/calibrate_command.hpp"
+#include "platform/host/input_error.hpp"
+#include "platform/cli/commands.hpp"
+#include "platform/run/explain_command.hpp"
+#include "platform/run/run_command.hpp"
+#include "platform/sweep/sweep_command.hpp"
+#include "platform/host/verbosity.hpp"
+#include "tlm/config/param_set.hpp"
+
+// SystemC prints a banner before sc_main runs unless told not to, before main.
+static const int kQuietSystemC = ::setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 0);
+
+// SystemC's library provides main() and calls sc_main with the arguments.
+int sc_main(int argc, char** argv) {
+    CLI::App app{"orbvp - virtual platform of the FPGA ORB feature extractor (Fang et al. 2017)"};
+    app.require_subcommand(1);
+
+    // An empty -o would otherwise read as "not given" (run's default out/NAME)
+    const auto not_empty = [](const std::string& s) { return s.empty() ? std::string("an empty path: give a folder, e.g. -o out/run1") : std::string(); };
+
+    orbvp::ExtractOptions ex;
+    auto* extract = app.add_subcommand("extract", "run the bit-accurate reference model on one image, write its CSV");
+    extract->add_option("IMAGE", ex.image, "input image (PNG, JPEG or binary PGM; colour is converted to gray)")
+        ->required();
+    extract->add_option("-o,--output", ex.output, "feature CSV to write (parameters go to OUT.json beside it)")
+        ->required()
+        ->check(not_empty);
+    extract->add_option("--set", ex.sets, "override a parameter: key=value (repeatable)");
+
+    orbvp::RunOptions run;
+    auto* runcmd = app.add_subcommand("run", "simulate the platform on a scenario's frames");
+    runcmd->add_option("SCENARIO", run.scenario, "scenario file (YAML), e.g. scenarios/default.yaml")->required();
+    runcmd->add_option("-o,--output", run.outdir, "output folder (default out/<scenario name>)")->check(not_empty);
+    runcmd->add_option("--params", run.params, "parameter file (parameters: {key: value}), e.g. a calibrated.yaml; "
+                                               "repeatable, applied after the scenario and before --set");
+    runcmd->add_option("--set", run.sets, "override a parameter: key=value (repeatable)");
+
+    orbvp::WordlengthOptions wl;
+    auto* wordlength = app.add_subcommand("wordlength", "orientation word-length study (paper Fig. 5): CSV + PNG");
+    wordlength->add_option("INPUTS", wl.inputs, "images or folders of images")->required();
+    wordlength->add_option("-o,--output", wl.outdir, "output folder")->required()->check(not_empty);
+    wordlength->add_option("--set", wl.sets, "override a parameter: key=value (repeatable)");
+
+    orbvp::SweepOptions sw;
+    orbvp::CalibrateOptions cal;
+    auto* calibrate = app.add_subcommand("calibrate", "fit parameters to measured figures: calibration.json, calibrated.yaml");
+    calibrate->add_option("SPEC", cal.spec, "calibration spec (YAML): scenario, fit, measurements")->required();
+    calibrate->add_option("-o,--output", cal.outdir, "output folder (calibration.json, calibrated.yaml)")->required()->check(not_empty);
+    calibrate->add_option("-j,--jobs", cal.jobs, "runs at once (default: the machine's cores)")->check(CLI::Range(1, 1024));
+    auto* sweep = app.add_subcommand("sweep", "run a design-space sweep or a deadline question: results.csv, plots");
+    sweep->add_option("SPEC", sw.spec, "sweep spec (YAML): scenario, set, grid, random, objectives or find");
+    sweep->add_option("-o,--output", sw.outdir, "output folder (runs/, results.csv, results.json, plots)")->check(not_empty);
+    sweep->add_option("-j,--jobs", sw.jobs, "points run at once (default: the machine's cores)")->check(CLI::Range(1, 1024));
+    sweep->add_option("--backend", sw.backend, "local (this machine) or slurm (one sbatch job array)")
+        ->check(CLI::IsMember({"local", "slurm"}));
+    sweep->add_option("--chunk", sw.chunk, "slurm: points per array task (default 1)")->check(CLI::Range(1, 1000000));
+    sweep->add_flag("!--no-wait", sw.wait, "slurm: submit and return; gather later with --collect OUTDIR");
+    sweep->add_option("--collect", sw.collect, "gather the results of a submitted sweep in OUTDIR");
+    std::string task_script, task_batch;
+    auto* sweep_task = app.add_subcommand("sweep-task", "")->group("");  // the Slurm job script's interpreter
+    sweep_task->add_option("SCRIPT", task_script)->required();
+    sweep_task->add_option("BATCH", task_batch)->required();
+    orbvp::ExplainOptions explain_opts;
+    auto* explain = app.add_subcommand("explain", "the latency budget of a run: cycles per command, what bound it");
+    explain->add_option("OUTDIR", explain_opts.outdir, "output folder of `orbvp run`")->required();
+
+    auto* params = app.add_subcommand("params", "print every parameter: key, default, range, reasoning (Markdown)");
+    auto* regmap = app.add_subcommand("regmap", "print the accelerator's register map (Markdown)");
+
+    int verbose = 0;
+    bool quiet = false;
+    const std::vector<CLI::App*> commands = app.get_subcommands([](CLI::App*) { return true; });
+    for (CLI::App* command : commands) {
+        CLI::Option* v = command->add_flag("-v,--verbose", verbose, "say more: what was checked, SystemC's reports (-vv: debug)");
+        command->add_flag("-q,--quiet", quiet, "errors only: no summary line, no SystemC warnings")->excludes(v);
+    }
+
+    // CLI11 would say "A subcommand is required" of a misspelt one.
+    if (argc > 1 && argv[1][0] != '-' &&
+        std::none_of(commands.begin(), commands.end(), [&](const CLI::App* c) { return c->check_name(argv[1]); })) {
+        std::string known;
+        for (const CLI::App* c : commands)
+            if (!c->get_group().empty()) known += (known.empty() ? "" : ", ") + c->get_name();
+        std::cerr << "orbvp: unknown command '" << orbvp::printable(argv[1]) << "' (expected one of: " << known << ")\n";
+        return orbvp::kExitBadInput;
+    }
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        app.exit(e);
+        return orbvp::kExitBadInput;
+    }
+    orbvp::Verbosity::set(quiet ? -1 : verbose);
+    if (*runcmd) return orbvp::run_platform(run);
+    if (*sweep) return orbvp::run_sweep(sw);
+    if (*sweep_task) return orbvp::run_sweep_task(task_batch);
+    if (*calibrate) return orbvp::run_calibrate(cal);
+    if (*explain) return orbvp::run_explain(explain_opts);
+    if (*params) return orbvp::print_params();
+    if (*regmap) return orbvp::print_regmap();
+    if (*extract) return orbvp::run_extract(ex);
+    if (*wordlength) return orbvp::run_wordlength(wl);
+    return orbvp::kExitBadInput;
+}

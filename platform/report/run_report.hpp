@@ -1,0 +1,35 @@
+// report.json and trace.csv of a run (README "File formats"): summary, per-frame figures,
+// per-module busy/stall/energy, resources, and every parameter in force.
+#pragma once
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "platform/soc/fault_injector.hpp"
+#include "platform/power/power_model.hpp"
+#include "platform/trace/recorded_frame.hpp"
+#include "platform/config/scenario.hpp"
+#include "platform/soc/soc.hpp"
+#include "tlm/technology.hpp"
+
+namespace orbvp {
+
+struct RunFacts {
+    const Scenario& scenario;
+    const SocConfig& cfg;
+    const Soc& soc;
+    const std::vector<RecordedFrame>& frames;
+    const Technology& tech;
+    int skipped_frames;
+    double wall_seconds;
+    double decode_seconds;       // CPU time reading and decoding the frame files (the decoding thread's)
+    double decode_wait_seconds;  // of wall_seconds: the simulation waiting for a frame to be decoded
+    double output_write_seconds;  // writing outputs while the simulation ran (not in wall_seconds)
+    FaultCounts faults_injected;
+};
+
+// report.json but its frames[] (platform/report/report_frames).
+nlohmann::json run_report(const RunFacts& f);
+std::string frame_trace_csv(const RunFacts& f);
+
+}  // namespace orbvp

@@ -1,0 +1,34 @@
+// Where a sweep's points run. The local backend keeps -j `orbvp run` processes going on this
+// machine; the Slurm backend (slurm_backend.hpp) hands them to sbatch as one job array. Either
+// way a point is done when its run folder holds a report.json, so a re-run skips it.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "platform/sweep/sweep_results.hpp"
+
+namespace orbvp {
+
+class SweepBackend {
+public:
+    virtual ~SweepBackend() = default;
+    // Runs the points not yet done (their run folders under outdir) and returns one record per
+    // point, in order. Returns only once all have finished.
+    virtual std::vector<PointRecord> evaluate(const std::vector<SweepPoint>& points) = 0;
+};
+
+class LocalBackend : public SweepBackend {
+public:
+    LocalBackend(std::string scenario, std::string outdir, unsigned jobs)
+        : scenario_(std::move(scenario)), outdir_(std::move(outdir)), jobs_(jobs) {}
+    std::vector<PointRecord> evaluate(const std::vector<SweepPoint>& points) override;
+
+private:
+    std::string scenario_, outdir_;
+    unsigned jobs_;
+};
+
+// A record for a point that ran earlier (its report.json is there) or null when it did not.
+bool reuse_done_point(const std::string& outdir, const SweepPoint& p, PointRecord& r);
+
+}  // namespace orbvp

@@ -1,0 +1,23 @@
+// A sweep's OUTDIR gets the protection of a run's (see atomic_output.hpp): orbvp writes only
+// into a new or empty folder or one an earlier sweep wrote, whose marker (.orbvp-output,
+// {"written_by": "orbvp sweep", "files": [...]}) lists every top-level name there. Below
+// runs/ each point's folder is an `orbvp run` OUTDIR with its own marker, beside its .log.
+// Anything else (a file the user added, a run folder without its marker, another tool's
+// folder) is refused before anything runs, and the sweep reuses its own earlier points.
+#pragma once
+#include <memory>
+#include <string>
+
+#include "platform/sweep/sweep_spec.hpp"
+
+namespace orbvp {
+
+class OutputLock;
+
+// Checks `outdir` (InputError naming what is foreign) and, when `write` is set, takes its lock
+// (held while the returned lock lives: a second sweep into it is refused), creates it and
+// writes the marker with the names this sweep may write (so a sweep killed half-way leaves a
+// folder its next run accepts). `--collect` checks without writing (and returns no lock).
+std::unique_ptr<OutputLock> claim_sweep_outdir(const std::string& outdir, const SweepSpec& spec, bool write);
+
+}  // namespace orbvp
