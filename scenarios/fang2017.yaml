@@ -1,10 +1,10 @@
 # The paper's design (Fang et al. 2017, section III) as far as the paper and public designs fix it,
 # on 8 real VGA frames. Its measured latency is 14.8 ms (67 FPS); this structure gives about
 # 10.4 ms (96 FPS), 30 % short of it: the paper does not describe structure enough to explain
-# the rest, and nothing here is calibrated to close the gap (README "Timing" has the budget).
+# the rest, and nothing here is calibrated to close the gap (docs/timing.md has the budget).
 # The results go to the L2 as the paper's; the frame comes from DDR: streaming it from the
 # camera (input.path=camera_stream) would count the sensor's readout, 30.5 ms at 30 Hz, which
-# the paper's 14.8 ms cannot contain (README "Timing": 33.3 ms at 30 Hz, 16.8 ms at 60 Hz).
+# the paper's 14.8 ms cannot contain (docs/timing.md: 33.3 ms at 30 Hz, 16.8 ms at 60 Hz).
 name: fang2017
 description: the paper's accelerator, structure from the paper and Vitis Vision, no calibrated value
 frames:

@@ -1,6 +1,6 @@
 // The accelerator's register map (offsets from its base; 32-bit, aligned accesses only).
-// Declared once here; the Control Unit builds its RegisterBank from it and the README's table
-// is generated from that bank (`orbvp regmap`).
+// Declared once here; the Control Unit builds its RegisterBank from it and the table of
+// docs/registers.md is generated from that bank (`orbvp regmap`).
 #pragma once
 #include <cstdint>
 

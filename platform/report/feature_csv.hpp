@@ -1,4 +1,4 @@
-// The feature CSV (README "File formats"): other tools read it, so its format is fixed.
+// The feature CSV (docs/file-formats.md): other tools read it, so its format is fixed.
 #pragma once
 #include <string>
 #include <vector>

@@ -1,4 +1,4 @@
-// report.json and trace.csv of a run (README "File formats"): summary, per-frame figures,
+// report.json and trace.csv of a run (docs/file-formats.md): summary, per-frame figures,
 // per-module busy/stall/energy, resources, and every parameter in force.
 #pragma once
 #include <nlohmann/json.hpp>

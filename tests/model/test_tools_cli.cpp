@@ -1,5 +1,5 @@
 // The study and documentation commands, run as a user runs them: `orbvp wordlength` (the paper's
-// Fig. 5: CSV + PNG), `orbvp params` and `orbvp regmap` (the README's tables).
+// Fig. 5: CSV + PNG), `orbvp params` and `orbvp regmap` (the tables of docs/parameters.md and docs/registers.md).
 #define BOOST_TEST_MODULE tools_cli
 #include <boost/test/unit_test.hpp>
 #include <cstdio>

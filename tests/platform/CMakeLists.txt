@@ -119,3 +119,8 @@ add_dependencies(test_hostile_names orbvp)
 
 # platform/'s rooms include only the rooms below them (the order of platform/CMakeLists.txt).
 orbvp_add_test(test_layering SOURCES test_layering.cpp)
+
+# docs/: the generated references against the program, the links against the files.
+orbvp_add_test(test_docs SOURCES test_docs.cpp LABELS cli)
+target_compile_definitions(test_docs PRIVATE ORBVP_BIN="$<TARGET_FILE:orbvp>")
+add_dependencies(test_docs orbvp)

@@ -23,7 +23,7 @@ using Run = orbvp::test::ReportRun;
 
 namespace {
 
-// scenarios/fang2017.yaml's mean latency as README "Timing" reports it.
+// scenarios/fang2017.yaml's mean latency as docs/timing.md reports it.
 constexpr double kFang2017LatencyMs = 10.42;
 
 const orbvp::test::ScratchDir& tmp() {
@@ -218,7 +218,7 @@ BOOST_AUTO_TEST_CASE(explain_refuses_what_is_not_a_run) {
 
 // scenarios/fang2017.yaml: every parameter has its source in a comment (the paper, a public
 // design, or the one calibrated unknown - of which there is none), only those keys, and the
-// result stays where the README says it is: short of the paper's 14.8 ms, with the gap shown.
+// result stays where docs/timing.md says it is: short of the paper's 14.8 ms, with the gap shown.
 BOOST_AUTO_TEST_CASE(fang2017_scenario_is_sourced_and_its_result_pinned) {
     std::ifstream in("scenarios/fang2017.yaml");
     BOOST_TEST_REQUIRE(bool(in));
@@ -254,7 +254,7 @@ BOOST_AUTO_TEST_CASE(fang2017_scenario_is_sourced_and_its_result_pinned) {
     const auto report = nlohmann::json::parse(slurp(out + "/report.json"));
     const double latency = report["summary"]["latency_ms"].get<double>();
     BOOST_TEST(latency == kFang2017LatencyMs, boost::test_tools::tolerance(0.01));
-    BOOST_TEST(latency < 0.95 * 14.8);  // the gap the README reports
+    BOOST_TEST(latency < 0.95 * 14.8);  // the gap docs/timing.md reports
     // Where the cycles go: a pixel per port per clock makes RESIZE wait for RAM1, the serial
     // descriptor holds the synchronized stages for 262 cycles a feature.
     const auto& cmds = report["frames"][0]["commands"];

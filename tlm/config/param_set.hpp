@@ -59,7 +59,7 @@ public:
 
     // {"key": value, ...} with numbers as numbers: what the report records.
     nlohmann::json to_json() const;
-    // Markdown table of every parameter (key, default, range, doc) for the README.
+    // Markdown table of every parameter (key, default, range, doc) for docs/parameters.md.
     std::string to_markdown() const;
 
 private:
