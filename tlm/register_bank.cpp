@@ -42,6 +42,8 @@ Register& RegisterBank::add(const std::string& name, std::uint32_t offset, std::
                                         " declared twice");
     }
     regs_.push_back(std::make_unique<Register>(name, offset, reset_value, access, write_mask));
+    if (by_word_.size() <= offset / 4) by_word_.resize(offset / 4 + 1, nullptr);
+    by_word_[offset / 4] = regs_.back().get();
     return *regs_.back();
 }
 
@@ -96,8 +98,7 @@ unsigned RegisterBank::transport_dbg(tlm::tlm_generic_payload& gp) {
 }
 
 std::uint32_t RegisterBank::read(std::uint32_t offset) const {
-    for (const auto& r : regs_)
-        if (r->offset() == offset) return r->get();
+    if (offset % 4 == 0 && offset / 4 < by_word_.size() && by_word_[offset / 4]) return by_word_[offset / 4]->get();
     throw std::out_of_range("register bank '" + name_ + "': no register at offset " + hex(offset));
 }
 
@@ -123,9 +124,7 @@ const Register* RegisterBank::find(const std::string& name) const {
 }
 
 Register* RegisterBank::at_offset(std::uint32_t offset) {
-    for (auto& r : regs_)
-        if (r->offset() == offset) return r.get();
-    return nullptr;
+    return offset % 4 == 0 && offset / 4 < by_word_.size() ? by_word_[offset / 4] : nullptr;
 }
 
 std::vector<const Register*> RegisterBank::registers() const {

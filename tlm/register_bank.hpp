@@ -74,6 +74,7 @@ private:
     std::string last_error_;
     std::uint64_t errors_ = 0;
     std::vector<std::unique_ptr<Register>> regs_;  // unique_ptr: stable addresses
+    std::vector<Register*> by_word_;               // offset / 4 -> register (nullptr: reserved)
 };
 
 }  // namespace orbvp

@@ -32,34 +32,44 @@ ControlUnit::ControlUnit(sc_core::sc_module_name name, const AccelConfig& cfg, I
 void ControlUnit::declare_registers() {
     bank_.add("ID", reg::ID, reg::ID_VALUE, Access::ReadOnly).describe("identification, \"ORB1\"");
     bank_.add("VERSION", reg::VERSION, reg::VERSION_VALUE, Access::ReadOnly).describe("register map version 1.0");
-    bank_.add("CTRL", reg::CTRL, 0, Access::ReadWrite, 0x7)
+    r_.ctrl = &bank_.add("CTRL", reg::CTRL, 0, Access::ReadWrite, 0x7)
         .describe("bit0 START, bit1 SOFT_RESET (both self-clearing), bit2 IRQ_EN")
         .on_write([this](std::uint32_t, std::uint32_t v) { on_ctrl_write(v); });
-    bank_.add("STATUS", reg::STATUS, 0, Access::Write1Clear, 0xE)
+    r_.status = &bank_.add("STATUS", reg::STATUS, 0, Access::Write1Clear, 0xE)
         .describe("bit0 BUSY (read-only), bit1 DONE, bit2 ERROR, bit3 OVERFLOW: write 1 to clear")
         .on_write([this](std::uint32_t, std::uint32_t) { on_status_write(); });
-    bank_.add("ERROR_CODE", reg::ERROR_CODE, 0, Access::ReadOnly).describe("cause of STATUS.ERROR (see error codes)");
-    bank_.add("FRAME_ADDR", reg::FRAME_ADDR, 0).describe("DDR address of the frame's first pixel");
-    bank_.add("FRAME_WIDTH", reg::FRAME_WIDTH, 640, Access::ReadWrite, 0xFFFF).describe("frame width in pixels");
-    bank_.add("FRAME_HEIGHT", reg::FRAME_HEIGHT, 480, Access::ReadWrite, 0xFFFF).describe("frame height in lines");
-    bank_.add("FRAME_STRIDE", reg::FRAME_STRIDE, 640).describe("bytes from one frame line to the next");
-    bank_.add("OUT_ADDR", reg::OUT_ADDR, 0).describe("DDR address of the feature records");
-    bank_.add("OUT_CAPACITY", reg::OUT_CAPACITY, 0).describe("records (48 bytes) that fit at OUT_ADDR");
-    bank_.add("FAST_THRESHOLD", reg::FAST_THRESHOLD, std::uint32_t(cfg_.orb.fast_threshold))
+    r_.error_code = &bank_.add("ERROR_CODE", reg::ERROR_CODE, 0, Access::ReadOnly)
+        .describe("cause of STATUS.ERROR (see error codes)");
+    r_.frame_addr = &bank_.add("FRAME_ADDR", reg::FRAME_ADDR, 0).describe("DDR address of the frame's first pixel");
+    r_.frame_width = &bank_.add("FRAME_WIDTH", reg::FRAME_WIDTH, 640, Access::ReadWrite, 0xFFFF)
+        .describe("frame width in pixels");
+    r_.frame_height = &bank_.add("FRAME_HEIGHT", reg::FRAME_HEIGHT, 480, Access::ReadWrite, 0xFFFF)
+        .describe("frame height in lines");
+    r_.frame_stride = &bank_.add("FRAME_STRIDE", reg::FRAME_STRIDE, 640)
+        .describe("bytes from one frame line to the next");
+    r_.out_addr = &bank_.add("OUT_ADDR", reg::OUT_ADDR, 0).describe("DDR address of the feature records");
+    r_.out_capacity = &bank_.add("OUT_CAPACITY", reg::OUT_CAPACITY, 0)
+        .describe("records (48 bytes) that fit at OUT_ADDR");
+    r_.fast_threshold = &bank_.add("FAST_THRESHOLD", reg::FAST_THRESHOLD, std::uint32_t(cfg_.orb.fast_threshold))
         .describe("FAST threshold, 0..255");
-    bank_.add("LEVELS", reg::LEVELS, std::uint32_t(cfg_.orb.levels)).describe("pyramid levels, 1..synthesised levels");
-    bank_.add("MAX_PER_LEVEL", reg::MAX_PER_LEVEL, std::uint32_t(cfg_.orb.max_per_level))
+    r_.levels = &bank_.add("LEVELS", reg::LEVELS, std::uint32_t(cfg_.orb.levels))
+        .describe("pyramid levels, 1..synthesised levels");
+    r_.max_per_level = &bank_.add("MAX_PER_LEVEL", reg::MAX_PER_LEVEL, std::uint32_t(cfg_.orb.max_per_level))
         .describe("features kept per level, 1..RAM3 capacity");
     bank_.add("WORD_LENGTH", reg::WORD_LENGTH, std::uint32_t(cfg_.orb.orientation.word_length), Access::ReadOnly)
         .describe("orientation word length N (synthesis parameter)");
-    bank_.add("FEATURES_TOTAL", reg::FEATURES_TOTAL, 0, Access::ReadOnly).describe("records written, last frame");
-    bank_.add("DROPPED_TOTAL", reg::DROPPED_TOTAL, 0, Access::ReadOnly).describe("features dropped, last frame");
-    bank_.add("FRAME_CYCLES_LO", reg::FRAME_CYCLES_LO, 0, Access::ReadOnly).describe("clock cycles, last frame (low)");
-    bank_.add("FRAME_CYCLES_HI", reg::FRAME_CYCLES_HI, 0, Access::ReadOnly).describe("clock cycles, last frame (high)");
+    r_.features_total = &bank_.add("FEATURES_TOTAL", reg::FEATURES_TOTAL, 0, Access::ReadOnly)
+        .describe("records written, last frame");
+    r_.dropped_total = &bank_.add("DROPPED_TOTAL", reg::DROPPED_TOTAL, 0, Access::ReadOnly)
+        .describe("features dropped, last frame");
+    r_.frame_cycles_lo = &bank_.add("FRAME_CYCLES_LO", reg::FRAME_CYCLES_LO, 0, Access::ReadOnly)
+        .describe("clock cycles, last frame (low)");
+    r_.frame_cycles_hi = &bank_.add("FRAME_CYCLES_HI", reg::FRAME_CYCLES_HI, 0, Access::ReadOnly)
+        .describe("clock cycles, last frame (high)");
     for (int k = 0; k < reg::kMaxLevelRegisters; ++k) {
-        bank_.add("FEATURES_L" + std::to_string(k), reg::FEATURES_L0 + 4 * k, 0, Access::ReadOnly)
+        r_.features[k] = &bank_.add("FEATURES_L" + std::to_string(k), reg::FEATURES_L0 + 4 * k, 0, Access::ReadOnly)
             .describe("records of level " + std::to_string(k));
-        bank_.add("DROPPED_L" + std::to_string(k), reg::DROPPED_L0 + 4 * k, 0, Access::ReadOnly)
+        r_.dropped[k] = &bank_.add("DROPPED_L" + std::to_string(k), reg::DROPPED_L0 + 4 * k, 0, Access::ReadOnly)
             .describe("features of level " + std::to_string(k) + " dropped (RAM3 or output full)");
     }
 }
@@ -76,8 +86,8 @@ void ControlUnit::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& de
 unsigned ControlUnit::transport_dbg(tlm::tlm_generic_payload& gp) { return bank_.transport_dbg(gp); }
 
 void ControlUnit::record_error(std::uint32_t code) {
-    bank_.write(reg::ERROR_CODE, code);
-    bank_.write(reg::STATUS, bank_.read(reg::STATUS) | reg::STATUS_ERROR);
+    r_.error_code->set(code);
+    r_.status->set(r_.status->get() | reg::STATUS_ERROR);
 }
 
 void ControlUnit::fail(std::uint32_t code) {
@@ -91,20 +101,20 @@ void ControlUnit::stop_frame(std::uint32_t code) {
 }
 
 void ControlUnit::finish_irq() {
-    if (bank_.read(reg::CTRL) & reg::CTRL_IRQ_EN) irq_.raise();
+    if (r_.ctrl->get() & reg::CTRL_IRQ_EN) irq_.raise();
 }
 
 void ControlUnit::on_status_write() {
     // The interrupt stays pending until the driver clears every reason for it.
-    if (!(bank_.read(reg::STATUS) & (reg::STATUS_DONE | reg::STATUS_ERROR))) irq_.lower();
+    if (!(r_.status->get() & (reg::STATUS_DONE | reg::STATUS_ERROR))) irq_.lower();
 }
 
 void ControlUnit::on_ctrl_write(std::uint32_t v) {
-    bank_.write(reg::CTRL, v & reg::CTRL_IRQ_EN);  // START and SOFT_RESET read back as 0
+    r_.ctrl->set(v & reg::CTRL_IRQ_EN);  // START and SOFT_RESET read back as 0
     if (v & reg::CTRL_SOFT_RESET) {
         abort_ = busy_;
         bank_.reset();
-        if (busy_) bank_.write(reg::STATUS, reg::STATUS_BUSY);  // until the frame stops at a line boundary
+        if (busy_) r_.status->set(reg::STATUS_BUSY);  // until the frame stops at a line boundary
         irq_.lower();
         return;
     }
@@ -112,23 +122,23 @@ void ControlUnit::on_ctrl_write(std::uint32_t v) {
     if (busy_) return fail(reg::ERR_START_WHILE_BUSY);  // the running frame goes on
     // The registers are unsigned: a value from 0x80000000 up saturates instead of turning
     // negative in an int, so every range check below sees it as too large.
-    auto field = [this](std::uint32_t offset) { return int(std::min<std::uint32_t>(bank_.read(offset), INT_MAX)); };
+    auto field = [](const Register* r) { return int(std::min<std::uint32_t>(r->get(), INT_MAX)); };
     Job j;
-    j.frame_addr = bank_.read(reg::FRAME_ADDR);
-    j.out_addr = bank_.read(reg::OUT_ADDR);
-    j.width = field(reg::FRAME_WIDTH);
-    j.height = field(reg::FRAME_HEIGHT);
-    j.stride = field(reg::FRAME_STRIDE);
-    j.out_capacity = field(reg::OUT_CAPACITY);
-    j.threshold = field(reg::FAST_THRESHOLD);
-    j.levels = field(reg::LEVELS);
-    j.max_per_level = field(reg::MAX_PER_LEVEL);
+    j.frame_addr = r_.frame_addr->get();
+    j.out_addr = r_.out_addr->get();
+    j.width = field(r_.frame_width);
+    j.height = field(r_.frame_height);
+    j.stride = field(r_.frame_stride);
+    j.out_capacity = field(r_.out_capacity);
+    j.threshold = field(r_.fast_threshold);
+    j.levels = field(r_.levels);
+    j.max_per_level = field(r_.max_per_level);
     if (const std::uint32_t e = validate(j)) return fail(e);
     job_ = j;
     set_busy(true);
-    bank_.write(reg::STATUS, (bank_.read(reg::STATUS) & ~(reg::STATUS_DONE | reg::STATUS_ERROR | reg::STATUS_OVERFLOW)) |
+    r_.status->set((r_.status->get() & ~(reg::STATUS_DONE | reg::STATUS_ERROR | reg::STATUS_OVERFLOW)) |
                                  reg::STATUS_BUSY);
-    bank_.write(reg::ERROR_CODE, reg::ERR_NONE);
+    r_.error_code->set(reg::ERR_NONE);
     start_.notify(sc_core::SC_ZERO_TIME);
 }
 
@@ -164,8 +174,8 @@ void ControlUnit::run_frames() {
         stream_.active = false;
         busy_until_ = t0;
         for (int k = 0; k < reg::kMaxLevelRegisters; ++k) {
-            bank_.write(reg::FEATURES_L0 + 4 * k, 0);
-            bank_.write(reg::DROPPED_L0 + 4 * k, 0);
+            r_.features[k]->set(0);
+            r_.dropped[k]->set(0);
         }
         bool ok = true;
         for (int pc = 0; ok && !abort_; ++pc) {
@@ -206,16 +216,16 @@ void ControlUnit::run_frames() {
         // The frame ends when every timeline has (a resize no EXTRACT needed, say).
         if (busy_until_ > sc_core::sc_time_stamp()) sc_core::wait(busy_until_ - sc_core::sc_time_stamp());
         std::uint64_t total_dropped = 0;
-        for (int k = 0; k < reg::kMaxLevelRegisters; ++k) total_dropped += bank_.read(reg::DROPPED_L0 + 4 * k);
+        for (int k = 0; k < reg::kMaxLevelRegisters; ++k) total_dropped += r_.dropped[k]->get();
         const std::uint64_t cycles = cycles_of(sc_core::sc_time_stamp() - t0);
         timeline.cycles = cycles;
-        bank_.write(reg::FEATURES_TOTAL, std::uint32_t(records));
-        bank_.write(reg::DROPPED_TOTAL, std::uint32_t(total_dropped));
-        bank_.write(reg::FRAME_CYCLES_LO, std::uint32_t(cycles));
-        bank_.write(reg::FRAME_CYCLES_HI, std::uint32_t(cycles >> 32));
-        std::uint32_t status = bank_.read(reg::STATUS) & ~reg::STATUS_BUSY;
+        r_.features_total->set(std::uint32_t(records));
+        r_.dropped_total->set(std::uint32_t(total_dropped));
+        r_.frame_cycles_lo->set(std::uint32_t(cycles));
+        r_.frame_cycles_hi->set(std::uint32_t(cycles >> 32));
+        std::uint32_t status = r_.status->get() & ~reg::STATUS_BUSY;
         if (total_dropped) status |= reg::STATUS_OVERFLOW;
-        bank_.write(reg::STATUS, status);
+        r_.status->set(status);
         set_busy(false);
         if (frame_error_) finish_irq();
         frame_error_ = false;
@@ -313,7 +323,7 @@ bool ControlUnit::execute(const Job& j, std::uint32_t word, bool built[], int& r
         rec.command = "SIGNAL";
         rec.bound_by = "control_unit";
         if (busy_until_ > sc_core::sc_time_stamp() + local) local = busy_until_ - sc_core::sc_time_stamp();
-        bank_.write(reg::STATUS, bank_.read(reg::STATUS) | reg::STATUS_DONE);
+        r_.status->set(r_.status->get() | reg::STATUS_DONE);
         finish_irq();
         return true;
     default:
@@ -552,8 +562,8 @@ bool ControlUnit::extract_level(const Job& j, int level, int& records, sc_core::
     send(descriptor, done, t_sync);
     // Counted up, not set: a command list that extracts a level twice writes its records twice,
     // and FEATURES_TOTAL must stay the sum of FEATURES_Lk.
-    bank_.write(reg::FEATURES_L0 + 4 * level, bank_.read(reg::FEATURES_L0 + 4 * level) + std::uint32_t(level_records));
-    bank_.write(reg::DROPPED_L0 + 4 * level, bank_.read(reg::DROPPED_L0 + 4 * level) + std::uint32_t(dropped));
+    r_.features[level]->set(r_.features[level]->get() + std::uint32_t(level_records));
+    r_.dropped[level]->set(r_.dropped[level]->get() + std::uint32_t(dropped));
     const sc_core::sc_time end = std::max({t_det, t_sync, t_dma});
     local = end > now() ? end - now() : sc_core::SC_ZERO_TIME;
     // What bound the level: the largest contributor to its critical path. Detection's timeline

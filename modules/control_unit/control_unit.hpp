@@ -97,6 +97,15 @@ private:
     std::uint64_t frame_base_ = 0, frame_size_ = 0;  // 0: frames are in DDR
     sc_core::sc_time period_;
     RegisterBank bank_;
+    // The registers the Control Unit itself reads and writes, kept when declared: the model side
+    // reaches them directly, not by an offset search.
+    struct Registers {
+        Register *ctrl, *status, *error_code, *frame_addr, *frame_width, *frame_height, *frame_stride, *out_addr,
+            *out_capacity, *fast_threshold, *levels, *max_per_level, *features_total, *dropped_total, *frame_cycles_lo,
+            *frame_cycles_hi;
+        Register* features[reg::kMaxLevelRegisters];
+        Register* dropped[reg::kMaxLevelRegisters];
+    } r_{};
     tlm::tlm_generic_payload command_payload_;  // for every block command (one thread sends them)
     sc_core::sc_event start_;
     Job job_{};
