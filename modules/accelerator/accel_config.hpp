@@ -5,8 +5,8 @@
 #include <cmath>
 #include <vector>
 
-#include "modules/common/corner_entry.hpp"
 #include "modules/bus_interface/data_paths.hpp"
+#include "modules/common/corner_entry.hpp"
 #include "modules/control_unit/level_schedule.hpp"
 #include "modules/descriptor/descriptor_timing.hpp"
 #include "modules/feature_detection/feature_detection_timing.hpp"

@@ -13,8 +13,8 @@
 #include "modules/gaussian/gaussian_kernel.hpp"
 #include "modules/resize/resize_kernel.hpp"
 #include "tlm/clock.hpp"
-#include "tlm/process_guard.hpp"
 #include "tlm/payload.hpp"
+#include "tlm/process_guard.hpp"
 
 namespace orbvp {
 

@@ -1,5 +1,5 @@
-#include "modules/descriptor/descriptor_kernel.hpp"
 #include "modules/common/simd_clones.hpp"
+#include "modules/descriptor/descriptor_kernel.hpp"
 
 #include <algorithm>
 #include <cstdint>

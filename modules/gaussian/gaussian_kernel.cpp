@@ -1,5 +1,5 @@
-#include "modules/gaussian/gaussian_kernel.hpp"
 #include "modules/common/simd_clones.hpp"
+#include "modules/gaussian/gaussian_kernel.hpp"
 
 #include <vector>
 

@@ -1,5 +1,5 @@
-#include "modules/resize/resize_kernel.hpp"
 #include "modules/common/simd_clones.hpp"
+#include "modules/resize/resize_kernel.hpp"
 
 #include <cmath>
 

@@ -12,11 +12,11 @@
 #include <mutex>
 #include <thread>
 
-#include "platform/output/atomic_output.hpp"
+#include "platform/calibrate/calibrate_command.hpp"
 #include "platform/calibrate/calibration_fit.hpp"
 #include "platform/calibrate/calibration_spec.hpp"
-#include "platform/calibrate/calibrate_command.hpp"
 #include "platform/host/input_error.hpp"
+#include "platform/output/atomic_output.hpp"
 #include "platform/run/point_runner.hpp"
 #include "tlm/config/param_set.hpp"
 

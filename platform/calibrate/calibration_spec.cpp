@@ -6,8 +6,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include "platform/config/scenario.hpp"
-#include "platform/soc/soc_config.hpp"
 #include "platform/config/yaml_file.hpp"
+#include "platform/soc/soc_config.hpp"
 #include "tlm/yaml_checks.hpp"
 
 namespace orbvp {

@@ -7,14 +7,14 @@
 #include <iostream>
 
 #include "modules/feature_extractor/orb_extractor.hpp"
+#include "platform/cli/commands.hpp"
+#include "platform/config/model_params.hpp"
+#include "platform/frames/image_io.hpp"
+#include "platform/host/verbosity.hpp"
 #include "platform/output/atomic_files.hpp"
 #include "platform/output/atomic_output.hpp"  // write_text_file
-#include "platform/cli/commands.hpp"
-#include "platform/report/feature_csv.hpp"
-#include "platform/frames/image_io.hpp"
-#include "platform/config/model_params.hpp"
 #include "platform/output/output_paths.hpp"
-#include "platform/host/verbosity.hpp"
+#include "platform/report/feature_csv.hpp"
 
 namespace orbvp {
 namespace {

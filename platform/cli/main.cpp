@@ -6,12 +6,12 @@
 #include <systemc>
 
 #include "platform/calibrate/calibrate_command.hpp"
-#include "platform/host/input_error.hpp"
 #include "platform/cli/commands.hpp"
+#include "platform/host/input_error.hpp"
+#include "platform/host/verbosity.hpp"
 #include "platform/run/explain_command.hpp"
 #include "platform/run/run_command.hpp"
 #include "platform/sweep/sweep_command.hpp"
-#include "platform/host/verbosity.hpp"
 #include "tlm/config/param_set.hpp"
 
 // SystemC prints a banner before sc_main runs unless told not to, before main.

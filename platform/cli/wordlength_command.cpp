@@ -11,12 +11,12 @@
 
 #include "modules/feature_detection/moments_kernel.hpp"
 #include "modules/feature_extractor/orb_extractor.hpp"
-#include "platform/output/atomic_output.hpp"
-#include "platform/host/gnuplot.hpp"
 #include "platform/cli/commands.hpp"
-#include "platform/frames/image_io.hpp"
 #include "platform/config/model_params.hpp"
+#include "platform/frames/image_io.hpp"
+#include "platform/host/gnuplot.hpp"
 #include "platform/host/verbosity.hpp"
+#include "platform/output/atomic_output.hpp"
 
 namespace orbvp {
 namespace fs = std::filesystem;

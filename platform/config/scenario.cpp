@@ -8,8 +8,8 @@
 #include <set>
 #include <yaml-cpp/yaml.h>
 
-#include "platform/host/bundled_data.hpp"
 #include "platform/config/yaml_file.hpp"
+#include "platform/host/bundled_data.hpp"
 #include "tlm/config/input_file.hpp"
 
 namespace orbvp {

@@ -11,8 +11,8 @@
 
 #include "modules/control_unit/command_timeline.hpp"
 #include "platform/power/power_model.hpp"
-#include "platform/trace/recorded_frame.hpp"
 #include "platform/soc/soc_config.hpp"
+#include "platform/trace/recorded_frame.hpp"
 
 namespace orbvp {
 

@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "platform/report/buffering_report.hpp"
 #include "platform/power/power_model.hpp"
+#include "platform/report/buffering_report.hpp"
 
 namespace orbvp {
 

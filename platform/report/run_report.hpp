@@ -5,11 +5,11 @@
 #include <string>
 #include <vector>
 
-#include "platform/soc/fault_injector.hpp"
-#include "platform/power/power_model.hpp"
-#include "platform/trace/recorded_frame.hpp"
 #include "platform/config/scenario.hpp"
+#include "platform/power/power_model.hpp"
+#include "platform/soc/fault_injector.hpp"
 #include "platform/soc/soc.hpp"
+#include "platform/trace/recorded_frame.hpp"
 #include "tlm/technology.hpp"
 
 namespace orbvp {

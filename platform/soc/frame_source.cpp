@@ -4,8 +4,8 @@
 #include <cstring>
 
 #include "sw/camera_driver.hpp"
-#include "tlm/process_guard.hpp"
 #include "tlm/payload.hpp"
+#include "tlm/process_guard.hpp"
 
 namespace orbvp {
 

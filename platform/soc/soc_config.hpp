@@ -6,9 +6,9 @@
 #include "modules/accelerator/accel_config.hpp"
 #include "platform/soc/fault_injector.hpp"
 #include "platform/soc/traffic_generator.hpp"
+#include "sw/software_orb.hpp"
 #include "tlm/ddr_timing.hpp"
 #include "tlm/l2_cache.hpp"
-#include "sw/software_orb.hpp"
 #include "tlm/timing_style.hpp"
 
 namespace orbvp {

@@ -7,8 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "platform/output/atomic_output.hpp"
 #include "platform/host/child_process.hpp"
+#include "platform/output/atomic_output.hpp"
 #include "platform/run/point_runner.hpp"
 
 namespace orbvp {

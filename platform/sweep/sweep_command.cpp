@@ -10,18 +10,18 @@
 #include <iostream>
 #include <thread>
 
+#include "platform/host/input_error.hpp"
+#include "platform/host/verbosity.hpp"
 #include "platform/output/atomic_files.hpp"
 #include "platform/output/atomic_output.hpp"
-#include "platform/host/verbosity.hpp"
-#include "platform/sweep/sweep_command.hpp"
-#include "platform/host/input_error.hpp"
 #include "platform/output/output_lock.hpp"
 #include "platform/run/point_runner.hpp"
+#include "platform/sweep/slurm_backend.hpp"
 #include "platform/sweep/sweep_backend.hpp"
+#include "platform/sweep/sweep_command.hpp"
 #include "platform/sweep/sweep_find.hpp"
 #include "platform/sweep/sweep_outdir.hpp"
 #include "platform/sweep/sweep_plots.hpp"
-#include "platform/sweep/slurm_backend.hpp"
 #include "tlm/config/input_file.hpp"
 
 namespace orbvp {

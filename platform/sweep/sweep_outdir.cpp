@@ -5,9 +5,9 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "platform/host/input_error.hpp"
 #include "platform/output/atomic_files.hpp"
 #include "platform/output/atomic_output.hpp"
-#include "platform/host/input_error.hpp"
 #include "platform/output/output_lock.hpp"
 
 namespace orbvp {

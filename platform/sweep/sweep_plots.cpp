@@ -6,8 +6,8 @@
 #include <map>
 #include <stdexcept>
 
-#include "platform/output/atomic_output.hpp"
 #include "platform/host/gnuplot.hpp"
+#include "platform/output/atomic_output.hpp"
 
 namespace orbvp {
 namespace fs = std::filesystem;

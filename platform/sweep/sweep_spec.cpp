@@ -8,8 +8,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include "platform/config/scenario.hpp"
-#include "platform/soc/soc_config.hpp"
 #include "platform/config/yaml_file.hpp"
+#include "platform/soc/soc_config.hpp"
 #include "tlm/config/input_file.hpp"
 
 namespace orbvp {

@@ -4,8 +4,8 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "platform/host/input_error.hpp"
 #include "platform/config/scenario.hpp"
+#include "platform/host/input_error.hpp"
 #include "platform/soc/soc_config.hpp"
 #include "tests/fuzz/memory_file.hpp"
 

@@ -8,8 +8,8 @@
 #include <cstring>
 #include <tlm_utils/simple_initiator_socket.h>
 
-#include "platform/soc/frame_source.hpp"
 #include "platform/frames/image_io.hpp"
+#include "platform/soc/frame_source.hpp"
 #include "sw/camera_driver.hpp"
 #include "tlm/ddr_memory.hpp"
 #include "tlm/payload.hpp"

@@ -14,8 +14,8 @@
 
 #include "modules/feature_extractor/orb_extractor.hpp"
 #include "platform/frames/image_io.hpp"
-#include "platform/soc/soc.hpp"
 #include "platform/run/scenario_run.hpp"
+#include "platform/soc/soc.hpp"
 #include "tests/cli_support.hpp"
 
 using namespace orbvp;

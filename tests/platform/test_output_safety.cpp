@@ -15,10 +15,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "platform/output/atomic_output.hpp"
-#include "platform/host/input_error.hpp"
-#include "platform/output/output_lock.hpp"
 #include "platform/config/scenario.hpp"
+#include "platform/host/input_error.hpp"
+#include "platform/output/atomic_output.hpp"
+#include "platform/output/output_lock.hpp"
 #include "platform/soc/soc_config.hpp"
 #include "tests/cli_support.hpp"
 

@@ -1,6 +1,6 @@
 #define BOOST_TEST_MODULE test_axi_interconnect
-#include "tlm/testing/sc_test_main.hpp"
 #include "tlm/payload.hpp"
+#include "tlm/testing/sc_test_main.hpp"
 
 #include "tlm/axi_interconnect.hpp"
 #include "tlm/bus_master.hpp"

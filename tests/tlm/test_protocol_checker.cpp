@@ -1,6 +1,6 @@
 #define BOOST_TEST_MODULE test_protocol_checker
-#include "tlm/testing/sc_test_main.hpp"
 #include "tlm/payload.hpp"
+#include "tlm/testing/sc_test_main.hpp"
 
 #include "tlm/ddr_memory.hpp"
 #include "tlm/protocol_checker.hpp"

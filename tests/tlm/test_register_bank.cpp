@@ -1,6 +1,6 @@
 #define BOOST_TEST_MODULE test_register_bank
-#include "tlm/testing/sc_test_main.hpp"
 #include "tlm/payload.hpp"
+#include "tlm/testing/sc_test_main.hpp"
 
 #include "tlm/register_bank.hpp"
 

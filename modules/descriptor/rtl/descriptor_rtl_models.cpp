@@ -4,8 +4,8 @@
 #include <memory>
 #include <vector>
 
-#include "modules/descriptor/rtl/descriptor_pins.hpp"
 #include "descriptor_rtl_models.inc"
+#include "modules/descriptor/rtl/descriptor_pins.hpp"
 
 namespace orbvp {
 

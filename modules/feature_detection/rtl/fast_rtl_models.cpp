@@ -3,8 +3,8 @@
 // fast.impl = rtl request is a configuration error, never a fallback).
 #include <memory>
 
-#include "modules/feature_detection/rtl/fast_pins.hpp"
 #include "fast_rtl_models.inc"
+#include "modules/feature_detection/rtl/fast_pins.hpp"
 
 namespace orbvp {
 
