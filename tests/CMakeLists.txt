@@ -11,6 +11,11 @@ function(orbvp_add_test name)
   add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   get_filename_component(folder ${CMAKE_CURRENT_SOURCE_DIR} NAME)
   set_tests_properties(${name} PROPERTIES LABELS "${folder};${T_LABELS}")
+  # A suite labelled cli runs the orbvp program as a user does: it gets the program's path.
+  if("cli" IN_LIST T_LABELS)
+    target_compile_definitions(${name} PRIVATE ORBVP_BIN="$<TARGET_FILE:orbvp>")
+    add_dependencies(${name} orbvp)
+  endif()
 endfunction()
 
 add_subdirectory(model)

@@ -13,8 +13,4 @@ set_property(TEST test_opencv_matching APPEND PROPERTY LABELS slow)
 
 # The command-line contract, run against the built program.
 orbvp_add_test(test_extract_cli SOURCES test_extract_cli.cpp LIBS orbvp_model ${OpenCV_LIBS} LABELS cli slow)
-target_compile_definitions(test_extract_cli PRIVATE ORBVP_EXE="$<TARGET_FILE:orbvp>")
-add_dependencies(test_extract_cli orbvp)
 orbvp_add_test(test_tools_cli SOURCES test_tools_cli.cpp LABELS cli)
-target_compile_definitions(test_tools_cli PRIVATE ORBVP_EXE="$<TARGET_FILE:orbvp>")
-add_dependencies(test_tools_cli orbvp)

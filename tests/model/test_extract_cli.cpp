@@ -1,5 +1,5 @@
 // `orbvp extract IMAGE [--set k=v] -o OUT.csv`, run as a user runs it (the built program's path
-// comes from CMake as ORBVP_EXE): every bad input gives exit code 2, a message naming the
+// comes from CMake as ORBVP_BIN): every bad input gives exit code 2, a message naming the
 // problem, and no output at all (neither OUT.csv nor its OUT.json sidecar); a good run writes
 // the documented CSV.
 #define BOOST_TEST_MODULE extract_cli
@@ -16,8 +16,8 @@
 #include "tests/cli_support.hpp"
 #include "tests/model/test_support.hpp"
 
-#ifndef ORBVP_EXE
-#error "ORBVP_EXE (path of the orbvp program) must be defined by the build"
+#ifndef ORBVP_BIN
+#error "ORBVP_BIN (path of the orbvp program) must be defined by the build"
 #endif
 
 using namespace orbvp::test;
@@ -32,7 +32,7 @@ const ScratchDir& scratch() {
     return s;
 }
 
-CliRun run(const std::string& args) { return run_program(ORBVP_EXE, "extract " + args, scratch()); }
+CliRun run(const std::string& args) { return run_program(ORBVP_BIN, "extract " + args, scratch()); }
 
 std::string quoted(const std::string& s) { return "'" + s + "'"; }
 

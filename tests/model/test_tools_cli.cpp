@@ -9,8 +9,8 @@
 
 #include "tests/cli_support.hpp"
 
-#ifndef ORBVP_EXE
-#error "ORBVP_EXE (path of the orbvp program) must be defined by the build"
+#ifndef ORBVP_BIN
+#error "ORBVP_BIN (path of the orbvp program) must be defined by the build"
 #endif
 
 namespace fs = std::filesystem;
@@ -29,7 +29,7 @@ struct Run {
     std::string out;  // stdout and stderr
 };
 Run run(const std::string& args) {
-    const orbvp::test::CliRun r = orbvp::test::run_program(ORBVP_EXE, args, scratch());
+    const orbvp::test::CliRun r = orbvp::test::run_program(ORBVP_BIN, args, scratch());
     return {r.code, r.output()};
 }
 

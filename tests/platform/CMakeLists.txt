@@ -3,7 +3,7 @@
 # conformance. Each executable elaborates one SystemC bench (see tlm/testing/sc_test_main.hpp).
 orbvp_add_test(test_register_map SOURCES test_register_map.cpp LIBS orbvp_platform)
 orbvp_add_test(test_blocks       SOURCES test_blocks.cpp       LIBS orbvp_platform)
-orbvp_add_test(test_end_to_end   SOURCES test_end_to_end.cpp   LIBS orbvp_platform)
+orbvp_add_test(test_end_to_end   SOURCES test_end_to_end.cpp   LIBS orbvp_platform LABELS cli)
 orbvp_add_test(test_run_cli      SOURCES test_run_cli.cpp      LIBS orbvp_platform LABELS cli)
 orbvp_add_test(test_protocol     SOURCES test_protocol.cpp     LIBS orbvp_platform)
 orbvp_add_test(test_output_safety SOURCES test_output_safety.cpp LIBS orbvp_platform LABELS cli reliability)
@@ -19,17 +19,12 @@ foreach(t test_register_map test_blocks test_end_to_end test_run_cli test_protoc
           test_input_checks)
   target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 endforeach()
-foreach(t test_end_to_end test_run_cli test_output_safety test_energy_cli test_input_checks test_buffering test_hostile_inputs)
-  target_compile_definitions(${t} PRIVATE ORBVP_BIN="$<TARGET_FILE:orbvp>")
-  add_dependencies(${t} orbvp)
-endforeach()
 
 # The default scenario's figures against tests/golden/default.json; after an intended change,
 # `cmake --build build --target update_golden` rewrites the file (review it with git diff).
 orbvp_add_test(test_golden SOURCES test_golden.cpp LIBS nlohmann_json::nlohmann_json LABELS cli)
 set(ORBVP_GOLDEN_FILE ${PROJECT_SOURCE_DIR}/tests/golden/default.json)
-target_compile_definitions(test_golden PRIVATE ORBVP_BIN="$<TARGET_FILE:orbvp>" ORBVP_GOLDEN="${ORBVP_GOLDEN_FILE}")
-add_dependencies(test_golden orbvp)
+target_compile_definitions(test_golden PRIVATE ORBVP_GOLDEN="${ORBVP_GOLDEN_FILE}")
 add_custom_target(update_golden
   COMMAND test_golden -- --update
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
@@ -39,8 +34,6 @@ add_custom_target(update_golden
 # orbvp sweep: its pieces (test_sweep) and the command on real frames (test_sweep_cli).
 orbvp_add_test(test_sweep     SOURCES test_sweep.cpp     LIBS orbvp_platform)
 orbvp_add_test(test_sweep_cli SOURCES test_sweep_cli.cpp LIBS orbvp_platform LABELS cli)
-target_compile_definitions(test_sweep_cli PRIVATE ORBVP_BIN="$<TARGET_FILE:orbvp>")
-add_dependencies(test_sweep_cli orbvp)
 
 # Install this build into a scratch prefix, build examples/custom_task and a model-only consumer
 # against it out of tree (with this build's compiler and flags), run them.
@@ -51,35 +44,26 @@ if(CMAKE_CXX_COMPILER_LAUNCHER)
 endif()
 target_compile_definitions(test_install PRIVATE ORBVP_CMAKE="${CMAKE_COMMAND}" ORBVP_BUILD_DIR="${PROJECT_BINARY_DIR}"
                            ORBVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ORBVP_CONFIGURE_ARGS="${ORBVP_CONFIGURE_ARGS}")
-add_dependencies(test_install orbvp)
 
 # The real-chip HAL (sw/hal/linux_mmio_bus) on mapped files against the platform, access by access.
 orbvp_add_test(test_mmio_hal SOURCES test_mmio_hal.cpp LIBS orbvp_platform)
 
 # Frame decoding (libspng, libjpeg-turbo, PGM) against OpenCV's imread on real photographs.
-orbvp_add_test(test_image_io SOURCES test_image_io.cpp LIBS orbvp_platform ${OpenCV_LIBS})
-target_compile_definitions(test_image_io PRIVATE ORBVP_BIN="$<TARGET_FILE:orbvp>")
-add_dependencies(test_image_io orbvp)
+orbvp_add_test(test_image_io SOURCES test_image_io.cpp LIBS orbvp_platform ${OpenCV_LIBS} LABELS cli)
 
 # orbvp sweep through a real single-node Slurm that the test starts and stops (slurm-wlm, munge).
 orbvp_add_test(test_sweep_slurm SOURCES test_sweep_slurm.cpp LIBS orbvp_platform LABELS cli slow)
-target_compile_definitions(test_sweep_slurm PRIVATE ORBVP_BIN="$<TARGET_FILE:orbvp>")
-add_dependencies(test_sweep_slurm orbvp)
 
 # trace.json (trace-event format) and trace.vcd of orbvp run: structure, tracks, times, determinism.
 orbvp_add_test(test_trace SOURCES test_trace.cpp LIBS orbvp_platform LABELS cli)
 # Written as the run goes: a task reporting frames out of step fails the run rather than the traces.
 orbvp_add_test(test_trace_streaming SOURCES test_trace_streaming.cpp LIBS orbvp_platform LABELS cli)
-target_compile_definitions(test_trace PRIVATE ORBVP_BIN="$<TARGET_FILE:orbvp>")
-add_dependencies(test_trace orbvp)
 
 # orbvp calibrate: the fit and the spec checks (test_calibrate), on the platform itself (slow).
 orbvp_add_test(test_calibrate          SOURCES test_calibrate.cpp          LIBS orbvp_platform LABELS cli)
 orbvp_add_test(test_calibrate_platform SOURCES test_calibrate_platform.cpp LIBS orbvp_platform LABELS cli slow)
 foreach(t test_calibrate test_calibrate_platform)
   target_include_directories(${t} PRIVATE ${EIGEN3_INCLUDE_DIRS})
-  target_compile_definitions(${t} PRIVATE ORBVP_BIN="$<TARGET_FILE:orbvp>")
-  add_dependencies(${t} orbvp)
 endforeach()
 
 # The camera: frame delivery into the two DDR buffers, its registers, injected overruns.
@@ -87,40 +71,24 @@ orbvp_add_test(test_camera SOURCES test_camera.cpp LIBS orbvp_platform)
 
 # Faults the driver survives (DMA error, lost interrupt, camera overrun) on real frames, and bad fault values.
 orbvp_add_test(test_faults SOURCES test_faults.cpp LIBS orbvp_platform LABELS cli)
-target_compile_definitions(test_faults PRIVATE ORBVP_BIN="$<TARGET_FILE:orbvp>")
-add_dependencies(test_faults orbvp)
 
 orbvp_add_test(test_timing_cli SOURCES test_timing_cli.cpp LIBS orbvp_platform LABELS cli)
-target_compile_definitions(test_timing_cli PRIVATE ORBVP_BIN="$<TARGET_FILE:orbvp>")
-add_dependencies(test_timing_cli orbvp)
 
 orbvp_add_test(test_alternatives_cli SOURCES test_alternatives_cli.cpp LIBS orbvp_platform LABELS cli)
-target_compile_definitions(test_alternatives_cli PRIVATE ORBVP_BIN="$<TARGET_FILE:orbvp>")
-add_dependencies(test_alternatives_cli orbvp)
 
 # orbvp run's input and output paths: frames decoded ahead, byte-identical outputs, gnuplot failures.
 orbvp_add_test(test_run_io SOURCES test_run_io.cpp LIBS orbvp_platform nlohmann_json::nlohmann_json LABELS cli)
-target_compile_definitions(test_run_io PRIVATE ORBVP_BIN="$<TARGET_FILE:orbvp>")
-add_dependencies(test_run_io orbvp)
 # debug.dmi: DMI and the transaction path give the same report and features on real frames.
 orbvp_add_test(test_dmi_cli SOURCES test_dmi_cli.cpp LIBS orbvp_platform LABELS cli)
-target_compile_definitions(test_dmi_cli PRIVATE ORBVP_BIN="$<TARGET_FILE:orbvp>")
-add_dependencies(test_dmi_cli orbvp)
 orbvp_add_test(test_frame_decoder SOURCES test_frame_decoder.cpp LIBS orbvp_platform)
 # A long run's peak memory against a short one's (two child runs of 20 and 100 VGA frames).
 orbvp_add_test(test_run_memory SOURCES test_run_memory.cpp LABELS cli)
-target_compile_definitions(test_run_memory PRIVATE ORBVP_BIN="$<TARGET_FILE:orbvp>")
-add_dependencies(test_run_memory orbvp)
 
 # No name a user types is executed: every command under hostile file, folder and scenario names.
 orbvp_add_test(test_hostile_names SOURCES test_hostile_names.cpp LIBS orbvp_platform LABELS cli reliability)
-target_compile_definitions(test_hostile_names PRIVATE ORBVP_BIN="$<TARGET_FILE:orbvp>")
-add_dependencies(test_hostile_names orbvp)
 
 # platform/'s rooms include only the rooms below them (the order of platform/CMakeLists.txt).
 orbvp_add_test(test_layering SOURCES test_layering.cpp)
 
 # docs/: the generated references against the program, the links against the files.
 orbvp_add_test(test_docs SOURCES test_docs.cpp LABELS cli)
-target_compile_definitions(test_docs PRIVATE ORBVP_BIN="$<TARGET_FILE:orbvp>")
-add_dependencies(test_docs orbvp)

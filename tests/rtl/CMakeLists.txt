@@ -7,8 +7,6 @@ if(ORBVP_RTL)
   orbvp_add_test(test_descriptor_rtl SOURCES test_descriptor_rtl.cpp LIBS orbvp_platform)
   # The Verilated units inside the platform, through the orbvp program.
   orbvp_add_test(test_rtl_platform SOURCES test_rtl_platform.cpp LIBS nlohmann_json::nlohmann_json LABELS cli)
-  target_compile_definitions(test_rtl_platform PRIVATE ORBVP_BIN="$<TARGET_FILE:orbvp>")
-  add_dependencies(test_rtl_platform orbvp)
   # orbvp as a build without Verilator links it: the same program with the RTL registries
   # compiled against their empty variants (none/), so the Verilated models are never linked.
   add_executable(orbvp_without_verilator ${PROJECT_SOURCE_DIR}/platform/cli/main.cpp
