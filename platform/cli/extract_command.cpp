@@ -3,7 +3,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 
 #include "modules/feature_extractor/orb_extractor.hpp"
@@ -15,14 +14,20 @@
 #include "platform/output/atomic_output.hpp"  // write_text_file
 #include "platform/output/output_paths.hpp"
 #include "platform/report/feature_csv.hpp"
+#include "tlm/config/input_file.hpp"
 
 namespace orbvp {
 namespace {
 
 // An earlier extract's OUT.json: the keys extract writes.
 bool is_extract_sidecar(const std::filesystem::path& p) {
-    std::ifstream in(p);
-    const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+    std::string text;
+    try {
+        text = read_input_file(p.string(), "sidecar", 1u << 20);  // its own: a few KB of parameters
+    } catch (const FileError&) {
+        return false;
+    }
+    const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
     return j.is_object() && j.contains("source") && j.contains("levels") && j.contains("parameters");
 }
 

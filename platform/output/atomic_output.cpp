@@ -14,10 +14,14 @@
 #include "platform/host/interrupt_cleanup.hpp"
 #include "platform/output/output_lock.hpp"
 #include "platform/output/output_paths.hpp"
+#include "tlm/config/input_file.hpp"
 
 namespace orbvp {
 namespace fs = std::filesystem;
 namespace {
+
+// A marker lists every file of its output: a run of 100 000 frames lists about 3 MB.
+constexpr std::uintmax_t kMaxMarkerBytes = 64u << 20;
 
 void write_marker(const fs::path& folder, const std::string& command, const std::vector<std::string>& files) {
     write_text_file((folder / kOutputMarker).string(),
@@ -34,8 +38,13 @@ int rename_flags(const fs::path& from, const fs::path& to, unsigned flags) {
 std::optional<OutputMarker> read_output_marker(const fs::path& folder) {
     std::error_code ec;
     if (!fs::is_regular_file(fs::symlink_status(folder / kOutputMarker, ec))) return std::nullopt;
-    std::ifstream in(folder / kOutputMarker);
-    const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+    std::string text;
+    try {
+        text = read_input_file((folder / kOutputMarker).string(), "output marker", kMaxMarkerBytes);
+    } catch (const FileError&) {
+        return std::nullopt;  // unreadable or oversized: no marker orbvp could have written
+    }
+    const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
     if (!j.is_object() || !j.contains("written_by") || !j["written_by"].is_string() || !j.contains("files") ||
         !j["files"].is_array())
         return std::nullopt;
