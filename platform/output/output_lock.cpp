@@ -10,6 +10,7 @@
 
 #include "platform/host/input_error.hpp"
 #include "platform/host/interrupt_cleanup.hpp"
+#include "platform/output/output_paths.hpp"
 
 namespace orbvp {
 namespace fs = std::filesystem;
@@ -29,7 +30,7 @@ std::string holder(int fd) {
 
 OutputLock::OutputLock(const fs::path& target) {
     const fs::path abs = fs::absolute(target);
-    path_ = (abs.parent_path() / ("." + abs.filename().string() + ".orbvp-lock")).string();
+    path_ = output_paths::lock_path(abs).string();
     // A holder removes the file when it is done: a lock taken on a file already unlinked (or
     // replaced) is no lock, so take it again on the file now at the path.
     for (int attempt = 0; attempt < 100; ++attempt) {

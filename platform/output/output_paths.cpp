@@ -11,7 +11,7 @@ namespace orbvp::output_paths {
 namespace fs = std::filesystem;
 namespace {
 
-const std::string kTmp = ".orbvp-tmp.", kOld = ".orbvp-old.";
+const std::string kTmp = ".orbvp-tmp.", kOld = ".orbvp-old.", kLock = ".orbvp-lock";
 
 // ".NAME<tag>PID" -> NAME and PID; false when `entry` is not such a name.
 bool parse_temporary(const std::string& entry, const std::string& tag, std::string& name, long& pid) {
@@ -82,6 +82,12 @@ fs::path staging_path(const fs::path& target) {
 
 fs::path old_path(const fs::path& target) {
     return target.parent_path() / ("." + target.filename().string() + kOld + std::to_string(::getpid()));
+}
+
+fs::path lock_path(const fs::path& target) { return target.parent_path() / ("." + target.filename().string() + kLock); }
+
+bool is_lock_name(const std::string& entry) {
+    return entry.size() > kLock.size() && entry[0] == '.' && entry.compare(entry.size() - kLock.size(), kLock.size(), kLock) == 0;
 }
 
 void remove_stale(const fs::path& folder, const std::string& marker) {

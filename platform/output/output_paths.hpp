@@ -25,6 +25,10 @@ void remove_created(const std::vector<std::filesystem::path>& created);
 std::filesystem::path staging_path(const std::filesystem::path& target);
 // `.NAME.orbvp-old.PID`: where an earlier output waits during a two-rename swap.
 std::filesystem::path old_path(const std::filesystem::path& target);
+// `.NAME.orbvp-lock`: the lock file of the live writer of `target` (OutputLock).
+std::filesystem::path lock_path(const std::filesystem::path& target);
+// True for a lock file's name (what lock_path puts beside an output).
+bool is_lock_name(const std::string& entry);
 
 // Removes the temporary outputs that runs killed beyond cleanup (SIGKILL, power loss) left in
 // `folder`: only orbvp's temporary names, only of processes that no longer exist, and a folder

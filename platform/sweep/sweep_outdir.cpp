@@ -9,6 +9,7 @@
 #include "platform/output/atomic_files.hpp"
 #include "platform/output/atomic_output.hpp"
 #include "platform/output/output_lock.hpp"
+#include "platform/output/output_paths.hpp"
 
 namespace orbvp {
 namespace fs = std::filesystem;
@@ -16,12 +17,12 @@ namespace {
 
 constexpr const char* kWrittenBy = "orbvp sweep";
 
-// orbvp's own temporary names (a staging tree or file of a killed write), cleaned up by the next
-// write of the same name.
+// orbvp's own temporary names (a staging tree or file of a killed write, a lock file), cleaned up
+// by the next write of the same name.
 bool orbvp_temporary(const std::string& name) {
     return !name.empty() && name[0] == '.' &&
            (name.find(".orbvp-tmp.") != std::string::npos || name.find(".orbvp-old.") != std::string::npos ||
-            (name.size() > 11 && name.compare(name.size() - 11, 11, ".orbvp-lock") == 0));
+            output_paths::is_lock_name(name));
 }
 
 void refuse(const fs::path& dir, const std::vector<std::string>& foreign) {
