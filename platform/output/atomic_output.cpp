@@ -78,9 +78,15 @@ void AtomicOutput::check_replaceable() const {
         throw InputError(target_ + ": exists and is not an orbvp output (no " + kOutputMarker +
                          " marker); orbvp replaces only folders it wrote: choose a new folder");
     check_marker_owner(folder, marker, command_, signature_);
+    // Replacing the earlier output removes it: whether it can be is checked now, not after the swap.
     std::vector<std::string> foreign;
-    for (const auto& f : output_paths::tree(folder))
+    fs::path read_only;  // the first folder in it that cannot be emptied, the folder itself last
+    for (const auto& f : output_paths::tree(folder)) {
         if (f != kOutputMarker && !marker->files.count(f)) foreign.push_back(f);
+        const fs::path p = folder / f;
+        if (read_only.empty() && fs::is_directory(fs::symlink_status(p, ec)) && ::access(p.c_str(), W_OK) != 0) read_only = p;
+    }
+    if (read_only.empty() && ::access(folder.c_str(), W_OK) != 0) read_only = folder;
     if (!foreign.empty()) {
         std::string list;
         for (std::size_t i = 0; i < foreign.size() && i < 5; ++i) list += (i ? ", " : "") + foreign[i];
@@ -88,17 +94,9 @@ void AtomicOutput::check_replaceable() const {
         throw InputError(target_ + ": an earlier orbvp output that now also holds files orbvp did not write (" + list +
                          "); orbvp will not delete them: move them out or choose another folder");
     }
-    // Replacing the earlier output removes it: check now that it can be, not after the swap.
-    for (const std::string& f : output_paths::tree(folder)) {
-        const fs::path p = folder / f;
-        if (fs::is_directory(fs::symlink_status(p, ec)) && ::access(p.c_str(), W_OK) != 0) {
-            throw InputError(p.string() + ": is read-only, so orbvp could not remove the earlier output it would replace: "
-                                          "make it writable (chmod -R u+w) or choose another folder");
-        }
-    }
-    if (::access(folder.c_str(), W_OK) != 0)
-        throw InputError(target_ + ": is read-only, so orbvp could not remove the earlier output it would replace: "
-                                   "make it writable (chmod -R u+w) or choose another folder");
+    if (!read_only.empty())
+        throw InputError(read_only.string() + ": is read-only, so orbvp could not remove the earlier output it would replace: "
+                                              "make it writable (chmod -R u+w) or choose another folder");
 }
 
 AtomicOutput::AtomicOutput(const std::string& target, const std::string& command, const std::string& signature)
