@@ -22,25 +22,29 @@ namespace orbvp {
 namespace fs = std::filesystem;
 namespace {
 
-// True when `file` lies inside the folder `outdir` (which this command replaces).
-bool inside(const fs::path& file, const fs::path& outdir) {
+fs::path resolved(const fs::path& p) {
     std::error_code ec;
-    const fs::path f = fs::weakly_canonical(fs::absolute(file), ec), d = fs::weakly_canonical(fs::absolute(outdir), ec);
-    const auto m = std::mismatch(d.begin(), d.end(), f.begin(), f.end());
-    return m.first == d.end();
+    return fs::weakly_canonical(fs::absolute(p), ec);
+}
+
+// True when `file` lies inside the folder `dir` (resolved: the output folder this command replaces).
+bool inside(const fs::path& file, const fs::path& dir) {
+    const fs::path f = resolved(file);
+    return std::mismatch(dir.begin(), dir.end(), f.begin(), f.end()).first == dir.end();
 }
 
 // The images given and those of the folders given, leaving out the output folder's own (an
 // earlier wordlength.png is no input frame).
 std::vector<std::string> expand_inputs(const std::vector<std::string>& inputs, const std::string& outdir) {
     std::vector<std::string> files;
+    const fs::path out = resolved(outdir);
     for (const auto& in : inputs) {
-        if (inside(in, outdir)) throw InputError(in + ": is inside the output folder " + outdir + ", which this command replaces");
+        if (inside(in, out)) throw InputError(in + ": is inside the output folder " + outdir + ", which this command replaces");
         if (fs::is_directory(in)) {
             std::set<std::string> sorted;
             for (const auto& e : fs::directory_iterator(in))
                 if (e.is_regular_file() && (e.path().extension() == ".png" || e.path().extension() == ".jpg") &&
-                    !inside(e.path(), outdir))
+                    !inside(e.path(), out))
                     sorted.insert(e.path().string());
             if (sorted.empty()) throw InputError(in + ": folder holds no .png or .jpg image");
             files.insert(files.end(), sorted.begin(), sorted.end());
