@@ -40,6 +40,7 @@ add_library(orbvp_modules STATIC
   line_buffer/line_buffer_port.cpp
   line_buffer/line_buffer_cost.cpp
   control_unit/control_unit.cpp
+  control_unit/level_extraction.cpp
   accelerator/accelerator_costs.cpp
   bus_interface/dma_cost.cpp
   resize/resize_cost.cpp

@@ -65,6 +65,7 @@ public:
     const std::vector<FrameTimeline>& timelines() const { return timelines_; }
 
 private:
+    friend class LevelExtraction;  // EXTRACT: drives the blocks and keeps the frame's counters
     struct Job {
         std::uint64_t frame_addr, out_addr;
         int width, height, stride, out_capacity, threshold, levels, max_per_level;
@@ -83,8 +84,6 @@ private:
     // resize_rec: with schedule.levels=overlapped, EXTRACT k also runs RESIZE k+1 and records it there.
     bool execute(const Job& j, std::uint32_t word, bool built[], int& records, sc_core::sc_time& local,
                  CommandRecord& rec, CommandRecord* resize_rec = nullptr);
-    bool extract_level(const Job& j, int level, int& records, sc_core::sc_time& local, CommandRecord& rec,
-                       CommandRecord* resize_rec);
     // camera_stream: the DMA takes level 0's lines up to `upto` (the stream's own timeline).
     bool load_lines(int upto);
     std::uint64_t cycles_of(const sc_core::sc_time& t) const;

@@ -7,7 +7,7 @@ GaussianStageModule::GaussianStageModule(sc_core::sc_module_name name, const Acc
       filter_(cfg.orb.gaussian) {
     ev_pixels_ = activity_.declare("pixels");
     stall_ram1_ = declare_stall("ram1_port");
-    // The Control Unit's holds of the synchronized stages (see ControlUnit::extract_level).
+    // The Control Unit's holds of the synchronized stages (see LevelExtraction).
     for (const char* cause : {"descriptor_hold", "detection", "output_buffer"}) declare_stall(cause);
 }
 

@@ -1,0 +1,277 @@
+#include "modules/control_unit/level_extraction.hpp"
+
+#include <algorithm>
+#include <string_view>
+#include <utility>
+
+#include "modules/common/accelerator_block.hpp"
+#include "modules/common/feature_record.hpp"
+#include "modules/feature_detection/moments_kernel.hpp"
+#include "modules/gaussian/gaussian_kernel.hpp"
+
+namespace orbvp {
+LevelExtraction::LevelExtraction(ControlUnit& cu, const ControlUnit::Job& job, int level, int& records,
+                                 CommandRecord* resize_rec)
+    : cu_(cu), job_(job), level_(level), next_(level + 1), records_(records), resize_rec_(resize_rec),
+      size_(pyramid_sizes(job.width, job.height, next_ + 1, cu.cfg_.orb.scale)[std::size_t(level)]),
+      next_size_(pyramid_sizes(job.width, job.height, next_ + 1, cu.cfg_.orb.scale)[std::size_t(next_)]),
+      streaming_(level == 0 && cu.stream_.active), whole_image_(cu.cfg_.descriptor.whole_image),
+      input_cause_(level == 0 ? "camera" : "resize"),
+      orient_latency_(cu.period_ * double(cu.cfg_.orientation.latency_cycles)),
+      row_first_(std::size_t(size_.height), 0), row_count_(std::size_t(size_.height), 0) {
+    if (resize_rec_)
+        taps_ = std::make_unique<BilinearResizer>(size_.width, size_.height, next_size_.width, next_size_.height,
+                                                  cu.cfg_.orb.resize_rule, cu.cfg_.orb.scale);
+}
+
+BlockCommand LevelExtraction::send(Initiator& s, const BlockCommand& cmd, sc_core::sc_time& t) {
+    sc_core::sc_time d = t > now() ? t - now() : sc_core::SC_ZERO_TIME;
+    const BlockCommand r = send_command(s, cmd, d, cu_.command_payload_);
+    t = now() + d;
+    return r;
+}
+
+void LevelExtraction::begin_level(sc_core::sc_time& local) {
+    BlockCommand begin;
+    begin.op = BlockOp::BeginLevel;
+    begin.level = level_;
+    begin.width = size_.width;
+    begin.height = size_.height;
+    begin.threshold = job_.threshold;
+    begin.capacity = job_.max_per_level;
+    for (Initiator* s : {&cu_.detect, &cu_.gauss, &cu_.descriptor}) send_command(*s, begin, local, cu_.command_payload_);
+}
+
+bool LevelExtraction::run(sc_core::sc_time& local, CommandRecord& rec) {
+    begin_level(local);
+    t_det_ = t_sync_ = t_dma_ = t_rsz_ = level_start_ = now() + local;
+    if (resize_rec_) cu_.line_ready_[std::size_t(next_)].assign(std::size_t(next_size_.height), t_det_);
+    for (int y = 0; y < size_.height && ok_ && !cu_.abort_; ++y)
+        if (!stream_line(y)) break;
+    desc_start_ = t_sync_;
+    if (whole_image_ && ok_ && !cu_.abort_) describe_level();
+    if (ok_ && buffered_) ok_ = drain(t_sync_);
+    advance_resize(size_.height);
+    if (!ok_) cu_.stop_frame(reg::ERR_BUS);
+    if (resize_rec_) record_resize();
+    end_level(local);
+    rec.bound_by = bound_by();
+    return ok_;
+}
+
+bool LevelExtraction::stream_line(int y) {
+    if (streaming_ && !cu_.load_lines(y)) return ok_ = false;
+    if (line_at(y) > t_det_) {
+        det_wait_input_ += cycles_of(line_at(y) - t_det_);
+        t_det_ = line_at(y);
+    }
+    BlockCommand row;
+    row.op = BlockOp::DetectRow;
+    row.row = y;
+    const BlockCommand r = send(cu_.detect, row, t_det_);
+    if (r.bound_by && std::string_view(r.bound_by) != "detection") ++det_memory_rows_;
+    const int centre = y - kPatchRadius;
+    if (centre >= 0) {
+        row_first_[std::size_t(centre)] = next_index_;
+        row_count_[std::size_t(centre)] = r.produced;
+        next_index_ += r.produced;
+        dropped_ += r.dropped;
+    }
+    if (streaming_ && !cu_.load_lines(y + kGaussianRadius)) return ok_ = false;
+    if (line_at(y + kGaussianRadius) > t_sync_) {  // LB2 takes lines up to y + 3
+        const std::uint64_t w = cycles_of(line_at(y + kGaussianRadius) - t_sync_);
+        wait_input_ += w;
+        cu_.input_wait_cycles_ += w;
+        t_sync_ = line_at(y + kGaussianRadius);
+    }
+    advance_resize(y + 1);
+    row.op = BlockOp::ShiftRow;  // LB2 -> Gaussian -> LB3 (LB3's centre is now `described`) or the RAM
+    row.held = {{{"descriptor_hold", shift_hold_}, {"detection", shift_det_}, {"output_buffer", shift_out_}}};
+    shift_hold_ = shift_det_ = shift_out_ = 0;
+    const BlockCommand g = send(cu_.gauss, row, t_sync_);
+    ok_ = !g.error;
+    if (g.bound_by && std::string_view(g.bound_by) != "gaussian") ++gauss_memory_rows_;
+    const int described = y - cu_.cfg_.lb3_half;  // detection finished this row already
+    if (whole_image_ || described < 0 || row_count_[std::size_t(described)] == 0) return true;
+    wait_for_orientation();
+    const sc_core::sc_time hold_start = t_sync_;
+    hold(true, hold_start);
+    const std::uint64_t row_out_wait = describe_row(described);
+    hold(false, hold_start);
+    const std::uint64_t held = cycles_of(t_sync_ - hold_start);
+    hold_desc_ += held - row_out_wait;
+    wait_out_ += row_out_wait;
+    shift_hold_ += held - row_out_wait;
+    shift_out_ += row_out_wait;
+    cu_.hold_cycles_ += held;
+    return true;
+}
+
+void LevelExtraction::wait_for_orientation() {
+    const sc_core::sc_time ready = t_det_ + orient_latency_;
+    if (ready <= t_sync_) return;
+    const std::uint64_t w = cycles_of(ready - t_sync_);
+    wait_det_ += w;
+    shift_det_ += w;
+    desc_det_ += w;
+    cu_.detection_wait_cycles_ += w;
+    t_sync_ = ready;
+}
+
+void LevelExtraction::hold(bool on, const sc_core::sc_time& hold_start) {
+    const sc_core::sc_time at = on ? hold_start : t_sync_, d = at > now() ? at - now() : sc_core::SC_ZERO_TIME;
+    if (!cu_.lb2.hold(on, d) || !cu_.lb3.hold(on, d)) ok_ = false;
+}
+
+std::uint64_t LevelExtraction::describe_row(int r) {
+    std::uint64_t out_wait = 0;
+    const int first = row_first_[std::size_t(r)], end = first + row_count_[std::size_t(r)];
+    for (int i = first; i < end && ok_;) {
+        const int batch = std::min(cu_.cfg_.descriptor.engines, end - i);
+        if (buffered_ + batch > cu_.cfg_.output_buffer_records && buffered_ > 0) {
+            // The Output Buffer is full: the DMA must take it before the next records.
+            if (t_dma_ > t_sync_) {
+                const std::uint64_t w = cycles_of(t_dma_ - t_sync_);
+                out_wait += w;
+                desc_out_ += w;
+                t_sync_ = t_dma_;
+            }
+            ok_ = drain(t_sync_);
+        }
+        sc_core::sc_time batch_end = t_sync_;
+        for (int e = 0; e < batch && ok_; ++e, ++i) {
+            if (records_ >= job_.out_capacity) {
+                ++dropped_;
+                continue;
+            }
+            BlockCommand d;
+            d.op = BlockOp::Describe;
+            d.index = i;
+            d.count = buffered_;
+            d.held = {{{"detection", desc_det_}, {"output_buffer", desc_out_}, {}}};
+            desc_det_ = desc_out_ = 0;
+            sc_core::sc_time t = t_sync_;
+            const BlockCommand res = send(cu_.descriptor, d, t);
+            ok_ = !res.error;
+            // Bound by loading its patch (whole_image), not by the tests.
+            if (res.bound_by && std::string_view(res.bound_by) != "descriptor") ++desc_memory_features_;
+            batch_end = std::max(batch_end, t);
+            ++buffered_;
+            ++records_;
+            ++level_records_;
+        }
+        t_sync_ = batch_end;
+    }
+    return out_wait;
+}
+
+void LevelExtraction::describe_level() {
+    // The descriptors start once the whole level is smoothed into the RAM and the last sin/cos
+    // is in RAM2; the stream was never held.
+    desc_start_ = std::max(t_sync_, t_det_ + orient_latency_);
+    wait_det_ += cycles_of(desc_start_ - t_sync_);
+    t_sync_ = desc_start_;
+    for (int r = 0; r < size_.height && ok_; ++r)
+        if (row_count_[std::size_t(r)]) wait_out_ += describe_row(r);
+}
+
+bool LevelExtraction::drain(sc_core::sc_time at) {
+    BlockCommand st;
+    st.op = BlockOp::StoreFeatures;
+    st.count = buffered_;
+    st.address = job_.out_addr + std::uint64_t(records_ - buffered_) * kFeatureRecordBytes;
+    t_dma_ = std::max(t_dma_, at);
+    buffered_ = 0;
+    const BlockCommand r = send(cu_.dma, st, t_dma_);
+    if (r.bound_by) dma_bound_ = r.bound_by;
+    return !r.error;
+}
+
+sc_core::sc_time LevelExtraction::line_at(int line) const {
+    const std::vector<sc_core::sc_time>& arrivals = cu_.line_ready_[std::size_t(level_)];
+    return arrivals.empty() ? sc_core::SC_ZERO_TIME : arrivals[std::size_t(std::min(line, size_.height - 1))];
+}
+
+void LevelExtraction::advance_resize(int progress_rows) {
+    while (resize_rec_ && ok_ && rz_row_ < next_size_.height &&
+           std::int64_t(rz_row_) * size_.height <= std::int64_t(progress_rows) * next_size_.height) {
+        const ResizeTap& tap = taps_->row_tap(rz_row_);
+        const int src = std::max(tap.index0, tap.index1);
+        if (streaming_ && src >= cu_.stream_.loaded) break;  // not in RAM1 yet
+        t_rsz_ = std::max(t_rsz_, line_at(src));
+        BlockCommand rc;
+        rc.op = BlockOp::ResizeLevel;
+        rc.level = next_;
+        rc.width = job_.width;
+        rc.height = job_.height;
+        rc.row = rz_row_;
+        rc.count = 1;
+        const BlockCommand r = send(cu_.resize, rc, t_rsz_);
+        ok_ = !r.error;
+        rz_work_ += r.cycles;
+        if (r.bound_by && std::string_view(r.bound_by) == "ram1_port") ++rz_ram1_rows_;
+        cu_.line_ready_[std::size_t(next_)][std::size_t(rz_row_++)] = t_rsz_;
+    }
+}
+
+void LevelExtraction::record_resize() {
+    resize_rec_->command = "RESIZE";
+    resize_rec_->level = next_;
+    resize_rec_->start_cycle = cycles_of(level_start_ - cu_.frame_start_);
+    resize_rec_->end_cycle = cycles_of(t_rsz_ - cu_.frame_start_);
+    const std::uint64_t span = cycles_of(t_rsz_ - level_start_);
+    resize_rec_->bound_by = 2 * rz_work_ < span                     ? input_cause_
+                            : 2 * rz_ram1_rows_ > next_size_.height ? "ram1_port"
+                                                                    : "resize";
+    cu_.busy_until_ = std::max(cu_.busy_until_, t_rsz_);
+}
+
+void LevelExtraction::end_level(sc_core::sc_time& local) {
+    BlockCommand done;
+    done.op = BlockOp::EndLevel;
+    done.held = {{{"descriptor_hold", shift_hold_}, {"detection", shift_det_}, {"output_buffer", shift_out_}}};
+    send(cu_.gauss, done, t_sync_);
+    done.held = {{{"detection", desc_det_}, {"output_buffer", desc_out_}, {}}};
+    send(cu_.descriptor, done, t_sync_);
+    // Counted up, not set: a command list that extracts a level twice writes its records twice,
+    // and FEATURES_TOTAL must stay the sum of FEATURES_Lk.
+    Register& features = *cu_.r_.features[level_];
+    Register& dropped = *cu_.r_.dropped[level_];
+    features.set(features.get() + std::uint32_t(level_records_));
+    dropped.set(dropped.get() + std::uint32_t(dropped_));
+    const sc_core::sc_time end = std::max({t_det_, t_sync_, t_dma_});
+    local = end > now() ? end - now() : sc_core::SC_ZERO_TIME;
+}
+
+const char* LevelExtraction::bound_by() const {
+    // Detection's timeline is one stream; the synchronized stages' timeline is the Gaussian
+    // stream plus the holds (descriptor, waits on detection and on the Output Buffer); a final
+    // drain adds the DMA.
+    const bool sync_critical = t_sync_ > t_det_;
+    const sc_core::sc_time stream_end = sync_critical ? t_sync_ : t_det_;
+    const std::uint64_t desc_phase = whole_image_ ? cycles_of(t_sync_ - desc_start_) : 0;  // includes its waits
+    const std::uint64_t tail = t_dma_ > stream_end ? cycles_of(t_dma_ - stream_end) : 0;
+    std::vector<std::pair<std::uint64_t, const char*>> parts = {{tail, dma_bound_}};
+    const std::uint64_t span = cycles_of(stream_end - level_start_);
+    if (sync_critical) {
+        // whole_image: the stream, then the descriptor pass (its Output Buffer waits inside it).
+        const std::uint64_t waits =
+            desc_phase + wait_input_ + (whole_image_ ? wait_det_ : hold_desc_ + wait_out_ + wait_det_);
+        parts.push_back({span > waits ? span - waits : 0,
+                         2 * gauss_memory_rows_ > size_.height ? "ram1_port" : "gaussian"});
+        parts.push_back({wait_input_, input_cause_});
+        parts.push_back({desc_phase > wait_out_ ? desc_phase - wait_out_ : 0,
+                         2 * desc_memory_features_ > level_records_ ? "image_ram" : "descriptor"});
+        parts.push_back({hold_desc_, "descriptor_hold"});
+        parts.push_back({wait_out_, "output_buffer"});
+        parts.push_back({wait_det_, "detection"});
+    } else {
+        parts.push_back({span > det_wait_input_ ? span - det_wait_input_ : 0,
+                         2 * det_memory_rows_ > size_.height ? "ram1_port" : "detection"});
+        parts.push_back({det_wait_input_, input_cause_});
+    }
+    return std::max_element(parts.begin(), parts.end(), [](const auto& a, const auto& b) { return a.first < b.first; })
+        ->second;
+}
+
+}  // namespace orbvp

@@ -1,0 +1,84 @@
+// EXTRACT k of the Control Unit: one pyramid level through the two stages of shifting line
+// buffers. Detection (LB1) runs a line at a time on its own timeline; the synchronized stages
+// (LB2 -> Gaussian -> LB3) follow, held while the descriptor works on the features of the row
+// at LB3's centre, or (descriptor.buffering = whole_image) describe the level after it; the DMA
+// drains the Output Buffer on a third timeline. With schedule.levels=overlapped it also drives
+// RESIZE k+1 a line at a time beside it. Constructed for one level, run once.
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <vector>
+#include <systemc>
+
+#include "modules/control_unit/control_unit.hpp"
+#include "modules/resize/resize_kernel.hpp"
+
+namespace orbvp {
+
+class LevelExtraction {
+public:
+    // records: the frame's records so far (counted up); resize_rec: where the overlapped RESIZE
+    // of the next level is recorded, null when it is not overlapped.
+    LevelExtraction(ControlUnit& cu, const ControlUnit::Job& job, int level, int& records, CommandRecord* resize_rec);
+
+    // Runs the level from `local` on and leaves `local` at its end; false if a command failed
+    // (the frame is stopped).
+    bool run(sc_core::sc_time& local, CommandRecord& rec);
+
+private:
+    using Initiator = ControlUnit::Initiator;
+
+    // The timelines are kept as absolute times: an approximately-timed bus may move SystemC
+    // time on inside a DMA transfer, which would shift offsets taken before it.
+    static sc_core::sc_time now() { return sc_core::sc_time_stamp(); }
+    BlockCommand send(Initiator& s, const BlockCommand& cmd, sc_core::sc_time& t);
+    std::uint64_t cycles_of(const sc_core::sc_time& t) const { return cu_.cycles_of(t); }
+    void begin_level(sc_core::sc_time& local);
+    // One line into LB1 and LB2 (and the row at LB3's centre described); false stops the level.
+    bool stream_line(int y);
+    void wait_for_orientation();  // the row's sin/cos before its descriptors
+    void hold(bool on, const sc_core::sc_time& hold_start);  // LB2 and LB3
+    // The features of row `r`, `engines` at a time, from t_sync on (the Output Buffer drained
+    // to DDR whenever full); returns the cycles waited for the Output Buffer.
+    std::uint64_t describe_row(int r);
+    void describe_level();  // whole_image: every row once the level is smoothed
+    bool drain(sc_core::sc_time at);  // the Output Buffer to DDR
+    // When `line` of this level is in RAM1 (the camera's or the overlapped resize's lines).
+    sc_core::sc_time line_at(int line) const;
+    // Overlapped: RESIZE level+1's output lines up to detection's progress, each once the source
+    // lines it interpolates are in RAM1.
+    void advance_resize(int progress_rows);
+    void record_resize();
+    void end_level(sc_core::sc_time& local);
+    // The largest contributor to the level's critical path.
+    const char* bound_by() const;
+
+    ControlUnit& cu_;
+    const ControlUnit::Job& job_;
+    const int level_, next_;
+    int& records_;
+    CommandRecord* resize_rec_;
+    const LevelSize size_, next_size_;
+    const bool streaming_;  // level 0's lines still on their way from the camera
+    const bool whole_image_;
+    const char* const input_cause_;
+    const sc_core::sc_time orient_latency_;
+    std::unique_ptr<BilinearResizer> taps_;  // overlapped only
+
+    bool ok_ = true;
+    sc_core::sc_time t_det_, t_sync_, t_dma_, t_rsz_, level_start_, desc_start_;
+    std::vector<int> row_first_, row_count_;  // each row's features in RAM3
+    int next_index_ = 0, level_records_ = 0, dropped_ = 0, buffered_ = 0;
+    // Commands bound by memory rather than by their block's work.
+    int det_memory_rows_ = 0, gauss_memory_rows_ = 0, desc_memory_features_ = 0;
+    const char* dma_bound_ = "ddr";
+    // Hold cycles of the synchronized stages by cause, over the level and since the last shift
+    // (given to the Gaussian stage and the descriptor as their stalls).
+    std::uint64_t hold_desc_ = 0, wait_det_ = 0, wait_out_ = 0;
+    std::uint64_t shift_hold_ = 0, shift_det_ = 0, shift_out_ = 0, desc_det_ = 0, desc_out_ = 0;
+    std::uint64_t wait_input_ = 0, det_wait_input_ = 0;
+    int rz_row_ = 0, rz_ram1_rows_ = 0;
+    std::uint64_t rz_work_ = 0;  // cycles the resize worked; the rest of its span it waited for lines
+};
+
+}  // namespace orbvp
