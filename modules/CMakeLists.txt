@@ -30,11 +30,11 @@ add_library(orbvp_modules STATIC
   accelerator/orb_accelerator.cpp
   common/accelerator_block.cpp
   common/rtl/synth_fit.cpp
-  bus_interface/dma_engine.cpp
+  dma/dma_module.cpp
   resize/resize_module.cpp
   feature_detection/feature_detection_module.cpp
   orientation/orientation_module.cpp
-  gaussian/gaussian_stage_module.cpp
+  gaussian/gaussian_module.cpp
   descriptor/descriptor_module.cpp
   line_buffer/line_buffer_module.cpp
   line_buffer/line_buffer_port.cpp
@@ -42,7 +42,7 @@ add_library(orbvp_modules STATIC
   control_unit/control_unit.cpp
   control_unit/level_extraction.cpp
   accelerator/accelerator_costs.cpp
-  bus_interface/dma_cost.cpp
+  dma/dma_cost.cpp
   resize/resize_cost.cpp
   feature_detection/feature_detection_cost.cpp
   orientation/orientation_cost.cpp

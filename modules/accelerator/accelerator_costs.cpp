@@ -1,7 +1,7 @@
 // What each block of the accelerator is made of, from its own cost declaration
 // (modules/<block>/*_cost.*), for the resource and energy models.
 #include "modules/accelerator/orb_accelerator.hpp"
-#include "modules/bus_interface/dma_cost.hpp"
+#include "modules/dma/dma_cost.hpp"
 #include "modules/control_unit/control_unit_cost.hpp"
 #include "modules/descriptor/descriptor_cost.hpp"
 #include "modules/feature_detection/feature_detection_cost.hpp"
@@ -16,7 +16,7 @@ namespace orbvp {
 std::vector<HardwareCost> OrbAccelerator::costs(const AccelConfig& cfg) const {
     std::vector<HardwareCost> out = {dma_cost(cfg),         resize_cost(cfg),   feature_detection_cost(cfg),
                                      orientation_cost(cfg), gaussian_cost(cfg), descriptor_cost(cfg),
-                                     control_unit_cost(cu.bank(), cfg.schedule)};
+                                     control_unit_cost(control_unit.bank(), cfg.schedule)};
     for (const LineBufferModule* lb : line_buffers()) out.push_back(line_buffer_cost(lb->basename(), lb->rows(), lb->max_width()));
     for (const OnChipRam* m : memories())
         out.push_back(onchip_ram_cost(m->basename(), m->size(), m == &imem ? 4u : unsigned(cfg.ram_port_bytes)));

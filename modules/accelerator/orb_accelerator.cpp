@@ -26,25 +26,25 @@ OrbAccelerator::OrbAccelerator(sc_core::sc_module_name name, const AccelConfig& 
       lb2("lb2", kGaussianTaps, cfg.max_width, period(cfg)),
       dma("dma", cfg),
       resize("resize", cfg),
-      detection("feature_detection", cfg),
+      feature_detection("feature_detection", cfg),
       orientation("orientation", cfg),
       gaussian("gaussian", cfg),
       descriptor("descriptor", cfg),
-      cu("control_unit", cfg, irq, ddr_base, ddr_size),
+      control_unit("control_unit", cfg, irq, ddr_base, ddr_size),
       no_acp_("no_acp") {
-    cu.on_busy_change([this](bool busy) { imem.set_write_lock(busy); });
+    control_unit.on_busy_change([this](bool busy) { imem.set_write_lock(busy); });
     if (!cfg.paths.output_l2) {
         no_acp_.register_b_transport(this, &OrbAccelerator::refuse);
         dma.acp.socket.bind(no_acp_);
     }
     imem.set_write_granule(4);  // the command list is 32-bit words
     // Control Unit -> each block's command port, and its own Instruction Memory port.
-    cu.imem.bind(imem.ports);
-    cu.dma.bind(dma.cmd);
-    cu.resize.bind(resize.cmd);
-    cu.detect.bind(detection.cmd);
-    cu.gauss.bind(gaussian.cmd);
-    cu.descriptor.bind(descriptor.cmd);
+    control_unit.imem.bind(imem.ports);
+    control_unit.dma.bind(dma.cmd);
+    control_unit.resize.bind(resize.cmd);
+    control_unit.feature_detection.bind(feature_detection.cmd);
+    control_unit.gaussian.bind(gaussian.cmd);
+    control_unit.descriptor.bind(descriptor.cmd);
     // Data access part.
     dma.input_buffer.bind(input_buffer.ports);
     ram1_ports.ram.bind(ram1.ports);
@@ -52,16 +52,16 @@ OrbAccelerator::OrbAccelerator(sc_core::sc_module_name name, const AccelConfig& 
     dma.output_buffer.bind(output_buffer.ports);
     // Feature Extractor: RAM1 feeds resize, detection and the Gaussian stage.
     resize.ram1.bind(ram1_ports.users);
-    detection.ram1.bind(ram1_ports.users);
-    detection.ram3.bind(ram3.ports);
-    detection.orientation.bind(orientation.cmd);
+    feature_detection.ram1.bind(ram1_ports.users);
+    feature_detection.ram3.bind(ram3.ports);
+    feature_detection.orientation.bind(orientation.cmd);
     orientation.ram3.bind(ram3.ports);
     orientation.ram2.bind(ram2.ports);
     gaussian.ram1.bind(ram1_ports.users);
     // The line buffers: each filled by its block, LB2 and LB3 held by the Control Unit.
-    detection.lb1.socket.bind(lb1.port);
+    feature_detection.lb1.socket.bind(lb1.port);
     gaussian.lb2.socket.bind(lb2.port);
-    cu.lb2.socket.bind(lb2.port);
+    control_unit.lb2.socket.bind(lb2.port);
     if (cfg.descriptor.whole_image) {
         image_ram = std::make_unique<OnChipRam>("image_ram", cfg.descriptor.image_ram_bytes,
                                                 unsigned(cfg.ram_port_bytes), period(cfg));
@@ -71,7 +71,7 @@ OrbAccelerator::OrbAccelerator(sc_core::sc_module_name name, const AccelConfig& 
         lb3 = std::make_unique<LineBufferModule>("lb3", 2 * cfg.lb3_half + 1, cfg.max_width, period(cfg));
         gaussian.lb3.socket.bind(lb3->port);
         descriptor.lb3.socket.bind(lb3->port);
-        cu.lb3.socket.bind(lb3->port);
+        control_unit.lb3.socket.bind(lb3->port);
     }
     descriptor.ram3.bind(ram3.ports);
     descriptor.ram2.bind(ram2.ports);
@@ -79,7 +79,7 @@ OrbAccelerator::OrbAccelerator(sc_core::sc_module_name name, const AccelConfig& 
 }
 
 std::vector<AcceleratorBlock*> OrbAccelerator::blocks() {
-    return {&dma, &resize, &detection, &orientation, &gaussian, &descriptor};
+    return {&dma, &resize, &feature_detection, &orientation, &gaussian, &descriptor};
 }
 
 std::vector<const AcceleratorBlock*> OrbAccelerator::blocks() const {

@@ -10,11 +10,11 @@
 #include <tlm_utils/simple_target_socket.h>
 
 #include "modules/accelerator/accel_config.hpp"
-#include "modules/bus_interface/dma_engine.hpp"
+#include "modules/dma/dma_module.hpp"
 #include "modules/control_unit/control_unit.hpp"
 #include "modules/descriptor/descriptor_module.hpp"
 #include "modules/feature_detection/feature_detection_module.hpp"
-#include "modules/gaussian/gaussian_stage_module.hpp"
+#include "modules/gaussian/gaussian_module.hpp"
 #include "modules/line_buffer/line_buffer_module.hpp"
 #include "modules/orientation/orientation_module.hpp"
 #include "modules/ram1/ram1_ports.hpp"
@@ -29,7 +29,7 @@ public:
     OrbAccelerator(sc_core::sc_module_name name, const AccelConfig& cfg, std::uint64_t ddr_base, std::uint64_t ddr_size);
 
     // Bus side.
-    tlm_utils::simple_target_socket<ControlUnit>& regs() { return cu.regs; }
+    tlm_utils::simple_target_socket<ControlUnit>& regs() { return control_unit.regs; }
     tlm_utils::multi_passthrough_target_socket<OnChipRam>& imem_port() { return imem.ports; }
     tlm_utils::simple_initiator_socket<BusMaster>& dma_master() { return dma.axi.socket; }
     // The DMA's ACP-like port to the ARM's L2 (output.path=l2; the SoC binds it). Without that
@@ -44,13 +44,13 @@ public:
     // LB3/RB3 (descriptor.buffering = synchronized) or the whole-image RAM (whole_image).
     std::unique_ptr<LineBufferModule> lb3;
     std::unique_ptr<OnChipRam> image_ram;
-    DmaEngine dma;
+    DmaModule dma;
     ResizeModule resize;
-    FeatureDetectionModule detection;
+    FeatureDetectionModule feature_detection;
     OrientationModule orientation;
-    GaussianStageModule gaussian;
+    GaussianModule gaussian;
     DescriptorModule descriptor;
-    ControlUnit cu;
+    ControlUnit control_unit;
 
     std::vector<const AcceleratorBlock*> blocks() const;
 

@@ -16,8 +16,8 @@ namespace orbvp {
 
 ControlUnit::ControlUnit(sc_core::sc_module_name name, const AccelConfig& cfg, IrqLine& irq, std::uint64_t ddr_base,
                          std::uint64_t ddr_size)
-    : sc_core::sc_module(name), regs("regs"), imem("imem"), dma("dma"), resize("resize"), detect("detect"),
-      gauss("gauss"), descriptor("descriptor"), lb2("lb2"), lb3("lb3"), cfg_(cfg), irq_(irq), ddr_base_(ddr_base), ddr_size_(ddr_size),
+    : sc_core::sc_module(name), regs("regs"), imem("imem"), dma("dma"), resize("resize"), feature_detection("feature_detection"),
+      gaussian("gaussian"), descriptor("descriptor"), lb2("lb2"), lb3("lb3"), cfg_(cfg), irq_(irq), ddr_base_(ddr_base), ddr_size_(ddr_size),
       period_(sc_core::sc_time(1.0 / cfg.clock_hz, sc_core::SC_SEC)), bank_("regs", period_) {
     regs.register_b_transport(this, &ControlUnit::b_transport);
     regs.register_transport_dbg(this, &ControlUnit::transport_dbg);

@@ -39,7 +39,7 @@ void LevelExtraction::begin_level(sc_core::sc_time& local) {
     begin.height = size_.height;
     begin.threshold = job_.threshold;
     begin.capacity = job_.max_per_level;
-    for (Initiator* s : {&cu_.detect, &cu_.gauss, &cu_.descriptor}) send_command(*s, begin, local, cu_.command_payload_);
+    for (Initiator* s : {&cu_.feature_detection, &cu_.gaussian, &cu_.descriptor}) send_command(*s, begin, local, cu_.command_payload_);
 }
 
 bool LevelExtraction::run(sc_core::sc_time& local, CommandRecord& rec) {
@@ -68,7 +68,7 @@ bool LevelExtraction::stream_line(int y) {
     BlockCommand row;
     row.op = BlockOp::DetectRow;
     row.row = y;
-    const BlockCommand r = send(cu_.detect, row, t_det_);
+    const BlockCommand r = send(cu_.feature_detection, row, t_det_);
     if (r.bound_by && std::string_view(r.bound_by) != "detection") ++det_memory_rows_;
     const int centre = y - kPatchRadius;
     if (centre >= 0) {
@@ -88,7 +88,7 @@ bool LevelExtraction::stream_line(int y) {
     row.op = BlockOp::ShiftRow;  // LB2 -> Gaussian -> LB3 (LB3's centre is now `described`) or the RAM
     row.held = {{{"descriptor_hold", shift_hold_}, {"detection", shift_det_}, {"output_buffer", shift_out_}}};
     shift_hold_ = shift_det_ = shift_out_ = 0;
-    const BlockCommand g = send(cu_.gauss, row, t_sync_);
+    const BlockCommand g = send(cu_.gaussian, row, t_sync_);
     ok_ = !g.error;
     if (g.bound_by && std::string_view(g.bound_by) != "gaussian") ++gauss_memory_rows_;
     const int described = y - cu_.cfg_.lb3_half;  // detection finished this row already
@@ -230,7 +230,7 @@ void LevelExtraction::end_level(sc_core::sc_time& local) {
     BlockCommand done;
     done.op = BlockOp::EndLevel;
     done.held = {{{"descriptor_hold", shift_hold_}, {"detection", shift_det_}, {"output_buffer", shift_out_}}};
-    send(cu_.gauss, done, t_sync_);
+    send(cu_.gaussian, done, t_sync_);
     done.held = {{{"detection", desc_det_}, {"output_buffer", desc_out_}, {}}};
     send(cu_.descriptor, done, t_sync_);
     // Counted up, not set: a command list that extracts a level twice writes its records twice,

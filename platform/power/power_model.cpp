@@ -10,7 +10,7 @@ std::vector<BlockActivity> capture_activity(const Soc& soc) {
     std::vector<BlockActivity> out;
     const OrbAccelerator& orb = soc.orb;
     for (const AcceleratorBlock* b : orb.blocks()) out.push_back({b->basename(), b->activity(), b->busy_cycles()});
-    out.push_back({"control_unit", ActivityCounters(), orb.cu.busy_cycles()});
+    out.push_back({"control_unit", ActivityCounters(), orb.control_unit.busy_cycles()});
     for (const LineBufferModule* lb : orb.line_buffers()) out.push_back({lb->basename(), lb->activity(), 0});
     for (const OnChipRam* m : orb.memories()) out.push_back({m->basename(), m->activity(), 0});
     out.push_back({"axi", soc.bus.activity(), 0});

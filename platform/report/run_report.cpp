@@ -64,13 +64,13 @@ nlohmann::json run_report(const RunFacts& f) {
     modules["ram1"]["ports"] = orb.ram1_ports.ports();
     modules["ram1"]["port_conflicts"] = orb.ram1_ports.conflicts();
     modules["ram1"]["port_conflict_cycles"] = orb.ram1_ports.conflict_cycles();
-    modules["control_unit"]["commands"] = orb.cu.commands_executed();
-    modules["control_unit"]["hold_cycles"] = orb.cu.hold_cycles();
-    modules["control_unit"]["detection_wait_cycles"] = orb.cu.detection_wait_cycles();
-    modules["control_unit"]["input_wait_cycles"] = orb.cu.input_wait_cycles();
+    modules["control_unit"]["commands"] = orb.control_unit.commands_executed();
+    modules["control_unit"]["hold_cycles"] = orb.control_unit.hold_cycles();
+    modules["control_unit"]["detection_wait_cycles"] = orb.control_unit.detection_wait_cycles();
+    modules["control_unit"]["input_wait_cycles"] = orb.control_unit.input_wait_cycles();
 
     // frames[] is ReportFrames' (written as the frames arrive).
-    const std::vector<FrameTimeline>& timelines = orb.cu.timelines();
+    const std::vector<FrameTimeline>& timelines = orb.control_unit.timelines();
     // With extractor.engine=arm the accelerator runs no frame, so frames have no commands.
     if (!timelines.empty() && timelines.size() != f.frames.size())
         throw std::logic_error("the Control Unit ran " + std::to_string(timelines.size()) + " frames, the ARM reported " +
@@ -157,7 +157,7 @@ nlohmann::json run_report(const RunFacts& f) {
             {"resources", resources},
             {"buffering", buffering_report(c, resources, modules, latency_s * 1e3, n)},
             {"technology", {{"file", f.tech.file()}, {"name", f.tech.name()}, {"coefficients", f.tech.to_json()}}},
-            {"register_map", orb.cu.bank().to_json()},
+            {"register_map", orb.control_unit.bank().to_json()},
             {"parameters", f.scenario.params.to_json()},
             {"parameter_origins", [&] {
                  nlohmann::json o;

@@ -79,7 +79,7 @@ int run_scenario(const RunOptions& o, const ArmTask& task, const std::string& pr
         const FaultInjector faults(*soc, cfg.fault);
         const PowerModel power(cfg, *soc, tech);
         RunOutputs outputs(out.staging(), *soc, cfg, tech, power, sc.frames, scale);
-        soc->orb.cu.on_command([&](const sc_core::sc_time& a, const sc_core::sc_time& b) { outputs.on_command(a, b); });
+        soc->orb.control_unit.on_command([&](const sc_core::sc_time& a, const sc_core::sc_time& b) { outputs.on_command(a, b); });
         int skipped = 0;
         soc->cpu0.set_task([&](sw::BusIo& io) {
             TaskContext context{io, cfg, standard_task_config(cfg, frames.size(), width, height), scale,

@@ -54,7 +54,7 @@ const PowerModel& RunOutputs::report_power() {
 
 void RunOutputs::send_timeline() {
     timeline_sent_ = true;
-    if (auto gp = timeline_gnuplot_script(reports_, soc_.orb.cu.timelines(), recorder_, 0, "timeline.png"))
+    if (auto gp = timeline_gnuplot_script(reports_, soc_.orb.control_unit.timelines(), recorder_, 0, "timeline.png"))
         plots_.send(*gp + "reset session\n");
     else
         Verbosity::say(1, "no timeline.png: no frame ran on the accelerator\n");
@@ -75,11 +75,11 @@ void RunOutputs::on_frame(const sw::FrameReport& r) {
     if (reports_.size() >= 2)
         write_now([&] {
             const TraceBatch batch = recorder_.take(reported_tick_);
-            chrome_.add(batch, reports_, soc_.orb.cu.timelines());
+            chrome_.add(batch, reports_, soc_.orb.control_unit.timelines());
             vcd_.add(batch);
             power_.settle(reports_, double(reported_tick_) * recorder_.tick_s());
             for (std::size_t i = report_frames_.size(); i + 1 < reports_.size(); ++i)
-                report_frames_.add(reports_[i], i, soc_.orb.cu.timelines(), cfg_, report_power(), frame_files_);
+                report_frames_.add(reports_[i], i, soc_.orb.control_unit.timelines(), cfg_, report_power(), frame_files_);
         });
     reported_tick_ = sc_core::sc_time_stamp().value();
 }
@@ -103,9 +103,9 @@ nlohmann::json RunOutputs::finish(const RunFacts& facts) {
                                  "written up to the frame reported before the last: the ARM task reported frames out of "
                                  "step with its work)");
     vcd_.finish(rest, sc_core::sc_time_stamp().value());
-    chrome_.finish(rest, reports_, soc_.orb.cu.timelines());
+    chrome_.finish(rest, reports_, soc_.orb.control_unit.timelines());
     for (std::size_t i = report_frames_.size(); i < reports_.size(); ++i)
-        report_frames_.add(reports_[i], i, soc_.orb.cu.timelines(), cfg_, report_power(), frame_files_);
+        report_frames_.add(reports_[i], i, soc_.orb.control_unit.timelines(), cfg_, report_power(), frame_files_);
     nlohmann::json report = run_report(facts);
     report["summary"]["peak_power_w"] = power_windows.peak_w;
     report_frames_.write_report(staging_ + "/report.json", report);

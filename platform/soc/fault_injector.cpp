@@ -39,13 +39,13 @@ void FaultConfig::check(const ParamSet& p, int frames) const {
 }
 
 FaultInjector::FaultInjector(Soc& soc, const FaultConfig& cfg) : soc_(soc), cfg_(cfg) {
-    if (cfg_.any()) soc_.orb.cu.on_busy_change([this](bool busy) {
+    if (cfg_.any()) soc_.orb.control_unit.on_busy_change([this](bool busy) {
         if (busy) on_frame_start();
     });
 }
 
 void FaultInjector::on_frame_start() {
-    const RegisterBank& regs = soc_.orb.cu.bank();
+    const RegisterBank& regs = soc_.orb.control_unit.bank();
     const std::uint64_t frame_addr = regs.read(reg::FRAME_ADDR);
     const int frame = soc_.camera.frame_in_buffer(frame_addr);
     if (frame < 0) return;

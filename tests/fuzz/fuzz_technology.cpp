@@ -9,7 +9,7 @@
 #include <cstdlib>
 #include <vector>
 
-#include "modules/bus_interface/dma_cost.hpp"
+#include "modules/dma/dma_cost.hpp"
 #include "modules/descriptor/descriptor_cost.hpp"
 #include "modules/feature_detection/feature_detection_cost.hpp"
 #include "modules/gaussian/gaussian_cost.hpp"

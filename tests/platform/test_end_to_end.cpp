@@ -135,7 +135,7 @@ BOOST_AUTO_TEST_CASE(latency_covers_the_accelerator_cycles) {
             BOOST_TEST(latency <= double(r.result.cycles) * period * 1.5);
         }
     }
-    BOOST_TEST(b.soc.orb.cu.frames_done() == 3u);
+    BOOST_TEST(b.soc.orb.control_unit.frames_done() == 3u);
     BOOST_TEST(b.soc.orb.irq.raise_count() >= 3u);
 }
 

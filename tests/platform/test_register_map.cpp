@@ -41,7 +41,7 @@ void expect_start_error(const char* what, std::uint32_t code, const std::functio
             BOOST_TEST((st & reg::STATUS_DONE) == 0u);
             BOOST_TEST(b.rd(reg::ERROR_CODE) == code);
             BOOST_TEST(b.orb.irq.level());
-            BOOST_TEST(b.orb.cu.busy() == false);
+            BOOST_TEST(b.orb.control_unit.busy() == false);
         });
     }
 }
@@ -343,12 +343,12 @@ BOOST_AUTO_TEST_CASE(soft_reset_while_busy) {
         b.wr(reg::CTRL, reg::CTRL_IRQ_EN | reg::CTRL_START);
         sc_core::wait(5, sc_core::SC_US);
         BOOST_REQUIRE((b.rd(reg::STATUS) & reg::STATUS_BUSY) != 0u);
-        const std::uint64_t frames_before = b.orb.cu.frames_done();
+        const std::uint64_t frames_before = b.orb.control_unit.frames_done();
         b.wr(reg::CTRL, reg::CTRL_SOFT_RESET);
         BOOST_TEST(!b.orb.irq.level());
         BOOST_REQUIRE(b.wait_idle());
         sc_core::wait(100, sc_core::SC_US);
-        BOOST_TEST(b.orb.cu.frames_done() == frames_before + 1);
+        BOOST_TEST(b.orb.control_unit.frames_done() == frames_before + 1);
         BOOST_TEST((b.rd(reg::STATUS) & reg::STATUS_DONE) == 0u);
         BOOST_TEST((b.rd(reg::STATUS) & reg::STATUS_ERROR) == 0u);
         BOOST_TEST(!b.orb.irq.level());

@@ -16,13 +16,13 @@
 
 namespace orbvp {
 
-class DmaEngine : public AcceleratorBlock {
+class DmaModule : public AcceleratorBlock {
 public:
     BusMaster axi;  // its socket binds to the interconnect
     BusMaster acp;  // binds to the L2 cache's accelerator coherency port
     MemorySocket input_buffer, ram1, output_buffer;
 
-    DmaEngine(sc_core::sc_module_name name, const AccelConfig& cfg);
+    DmaModule(sc_core::sc_module_name name, const AccelConfig& cfg);
 
 private:
     void execute(BlockCommand& c) override;

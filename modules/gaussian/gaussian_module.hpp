@@ -13,13 +13,13 @@
 
 namespace orbvp {
 
-class GaussianStageModule : public AcceleratorBlock {
+class GaussianModule : public AcceleratorBlock {
 public:
     MemorySocket ram1;
     LineBufferPort lb2, lb3;
     OptionalMemorySocket image_ram;
 
-    GaussianStageModule(sc_core::sc_module_name name, const AccelConfig& cfg);
+    GaussianModule(sc_core::sc_module_name name, const AccelConfig& cfg);
 
 private:
     void execute(BlockCommand& c) override;

@@ -1,4 +1,4 @@
-#include "modules/bus_interface/dma_cost.hpp"
+#include "modules/dma/dma_cost.hpp"
 
 namespace orbvp {
 

@@ -1,8 +1,8 @@
-#include "modules/gaussian/gaussian_stage_module.hpp"
+#include "modules/gaussian/gaussian_module.hpp"
 
 namespace orbvp {
 
-GaussianStageModule::GaussianStageModule(sc_core::sc_module_name name, const AccelConfig& cfg)
+GaussianModule::GaussianModule(sc_core::sc_module_name name, const AccelConfig& cfg)
     : AcceleratorBlock(name, cfg), ram1("ram1"), lb2("lb2"), lb3("lb3"), image_ram("image_ram"),
       filter_(cfg.orb.gaussian) {
     ev_pixels_ = activity_.declare("pixels");
@@ -11,7 +11,7 @@ GaussianStageModule::GaussianStageModule(sc_core::sc_module_name name, const Acc
     for (const char* cause : {"descriptor_hold", "detection", "output_buffer"}) declare_stall(cause);
 }
 
-void GaussianStageModule::execute(BlockCommand& c) {
+void GaussianModule::execute(BlockCommand& c) {
     if (c.op == BlockOp::BeginLevel) {
         level_ = c.level;
         width_ = c.width;
@@ -28,7 +28,7 @@ void GaussianStageModule::execute(BlockCommand& c) {
     }
 }
 
-void GaussianStageModule::shift_row(BlockCommand& c) {
+void GaussianModule::shift_row(BlockCommand& c) {
     const int y = c.row;
     std::uint64_t mem = 0;
     // Lines up to y+3 (the bottom border reflects lines already held) enter LB2; RB2 sees the

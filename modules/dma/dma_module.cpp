@@ -1,4 +1,4 @@
-#include "modules/bus_interface/dma_engine.hpp"
+#include "modules/dma/dma_module.hpp"
 
 #include <algorithm>
 
@@ -7,7 +7,7 @@
 
 namespace orbvp {
 
-DmaEngine::DmaEngine(sc_core::sc_module_name name, const AccelConfig& cfg)
+DmaModule::DmaModule(sc_core::sc_module_name name, const AccelConfig& cfg)
     : AcceleratorBlock(name, cfg), axi("axi"), acp("acp"), input_buffer("input_buffer"), ram1("ram1"),
       output_buffer("output_buffer"), slots_(std::size_t(std::max(1, cfg.dma_outstanding))) {
     ev_bursts_ = activity_.declare("bursts");
@@ -20,7 +20,7 @@ DmaEngine::DmaEngine(sc_core::sc_module_name name, const AccelConfig& cfg)
     stall_l2_ = declare_stall("l2");
 }
 
-std::uint64_t DmaEngine::beat_cycles(unsigned length) const {
+std::uint64_t DmaModule::beat_cycles(unsigned length) const {
     // AXI's own cost of moving `length` bytes, in bus cycles: each burst's data beats on one side
     // of its channel; the address (reads) or write response goes on the other side beside the
     // next burst's beats, so only the last one adds a cycle. Converted to accelerator cycles here,
@@ -33,7 +33,7 @@ std::uint64_t DmaEngine::beat_cycles(unsigned length) const {
     return cycles_of(sc_core::sc_time(double(bus_cycles) / cfg_.bus_clock_hz, sc_core::SC_SEC));
 }
 
-std::uint64_t DmaEngine::external(std::uint64_t bus_and_far, unsigned length, const OnChip& chip, std::size_t far,
+std::uint64_t DmaModule::external(std::uint64_t bus_and_far, unsigned length, const OnChip& chip, std::size_t far,
                                   BlockCommand& c) {
     // The DMA's own work is AXI's beats. What the bus and the far end answered beyond them is
     // the far end's latency and data time (under contention also the wait for the bus, which
@@ -60,7 +60,7 @@ std::uint64_t DmaEngine::external(std::uint64_t bus_and_far, unsigned length, co
 }
 
 template <class Ready, class OnLine>
-sc_core::sc_time DmaEngine::stream(BusMaster& port, tlm::tlm_command cmd, std::uint64_t address, std::uint64_t stride,
+sc_core::sc_time DmaModule::stream(BusMaster& port, tlm::tlm_command cmd, std::uint64_t address, std::uint64_t stride,
                                    unsigned line_bytes, unsigned lines, std::uint8_t* data, BlockCommand& c,
                                    Ready ready, OnLine on_line) {
     sc_core::sc_time issue = command_start();  // earliest time the next burst may go out
@@ -108,7 +108,7 @@ sc_core::sc_time DmaEngine::stream(BusMaster& port, tlm::tlm_command cmd, std::u
     return last;
 }
 
-void DmaEngine::execute(BlockCommand& c) {
+void DmaModule::execute(BlockCommand& c) {
     const sc_core::sc_time start = command_start();
     const auto offset_of = [&](const sc_core::sc_time& t) { return t > start ? t - start : sc_core::SC_ZERO_TIME; };
     if (c.op == BlockOp::LoadFrame) {
