@@ -27,6 +27,7 @@ add_library(orbvp_modules STATIC
   ram1/ram1_ports.cpp
   control_unit/level_schedule.cpp
   bus_interface/data_paths.cpp
+  accelerator/block_registry.cpp
   accelerator/orb_accelerator.cpp
   common/accelerator_block.cpp
   common/rtl/synth_fit.cpp

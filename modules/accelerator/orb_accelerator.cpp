@@ -30,7 +30,7 @@ OrbAccelerator::OrbAccelerator(sc_core::sc_module_name name, const AccelConfig& 
       orientation("orientation", cfg),
       gaussian("gaussian", cfg),
       descriptor("descriptor", cfg),
-      control_unit("control_unit", cfg, irq, ddr_base, ddr_size),
+      control_unit("control_unit", cfg, irq, ddr_base, ddr_size, registered_blocks()),
       no_acp_("no_acp") {
     control_unit.on_busy_change([this](bool busy) { imem.set_write_lock(busy); });
     if (!cfg.paths.output_l2) {
@@ -76,10 +76,16 @@ OrbAccelerator::OrbAccelerator(sc_core::sc_module_name name, const AccelConfig& 
     descriptor.ram3.bind(ram3.ports);
     descriptor.ram2.bind(ram2.ports);
     descriptor.output_buffer.bind(output_buffer.ports);
+    for (const BlockRegistration& r : registered_blocks()) {
+        registered_.push_back(r.make(*this, cfg));
+        control_unit.block_socket(r.opcode).bind(registered_.back()->cmd);
+    }
 }
 
 std::vector<AcceleratorBlock*> OrbAccelerator::blocks() {
-    return {&dma, &resize, &feature_detection, &orientation, &gaussian, &descriptor};
+    std::vector<AcceleratorBlock*> b = {&dma, &resize, &feature_detection, &orientation, &gaussian, &descriptor};
+    for (const auto& r : registered_) b.push_back(r.get());
+    return b;
 }
 
 std::vector<const AcceleratorBlock*> OrbAccelerator::blocks() const {

@@ -10,6 +10,7 @@
 #include <tlm_utils/simple_target_socket.h>
 
 #include "modules/accelerator/accel_config.hpp"
+#include "modules/accelerator/block_registry.hpp"
 #include "modules/dma/dma_module.hpp"
 #include "modules/control_unit/control_unit.hpp"
 #include "modules/descriptor/descriptor_module.hpp"
@@ -52,9 +53,11 @@ public:
     DescriptorModule descriptor;
     ControlUnit control_unit;
 
+    // The paper's blocks, then the registered ones (block_registry.hpp).
     std::vector<const AcceleratorBlock*> blocks() const;
 
 private:
+    std::vector<std::unique_ptr<AcceleratorBlock>> registered_;
     tlm_utils::simple_target_socket_optional<OrbAccelerator> no_acp_;
     void refuse(tlm::tlm_generic_payload& gp, sc_core::sc_time&) { gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE); }
 

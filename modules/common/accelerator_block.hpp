@@ -15,6 +15,7 @@
 #include "modules/common/block_command.hpp"
 #include "tlm/activity_counters.hpp"
 #include "tlm/dmi_socket.hpp"
+#include "tlm/hw_cost.hpp"
 #include "tlm/payload.hpp"
 
 namespace orbvp {
@@ -36,6 +37,9 @@ public:
     const ActivityCounters& activity() const { return activity_; }
     // Block RAM the block itself holds (line buffers), in bytes; register banks are registers.
     virtual std::uint64_t storage_bytes() const { return 0; }
+    // What the block is made of and what each of its activity events switches (its
+    // modules/<block>/<block>_cost.*), for the resource and energy models.
+    virtual HardwareCost cost() const = 0;
     // Called after every command the block finished with its absolute start and end (a trace
     // recorder); unset, a command costs one test.
     using CommandObserver = std::function<void(const BlockCommand&, const sc_core::sc_time&, const sc_core::sc_time&)>;

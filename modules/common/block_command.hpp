@@ -18,6 +18,7 @@ enum class BlockOp : std::uint8_t {
     Describe,       // descriptor of feature `index` from LB3/RB3 -> Output Buffer
     StoreFeatures,  // DMA: `count` records from the Output Buffer -> DDR
     EndLevel,       // the level is done; carries the last holds (no work)
+    Run,            // a registered block's command: its work on level `level` (modules/accelerator/block_registry.hpp)
 };
 
 struct BlockCommand : tlm::tlm_extension<BlockCommand> {

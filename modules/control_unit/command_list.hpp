@@ -6,6 +6,7 @@
 //   EXTRACT k    detect, orient, smooth and describe level k through the synchronized line
 //                buffers; records stream out to DDR at OUT_ADDR
 //   SIGNAL       set STATUS.DONE and raise the interrupt (if CTRL.IRQ_EN)
+//   5..15 k      a registered block's command on level k (modules/accelerator/block_registry.hpp)
 // An unknown opcode, a level out of range or not yet built, or running past the memory without
 // END stops the frame with STATUS.ERROR and ERROR_CODE = BAD_COMMAND.
 #pragma once
@@ -15,6 +16,9 @@
 namespace orbvp {
 
 enum class Opcode : std::uint32_t { End = 0, LoadFrame = 1, Resize = 2, Extract = 3, Signal = 4 };
+// The opcodes registered blocks take.
+constexpr Opcode kFirstBlockOpcode = Opcode(5);
+constexpr std::uint32_t kLastOpcode = 15;
 
 constexpr std::uint32_t encode_command(Opcode op, int level = 0) {
     return std::uint32_t(op) << 28 | (std::uint32_t(level) & 0xF) << 24;

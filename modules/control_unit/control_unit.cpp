@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <climits>
+#include <stdexcept>
 #include <vector>
 
 #include "modules/common/accelerator_block.hpp"
@@ -15,14 +16,22 @@
 namespace orbvp {
 
 ControlUnit::ControlUnit(sc_core::sc_module_name name, const AccelConfig& cfg, IrqLine& irq, std::uint64_t ddr_base,
-                         std::uint64_t ddr_size)
+                         std::uint64_t ddr_size, const std::vector<BlockRegistration>& blocks)
     : sc_core::sc_module(name), regs("regs"), imem("imem"), dma("dma"), resize("resize"), feature_detection("feature_detection"),
       gaussian("gaussian"), descriptor("descriptor"), lb2("lb2"), lb3("lb3"), cfg_(cfg), irq_(irq), ddr_base_(ddr_base), ddr_size_(ddr_size),
       period_(sc_core::sc_time(1.0 / cfg.clock_hz, sc_core::SC_SEC)), bank_("regs", period_) {
     regs.register_b_transport(this, &ControlUnit::b_transport);
     regs.register_transport_dbg(this, &ControlUnit::transport_dbg);
     declare_registers();
+    for (const BlockRegistration& b : blocks)
+        blocks_.push_back({b.opcode, b.command, std::make_unique<Initiator>(b.name.c_str())});
     SC_THREAD(run);
+}
+
+ControlUnit::Initiator& ControlUnit::block_socket(Opcode op) {
+    for (BlockDispatch& b : blocks_)
+        if (b.opcode == op) return *b.socket;
+    throw std::logic_error("the Control Unit has no block for opcode " + std::to_string(std::uint32_t(op)));
 }
 
 void ControlUnit::declare_registers() {
@@ -323,9 +332,26 @@ bool ControlUnit::execute(const Job& j, std::uint32_t word, bool built[], int& r
         finish_irq();
         return true;
     default:
-        rec.command = "UNKNOWN";
-        return stop_frame(reg::ERR_BAD_COMMAND), false;
+        return run_block(j, word, built, local, rec);
     }
+}
+
+bool ControlUnit::run_block(const Job& j, std::uint32_t word, const bool built[], sc_core::sc_time& local,
+                            CommandRecord& rec) {
+    const auto b = std::find_if(blocks_.begin(), blocks_.end(),
+                                [&](const BlockDispatch& d) { return d.opcode == command_opcode(word); });
+    const int k = command_level(word);
+    rec.command = b == blocks_.end() ? "UNKNOWN" : b->command;
+    if (b == blocks_.end() || k >= j.levels || !built[k]) return stop_frame(reg::ERR_BAD_COMMAND), false;
+    BlockCommand c;
+    c.op = BlockOp::Run;
+    c.level = k;
+    c.width = j.width;
+    c.height = j.height;
+    const BlockCommand r = send_command(*b->socket, c, local, command_payload_);
+    if (r.bound_by) rec.bound_by = r.bound_by;
+    if (r.error) return stop_frame(reg::ERR_BUS), false;
+    return true;
 }
 
 }  // namespace orbvp

@@ -12,12 +12,15 @@
 #pragma once
 #include <cstdint>
 #include <functional>
+#include <memory>
+#include <string>
 #include <vector>
 #include <systemc>
 #include <tlm_utils/simple_initiator_socket.h>
 #include <tlm_utils/simple_target_socket.h>
 
 #include "modules/accelerator/accel_config.hpp"
+#include "modules/accelerator/block_registry.hpp"
 #include "modules/common/block_command.hpp"
 #include "modules/control_unit/command_timeline.hpp"
 #include "modules/control_unit/register_map.hpp"
@@ -34,9 +37,10 @@ public:
     Initiator imem, dma, resize, feature_detection, gaussian, descriptor;
     LineBufferPort lb2, lb3;  // the synchronized stages' HOLD (LB3 absent with descriptor.buffering = whole_image)
 
-    // ddr_base/ddr_size: where frames and outputs may be (checked at START).
+    // ddr_base/ddr_size: where frames and outputs may be (checked at START); blocks: the
+    // registered blocks, each given a cmd socket of its name for its opcode.
     ControlUnit(sc_core::sc_module_name name, const AccelConfig& cfg, IrqLine& irq, std::uint64_t ddr_base,
-                std::uint64_t ddr_size);
+                std::uint64_t ddr_size, const std::vector<BlockRegistration>& blocks = {});
     SC_HAS_PROCESS(ControlUnit);
 
     // Called with true when a frame starts and false when it ends (the accelerator locks its
@@ -47,6 +51,8 @@ public:
     // Where a frame may be instead of DDR (the camera's stream windows with input.path =
     // camera_stream); checked at START.
     void set_frame_window(std::uint64_t base, std::uint64_t size) { frame_base_ = base, frame_size_ = size; }
+    // The cmd socket of the registered block with opcode `op` (the accelerator binds it).
+    Initiator& block_socket(Opcode op);
     RegisterBank& bank() { return bank_; }
     const RegisterBank& bank() const { return bank_; }
     bool busy() const { return busy_; }
@@ -84,6 +90,8 @@ private:
     // resize_rec: with schedule.levels=overlapped, EXTRACT k also runs RESIZE k+1 and records it there.
     bool execute(const Job& j, std::uint32_t word, bool built[], int& records, sc_core::sc_time& local,
                  CommandRecord& rec, CommandRecord* resize_rec = nullptr);
+    // A registered block's command on level k (or an unknown opcode).
+    bool run_block(const Job& j, std::uint32_t word, const bool built[], sc_core::sc_time& local, CommandRecord& rec);
     // camera_stream: the DMA takes level 0's lines up to `upto` (the stream's own timeline).
     bool load_lines(int upto);
     std::uint64_t cycles_of(const sc_core::sc_time& t) const;
@@ -105,6 +113,12 @@ private:
         Register* features[reg::kMaxLevelRegisters];
         Register* dropped[reg::kMaxLevelRegisters];
     } r_{};
+    struct BlockDispatch {
+        Opcode opcode;
+        std::string command;
+        std::unique_ptr<Initiator> socket;
+    };
+    std::vector<BlockDispatch> blocks_;
     tlm::tlm_generic_payload command_payload_;  // for every block command (one thread sends them)
     sc_core::sc_event start_;
     Job job_{};

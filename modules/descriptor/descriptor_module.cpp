@@ -2,10 +2,13 @@
 
 #include "modules/common/corner_entry.hpp"
 #include "modules/common/feature_record.hpp"
+#include "modules/descriptor/descriptor_cost.hpp"
 #include "modules/descriptor/descriptor_kernel.hpp"
 #include "modules/feature_detection/moments_kernel.hpp"
 
 namespace orbvp {
+
+HardwareCost DescriptorModule::cost() const { return descriptor_cost(cfg_); }
 
 DescriptorModule::DescriptorModule(sc_core::sc_module_name name, const AccelConfig& cfg)
     : AcceleratorBlock(name, cfg), lb3("lb3"), image_ram("image_ram"), ram3("ram3"), ram2("ram2"),

@@ -21,6 +21,7 @@ public:
     MemorySocket ram3, ram2, output_buffer;
 
     DescriptorModule(sc_core::sc_module_name name, const AccelConfig& cfg);
+    HardwareCost cost() const override;
 
 private:
     void execute(BlockCommand& c) override;

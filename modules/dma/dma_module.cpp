@@ -3,9 +3,12 @@
 #include <algorithm>
 
 #include "modules/common/feature_record.hpp"
+#include "modules/dma/dma_cost.hpp"
 #include "tlm/payload.hpp"
 
 namespace orbvp {
+
+HardwareCost DmaModule::cost() const { return dma_cost(cfg_); }
 
 DmaModule::DmaModule(sc_core::sc_module_name name, const AccelConfig& cfg)
     : AcceleratorBlock(name, cfg), axi("axi"), acp("acp"), input_buffer("input_buffer"), ram1("ram1"),

@@ -23,6 +23,7 @@ public:
     MemorySocket input_buffer, ram1, output_buffer;
 
     DmaModule(sc_core::sc_module_name name, const AccelConfig& cfg);
+    HardwareCost cost() const override;
 
 private:
     void execute(BlockCommand& c) override;

@@ -1,12 +1,15 @@
 #include "modules/feature_detection/feature_detection_module.hpp"
 
 #include "modules/common/corner_entry.hpp"
+#include "modules/feature_detection/feature_detection_cost.hpp"
 #include "modules/feature_detection/moments_kernel.hpp"
 
 namespace orbvp {
 namespace {
 constexpr int kLb1Lines = 2 * kPatchRadius + 1;  // 31
 }
+
+HardwareCost FeatureDetectionModule::cost() const { return feature_detection_cost(cfg_); }
 
 FeatureDetectionModule::FeatureDetectionModule(sc_core::sc_module_name name, const AccelConfig& cfg)
     : AcceleratorBlock(name, cfg), ram1("ram1"), ram3("ram3"), orientation("orientation"),

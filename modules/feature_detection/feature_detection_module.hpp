@@ -21,6 +21,7 @@ public:
     LineBufferPort lb1;
 
     FeatureDetectionModule(sc_core::sc_module_name name, const AccelConfig& cfg);
+    HardwareCost cost() const override;
     std::uint64_t storage_bytes() const override;
 
 private:

@@ -1,6 +1,10 @@
 #include "modules/gaussian/gaussian_module.hpp"
 
+#include "modules/gaussian/gaussian_cost.hpp"
+
 namespace orbvp {
+
+HardwareCost GaussianModule::cost() const { return gaussian_cost(cfg_); }
 
 GaussianModule::GaussianModule(sc_core::sc_module_name name, const AccelConfig& cfg)
     : AcceleratorBlock(name, cfg), ram1("ram1"), lb2("lb2"), lb3("lb3"), image_ram("image_ram"),

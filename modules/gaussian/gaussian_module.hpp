@@ -20,6 +20,7 @@ public:
     OptionalMemorySocket image_ram;
 
     GaussianModule(sc_core::sc_module_name name, const AccelConfig& cfg);
+    HardwareCost cost() const override;
 
 private:
     void execute(BlockCommand& c) override;

@@ -1,9 +1,12 @@
 #include "modules/orientation/orientation_module.hpp"
 
 #include "modules/common/corner_entry.hpp"
+#include "modules/orientation/orientation_cost.hpp"
 #include "modules/orientation/orientation_kernel.hpp"
 
 namespace orbvp {
+
+HardwareCost OrientationModule::cost() const { return orientation_cost(cfg_); }
 
 OrientationModule::OrientationModule(sc_core::sc_module_name name, const AccelConfig& cfg)
     : AcceleratorBlock(name, cfg), ram3("ram3"), ram2("ram2") {

@@ -14,6 +14,7 @@ public:
     MemorySocket ram3, ram2;
 
     OrientationModule(sc_core::sc_module_name name, const AccelConfig& cfg);
+    HardwareCost cost() const override;
 
 private:
     void execute(BlockCommand& c) override;

@@ -2,9 +2,12 @@
 
 #include <algorithm>
 
+#include "modules/resize/resize_cost.hpp"
 #include "modules/resize/resize_kernel.hpp"
 
 namespace orbvp {
+
+HardwareCost ResizeModule::cost() const { return resize_cost(cfg_); }
 
 ResizeModule::ResizeModule(sc_core::sc_module_name name, const AccelConfig& cfg)
     : AcceleratorBlock(name, cfg), ram1("ram1") {

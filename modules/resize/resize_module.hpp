@@ -14,6 +14,7 @@ public:
     MemorySocket ram1;
 
     ResizeModule(sc_core::sc_module_name name, const AccelConfig& cfg);
+    HardwareCost cost() const override;
     std::uint64_t storage_bytes() const override { return 2 * std::uint64_t(cfg_.max_width); }
 
 private:
