@@ -21,13 +21,14 @@ add_subdirectory(descriptor/rtl)
 
 add_library(orbvp_modules STATIC
   accelerator/accel_config.cpp
-  feature_detection/feature_detection_timing.cpp
-  orientation/orientation_timing.cpp
-  descriptor/descriptor_timing.cpp
+  feature_detection/feature_detection_params.cpp
+  orientation/orientation_params.cpp
+  descriptor/descriptor_params.cpp
   ram1/ram1_ports.cpp
   control_unit/level_schedule.cpp
-  bus_interface/data_paths.cpp
+  dma/data_paths.cpp
   accelerator/block_registry.cpp
+  dma/dma_params.cpp
   accelerator/orb_accelerator.cpp
   common/accelerator_block.cpp
   common/rtl/synth_fit.cpp

@@ -9,13 +9,18 @@
 #include "sw/camera_driver.hpp"
 #include "sw/orb_driver.hpp"
 #include "sw/slam_frontend.hpp"
+#include "tlm/config/param_table.hpp"
 
 namespace orbvp::sw {
 
 // CPU cycles the front end costs (parameters cpu.*): per feature handled and per descriptor
 // distance computed.
+// The front end's CPU time (cpu.cycles_per_feature, cpu.cycles_per_distance).
 struct FrontendCost {
-    double cycles_per_feature = 0, cycles_per_distance = 0;
+    double cycles_per_feature, cycles_per_distance;
+
+    FrontendCost() { params().set_defaults(*this); }
+    static const ParamTable<FrontendCost>& params();
 };
 
 struct FrameTaskConfig {

@@ -8,13 +8,17 @@
 
 #include "modules/feature_extractor/orb_extractor.hpp"
 #include "sw/frame_task.hpp"
+#include "tlm/config/param_table.hpp"
 
 namespace orbvp::sw {
 
 struct SoftwareOrbCost {
-    double pyramid_per_pixel = 0, fast_per_pixel = 0, gaussian_per_pixel = 0;                     // instructions
-    double moments_per_feature = 0, orientation_per_feature = 0, descriptor_per_feature = 0;    // instructions
-    double ipc = 1;
+    double cpu_ipc;
+    double pyramid_instructions_per_pixel, fast_instructions_per_pixel, gaussian_instructions_per_pixel;
+    double moments_instructions_per_feature, orientation_instructions_per_feature, descriptor_instructions_per_feature;
+
+    SoftwareOrbCost() { params().set_defaults(*this); }
+    static const ParamTable<SoftwareOrbCost>& params();
     // CPU cycles of one frame's extraction.
     double cycles(const ExtractResult& r) const;
 };

@@ -14,20 +14,24 @@
 #include <systemc>
 #include <vector>
 
+#include "tlm/config/param_table.hpp"
+
 namespace orbvp {
 
 struct DdrTimingParams {
-    double data_rate_mts = 1600;  // transfers per second per data pin, in millions (DDR3-1600)
-    unsigned width_bytes = 4;     // data bus width
-    double t_rcd_ns = 13.75;      // activate to column command
-    double t_rp_ns = 13.75;       // precharge (closing the open row)
-    double t_cl_ns = 13.75;       // read CAS latency
-    double t_cwl_ns = 10;         // write CAS latency
-    unsigned banks = 8;
-    std::uint64_t row_bytes = 4096;  // one row (page) across the rank's chips
-    double controller_ns = 20;       // controller + PHY pipeline, each way counted once
-    unsigned burst_length = 8;       // DDR3: BL8
+    double data_rate_mts;  // transfers per second per data pin, in millions
+    unsigned width_bytes;  // data bus width
+    double t_rcd_ns;       // activate to column command
+    double t_rp_ns;        // precharge (closing the open row)
+    double t_cl_ns;        // read CAS latency
+    double t_cwl_ns;       // write CAS latency
+    unsigned banks;
+    std::uint64_t row_bytes;  // one row (page) across the rank's chips
+    double controller_ns;     // controller + PHY pipeline, each way counted once
+    unsigned burst_length = 8;  // DDR3: BL8
 
+    DdrTimingParams() { params().set_defaults(*this); }
+    static const ParamTable<DdrTimingParams>& params();
     // Empty when consistent, else what is wrong (banks and row size powers of two, a row at
     // least one burst, positive times and rates).
     std::string inconsistency() const;

@@ -16,19 +16,20 @@
 
 #include "tlm/activity_counters.hpp"
 #include "tlm/at_target.hpp"
-#include "tlm/config/param_set.hpp"
+#include "tlm/config/param_table.hpp"
 
 namespace orbvp {
 
 struct L2Params {
-    std::uint64_t size_bytes = 512 * 1024;
-    unsigned line_bytes = 32;
-    unsigned acp_bytes = 8;          // ACP data width
-    double acp_latency_ns = 60;      // ACP request to the line written in L2
-    double read_ns_per_line = 12;    // the core streaming lines that hit in L2
+    unsigned size_kb;
+    unsigned line_bytes;
+    unsigned acp_bytes = 8;    // ACP data width
+    double acp_latency_ns;     // ACP request to the line written in L2
+    double read_ns_per_line;   // the core streaming lines that hit in L2
 
-    static void declare(ParamSet& p);
-    static L2Params from(const ParamSet& p);
+    L2Params() { params().set_defaults(*this); }
+    static const ParamTable<L2Params>& params();
+    std::uint64_t size_bytes() const { return std::uint64_t(size_kb) << 10; }
 };
 
 class L2Cache : public sc_core::sc_module {

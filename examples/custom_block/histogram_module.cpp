@@ -37,7 +37,7 @@ void HistogramModule::execute(BlockCommand& c) {
         c.error = true;
         return;
     }
-    const LevelSize size = pyramid_sizes(c.width, c.height, c.level + 1, cfg_.orb.scale)[std::size_t(c.level)];
+    const LevelSize size = pyramid_sizes(c.width, c.height, c.level + 1, cfg_.orb.pyramid_scale)[std::size_t(c.level)];
     if (bins_.size() <= std::size_t(c.level)) bins_.resize(std::size_t(c.level) + 1);
     Bins& bins = bins_[std::size_t(c.level)];
     bins.fill(0);

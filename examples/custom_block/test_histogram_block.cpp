@@ -54,9 +54,9 @@ BOOST_AUTO_TEST_CASE(histogram_block_runs_in_the_platform) {
         const auto* block = dynamic_cast<const HistogramModule*>(sc_core::sc_find_object("soc.orb.histogram"));
         BOOST_REQUIRE(block);
         const int levels = t.standard.job.levels;
-        sizes = pyramid_sizes(t.standard.job.width, t.standard.job.height, levels, t.config.accel.orb.scale);
-        rule = t.config.accel.orb.resize_rule;
-        scale = t.config.accel.orb.scale;
+        sizes = pyramid_sizes(t.standard.job.width, t.standard.job.height, levels, t.config.accel.orb.pyramid_scale);
+        rule = t.config.accel.orb.pyramid_rule;
+        scale = t.config.accel.orb.pyramid_scale;
         for (const LevelSize& s : sizes) work += std::uint64_t(s.height) * t.config.accel.streaming_row_cycles(s.width);
         sw::OrbDriver orb = t.driver();
         sw::CameraDriver camera = t.camera();

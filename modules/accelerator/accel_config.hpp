@@ -1,48 +1,48 @@
 // The accelerator's micro-architecture: clock, bus, memories and the streaming pipeline the
 // blocks share, every figure a named parameter; each block's own cost description lives in its
-// folder (modules/<block>/<block>_timing.*). Timing is computed from these, never given.
+// folder (modules/<block>/<block>_params.*). Timing is computed from these, never given.
 #pragma once
 #include <cmath>
 #include <vector>
 
-#include "modules/bus_interface/data_paths.hpp"
+#include "modules/dma/data_paths.hpp"
+#include "modules/dma/dma_params.hpp"
 #include "modules/common/corner_entry.hpp"
 #include "modules/control_unit/level_schedule.hpp"
-#include "modules/descriptor/descriptor_timing.hpp"
-#include "modules/feature_detection/feature_detection_timing.hpp"
+#include "modules/descriptor/descriptor_params.hpp"
+#include "modules/feature_detection/feature_detection_params.hpp"
 #include "modules/feature_extractor/orb_config.hpp"
-#include "modules/orientation/orientation_timing.hpp"
-#include "tlm/config/param_set.hpp"
+#include "modules/orientation/orientation_params.hpp"
+#include "tlm/config/param_table.hpp"
 
 namespace orbvp {
 
+// The fields follow their keys (bus.width_bytes: bus_width_bytes); their defaults, ranges and
+// reasons are the lines of params() and of the tables it nests.
 struct AccelConfig {
-    OrbConfig orb;                    // the data path (synthesis-time choices)
-    double clock_hz = 203e6;
-    int max_width = 640, max_height = 480;  // largest frame the RAMs are sized for
-    int bus_bytes = 8;                // AXI data width
-    double bus_clock_hz = 200e6;      // the AXI interconnect's own clock, which the DMA meets
-    int dma_burst_bytes = 128;        // one AXI burst of the DMA
-    int dma_outstanding = 4;          // DMA bursts in flight
-    double pixels_per_clock = 1;      // resize, FAST and Gaussian stream this many pixels a cycle
-    int row_overhead_cycles = 4;      // pipeline fill/drain per line of a streaming block
-    bool orientation_rtl = false;  // orientation.impl = rtl: the Verilated unit computes
-    bool fast_rtl = false;         // fast.impl = rtl: the Verilated FAST unit detects
-    bool descriptor_rtl = false;   // descriptor.impl = rtl: the Verilated engine describes
-    FeatureDetectionTiming detection;
-    OrientationTiming orientation;
-    DescriptorTiming descriptor;
-    int output_record_bytes = 48;
-    int output_buffer_records = 64;
-    int ram_port_bytes = 8;
-    int ram1_ports = 2;  // RAM1 ports the DMA, resize, LB1 and LB2 fills share
-    DataPaths paths;        // input.path, output.path
-    LevelSchedule schedule;  // schedule.levels
+    OrbConfig orb;  // the data path (synthesis-time choices)
+    double clock_hz;
+    int frame_max_width, frame_max_height;  // largest frame the RAMs are sized for
+    int bus_width_bytes;                     // AXI data width
+    double bus_clock_hz;                     // the AXI interconnect's own clock, which the DMA meets
+    DmaParams dma;
+    double pipeline_pixels_per_clock;  // resize, FAST and Gaussian stream this many pixels a cycle
+    int pipeline_row_overhead_cycles;  // pipeline fill/drain per line of a streaming block
+    FeatureDetectionParams feature_detection;
+    OrientationParams orientation;
+    DescriptorParams descriptor;
+    int output_buffer_records;
+    int ram_port_bytes;
+    int ram1_ports;  // RAM1 ports the DMA, resize, LB1 and LB2 fills share
+    DataPaths paths;
+    LevelSchedule schedule;
     // The blocks' on-chip memory accesses through DMI (debug.dmi = on, loosely timed only; the
     // platform's SocConfig decides): the same cycles and counters as their transactions.
     bool dmi = false;
     int lb3_half = 15;  // LB3 holds 2*lb3_half+1 smoothed lines: the rotated pattern's reach (31 lines)
 
+    AccelConfig() { params().set_defaults(*this); }
+    static const ParamTable<AccelConfig>& params();
     static void declare(ParamSet& p);  // also declares the OrbConfig keys
     static AccelConfig from(const ParamSet& p);
 
@@ -51,11 +51,11 @@ struct AccelConfig {
     // corner (x, y, score, m10, m01). RAM2: sin, cos per corner. The Output Buffer: feature records.
     std::uint64_t ram1_offset(int level) const;
     std::vector<std::uint64_t> ram1_offsets;  // ram1_offset(0..levels), filled by from()
-    std::uint64_t ram1_bytes() const { return ram1_offset(orb.levels); }
+    std::uint64_t ram1_bytes() const { return ram1_offset(orb.pyramid_levels); }
     static constexpr int kRam3EntryBytes = kCornerEntryBytes;
     static constexpr int kRam2EntryBytes = 8;
     int streaming_row_cycles(int width) const {
-        return int(std::ceil(width / pixels_per_clock)) + row_overhead_cycles;
+        return int(std::ceil(width / pipeline_pixels_per_clock)) + pipeline_row_overhead_cycles;
     }
 };
 

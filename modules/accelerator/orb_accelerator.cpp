@@ -13,17 +13,17 @@ OrbAccelerator::OrbAccelerator(sc_core::sc_module_name name, const AccelConfig& 
                                std::uint64_t ddr_size)
     : sc_core::sc_module(name),
       imem("imem", 4 * kInstructionMemoryWords, 4, period(cfg)),
-      input_buffer("input_buffer", 2 * std::uint64_t(cfg.max_width), std::uint64_t(cfg.ram_port_bytes), period(cfg)),
+      input_buffer("input_buffer", 2 * std::uint64_t(cfg.frame_max_width), std::uint64_t(cfg.ram_port_bytes), period(cfg)),
       output_buffer("output_buffer", std::uint64_t(cfg.output_buffer_records) * kFeatureRecordBytes,
                     std::uint64_t(cfg.ram_port_bytes), period(cfg)),
       ram1("ram1", cfg.ram1_bytes(), unsigned(cfg.ram_port_bytes), period(cfg)),
-      ram2("ram2", std::uint64_t(cfg.orb.max_per_level) * AccelConfig::kRam2EntryBytes, unsigned(cfg.ram_port_bytes),
+      ram2("ram2", std::uint64_t(cfg.orb.features_max_per_level) * AccelConfig::kRam2EntryBytes, unsigned(cfg.ram_port_bytes),
            period(cfg)),
-      ram3("ram3", std::uint64_t(cfg.orb.max_per_level) * AccelConfig::kRam3EntryBytes, unsigned(cfg.ram_port_bytes),
+      ram3("ram3", std::uint64_t(cfg.orb.features_max_per_level) * AccelConfig::kRam3EntryBytes, unsigned(cfg.ram_port_bytes),
            period(cfg)),
       ram1_ports("ram1_ports", ram1, cfg.ram1_ports, period(cfg)),
-      lb1("lb1", 2 * kPatchRadius + 1, cfg.max_width, period(cfg)),
-      lb2("lb2", kGaussianTaps, cfg.max_width, period(cfg)),
+      lb1("lb1", 2 * kPatchRadius + 1, cfg.frame_max_width, period(cfg)),
+      lb2("lb2", kGaussianTaps, cfg.frame_max_width, period(cfg)),
       dma("dma", cfg),
       resize("resize", cfg),
       feature_detection("feature_detection", cfg),
@@ -33,7 +33,7 @@ OrbAccelerator::OrbAccelerator(sc_core::sc_module_name name, const AccelConfig& 
       control_unit("control_unit", cfg, irq, ddr_base, ddr_size, registered_blocks()),
       no_acp_("no_acp") {
     control_unit.on_busy_change([this](bool busy) { imem.set_write_lock(busy); });
-    if (!cfg.paths.output_l2) {
+    if (!cfg.paths.output_l2()) {
         no_acp_.register_b_transport(this, &OrbAccelerator::refuse);
         dma.acp.socket.bind(no_acp_);
     }
@@ -62,13 +62,13 @@ OrbAccelerator::OrbAccelerator(sc_core::sc_module_name name, const AccelConfig& 
     feature_detection.lb1.socket.bind(lb1.port);
     gaussian.lb2.socket.bind(lb2.port);
     control_unit.lb2.socket.bind(lb2.port);
-    if (cfg.descriptor.whole_image) {
+    if (cfg.descriptor.whole_image()) {
         image_ram = std::make_unique<OnChipRam>("image_ram", cfg.descriptor.image_ram_bytes,
                                                 unsigned(cfg.ram_port_bytes), period(cfg));
         gaussian.image_ram.bind(image_ram->ports);
         descriptor.image_ram.bind(image_ram->ports);
     } else {
-        lb3 = std::make_unique<LineBufferModule>("lb3", 2 * cfg.lb3_half + 1, cfg.max_width, period(cfg));
+        lb3 = std::make_unique<LineBufferModule>("lb3", 2 * cfg.lb3_half + 1, cfg.frame_max_width, period(cfg));
         gaussian.lb3.socket.bind(lb3->port);
         descriptor.lb3.socket.bind(lb3->port);
         control_unit.lb3.socket.bind(lb3->port);

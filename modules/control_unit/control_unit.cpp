@@ -57,9 +57,9 @@ void ControlUnit::declare_registers() {
         .describe("records (48 bytes) that fit at OUT_ADDR");
     r_.fast_threshold = &bank_.add("FAST_THRESHOLD", reg::FAST_THRESHOLD, std::uint32_t(cfg_.orb.fast_threshold))
         .describe("FAST threshold, 0..255");
-    r_.levels = &bank_.add("LEVELS", reg::LEVELS, std::uint32_t(cfg_.orb.levels))
+    r_.levels = &bank_.add("LEVELS", reg::LEVELS, std::uint32_t(cfg_.orb.pyramid_levels))
         .describe("pyramid levels, 1..synthesised levels");
-    r_.max_per_level = &bank_.add("MAX_PER_LEVEL", reg::MAX_PER_LEVEL, std::uint32_t(cfg_.orb.max_per_level))
+    r_.max_per_level = &bank_.add("MAX_PER_LEVEL", reg::MAX_PER_LEVEL, std::uint32_t(cfg_.orb.features_max_per_level))
         .describe("features kept per level, 1..RAM3 capacity");
     bank_.add("WORD_LENGTH", reg::WORD_LENGTH, std::uint32_t(cfg_.orb.orientation.word_length), Access::ReadOnly)
         .describe("orientation word length N (synthesis parameter)");
@@ -148,10 +148,10 @@ void ControlUnit::on_ctrl_write(std::uint32_t v) {
 }
 
 std::uint32_t ControlUnit::validate(const Job& j) const {
-    if (j.width < 64 || j.height < 64 || j.width > cfg_.max_width || j.height > cfg_.max_height || j.stride < j.width)
+    if (j.width < 64 || j.height < 64 || j.width > cfg_.frame_max_width || j.height > cfg_.frame_max_height || j.stride < j.width)
         return reg::ERR_BAD_GEOMETRY;
-    if (j.levels < 1 || j.levels > cfg_.orb.levels || j.threshold > 255 || j.max_per_level < 1 ||
-        j.max_per_level > cfg_.orb.max_per_level)
+    if (j.levels < 1 || j.levels > cfg_.orb.pyramid_levels || j.threshold > 255 || j.max_per_level < 1 ||
+        j.max_per_level > cfg_.orb.features_max_per_level)
         return reg::ERR_BAD_PARAMETER;
     const std::uint64_t ddr_end = ddr_base_ + ddr_size_;
     const std::uint64_t frame_end = j.frame_addr + std::uint64_t(j.stride) * (j.height - 1) + j.width;
@@ -200,7 +200,7 @@ void ControlUnit::run_frames() {
             // Overlapped: an EXTRACT k followed by RESIZE k+1 runs both at once.
             CommandRecord resize_rec;
             bool with_resize = false;
-            if (cfg_.schedule.overlapped && command_opcode(word) == Opcode::Extract && pc + 1 < kInstructionMemoryWords) {
+            if (cfg_.schedule.overlapped() && command_opcode(word) == Opcode::Extract && pc + 1 < kInstructionMemoryWords) {
                 std::uint32_t next = 0;
                 prepare_payload(gp, tlm::TLM_READ_COMMAND, std::uint64_t(pc + 1) * 4, &next, 4);
                 imem->b_transport(gp, local);
@@ -285,7 +285,7 @@ bool ControlUnit::execute(const Job& j, std::uint32_t word, bool built[], int& r
     switch (command_opcode(word)) {
     case Opcode::LoadFrame: {
         rec.command = "LOAD_FRAME";
-        if (cfg_.paths.camera_stream) {
+        if (cfg_.paths.camera_stream()) {
             // Armed only: EXTRACT 0 takes the lines as they come (load_lines).
             stream_.active = true;
             stream_.job = j;

@@ -13,15 +13,15 @@ namespace orbvp {
 LevelExtraction::LevelExtraction(ControlUnit& cu, const ControlUnit::Job& job, int level, int& records,
                                  CommandRecord* resize_rec)
     : cu_(cu), job_(job), level_(level), next_(level + 1), records_(records), resize_rec_(resize_rec),
-      size_(pyramid_sizes(job.width, job.height, next_ + 1, cu.cfg_.orb.scale)[std::size_t(level)]),
-      next_size_(pyramid_sizes(job.width, job.height, next_ + 1, cu.cfg_.orb.scale)[std::size_t(next_)]),
-      streaming_(level == 0 && cu.stream_.active), whole_image_(cu.cfg_.descriptor.whole_image),
+      size_(pyramid_sizes(job.width, job.height, next_ + 1, cu.cfg_.orb.pyramid_scale)[std::size_t(level)]),
+      next_size_(pyramid_sizes(job.width, job.height, next_ + 1, cu.cfg_.orb.pyramid_scale)[std::size_t(next_)]),
+      streaming_(level == 0 && cu.stream_.active), whole_image_(cu.cfg_.descriptor.whole_image()),
       input_cause_(level == 0 ? "camera" : "resize"),
       orient_latency_(cu.period_ * double(cu.cfg_.orientation.latency_cycles)),
       row_first_(std::size_t(size_.height), 0), row_count_(std::size_t(size_.height), 0) {
     if (resize_rec_)
         taps_ = std::make_unique<BilinearResizer>(size_.width, size_.height, next_size_.width, next_size_.height,
-                                                  cu.cfg_.orb.resize_rule, cu.cfg_.orb.scale);
+                                                  cu.cfg_.orb.pyramid_rule, cu.cfg_.orb.pyramid_scale);
 }
 
 BlockCommand LevelExtraction::send(Initiator& s, const BlockCommand& cmd, sc_core::sc_time& t) {

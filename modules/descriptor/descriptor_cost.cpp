@@ -31,7 +31,7 @@ HardwareCost descriptor_cost(const AccelConfig& cfg) {
     const int side = 2 * cfg.lb3_half + 1, engines = cfg.descriptor.engines;
     const int t = cfg.descriptor.tests_per_cycle, p = engines * t;
     const int coord_bits = 6;
-    if (cfg.descriptor.whole_image) {
+    if (cfg.descriptor.whole_image()) {
         // RB3 of its own, loaded from the whole-image RAM a patch line at a time (synchronized:
         // RB3 belongs to the LB3 module).
         c.part("rb3").register_bits = double(side) * side * 8;

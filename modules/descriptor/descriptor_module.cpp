@@ -18,15 +18,15 @@ DescriptorModule::DescriptorModule(sc_core::sc_module_name name, const AccelConf
     ev_rotations_ = activity_.declare("point_rotations");
     // Waits the Control Unit imposes before a feature: its sin/cos, room in the Output Buffer.
     for (const char* cause : {"detection", "output_buffer"}) declare_stall(cause);
-    if (cfg.descriptor.whole_image) {
+    if (cfg.descriptor.whole_image()) {
         const int side = 2 * cfg.lb3_half + 1;
         patch_.resize(std::size_t(side) * side);
         ev_patch_bytes_ = activity_.declare("patch_bytes");
         stall_image_ram_ = declare_stall("image_ram");
     }
-    if (cfg.descriptor_rtl)
+    if (cfg.descriptor.rtl())
         rtl_ = std::make_unique<DescriptorRtl>(cfg.descriptor.tests_per_cycle, cfg.orb.orientation.frac_bits,
-                                               cfg.lb3_half, cfg.orb.rotation, cfg.orb.polarity);
+                                               cfg.lb3_half, cfg.orb.descriptor_rotation, cfg.orb.descriptor_polarity);
 }
 
 void DescriptorModule::execute(BlockCommand& c) {
@@ -46,7 +46,7 @@ const std::uint8_t* DescriptorModule::window_at(int x, int y, int& stride, const
                                                 std::uint64_t& load, BlockCommand& c) {
     const int half = cfg_.lb3_half;
     load = 0;
-    if (!cfg_.descriptor.whole_image) {
+    if (!cfg_.descriptor.whole_image()) {
         // The Control Unit holds the buffers with the feature's row at LB3's centre.
         std::uint32_t last = 0, valid = 0;
         const std::uint8_t* w = nullptr;
@@ -101,9 +101,9 @@ void DescriptorModule::describe_feature(BlockCommand& c) {
         f.descriptor = rtl_->describe(centre, stride, cfg_.orb.pattern, {f.sin_q, f.cos_q}, timing);
         compute = timing.cycles;
     } else {
-        rotate_pattern(cfg_.orb.pattern, {f.sin_q, f.cos_q}, cfg_.orb.orientation.frac_bits, cfg_.orb.rotation,
+        rotate_pattern(cfg_.orb.pattern, {f.sin_q, f.cos_q}, cfg_.orb.orientation.frac_bits, cfg_.orb.descriptor_rotation,
                        points_);
-        f.descriptor = describe(centre, stride, points_, cfg_.orb.polarity, end);
+        f.descriptor = describe(centre, stride, points_, cfg_.orb.descriptor_polarity, end);
     }
     std::uint8_t record[kFeatureRecordBytes];
     encode_record(f, record);

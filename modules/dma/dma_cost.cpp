@@ -5,7 +5,7 @@ namespace orbvp {
 HardwareCost dma_cost(const AccelConfig& cfg) {
     HardwareCost c;
     c.block = "dma";
-    const int bus_bits = 8 * cfg.bus_bytes;
+    const int bus_bits = 8 * cfg.bus_width_bytes;
     LogicPart& addr = c.part("address");  // source and destination address counters + burst length
     addr.adder_bits = 32 + 32 + 16;
     addr.register_bits = 32 + 32 + 16;
@@ -15,22 +15,22 @@ HardwareCost dma_cost(const AccelConfig& cfg) {
     data.register_bits = 2 * bus_bits;
     data.mux_bits = bus_bits;
     data.mux_inputs = 2;
-    if (cfg.paths.camera_stream) {  // line counter and the line-request handshake with the Control Unit
+    if (cfg.paths.camera_stream()) {  // line counter and the line-request handshake with the Control Unit
         LogicPart& st = c.part("camera_stream");
         st.adder_bits = 16;
         st.register_bits = 16 + 16;
         st.lut_functions = 10;
     }
-    if (cfg.paths.output_l2) {  // a second AXI write master (AW/W/B) on the ACP, with its own address counter
+    if (cfg.paths.output_l2()) {  // a second AXI write master (AW/W/B) on the ACP, with its own address counter
         LogicPart& acp = c.part("acp_port");
         acp.adder_bits = 32;
         acp.register_bits = 32 + 8 + bus_bits;
         acp.lut_functions = 20;
     }
     c.events["bursts"] = {{{"address", 1}}, {}, {}};
-    // One bus word per bus_bytes bytes.
-    c.events["bytes_in"] = {{{"datapath", 1.0 / cfg.bus_bytes}}, {}, {}};
-    c.events["bytes_out"] = {{{"datapath", 1.0 / cfg.bus_bytes}}, {}, {}};
+    // One bus word per bus.width_bytes bytes.
+    c.events["bytes_in"] = {{{"datapath", 1.0 / cfg.bus_width_bytes}}, {}, {}};
+    c.events["bytes_out"] = {{{"datapath", 1.0 / cfg.bus_width_bytes}}, {}, {}};
     return c;
 }
 

@@ -12,7 +12,7 @@ HardwareCost DmaModule::cost() const { return dma_cost(cfg_); }
 
 DmaModule::DmaModule(sc_core::sc_module_name name, const AccelConfig& cfg)
     : AcceleratorBlock(name, cfg), axi("axi"), acp("acp"), input_buffer("input_buffer"), ram1("ram1"),
-      output_buffer("output_buffer"), slots_(std::size_t(std::max(1, cfg.dma_outstanding))) {
+      output_buffer("output_buffer"), slots_(std::size_t(std::max(1, cfg.dma.outstanding))) {
     ev_bursts_ = activity_.declare("bursts");
     ev_bytes_in_ = activity_.declare("bytes_in");
     ev_bytes_out_ = activity_.declare("bytes_out");
@@ -29,9 +29,9 @@ std::uint64_t DmaModule::beat_cycles(unsigned length) const {
     // next burst's beats, so only the last one adds a cycle. Converted to accelerator cycles here,
     // where the DMA meets the bus.
     std::uint64_t bus_cycles = 1;
-    for (unsigned done = 0; done < length; done += unsigned(cfg_.dma_burst_bytes)) {
-        const unsigned n = std::min<unsigned>(unsigned(cfg_.dma_burst_bytes), length - done);
-        bus_cycles += (n + unsigned(cfg_.bus_bytes) - 1) / unsigned(cfg_.bus_bytes);
+    for (unsigned done = 0; done < length; done += unsigned(cfg_.dma.burst_bytes)) {
+        const unsigned n = std::min<unsigned>(unsigned(cfg_.dma.burst_bytes), length - done);
+        bus_cycles += (n + unsigned(cfg_.bus_width_bytes) - 1) / unsigned(cfg_.bus_width_bytes);
     }
     return cycles_of(sc_core::sc_time(double(bus_cycles) / cfg_.bus_clock_hz, sc_core::SC_SEC));
 }
@@ -89,7 +89,7 @@ sc_core::sc_time DmaModule::stream(BusMaster& port, tlm::tlm_command cmd, std::u
     std::size_t k = 0;  // bursts issued
     for (unsigned y = 0; y < lines && !c.error; ++y) {
         for (unsigned done = 0; done < line_bytes && !c.error;) {
-            const unsigned n = std::min<unsigned>(unsigned(cfg_.dma_burst_bytes), line_bytes - done);
+            const unsigned n = std::min<unsigned>(unsigned(cfg_.dma.burst_bytes), line_bytes - done);
             Slot& s = slots_[k++ % slots_.size()];
             if (s.busy) complete(s);  // the oldest burst in flight frees its slot
             deliver_ready(y);
@@ -121,7 +121,7 @@ void DmaModule::execute(BlockCommand& c) {
         const unsigned w = unsigned(c.width);
         const unsigned first = c.count > 0 ? unsigned(c.row) : 0;
         const unsigned lines = c.count > 0 ? unsigned(c.count) : unsigned(c.height);
-        far_name_ = cfg_.paths.camera_stream ? "camera" : "ddr";
+        far_name_ = cfg_.paths.camera_stream() ? "camera" : "ddr";
         buffer_.resize(std::size_t(w) * unsigned(c.height));
         sc_core::sc_time end = start;
         OnChip chip;
@@ -144,17 +144,17 @@ void DmaModule::execute(BlockCommand& c) {
             });
         // The bursts end at `last`; the on-chip writes may run past it.
         chip.span = cycles_of(end - start);
-        c.cycles = external(cycles_of(last - start), w * lines, chip, cfg_.paths.camera_stream ? stall_camera_ : stall_ddr_, c);
+        c.cycles = external(cycles_of(last - start), w * lines, chip, cfg_.paths.camera_stream() ? stall_camera_ : stall_ddr_, c);
     } else if (c.op == BlockOp::StoreFeatures) {
         const unsigned bytes = unsigned(c.count) * kFeatureRecordBytes;
-        if (bytes == 0) return void(c.bound_by = cfg_.paths.output_l2 ? "l2" : "ddr");
+        if (bytes == 0) return void(c.bound_by = cfg_.paths.output_l2() ? "l2" : "ddr");
         buffer_.resize(bytes);
         // Each burst's records come from the Output Buffer just before it goes out (the port
         // reads them in turn), so reading overlaps the bursts already in flight.
         sc_core::sc_time read_end = start;
-        far_name_ = cfg_.paths.output_l2 ? "l2" : "ddr";
+        far_name_ = cfg_.paths.output_l2() ? "l2" : "ddr";
         const sc_core::sc_time last = stream(
-            cfg_.paths.output_l2 ? acp : axi, tlm::TLM_WRITE_COMMAND, c.address, bytes, bytes, 1, buffer_.data(), c,
+            cfg_.paths.output_l2() ? acp : axi, tlm::TLM_WRITE_COMMAND, c.address, bytes, bytes, 1, buffer_.data(), c,
             [&](std::size_t offset, unsigned n) {
                 read_end += period_ * double(access(output_buffer, tlm::TLM_READ_COMMAND, offset, buffer_.data() + offset,
                                                     n, c, offset_of(read_end)));
@@ -162,7 +162,7 @@ void DmaModule::execute(BlockCommand& c) {
             },
             [](unsigned, const sc_core::sc_time&) {});
         activity_.add(ev_bytes_out_, bytes);
-        c.cycles = external(cycles_of(last - start), bytes, {}, cfg_.paths.output_l2 ? stall_l2_ : stall_ddr_, c);
+        c.cycles = external(cycles_of(last - start), bytes, {}, cfg_.paths.output_l2() ? stall_l2_ : stall_ddr_, c);
         c.produced = c.count;
     } else {
         c.error = true;

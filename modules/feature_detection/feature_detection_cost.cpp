@@ -20,13 +20,13 @@ HardwareCost feature_detection_cost(const AccelConfig& cfg) {
     static constexpr SynthResult kFastUnit[] = {
 #include "modules/feature_detection/rtl/synth_results.inc"
     };
-    const double units = std::max(1.0, std::ceil(cfg.pixels_per_clock));
+    const double units = std::max(1.0, std::ceil(cfg.pipeline_pixels_per_clock));
     LogicPart& fast = c.part("fast_unit");
     fast.lut_functions = units * kFastUnit[0].aluts;
     fast.register_bits = units * kFastUnit[0].registers;
     fast.source = "Yosys: modules/feature_detection/rtl/synth_results.csv";
     // The unit's score line buffer: lines y-2 and y-1, a score each per column.
-    c.memories.push_back({"nms_score_lines", 2 * level_bits, std::uint64_t(cfg.max_width)});
+    c.memories.push_back({"nms_score_lines", 2 * level_bits, std::uint64_t(cfg.frame_max_width)});
 
     // Moments: column sums of the disc (for m10) and row sums (for m01), each column/row an
     // adder tree; then m10 = sum x (col(x) - col(-x)) with x a constant (shift-add) and an
@@ -42,7 +42,7 @@ HardwareCost feature_detection_cost(const AccelConfig& cfg) {
         weighted += (sum_bits + 1) + (__builtin_popcount(unsigned(x)) - 1) * (sum_bits + 5);
     weighted += adder_tree_bits(kPatchRadius, sum_bits + 5);
     weighted *= 2;
-    const int per = cfg.detection.moments_cycles_per_feature;
+    const int per = cfg.feature_detection.moments_cycles_per_feature;
     LogicPart& mom = c.part("moments");
     mom.adder_bits = (tree + weighted) / per;
     if (per > 1) {

@@ -22,12 +22,12 @@ FeatureDetectionModule::FeatureDetectionModule(sc_core::sc_module_name name, con
     ev_moment_px_ = activity_.declare("moment_macs");
     stall_ram1_ = declare_stall("ram1_port");
     stall_ram3_ = declare_stall("ram3_port");
-    if (cfg.fast_rtl) fast_rtl_ = std::make_unique<FastRtl>();
+    if (cfg.feature_detection.fast_rtl()) fast_rtl_ = std::make_unique<FastRtl>();
 }
 
 std::uint64_t FeatureDetectionModule::storage_bytes() const {
     // Three lines of 8-bit scores for the NMS (LB1 is a module of its own).
-    return 3 * std::uint64_t(cfg_.max_width);
+    return 3 * std::uint64_t(cfg_.frame_max_width);
 }
 
 void FeatureDetectionModule::execute(BlockCommand& c) {
@@ -43,7 +43,7 @@ void FeatureDetectionModule::begin(BlockCommand& c) {
     capacity_ = c.capacity;
     stored_ = 0;
     if (!fast_ || fast_->threshold() != c.threshold) fast_ = std::make_unique<FastDetector>(c.threshold);
-    if (fast_rtl_) fast_rtl_->begin_level(width_, c.threshold, cfg_.orb.border);
+    if (fast_rtl_) fast_rtl_->begin_level(width_, c.threshold, cfg_.orb.features_border);
     if (!lb1.begin(width_)) c.error = true;
     score_lines_.assign(3 * std::size_t(width_), 0);
     line_.resize(width_);
@@ -61,11 +61,11 @@ void FeatureDetectionModule::detect_row(BlockCommand& c) {
     }
     auto lb1_row = [&](int i) { return window + std::size_t(i) * width_; };
     c.produced = c.dropped = 0;
-    std::uint64_t mem3 = 0, compute = std::uint64_t(cfg_.detection.row_cycles(width_, cfg_.pixels_per_clock));
+    std::uint64_t mem3 = 0, compute = std::uint64_t(cfg_.feature_detection.row_cycles(width_, cfg_.pipeline_pixels_per_clock));
     // Window lines: oldest = c.row - 30. Score row c.row - 14 (needs +-3 lines), then the centre
     // row c.row - 15 has all three score rows and its whole disc: it is final.
     const int scored = c.row - (kPatchRadius - 1), centre = c.row - kPatchRadius;
-    const int border = cfg_.orb.border;
+    const int border = cfg_.orb.features_border;
     const bool scorable = scored >= 3 && scored < height_ - 3;
     const bool final_row = c.row + 1 >= kLb1Lines && centre >= border && centre < height_ - border;
     const FastActivity before = fast_activity_;
@@ -105,7 +105,7 @@ void FeatureDetectionModule::detect_row(BlockCommand& c) {
             orient.index = stored_;
             sc_core::sc_time t = local_from(at);
             send_command(orientation, orient, t, orient_payload_);
-            moments_cycles += cfg_.detection.moments_cycles_per_feature;
+            moments_cycles += cfg_.feature_detection.moments_cycles_per_feature;
             ++stored_;
             ++c.produced;
         }

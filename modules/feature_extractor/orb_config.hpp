@@ -7,7 +7,7 @@
 #include "modules/gaussian/gaussian_kernel.hpp"
 #include "modules/orientation/orientation_kernel.hpp"
 #include "modules/resize/resize_kernel.hpp"
-#include "tlm/config/param_set.hpp"
+#include "tlm/config/param_table.hpp"
 
 namespace orbvp {
 
@@ -15,23 +15,27 @@ namespace orbvp {
 constexpr int kMinImageSide = 64;
 constexpr int kMaxImageSide = 8192;
 
+// The fields follow their keys (pyramid.levels: pyramid_levels); their defaults, ranges and
+// reasons are the lines of params().
 struct OrbConfig {
-    int levels = 2;
-    double scale = 1.2;
-    ResizeRule resize_rule = ResizeRule::LinearExact;
-    int fast_threshold = 20;
-    int border = 31;
-    int max_per_level = 4096;
+    int pyramid_levels;
+    double pyramid_scale;
+    ResizeRule pyramid_rule;
+    int fast_threshold;
+    int features_border;
+    int features_max_per_level;
     OrientationConfig orientation;
-    GaussianCoefficients gaussian = GaussianCoefficients::Exact256;
-    RotationSense rotation = RotationSense::Steer;
-    BitPolarity polarity = BitPolarity::Paper;
-    std::string pattern_source = "gaussian";  // "gaussian" or a file path
-    BriefPattern pattern;
+    GaussianCoefficients gaussian_kernel;
+    RotationSense descriptor_rotation;
+    BitPolarity descriptor_polarity;
+    std::string descriptor_pattern;  // "gaussian" or a file path
+    PatternRegion descriptor_pattern_region;
+    BriefPattern pattern;  // the pairs descriptor_pattern names, loaded by from()
 
-    // Declares the model's keys with defaults, ranges and reasoning.
+    OrbConfig();
+    static const ParamTable<OrbConfig>& params();
     static void declare(ParamSet& params);
-    // Reads them back; loads the pattern; checks the cross-parameter rules (border vs pattern).
+    // Reads the keys back; loads the pattern; checks the cross-parameter rules (border vs pattern).
     // Throws ParamError naming the key.
     static OrbConfig from(const ParamSet& params);
 };

@@ -20,7 +20,7 @@ int ExtractResult::total_dropped() const {
 }
 
 OrbExtractor::OrbExtractor(OrbConfig cfg)
-    : cfg_(std::move(cfg)), fast_(cfg_.fast_threshold), gaussian_(cfg_.gaussian) {}
+    : cfg_(std::move(cfg)), fast_(cfg_.fast_threshold), gaussian_(cfg_.gaussian_kernel) {}
 
 void check_frame_size(int width, int height, const OrbConfig& cfg) {
     auto side = [](int v) { return v >= kMinImageSide && v <= kMaxImageSide; };
@@ -28,21 +28,21 @@ void check_frame_size(int width, int height, const OrbConfig& cfg) {
         throw std::invalid_argument("image is " + std::to_string(width) + "x" + std::to_string(height) +
                                     ", expected each side in [" + std::to_string(kMinImageSide) + ", " +
                                     std::to_string(kMaxImageSide) + "]");
-    const auto sizes = pyramid_sizes(width, height, cfg.levels, cfg.scale);
+    const auto sizes = pyramid_sizes(width, height, cfg.pyramid_levels, cfg.pyramid_scale);
     const LevelSize& last = sizes.back();
     if (last.width < 8 || last.height < 8)
-        throw std::invalid_argument("pyramid.levels = " + std::to_string(cfg.levels) + " makes level " +
-                                    std::to_string(cfg.levels - 1) + " " + std::to_string(last.width) + "x" +
+        throw std::invalid_argument("pyramid.levels = " + std::to_string(cfg.pyramid_levels) + " makes level " +
+                                    std::to_string(cfg.pyramid_levels - 1) + " " + std::to_string(last.width) + "x" +
                                     std::to_string(last.height) + ", expected at least 8x8");
 }
 
 std::vector<GrayImage> OrbExtractor::build_pyramid(const GrayImage& frame) const {
-    const auto sizes = pyramid_sizes(frame.width, frame.height, cfg_.levels, cfg_.scale);
+    const auto sizes = pyramid_sizes(frame.width, frame.height, cfg_.pyramid_levels, cfg_.pyramid_scale);
     std::vector<GrayImage> levels;
     levels.push_back(frame);
-    for (int k = 1; k < cfg_.levels; ++k) {
+    for (int k = 1; k < cfg_.pyramid_levels; ++k) {
         const GrayImage& prev = levels.back();
-        BilinearResizer r(prev.width, prev.height, sizes[k].width, sizes[k].height, cfg_.resize_rule, cfg_.scale);
+        BilinearResizer r(prev.width, prev.height, sizes[k].width, sizes[k].height, cfg_.pyramid_rule, cfg_.pyramid_scale);
         levels.push_back(r.resize(prev));
     }
     return levels;
@@ -51,9 +51,9 @@ std::vector<GrayImage> OrbExtractor::build_pyramid(const GrayImage& frame) const
 LevelResult OrbExtractor::detect_level(int level, GrayImage image) const {
     LevelResult lr;
     lr.image = std::move(image);
-    const auto corners = fast_.detect(lr.image, cfg_.border, &lr.fast_activity);
+    const auto corners = fast_.detect(lr.image, cfg_.features_border, &lr.fast_activity);
     lr.detected = int(corners.size());
-    const int kept = std::min(lr.detected, cfg_.max_per_level);
+    const int kept = std::min(lr.detected, cfg_.features_max_per_level);
     lr.dropped = lr.detected - kept;
     lr.features.reserve(kept);
     for (int i = 0; i < kept; ++i) {
@@ -75,8 +75,8 @@ LevelResult OrbExtractor::detect_level(int level, GrayImage image) const {
 
 Descriptor OrbExtractor::describe_feature(const GrayImage& smoothed, const Feature& f) const {
     thread_local RotatedPattern pts;  // reused: one allocation per thread, not per feature
-    rotate_pattern(cfg_.pattern, {f.sin_q, f.cos_q}, cfg_.orientation.frac_bits, cfg_.rotation, pts);
-    return describe(smoothed, f.x, f.y, pts, cfg_.polarity);
+    rotate_pattern(cfg_.pattern, {f.sin_q, f.cos_q}, cfg_.orientation.frac_bits, cfg_.descriptor_rotation, pts);
+    return describe(smoothed, f.x, f.y, pts, cfg_.descriptor_polarity);
 }
 
 void OrbExtractor::describe_level(LevelResult& lr) const {
@@ -88,7 +88,7 @@ ExtractResult OrbExtractor::extract(const GrayImage& frame) const {
     check_frame_size(frame.width, frame.height, cfg_);
     ExtractResult r;
     auto levels = build_pyramid(frame);
-    for (int k = 0; k < cfg_.levels; ++k) {
+    for (int k = 0; k < cfg_.pyramid_levels; ++k) {
         r.levels.push_back(detect_level(k, std::move(levels[k])));
         describe_level(r.levels.back());
     }
@@ -96,7 +96,7 @@ ExtractResult OrbExtractor::extract(const GrayImage& frame) const {
 }
 
 double OrbExtractor::to_level0(int level, int v) const {
-    return double(v) * double(float(std::pow(double(float(cfg_.scale)), double(level))));
+    return double(v) * double(float(std::pow(double(float(cfg_.pyramid_scale)), double(level))));
 }
 
 }  // namespace orbvp

@@ -8,7 +8,7 @@ HardwareCost GaussianModule::cost() const { return gaussian_cost(cfg_); }
 
 GaussianModule::GaussianModule(sc_core::sc_module_name name, const AccelConfig& cfg)
     : AcceleratorBlock(name, cfg), ram1("ram1"), lb2("lb2"), lb3("lb3"), image_ram("image_ram"),
-      filter_(cfg.orb.gaussian) {
+      filter_(cfg.orb.gaussian_kernel) {
     ev_pixels_ = activity_.declare("pixels");
     stall_ram1_ = declare_stall("ram1_port");
     // The Control Unit's holds of the synchronized stages (see LevelExtraction).

@@ -3,7 +3,20 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "tlm/config/param_table.hpp"
+
 namespace orbvp {
+
+const ParamTable<OrientationConfig>& OrientationConfig::params() {
+    static const auto table = ParamTable<OrientationConfig>()
+        .integer("orientation.word_length", &OrientationConfig::word_length, 8, 4, 21, "bits",
+                 "N, bits kept of the moments after dropping common leading zeros (paper: 8)")
+        .integer("orientation.frac_bits", &OrientationConfig::frac_bits, 14, 6, 20, "bits",
+                 "fraction bits of sin/cos in RAM2: Q1.14 fits a 16-bit word (paper silent)");
+    return table;
+}
+
+OrientationConfig::OrientationConfig() { params().set_defaults(*this); }
 namespace {
 
 // floor(sqrt(v)), what the hardware's bit-serial square-root unit delivers: a floating

@@ -7,9 +7,16 @@
 
 namespace orbvp {
 
+template <class T>
+class ParamTable;
+
+// orientation.word_length: N of the paper (section IV.A), 20 keeps every bit of the 21-bit moments;
+// orientation.frac_bits: fraction bits of sin/cos.
 struct OrientationConfig {
-    int word_length = 8;  // N of the paper (section IV.A); 20 keeps every bit of the 21-bit moments
-    int frac_bits = 14;   // fraction bits of sin/cos
+    int word_length, frac_bits;
+    OrientationConfig();
+    OrientationConfig(int word_length, int frac_bits) : word_length(word_length), frac_bits(frac_bits) {}
+    static const ParamTable<OrientationConfig>& params();
 };
 
 struct SinCos {

@@ -14,7 +14,7 @@ OrientationModule::OrientationModule(sc_core::sc_module_name name, const AccelCo
     ev_multiplies_ = activity_.declare("multiplies");
     ev_divides_ = activity_.declare("divides");
     ev_sqrts_ = activity_.declare("square_roots");
-    if (cfg.orientation_rtl)
+    if (cfg.orientation.rtl())
         rtl_ = std::make_unique<OrientationRtl>(cfg.orb.orientation.word_length, cfg.orb.orientation.frac_bits);
 }
 

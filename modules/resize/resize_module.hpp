@@ -15,7 +15,7 @@ public:
 
     ResizeModule(sc_core::sc_module_name name, const AccelConfig& cfg);
     HardwareCost cost() const override;
-    std::uint64_t storage_bytes() const override { return 2 * std::uint64_t(cfg_.max_width); }
+    std::uint64_t storage_bytes() const override { return 2 * std::uint64_t(cfg_.frame_max_width); }
 
 private:
     void execute(BlockCommand& c) override;

@@ -21,7 +21,7 @@ int print_regmap() {
     SocConfig::declare(p);
     const SocConfig cfg = SocConfig::from(p);
     IrqLine irq;
-    ControlUnit cu("control_unit", cfg.accel, irq, cfg.ddr_base, cfg.ddr_bytes);
+    ControlUnit cu("control_unit", cfg.accel, irq, cfg.ddr_base, cfg.ddr_bytes());
     std::printf("| offset | register | access | reset | meaning |\n|---|---|---|---|---|\n");
     for (const Register* r : cu.bank().registers())
         std::printf("| 0x%03X | %s | %s | 0x%X | %s |\n", r->offset(), r->name().c_str(), to_string(r->access()),

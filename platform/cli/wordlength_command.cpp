@@ -70,7 +70,7 @@ int run_wordlength(const WordlengthOptions& o) {
             check_frame_size(frame.width, frame.height, cfg);
             const OrbExtractor ex(cfg);
             auto levels = ex.build_pyramid(frame);
-            for (int k = 0; k < cfg.levels; ++k)
+            for (int k = 0; k < cfg.pyramid_levels; ++k)
                 for (const auto& feat : ex.detect_level(k, std::move(levels[k])).features)
                     moments.push_back({feat.m10, feat.m01});
         }

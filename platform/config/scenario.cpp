@@ -34,9 +34,9 @@ std::vector<std::string> folder_frames(const fs::path& dir, const std::string& o
 
 // A parameter that names a file, set in a scenario or parameter file, is relative to that file's
 // folder as frames are (so the scenario works from any folder); from --set, to the current one.
-std::string parameter_value(const fs::path& file_dir, const std::string& key, const std::string& value) {
-    static const std::set<std::string> file_parameters = {"power.technology"};
-    if (!file_parameters.count(key) || value.empty() || fs::path(value).is_absolute()) return value;
+std::string parameter_value(const ParamSet& params, const fs::path& file_dir, const std::string& key,
+                            const std::string& value) {
+    if (!params.has(key) || !params.spec(key).names_file || value.empty() || fs::path(value).is_absolute()) return value;
     return (file_dir / value).lexically_normal().string();
 }
 
@@ -154,7 +154,7 @@ Scenario load_scenario(const std::string& given, const std::vector<std::string>&
                     throw ParamError(where(path, p.first) + ": parameter '" + p.first.as<std::string>() +
                                      "': expected a single value");
                 const std::string k = p.first.as<std::string>();
-                s.params.set(k, parameter_value(dir, k, p.second.as<std::string>()), where(path, p.first));
+                s.params.set(k, parameter_value(s.params, dir, k, p.second.as<std::string>()), where(path, p.first));
             }
         } else {
             throw ParamError(at + ": unknown key '" + key + "' (expected name, description, frames, parameters)");
@@ -179,7 +179,8 @@ void apply_overlay(ParamSet& params, const std::string& path) {
             if (!p.second.IsScalar())
                 throw ParamError(where(path, p.first) + ": parameter '" + p.first.as<std::string>() + "': expected a single value");
             const std::string k = p.first.as<std::string>();
-            params.set(k, parameter_value(fs::path(path).parent_path(), k, p.second.as<std::string>()), where(path, p.first));
+            params.set(k, parameter_value(params, fs::path(path).parent_path(), k, p.second.as<std::string>()),
+                       where(path, p.first));
         }
     }
 }

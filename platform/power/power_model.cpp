@@ -30,7 +30,7 @@ std::vector<BlockActivity> activity_diff(const std::vector<BlockActivity>& later
 }
 
 std::string technology_path(const SocConfig& c) {
-    return c.technology.empty() ? data_paths::default_technology_file() : c.technology;
+    return c.power_technology.empty() ? data_paths::default_technology_file() : c.power_technology;
 }
 
 Technology load_technology(const SocConfig& c) {
@@ -57,16 +57,16 @@ nlohmann::json EnergyBreakdown::to_json_mj() const {
 
 PowerModel::PowerModel(const SocConfig& cfg, const Soc& soc, const Technology& tech)
     : t_(tech), model_(tech), costs_(soc.orb.costs(cfg.accel)), clock_hz_(cfg.accel.clock_hz),
-      gated_(cfg.clock_gating_idle), accelerator_(!cfg.software_orb) {
+      gated_(cfg.clock_gating_idle()), accelerator_(!cfg.software_orb()) {
     accelerator_count_ = costs_.size();
-    costs_.push_back(axi_cost(unsigned(cfg.accel.bus_bytes), soc.bus.initiator_count()));
+    costs_.push_back(axi_cost(unsigned(cfg.accel.bus_width_bytes), soc.bus.initiator_count()));
     costs_.push_back(l2_cost(cfg.l2.line_bytes));
     costs_.push_back(ddr_cost());
-    const std::string core = "cpu." + cfg.cpu_core + ".";
+    const std::string core = "cpu." + cfg.sw.cpu_core + ".";
     // Dynamic power scales with the clock at a fixed voltage (an assumption: no DVFS table).
     const double idle = t_(core + "idle_w"), active = t_(core + "active_w");
     cpu_idle_w_ = idle;
-    cpu_active_w_ = idle + (active - idle) * cfg.cpu_clock_hz / t_(core + "nominal_hz");
+    cpu_active_w_ = idle + (active - idle) * cfg.sw.cpu_clock_hz / t_(core + "nominal_hz");
 }
 
 const HardwareCost& PowerModel::cost(const std::string& block) const {

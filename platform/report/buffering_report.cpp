@@ -4,7 +4,7 @@ namespace orbvp {
 
 nlohmann::json buffering_report(const SocConfig& c, const nlohmann::json& resources, const nlohmann::json& modules,
                                 double latency_ms, double frames) {
-    const bool whole = c.accel.descriptor.whole_image;
+    const bool whole = c.accel.descriptor.whole_image();
     const std::vector<std::string> buffers = whole ? std::vector<std::string>{"lb2", "image_ram"}
                                                    : std::vector<std::string>{"lb2", "lb3"};
     const nlohmann::json& blocks = resources.at("blocks");
@@ -20,7 +20,7 @@ nlohmann::json buffering_report(const SocConfig& c, const nlohmann::json& resour
     double hold = 0;
     for (const char* lb : {"lb2", "lb3"})
         if (modules.contains(lb)) hold = std::max(hold, modules[lb]["activity"]["hold_cycles"].get<double>());
-    return {{"descriptor.buffering", whole ? "whole_image" : "synchronized"},
+    return {{key_of(&DescriptorParams::buffering), whole ? "whole_image" : "synchronized"},
             {"buffers", buffers},
             {"bram_bytes", bram},
             {"m20k_blocks", m20k},

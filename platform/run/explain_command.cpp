@@ -10,6 +10,7 @@
 
 #include "platform/host/input_error.hpp"
 #include "platform/run/explain_command.hpp"
+#include "modules/accelerator/accel_config.hpp"
 #include "platform/run/point_runner.hpp"
 #include "tlm/config/input_file.hpp"
 
@@ -62,7 +63,7 @@ int run_explain(const ExplainOptions& o) {
         }
         const nlohmann::json& frames = field(report, "frames", path);
         if (!frames.is_array() || frames.empty()) throw InputFault(path + ": frames: expected a non-empty list");
-        const double clock_hz = field(field(report, "parameters", path), "clock.hz", path + ".parameters").get<double>();
+        const double clock_hz = field(field(report, "parameters", path), key_of(&AccelConfig::clock_hz), path + ".parameters").get<double>();
         std::vector<Row> rows;
         double frame_cycles = 0, latency_ms = 0;
         std::size_t good = 0;  // a frame that failed (frames[].status, see Faults) has no budget to explain

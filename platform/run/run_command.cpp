@@ -42,7 +42,7 @@ void warn_if_timeout_too_short(const std::string& program, const std::vector<Rec
         if (r.status == sw::FrameStatus::Timeout && (r.result.status & reg::STATUS_BUSY)) {
             std::fprintf(stderr, "%s: warning: frame %d timed out while the accelerator was still BUSY: "
                          "driver.irq_timeout_ms (%g) is shorter than the frame takes; raise it\n",
-                         program.c_str(), r.index, cfg.driver_irq_timeout_s * 1e3);
+                         program.c_str(), r.index, cfg.sw.driver_irq_timeout_ms);
             return;
         }
 }
@@ -62,11 +62,11 @@ int run_scenario(const RunOptions& o, const ArmTask& task, const std::string& pr
                        sc.frames.size(), tech.file().c_str(), outdir.c_str());
         FrameSequence frames(sc.frames, sc.resize_width, sc.resize_height);  // headers checked now, pixels decoded when the camera needs them
         const int width = frames.width(), height = frames.height();
-        if (width < kMinImageSide || height < kMinImageSide || width > cfg.accel.max_width || height > cfg.accel.max_height)
+        if (width < kMinImageSide || height < kMinImageSide || width > cfg.accel.frame_max_width || height > cfg.accel.frame_max_height)
             throw InputError(sc.frames.front() + ": " + std::to_string(width) + "x" + std::to_string(height) +
                              (sc.resize_width ? " (frames.resize)" : "") +
                              " does not fit the platform (frame.max_width x frame.max_height = " +
-                             std::to_string(cfg.accel.max_width) + "x" + std::to_string(cfg.accel.max_height) +
+                             std::to_string(cfg.accel.frame_max_width) + "x" + std::to_string(cfg.accel.frame_max_height) +
                              ", at least 64x64)");
         try {
             check_frame_size(width, height, cfg.accel.orb);

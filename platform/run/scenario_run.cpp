@@ -7,14 +7,14 @@ namespace orbvp {
 sw::OrbDriver TaskContext::driver() const { return sw::OrbDriver(io, SocConfig::kOrbRegsBase, SocConfig::kOrbImemBase); }
 sw::CameraDriver TaskContext::camera() const { return sw::CameraDriver(io, standard.camera_base); }
 sw::SlamFrontend TaskContext::frontend() const {
-    return sw::SlamFrontend(level_scale, config.slam_search_radius, config.slam_max_distance);
+    return sw::SlamFrontend(level_scale, config.sw.slam_search_radius, config.sw.slam_max_distance);
 }
 
 void standard_frame_task(TaskContext& t) {
     sw::SlamFrontend frontend = t.frontend();
-    if (t.config.software_orb) {  // the Table II baselines: the core extracts ORB itself
+    if (t.config.software_orb()) {  // the Table II baselines: the core extracts ORB itself
         const OrbExtractor orb(t.config.accel.orb);
-        t.skipped_frames = sw::run_software_orb_task(t.io, orb, t.config.software_orb_cost, frontend, t.standard, t.record);
+        t.skipped_frames = sw::run_software_orb_task(t.io, orb, t.config.sw.sw_orb, frontend, t.standard, t.record);
         return;
     }
     sw::OrbDriver driver = t.driver();
@@ -31,18 +31,18 @@ sw::FrameTaskConfig standard_task_config(const SocConfig& cfg, int frames, int w
     task.job.out_addr = cfg.output_buffer();
     task.job.out_capacity = cfg.output_capacity();
     task.job.threshold = cfg.accel.orb.fast_threshold;
-    task.job.levels = cfg.accel.orb.levels;
-    task.job.max_per_level = cfg.accel.orb.max_per_level;
-    task.job.irq_timeout_s = cfg.driver_irq_timeout_s;
-    task.frontend_cost = {cfg.cpu_cycles_per_feature, cfg.cpu_cycles_per_distance};
+    task.job.levels = cfg.accel.orb.pyramid_levels;
+    task.job.max_per_level = cfg.accel.orb.features_max_per_level;
+    task.job.irq_timeout_s = cfg.sw.driver_irq_timeout_s();
+    task.frontend_cost = cfg.sw.frontend;
     return task;
 }
 
 std::vector<double> level_scales(const SocConfig& cfg) {
     // Rounded through float as the reference model computes its level scales.
     std::vector<double> scale;
-    for (int k = 0; k < cfg.accel.orb.levels; ++k)
-        scale.push_back(double(float(std::pow(double(float(cfg.accel.orb.scale)), double(k)))));
+    for (int k = 0; k < cfg.accel.orb.pyramid_levels; ++k)
+        scale.push_back(double(float(std::pow(double(float(cfg.accel.orb.pyramid_scale)), double(k)))));
     return scale;
 }
 

@@ -7,18 +7,18 @@
 #pragma once
 #include <cstdint>
 
-#include "tlm/config/param_set.hpp"
+#include "tlm/config/param_table.hpp"
 
 namespace orbvp {
 
 class Soc;
 
 struct FaultConfig {
-    int dma_error_frame = -1, irq_drop_frame = -1, camera_overrun_frame = -1;  // -1: none
+    int dma_error_frame, irq_drop_frame, camera_overrun_frame;  // -1: none
+    FaultConfig() { params().set_defaults(*this); }
+    static const ParamTable<FaultConfig>& params();
     bool any() const { return dma_error_frame >= 0 || irq_drop_frame >= 0 || camera_overrun_frame >= 0; }
 
-    static void declare(ParamSet& p);
-    static FaultConfig from(const ParamSet& p);
     // Before simulating: every fault frame is one of the scenario's `frames`, and faults need
     // the accelerator (extractor.engine=accelerator). Throws ParamError naming the key.
     void check(const ParamSet& p, int frames) const;

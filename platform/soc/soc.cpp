@@ -5,19 +5,19 @@ namespace orbvp {
 Soc::Soc(sc_core::sc_module_name name, const SocConfig& c, FrameSequence frames)
     : sc_core::sc_module(name),
       cfg(c),
-      bus("axi", c.bus_period(), unsigned(c.accel.bus_bytes), c.timing, unsigned(c.bus_max_outstanding)),
-      ddr("ddr", c.ddr_bytes, c.ddr),
+      bus("axi", c.bus_period(), unsigned(c.accel.bus_width_bytes), c.timing_style, unsigned(c.bus_max_outstanding)),
+      ddr("ddr", c.ddr_bytes(), c.ddr),
       l2("l2", c.output_buffer(), c.l2, c.bus_period()),
-      orb("orb", c.accel, c.ddr_base, c.ddr_bytes),
+      orb("orb", c.accel, c.ddr_base, c.ddr_bytes()),
       camera("camera", std::move(frames), c.camera_fps, c.frame_buffer(0), c.frame_buffer_bytes(), c.bus_period(),
-             c.timing, {c.accel.paths.camera_stream, SocConfig::kCameraStreamBase, c.camera_vblank_lines}),
-      cpu0("cpu0", orb.irq, camera.irq, c.cpu_dmi, c.cpu_clock_hz, c.timing),
-      traffic("traffic", c.traffic, c.timing, [this] { return !cpu0.finished(); }) {
-    orb.dma.axi.set_style(c.timing);
-    orb.dma.acp.set_style(c.timing);
+             c.timing_style, {c.accel.paths.camera_stream(), SocConfig::kCameraStreamBase, c.camera_vblank_lines}),
+      cpu0("cpu0", orb.irq, camera.irq, c.sw.cpu_dmi, c.sw.cpu_clock_hz, c.timing_style),
+      traffic("traffic", c.traffic, c.timing_style, [this] { return !cpu0.finished(); }) {
+    orb.dma.axi.set_style(c.timing_style);
+    orb.dma.acp.set_style(c.timing_style);
     // camera_stream: the frame is the camera's stream window, not DDR.
-    if (c.accel.paths.camera_stream) orb.control_unit.set_frame_window(SocConfig::kCameraStreamBase, 2 * c.frame_buffer_bytes());
-    tlm_utils::tlm_quantumkeeper::set_global_quantum(sc_core::sc_time(c.quantum_ns, sc_core::SC_NS));
+    if (c.accel.paths.camera_stream()) orb.control_unit.set_frame_window(SocConfig::kCameraStreamBase, 2 * c.frame_buffer_bytes());
+    tlm_utils::tlm_quantumkeeper::set_global_quantum(sc_core::sc_time(c.timing_quantum_ns, sc_core::SC_NS));
     // Binding order numbers the ports (see initiator_names() and the regions below).
     link(cpu0.bus, bus.targets_in, "cpu0_to_axi");
     link(camera.axi, bus.targets_in, "camera_to_axi");
@@ -28,20 +28,20 @@ Soc::Soc(sc_core::sc_module_name name, const SocConfig& c, FrameSequence frames)
     link(bus.initiators_out, camera.regs, "axi_to_camera_regs");
     link(bus.initiators_out, ddr.socket, "axi_to_ddr");
     link(bus.initiators_out, camera.stream, "axi_to_camera_stream");
-    if (c.accel.paths.output_l2) link(orb.acp_master(), l2.acp, "dma_to_l2");
+    if (c.accel.paths.output_l2()) link(orb.acp_master(), l2.acp, "dma_to_l2");
     cpu0.l2.bind(l2.cpu);  // the core's own cache: no bus, no checker
     cpu0.on_l2_dmi_read([this](std::uint64_t bytes) { l2.dmi_read(bytes); });
     bus.add_region("orb.regs", SocConfig::kOrbRegsBase, SocConfig::kOrbRegsSize, 0);
     bus.add_region("orb.imem", SocConfig::kOrbImemBase, SocConfig::kOrbImemSize, 1);
     bus.add_region("camera.regs", SocConfig::kCameraRegsBase, SocConfig::kCameraRegsSize, 2);
-    bus.add_region("ddr", c.ddr_base, c.ddr_bytes, 3);
-    if (c.accel.paths.camera_stream)
+    bus.add_region("ddr", c.ddr_base, c.ddr_bytes(), 3);
+    if (c.accel.paths.camera_stream())
         bus.add_region("camera.stream", SocConfig::kCameraStreamBase, 2 * c.frame_buffer_bytes(), 4);
 }
 
 template <class From, class To>
 void Soc::link(From& from, To& to, const std::string& name) {
-    if (!cfg.protocol_check) {
+    if (!cfg.debug_protocol_check) {
         from.bind(to);
         return;
     }

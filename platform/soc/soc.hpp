@@ -6,7 +6,7 @@
 //   buffer 1, feature records, background region
 // The ARM's L2 cache sits beside the bus: the DMA's ACP port and the core's look-ups reach it
 // directly; with output.path=l2 the records go there instead of over the bus to DDR.
-// With cfg.protocol_check a ProtocolChecker sits on every link between a master and the bus and
+// With cfg.debug_protocol_check a ProtocolChecker sits on every link between a master and the bus and
 // between the bus and a target; a violation stops the simulation (SC_REPORT_ERROR).
 #pragma once
 #include <memory>

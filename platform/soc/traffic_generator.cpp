@@ -7,6 +7,21 @@
 
 namespace orbvp {
 
+const ParamTable<TrafficConfig>& TrafficConfig::params() {
+    static const auto table = ParamTable<TrafficConfig>()
+        .real("traffic.bytes_per_s", &TrafficConfig::bytes_per_s, 0, 0, 1e11, "bytes/s",
+              "load a background bus master offers (the ARM's other tasks, a GPU, a second camera); 0 = none")
+        .integer("traffic.burst_bytes", &TrafficConfig::burst_bytes, 64, 4, 4096, "bytes",
+                 "bytes per background burst (64: a cache line)")
+        .real("traffic.write_fraction", &TrafficConfig::write_fraction, 0.5, 0, 1, "",
+              "share of the background bursts that are writes")
+        .integer("traffic.outstanding", &TrafficConfig::outstanding, 4, 1, 64, "bursts",
+                 "background bursts in flight; at most bus.max_outstanding")
+        .integer("traffic.region_kb", &TrafficConfig::region_kb, 1024, 4, 1 << 20, "KB",
+                 "DDR the background master walks, after the feature records");
+    return table;
+}
+
 TrafficGenerator::TrafficGenerator(sc_core::sc_module_name name, const TrafficConfig& cfg, TimingStyle style,
                                    std::function<bool()> running)
     : sc_core::sc_module(name), master("axi", style), axi(master.socket), cfg_(cfg), running_(std::move(running)),
@@ -19,7 +34,7 @@ TrafficGenerator::TrafficGenerator(sc_core::sc_module_name name, const TrafficCo
 void TrafficGenerator::run() {
     if (cfg_.bytes_per_s <= 0) return;
     const sc_core::sc_time interval(cfg_.burst_bytes / cfg_.bytes_per_s, sc_core::SC_SEC);
-    const std::uint64_t positions = std::max<std::uint64_t>(1, cfg_.region_bytes / cfg_.burst_bytes);
+    const std::uint64_t positions = std::max<std::uint64_t>(1, cfg_.region_bytes() / cfg_.burst_bytes);
     const std::size_t n = slots_.size();
     std::vector<bool> busy(n, false);
     sc_core::sc_time next = sc_core::sc_time_stamp();  // when the offered load asks for the next burst

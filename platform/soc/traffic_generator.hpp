@@ -11,15 +11,21 @@
 #include <vector>
 
 #include "tlm/bus_master.hpp"
+#include "tlm/config/param_table.hpp"
 
 namespace orbvp {
 
 struct TrafficConfig {
-    double bytes_per_s = 0;  // 0: no traffic
-    unsigned burst_bytes = 64;
-    double write_fraction = 0.5;
-    unsigned outstanding = 4;
-    std::uint64_t region_base = 0, region_bytes = 1u << 20;
+    double bytes_per_s;  // 0: no traffic
+    unsigned burst_bytes;
+    double write_fraction;
+    unsigned outstanding;
+    unsigned region_kb;
+    std::uint64_t region_base = 0;  // placed by the SoC after the feature records
+
+    TrafficConfig() { params().set_defaults(*this); }
+    static const ParamTable<TrafficConfig>& params();
+    std::uint64_t region_bytes() const { return std::uint64_t(region_kb) << 10; }
 };
 
 class TrafficGenerator : public sc_core::sc_module {

@@ -6,7 +6,7 @@
 #include <unistd.h>
 
 #include "modules/feature_extractor/orb_config.hpp"
-#include "tlm/config/param_set.hpp"
+#include "tlm/config/param_table.hpp"
 
 using namespace orbvp;
 
@@ -110,16 +110,70 @@ BOOST_AUTO_TEST_CASE(out_of_range) {
     BOOST_CHECK_NO_THROW(p.set("fast.threshold", "0", "--set"));
 }
 
+namespace {
+
+enum class Mode { Fast, Exact };
+
+// A struct declared the way every configuration is: one line a parameter.
+struct Knobs {
+    int count;
+    double rate;
+    Mode mode;
+    bool check;
+    std::string name;
+    Knobs() { params().set_defaults(*this); }
+    static const ParamTable<Knobs>& params() {
+        static const auto table = ParamTable<Knobs>()
+            .integer("k.count", &Knobs::count, 3, 0, 8, "items", "how many")
+            .real("k.rate", &Knobs::rate, 0.5, 0, 1, "", "how often")
+            .choice("k.mode", &Knobs::mode, {{"fast", Mode::Fast}, {"exact", Mode::Exact}}, "which way")
+            .choice("k.check", &Knobs::check, {{"off", false}, {"on", true}}, "whether")
+            .file("k.name", &Knobs::name, "", "which file");
+        return table;
+    }
+};
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(a_table_line_gives_the_default_the_declaration_and_the_value) {
+    const Knobs defaults;
+    BOOST_TEST(defaults.count == 3);
+    BOOST_TEST(defaults.rate == 0.5);
+    BOOST_TEST((defaults.mode == Mode::Fast));
+    BOOST_TEST(!defaults.check);
+    ParamSet p;
+    Knobs::params().declare(p);
+    BOOST_TEST(p.get_int("k.count") == 3);
+    BOOST_TEST(p.spec("k.count").unit == "items");
+    BOOST_TEST(p.spec("k.mode").choices == (std::vector<std::string>{"fast", "exact"}));
+    BOOST_TEST(p.spec("k.name").names_file);
+    BOOST_TEST(!p.spec("k.count").names_file);
+    p.set("k.count", "7", "--set");
+    p.set("k.rate", "0.25", "--set");
+    p.set("k.mode", "exact", "--set");
+    p.set("k.check", "on", "--set");
+    p.set("k.name", "x.yaml", "--set");
+    Knobs k;
+    Knobs::params().read(p, k);
+    BOOST_TEST(k.count == 7);
+    BOOST_TEST(k.rate == 0.25);
+    BOOST_TEST((k.mode == Mode::Exact));
+    BOOST_TEST(k.check);
+    BOOST_TEST(k.name == "x.yaml");
+    BOOST_TEST(key_of(&Knobs::rate) == "k.rate");
+    BOOST_TEST(key_of(&Knobs::check) == "k.check");
+    BOOST_TEST(contains(p.to_markdown(), "| `k.count` | `7` | 0 .. 8 | items | how many |"));
+    BOOST_TEST(contains(p.to_markdown(), "| `k.mode` | `exact` | fast \\| exact |  | which way |"));
+}
+
 BOOST_AUTO_TEST_CASE(declaration_errors_are_logic_errors) {
     ParamSet p;
-    p.declare_int("a.b", 1, 0, 2, "doc");
-    BOOST_CHECK_THROW(p.declare_real("a.b", 1, 0, 2, "doc"), std::logic_error);
-    p.declare_real("a.r", 1, 0, 2, "doc");
-    BOOST_CHECK_THROW(p.get_int("a.r"), std::logic_error);
-    BOOST_TEST(p.get_real("a.b") == 1.0);
-    BOOST_TEST(p.has("a.b"));
-    BOOST_TEST(!p.has("a.c"));
-    BOOST_TEST(contains(p.to_markdown(), "| `a.b` | `1` | 0 .. 2 | doc |"));
+    Knobs::params().declare(p);
+    BOOST_CHECK_THROW(Knobs::params().declare(p), std::logic_error);
+    BOOST_CHECK_THROW(p.get_int("k.rate"), std::logic_error);
+    BOOST_TEST(p.get_real("k.count") == 3.0);
+    BOOST_TEST(p.has("k.count"));
+    BOOST_TEST(!p.has("k.c"));
 }
 
 BOOST_AUTO_TEST_CASE(config_cross_checks_name_the_key) {
@@ -144,9 +198,9 @@ BOOST_AUTO_TEST_CASE(config_cross_checks_name_the_key) {
     BOOST_CHECK_NO_THROW(OrbConfig::from(q));
     std::remove(path.c_str());
     const OrbConfig c = OrbConfig::from(model());
-    BOOST_TEST(c.levels == 2);
+    BOOST_TEST(c.pyramid_levels == 2);
     BOOST_TEST(c.pattern.size() == 256u);
-    BOOST_TEST((c.rotation == RotationSense::Steer));
-    BOOST_TEST((c.polarity == BitPolarity::Paper));
-    BOOST_TEST((c.gaussian == GaussianCoefficients::Exact256));
+    BOOST_TEST((c.descriptor_rotation == RotationSense::Steer));
+    BOOST_TEST((c.descriptor_polarity == BitPolarity::Paper));
+    BOOST_TEST((c.gaussian_kernel == GaussianCoefficients::Exact256));
 }

@@ -2,6 +2,7 @@
 # the whole SoC against the reference model, the `orbvp run` command line and TLM base-protocol
 # conformance. Each executable elaborates one SystemC bench (see tlm/testing/sc_test_main.hpp).
 orbvp_add_test(test_register_map SOURCES test_register_map.cpp LIBS orbvp_platform)
+orbvp_add_test(test_param_keys   SOURCES test_param_keys.cpp   LIBS orbvp_platform)
 orbvp_add_test(test_blocks       SOURCES test_blocks.cpp       LIBS orbvp_platform)
 orbvp_add_test(test_end_to_end   SOURCES test_end_to_end.cpp   LIBS orbvp_platform LABELS cli)
 orbvp_add_test(test_run_cli      SOURCES test_run_cli.cpp      LIBS orbvp_platform LABELS cli)

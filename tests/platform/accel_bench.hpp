@@ -81,7 +81,7 @@ struct TestInitiator : sc_core::sc_module {
 struct AccelBench {
     ParamSet params = bench_params();
     AccelConfig cfg = AccelConfig::from(params);
-    AxiInterconnect bus{"axi", sc_core::sc_time(1.0 / cfg.clock_hz, sc_core::SC_SEC), unsigned(cfg.bus_bytes)};
+    AxiInterconnect bus{"axi", sc_core::sc_time(1.0 / cfg.clock_hz, sc_core::SC_SEC), unsigned(cfg.bus_width_bytes)};
     DdrMemory ddr{"ddr", kDdrBytes, DdrTimingParams{}};
     OrbAccelerator orb{"orb", cfg, kDdr, kDdrBytes};
     TestInitiator cpu{"cpu"};
@@ -120,7 +120,7 @@ struct AccelBench {
         wr(reg::OUT_CAPACITY, std::uint32_t(kOutCapacity));
         wr(reg::FAST_THRESHOLD, 20);
         wr(reg::LEVELS, std::uint32_t(levels));
-        wr(reg::MAX_PER_LEVEL, std::uint32_t(cfg.orb.max_per_level));
+        wr(reg::MAX_PER_LEVEL, std::uint32_t(cfg.orb.features_max_per_level));
     }
     // Polls STATUS until BUSY clears (inside a process); returns false on timeout.
     bool wait_idle(const sc_core::sc_time& limit = sc_core::sc_time(50, sc_core::SC_MS)) {

@@ -61,7 +61,7 @@ GrayImage ram1_level(AccelBench& b, int k, int w, int h) {
     return g;
 }
 
-std::vector<LevelSize> sizes() { return pyramid_sizes(bench().frame.width, bench().frame.height, 2, bench().cfg.orb.scale); }
+std::vector<LevelSize> sizes() { return pyramid_sizes(bench().frame.width, bench().frame.height, 2, bench().cfg.orb.pyramid_scale); }
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(dma_load_frame) {
@@ -79,7 +79,7 @@ BOOST_AUTO_TEST_CASE(resize_level1) {
     const auto sz = sizes();
     BOOST_TEST(sz[1].width == 213);
     BOOST_TEST(sz[1].height == 160);
-    const BilinearResizer r(sz[0].width, sz[0].height, sz[1].width, sz[1].height, b.cfg.orb.resize_rule, b.cfg.orb.scale);
+    const BilinearResizer r(sz[0].width, sz[0].height, sz[1].width, sz[1].height, b.cfg.orb.pyramid_rule, b.cfg.orb.pyramid_scale);
     const GrayImage expected = r.resize(b.frame);
     const GrayImage l1 = ram1_level(b, 1, sz[1].width, sz[1].height);
     BOOST_TEST(l1.pixels == expected.pixels);
@@ -99,10 +99,10 @@ BOOST_AUTO_TEST_CASE(detection_ram3_and_orientation_ram2) {
     AccelBench& b = bench();
     const auto sz = sizes();
     const GrayImage l1 = ram1_level(b, 1, sz[1].width, sz[1].height);
-    const std::vector<Corner> corners = FastDetector(20).detect(l1, b.cfg.orb.border);
+    const std::vector<Corner> corners = FastDetector(20).detect(l1, b.cfg.orb.features_border);
     const int n = int(b.rd(reg::FEATURES_L0 + 4));
     BOOST_REQUIRE(n > 20);
-    BOOST_TEST(n == int(std::min<std::size_t>(corners.size(), std::size_t(b.cfg.orb.max_per_level))));
+    BOOST_TEST(n == int(std::min<std::size_t>(corners.size(), std::size_t(b.cfg.orb.features_max_per_level))));
     BOOST_TEST(b.rd(reg::DROPPED_L0 + 4) == 0u);
     int bad3 = 0, bad2 = 0;
     for (int i = 0; i < n; ++i) {
@@ -127,8 +127,8 @@ BOOST_AUTO_TEST_CASE(detection_capacity_drops) {
     frame_run();
     const auto sz = sizes();
     const GrayImage l1 = ram1_level(b, 1, sz[1].width, sz[1].height);
-    const std::vector<Corner> c0 = FastDetector(20).detect(b.frame, b.cfg.orb.border);
-    const std::vector<Corner> c1 = FastDetector(20).detect(l1, b.cfg.orb.border);
+    const std::vector<Corner> c0 = FastDetector(20).detect(b.frame, b.cfg.orb.features_border);
+    const std::vector<Corner> c1 = FastDetector(20).detect(l1, b.cfg.orb.features_border);
     BOOST_REQUIRE(c0.size() > 2u);
     BOOST_REQUIRE(c1.size() > 2u);
     const std::size_t kept1 = std::min<std::size_t>(c1.size(), 2);
@@ -162,7 +162,7 @@ BOOST_AUTO_TEST_CASE(gaussian_lb3_lines) {
     // frame_run may have been followed by another frame; both end on level 1 of the same frame.
     const auto sz = sizes();
     const GrayImage l1 = ram1_level(b, 1, sz[1].width, sz[1].height);
-    const GrayImage smoothed = GaussianFilter(b.cfg.orb.gaussian).smooth(l1);
+    const GrayImage smoothed = GaussianFilter(b.cfg.orb.gaussian_kernel).smooth(l1);
     BOOST_REQUIRE(b.orb.lb3);
     const LineBuffer& lb3 = b.orb.lb3->contents();
     BOOST_REQUIRE(lb3.full());
@@ -180,12 +180,12 @@ BOOST_AUTO_TEST_CASE(descriptors_and_store) {
     const OrbExtractor model(b.cfg.orb);
     const auto sz = sizes();
     GrayImage levels[2] = {b.frame, ram1_level(b, 1, sz[1].width, sz[1].height)};
-    const GaussianFilter g(b.cfg.orb.gaussian);
+    const GaussianFilter g(b.cfg.orb.gaussian_kernel);
     GrayImage smoothed[2] = {g.smooth(levels[0]), g.smooth(levels[1])};
     BOOST_REQUIRE(f.total > 0);
     std::vector<Feature> expected;
     for (int k = 0; k < 2; ++k)
-        for (const Corner& c : FastDetector(20).detect(levels[k], b.cfg.orb.border)) {
+        for (const Corner& c : FastDetector(20).detect(levels[k], b.cfg.orb.features_border)) {
             Feature e;
             e.level = k;
             e.x = c.x;

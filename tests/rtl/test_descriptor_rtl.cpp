@@ -31,7 +31,7 @@ int mismatches(int tests_per_cycle, const std::vector<std::string>& frames,
                const std::vector<std::pair<std::string, std::string>>& set, std::size_t& described) {
     const AccelConfig cfg = config(set);
     const OrbExtractor ex{cfg.orb};
-    DescriptorRtl rtl(tests_per_cycle, cfg.orb.orientation.frac_bits, cfg.lb3_half, cfg.orb.rotation, cfg.orb.polarity);
+    DescriptorRtl rtl(tests_per_cycle, cfg.orb.orientation.frac_bits, cfg.lb3_half, cfg.orb.descriptor_rotation, cfg.orb.descriptor_polarity);
     int bad = 0;
     for (const auto& path : frames) {
         const ExtractResult r = ex.extract(load_gray_image(path));
@@ -84,7 +84,7 @@ BOOST_AUTO_TEST_CASE(every_bit_equals_the_kernel_with_the_other_options) {
     }
 }
 
-// The TLM's descriptor timing (DescriptorTiming: a feature holds the buffers
+// The TLM's descriptor timing (DescriptorParams: a feature holds the buffers
 // ceil(256 / tests_per_cycle) + descriptor.latency_cycles clocks) against what the RTL takes.
 // Tolerance: 0 cycles, since the parameter is the engine's depth and the rate a group a clock.
 BOOST_AUTO_TEST_CASE(tlm_timing_equals_the_measured_rtl_cycles) {
@@ -96,7 +96,7 @@ BOOST_AUTO_TEST_CASE(tlm_timing_equals_the_measured_rtl_cycles) {
     for (const auto& p : descriptor_rtl_points()) {
         BOOST_TEST_CONTEXT("tests_per_cycle " << p.tests_per_cycle) {
             const AccelConfig cfg = config({{"descriptor.tests_per_cycle", std::to_string(p.tests_per_cycle)}});
-            DescriptorRtl rtl(p.tests_per_cycle, p.frac_bits, cfg.lb3_half, cfg.orb.rotation, cfg.orb.polarity);
+            DescriptorRtl rtl(p.tests_per_cycle, p.frac_bits, cfg.lb3_half, cfg.orb.descriptor_rotation, cfg.orb.descriptor_polarity);
             DescriptorRtlTiming t;
             rtl.describe(level.smoothed.row(f.y) + f.x, level.smoothed.width, cfg.orb.pattern, {f.sin_q, f.cos_q}, t);
             BOOST_TEST(t.cycles == std::uint64_t(cfg.descriptor.cycles_per_feature()));
@@ -115,7 +115,7 @@ BOOST_AUTO_TEST_CASE(the_other_polarity_gives_the_complement) {
     const ExtractResult r = ex.extract(load_gray_image("tests/data/tum_fr1_desk/01.png"));
     const LevelResult& level = r.levels[0];
     BOOST_TEST_REQUIRE(level.features.size() > 100u);
-    DescriptorRtl rtl(8, orb.orientation.frac_bits, cfg.lb3_half, orb.rotation, BitPolarity::OpenCv);
+    DescriptorRtl rtl(8, orb.orientation.frac_bits, cfg.lb3_half, orb.descriptor_rotation, BitPolarity::OpenCv);
     for (const Feature& f : level.features) {
         DescriptorRtlTiming t;
         Descriptor d = rtl.describe(level.smoothed.row(f.y) + f.x, level.smoothed.width, orb.pattern, {f.sin_q, f.cos_q}, t);

@@ -58,14 +58,14 @@ BOOST_AUTO_TEST_CASE(every_keypoint_and_score_equals_the_kernel_on_real_frames) 
             for (int threshold : {orb.fast_threshold, 7, 60}) {
                 const GrayImage& img = pyramid[std::size_t(level)];
                 const FastDetector kernel(threshold);
-                const auto want = kernel.detect(img, orb.border);
+                const auto want = kernel.detect(img, orb.features_border);
                 // The RTL scores every line of the level (as the platform streams them), detect()
                 // only those its NMS needs: the activity is the kernel's on every line.
                 FastActivity want_act, got_act;
                 std::vector<int> scores(std::size_t(img.width));
                 for (int y = 3; y < img.height - 3; ++y) kernel.score_row(img, y, scores.data(), &want_act);
                 FastRtlTiming timing;
-                const auto got = rtl.detect(img, threshold, orb.border, timing, got_act);
+                const auto got = rtl.detect(img, threshold, orb.features_border, timing, got_act);
                 const std::string what = path + " level " + std::to_string(level) + " t " + std::to_string(threshold);
                 BOOST_TEST(same(got, want, what), what);
                 BOOST_TEST(got_act.full_tests == want_act.full_tests, what);
@@ -78,34 +78,34 @@ BOOST_AUTO_TEST_CASE(every_keypoint_and_score_equals_the_kernel_on_real_frames) 
     BOOST_TEST(total > 20000u);
 }
 
-// The feature-detection TLM (FeatureDetectionTiming: a line takes ceil(width / pixels_per_clock)
+// The feature-detection TLM (FeatureDetectionParams: a line takes ceil(width / pixels_per_clock)
 // + fast.pipeline_cycles clocks) against what the RTL takes. Tolerance: 0 cycles, since the
 // parameter is the RTL's stage count and the rate one pixel a clock; a difference is a bug in one
 // of them.
 BOOST_AUTO_TEST_CASE(tlm_timing_equals_the_measured_rtl_depth_and_rate) {
     const AccelConfig cfg = default_config();
-    BOOST_TEST_REQUIRE(cfg.pixels_per_clock == 1.0);
+    BOOST_TEST_REQUIRE(cfg.pipeline_pixels_per_clock == 1.0);
     const OrbConfig orb;
     const auto pyramid = OrbExtractor{orb}.build_pyramid(load_gray_image(kFrames[0]));
     const GrayImage& img = pyramid[0];
     FastRtl rtl;
     FastActivity act;
     FastRtlTiming t;
-    const auto corners = rtl.detect(img, orb.fast_threshold, orb.border, t, act);
+    const auto corners = rtl.detect(img, orb.fast_threshold, orb.features_border, t, act);
     BOOST_TEST_REQUIRE(corners.size() > 100u);
     // Every decision comes out the same number of clocks after the column completing it.
-    BOOST_TEST(t.depth_min == cfg.detection.fast_pipeline_cycles);
-    BOOST_TEST(t.depth_max == cfg.detection.fast_pipeline_cycles);
+    BOOST_TEST(t.depth_min == cfg.feature_detection.fast_pipeline_cycles);
+    BOOST_TEST(t.depth_max == cfg.feature_detection.fast_pipeline_cycles);
     // Back to back, the lines take one clock a pixel and the depth once.
     BOOST_TEST(t.columns == std::uint64_t(img.width) * std::uint64_t(img.height));
-    BOOST_TEST(t.total_cycles == t.columns + std::uint64_t(cfg.detection.fast_pipeline_cycles));
+    BOOST_TEST(t.total_cycles == t.columns + std::uint64_t(cfg.feature_detection.fast_pipeline_cycles));
 
     // One line alone, as the platform's DetectRow streams it: what the TLM charges a line.
-    rtl.begin_level(img.width, orb.fast_threshold, orb.border);
+    rtl.begin_level(img.width, orb.fast_threshold, orb.features_border);
     std::vector<Corner> out;
     const int y = 100;
     const std::uint64_t alone = rtl.line(img.row(y - 3), true, true, y - 1, out, act);
-    BOOST_TEST(alone == std::uint64_t(cfg.detection.row_cycles(img.width, cfg.pixels_per_clock)));
+    BOOST_TEST(alone == std::uint64_t(cfg.feature_detection.row_cycles(img.width, cfg.pipeline_pixels_per_clock)));
 }
 
 BOOST_AUTO_TEST_CASE(a_line_beyond_the_units_range_is_refused) {

@@ -10,13 +10,6 @@
 namespace orbvp {
 namespace {
 
-std::string format_real(double v) {
-    std::ostringstream os;
-    os.precision(17);
-    os << v;
-    return os.str();
-}
-
 // Decimal, or hexadecimal with an explicit 0x: "020" is twenty, never octal 16 as strtoll's base
 // detection would read it.
 bool parse_int(const std::string& text, long long& out) {
@@ -50,6 +43,13 @@ std::string join(const std::vector<std::string>& v, const char* sep) {
 
 }  // namespace
 
+std::string format_real(double v) {
+    std::ostringstream os;
+    os.precision(17);
+    os << v;
+    return os.str();
+}
+
 std::string printable(const std::string& text) {
     std::string out;
     for (const unsigned char c : text) {
@@ -64,27 +64,9 @@ std::string printable(const std::string& text) {
     return out;
 }
 
-void ParamSet::add(Spec s) {
+void ParamSet::declare(Spec s) {
     if (lookup(s.key)) throw std::logic_error("parameter declared twice: " + s.key);
     specs_.push_back(std::move(s));
-}
-
-void ParamSet::declare_int(const std::string& key, long long def, long long min, long long max,
-                           const std::string& doc) {
-    add({key, Kind::Int, doc, double(min), double(max), {}, std::to_string(def)});
-}
-
-void ParamSet::declare_real(const std::string& key, double def, double min, double max, const std::string& doc) {
-    add({key, Kind::Real, doc, min, max, {}, format_real(def)});
-}
-
-void ParamSet::declare_choice(const std::string& key, const std::string& def, std::vector<std::string> choices,
-                              const std::string& doc) {
-    add({key, Kind::Choice, doc, 0, 0, std::move(choices), def});
-}
-
-void ParamSet::declare_text(const std::string& key, const std::string& def, const std::string& doc) {
-    add({key, Kind::Text, doc, 0, 0, {}, def});
 }
 
 const ParamSet::Spec* ParamSet::lookup(const std::string& key) const {
@@ -182,14 +164,14 @@ nlohmann::json ParamSet::to_json() const {
 
 std::string ParamSet::to_markdown() const {
     std::ostringstream os;
-    os << "| key | default | range | what and why |\n|---|---|---|---|\n";
+    os << "| key | default | range | unit | what and why |\n|---|---|---|---|---|\n";
     for (const auto& s : specs_) {
         std::string range;
         if (s.kind == Kind::Int) range = std::to_string((long long)s.min) + " .. " + std::to_string((long long)s.max);
         if (s.kind == Kind::Real) range = format_real(s.min) + " .. " + format_real(s.max);
         if (s.kind == Kind::Choice) range = join(s.choices, " \\| ");
         if (s.kind == Kind::Text) range = "text";
-        os << "| `" << s.key << "` | `" << s.value << "` | " << range << " | " << s.doc << " |\n";
+        os << "| `" << s.key << "` | `" << s.value << "` | " << range << " | " << s.unit << " | " << s.doc << " |\n";
     }
     return os.str();
 }

@@ -20,6 +20,9 @@ public:
 // message short nor a newline or an escape sequence forge a line of it.
 std::string printable(const std::string& text);
 
+// A real as its canonical text: enough digits to read back the same double.
+std::string format_real(double v);
+
 class ParamSet {
 public:
     enum class Kind { Int, Real, Choice, Text };
@@ -32,13 +35,12 @@ public:
         std::vector<std::string> choices;      // Choice
         std::string value;                     // current value, canonical text
         std::string origin = "default";        // where the value came from
+        std::string unit;                      // of an Int or Real; empty for a count
+        bool names_file = false;               // Text: a path, relative to the file that sets it
     };
 
-    void declare_int(const std::string& key, long long def, long long min, long long max, const std::string& doc);
-    void declare_real(const std::string& key, double def, double min, double max, const std::string& doc);
-    void declare_choice(const std::string& key, const std::string& def, std::vector<std::string> choices,
-                        const std::string& doc);
-    void declare_text(const std::string& key, const std::string& def, const std::string& doc);
+    // Declares a key with its value as the default (ParamTable declares a struct's keys).
+    void declare(Spec s);
 
     // Sets a declared key from text; throws ParamError naming the key, the origin and what was expected.
     void set(const std::string& key, const std::string& value, const std::string& origin);
@@ -64,7 +66,6 @@ public:
 
 private:
     const Spec* lookup(const std::string& key) const;
-    void add(Spec s);
     std::vector<Spec> specs_;
 };
 

@@ -4,16 +4,21 @@
 // they arrive, so extraction starts on the first lines. l2: the records go through the ACP-like
 // port into the ARM's L2 cache, where the driver reads them.
 #pragma once
-#include "tlm/config/param_set.hpp"
+#include "tlm/config/param_table.hpp"
 
 namespace orbvp {
 
-struct DataPaths {
-    bool camera_stream = false;
-    bool output_l2 = false;
+enum class InputPath { Ddr, CameraStream };
+enum class OutputPath { Ddr, L2 };
 
-    static void declare(ParamSet& p);
-    static DataPaths from(const ParamSet& p);
+struct DataPaths {
+    InputPath input_path;
+    OutputPath output_path;
+
+    DataPaths() { params().set_defaults(*this); }
+    static const ParamTable<DataPaths>& params();
+    bool camera_stream() const { return input_path == InputPath::CameraStream; }
+    bool output_l2() const { return output_path == OutputPath::L2; }
 };
 
 }  // namespace orbvp
