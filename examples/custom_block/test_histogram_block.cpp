@@ -13,7 +13,7 @@
 #include "examples/custom_block/histogram_module.hpp"
 #include "platform/frames/image_io.hpp"
 #include "platform/run/run_command.hpp"
-#include "tests/cli_support.hpp"
+#include "tests/cli/cli_support.hpp"
 
 namespace fs = std::filesystem;
 using namespace orbvp;

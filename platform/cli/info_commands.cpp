@@ -1,6 +1,6 @@
 // `orbvp params` and `orbvp regmap`: the parameter table and the register map as Markdown,
 // generated from the declarations themselves; docs/parameters.md and docs/registers.md hold
-// their output and tests/platform/test_docs fails when either differs.
+// their output and tests/cli/test_docs fails when either differs.
 #include <cstdio>
 
 #include "modules/control_unit/control_unit.hpp"

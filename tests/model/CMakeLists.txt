@@ -1,4 +1,4 @@
-# Reference-model tests: one Boost.Test suite per block, the `orbvp extract` command, and the
+# Reference-model tests: one Boost.Test suite per block and the
 # validation against OpenCV's ORB on real frames (test_opencv_*). All run from the repository
 # root (test data paths are relative to it).
 set(ORBVP_MODEL_TESTS resize fast moments orientation gaussian descriptor extractor param_set)
@@ -10,7 +10,3 @@ foreach(t ${ORBVP_MODEL_TESTS} ${ORBVP_OPENCV_TESTS})
 endforeach()
 target_link_libraries(test_opencv_matching PRIVATE Eigen3::Eigen)
 set_property(TEST test_opencv_matching APPEND PROPERTY LABELS slow)
-
-# The command-line contract, run against the built program.
-orbvp_add_test(test_extract_cli SOURCES test_extract_cli.cpp LIBS orbvp_model ${OpenCV_LIBS} LABELS cli slow)
-orbvp_add_test(test_tools_cli SOURCES test_tools_cli.cpp LABELS cli)

@@ -11,7 +11,7 @@
 
 #include "platform/sweep/sweep_find.hpp"
 #include "platform/sweep/sweep_results.hpp"
-#include "tests/cli_support.hpp"
+#include "tests/cli/cli_support.hpp"
 
 namespace fs = std::filesystem;
 using namespace orbvp;

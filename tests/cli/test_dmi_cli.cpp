@@ -7,8 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "tests/cli_support.hpp"
-#include "tests/platform/report_runs.hpp"
+#include "tests/cli/cli_support.hpp"
+#include "tests/cli/report_runs.hpp"
 
 using orbvp::test::features;
 

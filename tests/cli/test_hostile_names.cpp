@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "platform/host/child_process.hpp"
-#include "tests/cli_support.hpp"
+#include "tests/cli/cli_support.hpp"
 
 namespace fs = std::filesystem;
 using orbvp::test::slurp;

@@ -9,7 +9,7 @@
 #include <set>
 #include <string>
 
-#include "tests/cli_support.hpp"
+#include "tests/cli/cli_support.hpp"
 
 namespace fs = std::filesystem;
 using orbvp::test::slurp;

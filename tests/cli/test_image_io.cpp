@@ -15,7 +15,7 @@
 
 #include "platform/frames/frame_sequence.hpp"
 #include "platform/frames/image_io.hpp"
-#include "tests/cli_support.hpp"
+#include "tests/cli/cli_support.hpp"
 
 namespace fs = std::filesystem;
 using namespace orbvp;

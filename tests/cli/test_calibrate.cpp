@@ -11,7 +11,7 @@
 
 #include "platform/calibrate/calibration_fit.hpp"
 #include "platform/calibrate/calibration_spec.hpp"
-#include "tests/cli_support.hpp"
+#include "tests/cli/cli_support.hpp"
 
 namespace fs = std::filesystem;
 using namespace orbvp;
@@ -73,7 +73,7 @@ BOOST_AUTO_TEST_CASE(ill_posed_problems_are_reported_not_fitted) {
 }
 
 BOOST_AUTO_TEST_CASE(bad_specs_are_refused_with_file_line_and_key) {
-    const std::string sc = fs::absolute("tests/platform/data/calibration/one_frame.yaml").string();
+    const std::string sc = fs::absolute("tests/cli/data/calibration/one_frame.yaml").string();
     const std::string good_fit = "fit:\n  pipeline.pixels_per_clock: {min: 0.1, max: 2}\n";
     const std::string good_meas = "measurements:\n  - name: a\n    latency_ms: 10\n";
     struct Case {
@@ -112,7 +112,7 @@ BOOST_AUTO_TEST_CASE(bad_specs_are_refused_with_file_line_and_key) {
 }
 
 BOOST_AUTO_TEST_CASE(parameter_files_apply_after_the_scenario_and_before_set) {
-    const std::string sc = "tests/platform/data/calibration/one_frame.yaml";
+    const std::string sc = "tests/cli/data/calibration/one_frame.yaml";
     const std::string a = tmp() / "a.yaml", b = tmp() / "b.yaml", out = tmp() / "params_out";
     std::ofstream(a) << "parameters:\n  fast.threshold: 30\n  pipeline.pixels_per_clock: 0.5\n";
     std::ofstream(b) << "parameters:\n  fast.threshold: 35\n";
@@ -131,7 +131,7 @@ BOOST_AUTO_TEST_CASE(parameter_files_apply_after_the_scenario_and_before_set) {
 
 BOOST_AUTO_TEST_CASE(shipped_specs_load) {
     for (const char* s : {"scenarios/calibration/fang2017.yaml", "scenarios/calibration/fang2017_krait.yaml",
-                          "scenarios/calibration/fang2017_i5.yaml", "tests/platform/data/calibration/recover.yaml"}) {
+                          "scenarios/calibration/fang2017_i5.yaml", "tests/cli/data/calibration/recover.yaml"}) {
         BOOST_TEST_CONTEXT(s) {
             const CalibrationSpec spec = load_calibration_spec(s);
             BOOST_TEST(!spec.fit.empty());
@@ -140,7 +140,7 @@ BOOST_AUTO_TEST_CASE(shipped_specs_load) {
     }
     // Every summary figure a spec may name is in a real report's summary.
     const std::string out = tmp() / "figures";
-    BOOST_REQUIRE(orbvp_cli("run tests/platform/data/calibration/one_frame.yaml -o " + out).code == 0);
+    BOOST_REQUIRE(orbvp_cli("run tests/cli/data/calibration/one_frame.yaml -o " + out).code == 0);
     const nlohmann::json rep = nlohmann::json::parse(orbvp::test::slurp(out + "/report.json"));
     for (const std::string& k : summary_figures()) {
         BOOST_TEST_INFO(k);

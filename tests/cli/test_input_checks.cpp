@@ -14,7 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "platform/run/run_command.hpp"
-#include "tests/cli_support.hpp"
+#include "tests/cli/cli_support.hpp"
 
 namespace fs = std::filesystem;
 using orbvp::test::CliRun;

@@ -20,7 +20,7 @@
 #include "platform/output/atomic_output.hpp"
 #include "platform/output/output_lock.hpp"
 #include "platform/soc/soc_config.hpp"
-#include "tests/cli_support.hpp"
+#include "tests/cli/cli_support.hpp"
 
 namespace fs = std::filesystem;
 using orbvp::test::CliRun;

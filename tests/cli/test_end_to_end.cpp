@@ -16,7 +16,7 @@
 #include "platform/frames/image_io.hpp"
 #include "platform/run/scenario_run.hpp"
 #include "platform/soc/soc.hpp"
-#include "tests/cli_support.hpp"
+#include "tests/cli/cli_support.hpp"
 
 using namespace orbvp;
 namespace fs = std::filesystem;

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <vector>
 
-#include "tests/cli_support.hpp"
+#include "tests/cli/cli_support.hpp"
 
 #ifndef ORBVP_BIN
 #error "ORBVP_BIN (path of the orbvp program) must be defined by the build"

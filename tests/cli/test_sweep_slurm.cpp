@@ -14,7 +14,7 @@
 #include <unistd.h>
 
 #include "platform/host/child_process.hpp"
-#include "tests/cli_support.hpp"
+#include "tests/cli/cli_support.hpp"
 
 namespace fs = std::filesystem;
 using orbvp::test::slurp;

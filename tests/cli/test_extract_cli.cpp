@@ -13,7 +13,7 @@
 #include <sstream>
 #include <sys/wait.h>
 
-#include "tests/cli_support.hpp"
+#include "tests/cli/cli_support.hpp"
 #include "tests/model/test_support.hpp"
 
 #ifndef ORBVP_BIN

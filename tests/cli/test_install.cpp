@@ -17,7 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "tests/cli_support.hpp"
+#include "tests/cli/cli_support.hpp"
 
 #if !defined(ORBVP_CMAKE) || !defined(ORBVP_BUILD_DIR) || !defined(ORBVP_SOURCE_DIR) || !defined(ORBVP_CONFIGURE_ARGS)
 #error "the build defines ORBVP_CMAKE, ORBVP_BUILD_DIR, ORBVP_SOURCE_DIR and ORBVP_CONFIGURE_ARGS"

@@ -11,8 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "tests/cli_support.hpp"
-#include "tests/platform/report_runs.hpp"
+#include "tests/cli/cli_support.hpp"
+#include "tests/cli/report_runs.hpp"
 
 namespace fs = std::filesystem;
 using orbvp::test::features;

@@ -11,7 +11,7 @@
 #include <set>
 #include <sstream>
 
-#include "tests/cli_support.hpp"
+#include "tests/cli/cli_support.hpp"
 
 namespace fs = std::filesystem;
 using orbvp::test::slurp;

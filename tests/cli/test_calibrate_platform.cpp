@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "tests/cli_support.hpp"
+#include "tests/cli/cli_support.hpp"
 
 namespace fs = std::filesystem;
 
@@ -23,7 +23,7 @@ orbvp::test::CliRun orbvp_cli(const std::string& args) { return orbvp::test::run
 
 BOOST_AUTO_TEST_CASE(recovers_parameters_from_the_platforms_own_figures) {
     const std::string out = tmp() / "recover";
-    const auto r = orbvp_cli("calibrate tests/platform/data/calibration/recover.yaml -o " + out);
+    const auto r = orbvp_cli("calibrate tests/cli/data/calibration/recover.yaml -o " + out);
     BOOST_TEST_INFO(r.output());
     BOOST_REQUIRE(r.code == 0);
     const nlohmann::json c = nlohmann::json::parse(orbvp::test::slurp(out + "/calibration.json"));
@@ -35,7 +35,7 @@ BOOST_AUTO_TEST_CASE(recovers_parameters_from_the_platforms_own_figures) {
     for (const auto& m : c["measurements"])
         for (const auto& f : m["figures"]) BOOST_TEST(std::abs(f["relative_residual"].get<double>()) < 1e-3);
     // The parameter file reproduces the measured latency.
-    const auto run = orbvp_cli("run tests/platform/data/calibration/one_frame.yaml -o " + tmp() / "rerun" + " --params " + out +
+    const auto run = orbvp_cli("run tests/cli/data/calibration/one_frame.yaml -o " + tmp() / "rerun" + " --params " + out +
                                "/calibrated.yaml --set fast.threshold=10");
     BOOST_REQUIRE(run.code == 0);
     const nlohmann::json rep = nlohmann::json::parse(orbvp::test::slurp(tmp() / "rerun/report.json"));
@@ -44,7 +44,7 @@ BOOST_AUTO_TEST_CASE(recovers_parameters_from_the_platforms_own_figures) {
 
 BOOST_AUTO_TEST_CASE(one_figure_cannot_fix_two_parameters) {
     const std::string spec = tmp() / "ill.yaml", out = tmp() / "ill";
-    std::ofstream(spec) << "scenario: " << fs::absolute("tests/platform/data/calibration/one_frame.yaml").string()
+    std::ofstream(spec) << "scenario: " << fs::absolute("tests/cli/data/calibration/one_frame.yaml").string()
                         << "\nfit:\n  pipeline.pixels_per_clock: {min: 0.1, max: 2, start: 1}\n"
                            "  descriptor.latency_cycles: {min: 0, max: 100, start: 6}\n"
                            "measurements:\n  - name: t10\n    set: {fast.threshold: 10}\n    latency_ms: 10.287218358\n";

@@ -27,7 +27,7 @@
 #include "platform/soc/soc.hpp"
 #include "sw/hal/linux_mmio_bus.hpp"
 #include "sw/hal/recording_bus_io.hpp"
-#include "tests/cli_support.hpp"
+#include "tests/cli/cli_support.hpp"
 
 using namespace orbvp;
 namespace fs = std::filesystem;

@@ -14,7 +14,7 @@
 #include <sstream>
 
 #include "platform/run/run_command.hpp"
-#include "tests/cli_support.hpp"
+#include "tests/cli/cli_support.hpp"
 
 namespace fs = std::filesystem;
 
