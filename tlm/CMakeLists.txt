@@ -10,7 +10,11 @@ add_library(orbvp_tlm STATIC
   l2_cache.cpp
   at_target.cpp
   bus_master.cpp
-  axi_interconnect.cpp
+  interconnect/address_decoder.cpp
+  interconnect/bus_channels.cpp
+  interconnect/transfer_log.cpp
+  interconnect/at_arbiter.cpp
+  interconnect/axi_interconnect.cpp
   protocol_checker.cpp
   yaml_checks.cpp
   technology.cpp

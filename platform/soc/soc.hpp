@@ -17,8 +17,8 @@
 #include "platform/soc/frame_source.hpp"
 #include "platform/soc/soc_config.hpp"
 #include "platform/soc/traffic_generator.hpp"
-#include "tlm/axi_interconnect.hpp"
 #include "tlm/ddr_memory.hpp"
+#include "tlm/interconnect/axi_interconnect.hpp"
 #include "tlm/l2_cache.hpp"
 #include "tlm/protocol_checker.hpp"
 

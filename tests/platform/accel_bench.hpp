@@ -17,9 +17,9 @@
 #include "modules/control_unit/command_list.hpp"
 #include "modules/control_unit/register_map.hpp"
 #include "platform/frames/image_io.hpp"
-#include "tlm/axi_interconnect.hpp"
 #include "tlm/config/param_set.hpp"
 #include "tlm/ddr_memory.hpp"
+#include "tlm/interconnect/axi_interconnect.hpp"
 #include "tlm/protocol_checker.hpp"
 
 namespace orbvp::test {

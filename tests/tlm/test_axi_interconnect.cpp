@@ -2,8 +2,8 @@
 #include "tlm/payload.hpp"
 #include "tlm/testing/sc_test_main.hpp"
 
-#include "tlm/axi_interconnect.hpp"
 #include "tlm/bus_master.hpp"
+#include "tlm/interconnect/axi_interconnect.hpp"
 
 #include <tlm_utils/simple_initiator_socket.h>
 #include <tlm_utils/simple_target_socket.h>

@@ -1,9 +1,9 @@
 #define BOOST_TEST_MODULE test_memory_system
 #include "tlm/testing/sc_test_main.hpp"
 
-#include "tlm/axi_interconnect.hpp"
 #include "tlm/bus_master.hpp"
 #include "tlm/ddr_memory.hpp"
+#include "tlm/interconnect/axi_interconnect.hpp"
 #include "tlm/payload.hpp"
 
 #include <memory>
