@@ -21,6 +21,7 @@ packages=(
   yosys                                 # the blocks' RTL synthesized for Intel ALMs (target synth)
   clang                                 # the sanitizer build and the fuzz targets (.ci/sanitize)
   libclang-rt-14-dev                    # clang's ASan, UBSan and libFuzzer runtimes
+  clang-format                          # the code's formatting (.clang-format), checked by .ci/format-check
 )
 missing=()
 for p in "${packages[@]}"; do
