@@ -7,7 +7,7 @@ function(orbvp_room name)
   add_library(orbvp_platform_${name} STATIC ${R_UNPARSED_ARGUMENTS})
   target_link_libraries(orbvp_platform_${name} PUBLIC ${R_LINKS})
 endfunction()
-orbvp_room(host host/child_process.cpp host/bundled_data.cpp host/gnuplot.cpp host/interrupt_cleanup.cpp host/verbosity.cpp
+orbvp_room(host host/input_error.cpp host/child_process.cpp host/bundled_data.cpp host/gnuplot.cpp host/interrupt_cleanup.cpp host/verbosity.cpp
   LINKS orbvp_modules orbvp_sw yaml-cpp Threads::Threads)
 orbvp_room(output output/atomic_files.cpp output/atomic_output.cpp output/output_lock.cpp output/output_paths.cpp
   LINKS orbvp_platform_host)

@@ -231,15 +231,8 @@ int run_calibrate(const CalibrateOptions& o) {
                         out.target().c_str());
         }
         return 0;
-    } catch (const ParamError& e) {
-        std::cerr << "orbvp calibrate: " << e.what() << "\n";
-        return kExitBadInput;
-    } catch (const InputError& e) {
-        std::cerr << "orbvp calibrate: " << e.what() << "\n";
-        return kExitBadInput;
-    } catch (const std::exception& e) {
-        std::cerr << "orbvp calibrate: " << e.what() << "\n";
-        return 1;
+    } catch (...) {
+        return command_failed("orbvp calibrate");
     }
 }
 

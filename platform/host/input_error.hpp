@@ -1,15 +1,22 @@
-// What every command throws for bad input (a file, a value, an output location) and the exit
-// code it ends with; a ParamError (tlm/config) is bad input too.
+// What every command throws for bad input it finds itself (a file, an output location; a
+// ParamError, from tlm/config, is bad input in a value), the exit status bad input ends with, and
+// how a command ends on an exception.
 #pragma once
-#include <stdexcept>
+#include <string>
+
+#include "tlm/config/param_set.hpp"
 
 namespace orbvp {
 
-class InputError : public std::runtime_error {
+class InputError : public BadInput {
 public:
-    using std::runtime_error::runtime_error;
+    using BadInput::BadInput;
 };
 
 constexpr int kExitBadInput = 2;
+
+// Called in a catch (...) block: prints "program: message" and returns the exit status, 2 for
+// bad input (BadInput), 1 for anything else.
+int command_failed(const std::string& program);
 
 }  // namespace orbvp

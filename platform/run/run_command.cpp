@@ -118,15 +118,8 @@ int run_scenario(const RunOptions& o, const ArmTask& task, const std::string& pr
                     summary["energy_per_frame_mj"].get<double>(), summary["avg_power_w"].get<double>(), wall_s,
                     1000.0 * wall_s / double(reports.size()), outdir.c_str());
         return 0;
-    } catch (const ParamError& e) {
-        std::cerr << program << ": " << e.what() << "\n";
-        return kExitBadInput;
-    } catch (const InputError& e) {
-        std::cerr << program << ": " << e.what() << "\n";
-        return kExitBadInput;
-    } catch (const std::exception& e) {
-        std::cerr << program << ": " << e.what() << "\n";
-        return 1;
+    } catch (...) {
+        return command_failed(program);
     }
 }
 

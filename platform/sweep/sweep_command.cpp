@@ -108,15 +108,8 @@ int run_sweep(SweepOptions o) {
         plot_sweep(o.outdir, spec, records);
         Verbosity::say(0, "sweep: %zu points, %zu failed -> %s/results.csv\n", records.size(), failed, o.outdir.c_str());
         return failed > 0 ? 1 : code;
-    } catch (const ParamError& e) {
-        std::cerr << "orbvp sweep: " << e.what() << "\n";
-        return kExitBadInput;
-    } catch (const InputError& e) {
-        std::cerr << "orbvp sweep: " << e.what() << "\n";
-        return kExitBadInput;
-    } catch (const std::exception& e) {
-        std::cerr << "orbvp sweep: " << e.what() << "\n";
-        return 1;
+    } catch (...) {
+        return command_failed("orbvp sweep");
     }
 }
 

@@ -14,8 +14,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const orbvp::fuzz::MemoryFile file(data, size);
     try {
         (void)orbvp::load_calibration_spec(file.path());
-    } catch (const orbvp::ParamError&) {
-    } catch (const orbvp::InputError&) {
+    } catch (const orbvp::BadInput&) {  // a documented refusal
     }
     return 0;
 }

@@ -14,8 +14,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     try {
         const orbvp::Scenario s = orbvp::load_scenario(file.path(), {}, &orbvp::SocConfig::declare);
         (void)orbvp::SocConfig::from(s.params);
-    } catch (const orbvp::ParamError&) {
-    } catch (const orbvp::InputError&) {
+    } catch (const orbvp::BadInput&) {  // a documented refusal
     }
     return 0;
 }

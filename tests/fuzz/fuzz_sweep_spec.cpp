@@ -18,8 +18,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         double points = std::max(1, s.samples);
         for (const auto& axis : s.grid) points *= double(axis.second.size());
         if (points <= 16) (void)s.points();
-    } catch (const orbvp::ParamError&) {
-    } catch (const orbvp::InputError&) {
+    } catch (const orbvp::BadInput&) {  // a documented refusal
     }
     return 0;
 }

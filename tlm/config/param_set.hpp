@@ -10,10 +10,17 @@
 
 namespace orbvp {
 
-// A configuration error: says which key, from where (file:line, "--set"), and what was expected.
-class ParamError : public std::runtime_error {
+// Bad input: what the user gave (a file, a value, an output location) is wrong, and the message
+// says where and what was expected. Every command ends on one with exit status 2.
+class BadInput : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;
+};
+
+// A configuration error: says which key, from where (file:line, "--set"), and what was expected.
+class ParamError : public BadInput {
+public:
+    using BadInput::BadInput;
 };
 
 // `text` as a message quotes it: control bytes written \n, \t or \xNN, so a NUL cannot cut the
