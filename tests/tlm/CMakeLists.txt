@@ -9,3 +9,5 @@ orbvp_add_test(test_memory_system    SOURCES test_memory_system.cpp    LIBS orbv
 orbvp_add_test(test_protocol_checker SOURCES test_protocol_checker.cpp LIBS orbvp_tlm)
 orbvp_add_test(test_cost_model       SOURCES test_cost_model.cpp       LIBS orbvp_tlm)
 orbvp_add_test(test_irq_line         SOURCES test_irq_line.cpp         LIBS orbvp_tlm)
+# The parameter set and its tables (tlm/config), on a table of its own and the model's keys.
+orbvp_add_test(test_param_set        SOURCES test_param_set.cpp        LIBS orbvp_model)
