@@ -150,14 +150,19 @@ int main(int argc, char** argv) {
     // medians above repeat one frame, so its data stays in cache): median pass / frames.
     std::vector<cv::Ptr<cv::ORB>> orbs;
     for (int f : features) orbs.push_back(bench_orb(f));
-    const double model_stream = median_ms(reps, [&] {
-        for (const Frame& f : frames) extractor.extract(f.gray);
-    }) / double(frames.size());
-    const double opencv_stream = median_ms(reps, [&] {
-        std::vector<cv::KeyPoint> kps;
-        cv::Mat desc;
-        for (std::size_t i = 0; i < frames.size(); ++i) orbs[i]->detectAndCompute(frames[i].mat, cv::noArray(), kps, desc);
-    }) / double(frames.size());
+    const double model_stream = median_ms(reps,
+                                          [&] {
+                                              for (const Frame& f : frames) extractor.extract(f.gray);
+                                          }) /
+                                double(frames.size());
+    const double opencv_stream = median_ms(reps,
+                                           [&] {
+                                               std::vector<cv::KeyPoint> kps;
+                                               cv::Mat desc;
+                                               for (std::size_t i = 0; i < frames.size(); ++i)
+                                                   orbs[i]->detectAndCompute(frames[i].mat, cv::noArray(), kps, desc);
+                                           }) /
+                                 double(frames.size());
 
     std::printf("%-28s %8s", "frame", "features");
     for (const Column* c : columns) std::printf(" %14s", (c->name + " ms").c_str());
@@ -173,8 +178,9 @@ int main(int argc, char** argv) {
     std::printf(" %8.2f\n", model.total() / opencv.total());
     std::printf("%zu frames, median of %d repetitions each, one thread; ratio = orbvp model / OpenCV ORB\n",
                 frames.size(), reps);
-    std::printf("as a stream (each frame once per pass): orbvp model %.2f ms/frame, OpenCV ORB %.2f ms/frame, ratio %.2f\n",
-                model_stream, opencv_stream, model_stream / opencv_stream);
+    std::printf(
+        "as a stream (each frame once per pass): orbvp model %.2f ms/frame, OpenCV ORB %.2f ms/frame, ratio %.2f\n",
+        model_stream, opencv_stream, model_stream / opencv_stream);
 
     // The whole SystemC platform (orbvp run, loosely timed) on the same frames, in its own
     // process (SystemC elaborates once per process), and OpenCV's ORB as a whole process on the
@@ -227,12 +233,14 @@ int main(int argc, char** argv) {
     }
     const double sim_med = med([](const PlatformRun& r) { return r.sim; }, runs);
     const double sim_nd_med = med([](const PlatformRun& r) { return r.sim_without_decode; }, runs);
-    std::printf("orbvp run (SystemC platform, LT, %zu frames, a stream): %.2f ms simulated per frame, best of 5 "
-                "(median %.2f); ratio to OpenCV ORB's stream %.2f (median %.2f)\n",
-                frames.size(), best.sim, sim_med, best.sim / opencv_stream, sim_med / opencv_stream);
-    std::printf("orbvp run, simulation without decoding the frame files: %.2f ms per frame, best of 5 (median %.2f); "
-                "ratio to OpenCV ORB's stream %.2f (median %.2f; target <= 2)\n",
-                best.sim_without_decode, sim_nd_med, best.sim_without_decode / opencv_stream, sim_nd_med / opencv_stream);
+    std::printf(
+        "orbvp run (SystemC platform, LT, %zu frames, a stream): %.2f ms simulated per frame, best of 5 "
+        "(median %.2f); ratio to OpenCV ORB's stream %.2f (median %.2f)\n",
+        frames.size(), best.sim, sim_med, best.sim / opencv_stream, sim_med / opencv_stream);
+    std::printf(
+        "orbvp run, simulation without decoding the frame files: %.2f ms per frame, best of 5 (median %.2f); "
+        "ratio to OpenCV ORB's stream %.2f (median %.2f; target <= 2)\n",
+        best.sim_without_decode, sim_nd_med, best.sim_without_decode / opencv_stream, sim_nd_med / opencv_stream);
     std::printf("orbvp run, whole process: %.2f ms wall per frame, best of 5; ratio to OpenCV ORB's stream %.2f\n",
                 best.whole.wall, best.whole.wall / opencv_stream);
     // Like for like: both whole processes, medians of the five runs.
@@ -242,14 +250,17 @@ int main(int argc, char** argv) {
     const double wait = med([](const PlatformRun& r) { return r.wait; }, runs);
     const double cv_wall = med([](const WholeProcess& r) { return r.wall; }, cv_runs);
     const double cv_cpu = med([](const WholeProcess& r) { return r.cpu; }, cv_runs);
-    std::printf("OpenCV ORB as a whole process (start-up, cv::imread, ORB, features CSV; one thread): %.2f ms wall, "
-                "%.2f ms CPU per frame; decoding (cv::imread) %.2f ms per frame, %.0f %% of its wall time\n",
-                cv_wall, cv_cpu, cv_decode, 100.0 * cv_decode / cv_wall);
-    std::printf("orbvp run as a whole process: %.2f ms wall, %.2f ms CPU per frame (with gnuplot); decoding %.2f ms per "
-                "frame on its own thread (%.0f %% of the wall time), of which the simulation waited %.2f ms\n",
-                wall, cpu, decode, 100.0 * decode / wall, wait);
-    std::printf("whole process vs OpenCV's whole process: ratio %.2f wall, %.2f CPU (median of 5; target <= 2, goal <= 1)\n",
-                wall / cv_wall, cpu / cv_cpu);
+    std::printf(
+        "OpenCV ORB as a whole process (start-up, cv::imread, ORB, features CSV; one thread): %.2f ms wall, "
+        "%.2f ms CPU per frame; decoding (cv::imread) %.2f ms per frame, %.0f %% of its wall time\n",
+        cv_wall, cv_cpu, cv_decode, 100.0 * cv_decode / cv_wall);
+    std::printf(
+        "orbvp run as a whole process: %.2f ms wall, %.2f ms CPU per frame (with gnuplot); decoding %.2f ms per "
+        "frame on its own thread (%.0f %% of the wall time), of which the simulation waited %.2f ms\n",
+        wall, cpu, decode, 100.0 * decode / wall, wait);
+    std::printf(
+        "whole process vs OpenCV's whole process: ratio %.2f wall, %.2f CPU (median of 5; target <= 2, goal <= 1)\n",
+        wall / cv_wall, cpu / cv_cpu);
     std::printf("whole process vs OpenCV ORB in-process (its stream above): ratio %.2f wall (median of 5)\n",
                 wall / opencv_stream);
     // The same platform with each Verilated block clocked cycle by cycle in place of its model.
@@ -261,10 +272,10 @@ int main(int argc, char** argv) {
             fastest.sim = r == 0 ? rtl.sim : std::min(fastest.sim, rtl.sim);
         }
         if (ok)
-            std::printf("orbvp run with %s=rtl (its Verilated RTL): %.2f ms per frame, %.2fx the C++ model's platform\n",
-                        key, fastest.sim, fastest.sim / best.sim);
-        else
-            std::printf("orbvp run with %s=rtl: refused (this build has no Verilator)\n", key);
+            std::printf(
+                "orbvp run with %s=rtl (its Verilated RTL): %.2f ms per frame, %.2fx the C++ model's platform\n", key,
+                fastest.sim, fastest.sim / best.sim);
+        else std::printf("orbvp run with %s=rtl: refused (this build has no Verilator)\n", key);
     }
     std::filesystem::remove_all(tmp);  // the folder mkdtemp made for this run
     return 0;

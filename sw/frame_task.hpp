@@ -24,9 +24,9 @@ struct FrontendCost {
 };
 
 struct FrameTaskConfig {
-    int frames = 0;                  // frames to process, then the task ends
-    std::uint64_t camera_base = 0;   // camera register base
-    OrbFrameJob job;                 // geometry, output buffer, parameters (frame_addr set per frame)
+    int frames = 0;                 // frames to process, then the task ends
+    std::uint64_t camera_base = 0;  // camera register base
+    OrbFrameJob job;                // geometry, output buffer, parameters (frame_addr set per frame)
     FrontendCost frontend_cost;
 };
 
@@ -38,15 +38,15 @@ enum class FrameStatus { Ok, Error, Timeout, Dropped };
 const char* status_name(FrameStatus s);
 
 struct FrameReport {
-    int index = 0;                   // camera sequence number of the frame processed
+    int index = 0;  // camera sequence number of the frame processed
     FrameStatus status = FrameStatus::Ok;
-    double start_s = 0;              // START written (simulated seconds)
-    double end_s = 0;                // features read back from DDR; result.interrupt_s lies between
+    double start_s = 0;  // START written (simulated seconds)
+    double end_s = 0;    // features read back from DDR; result.interrupt_s lies between
     double latency_s() const { return result.interrupt_s - start_s; }  // START to interrupt
     OrbFrameResult result;
     TrackingResult tracking;
-    double tracked_s = 0;            // the front end finished with the frame
-    double software_s = 0;           // the ARM computing the features itself (ORB in software)
+    double tracked_s = 0;   // the front end finished with the frame
+    double software_s = 0;  // the ARM computing the features itself (ORB in software)
     // The ARM's own work on the frame: reading the records back and tracking them (and the
     // extraction when it runs ORB in software).
     double cpu_active_s() const { return tracked_s - result.interrupt_s + software_s; }

@@ -6,9 +6,7 @@
 
 namespace orbvp::sw {
 
-bool OrbFrameResult::ok() const {
-    return !timed_out && (status & reg::STATUS_DONE) && !(status & reg::STATUS_ERROR);
-}
+bool OrbFrameResult::ok() const { return !timed_out && (status & reg::STATUS_DONE) && !(status & reg::STATUS_ERROR); }
 bool OrbFrameResult::overflow() const { return status & reg::STATUS_OVERFLOW; }
 
 const char* error_code_name(std::uint32_t code) {
@@ -34,7 +32,8 @@ void OrbDriver::write_reg(std::uint32_t offset, std::uint32_t value) { io_.write
 
 void OrbDriver::probe() {
     const std::uint32_t id = read_reg(reg::ID);
-    if (id != reg::ID_VALUE) throw DriverError("no ORB accelerator at the register base (ID reads " + std::to_string(id) + ")");
+    if (id != reg::ID_VALUE)
+        throw DriverError("no ORB accelerator at the register base (ID reads " + std::to_string(id) + ")");
 }
 
 void OrbDriver::load_program(int levels) { load_program(standard_program(levels)); }
@@ -78,7 +77,8 @@ OrbFrameResult OrbDriver::wait_and_collect(const OrbFrameJob& j) {
         std::vector<std::uint8_t> bytes(std::size_t(total) * kFeatureRecordBytes);
         io_.read_block(j.out_addr, bytes.data(), bytes.size());
         r.features.reserve(std::size_t(total));
-        for (int i = 0; i < total; ++i) r.features.push_back(decode_record(&bytes[std::size_t(i) * kFeatureRecordBytes]));
+        for (int i = 0; i < total; ++i)
+            r.features.push_back(decode_record(&bytes[std::size_t(i) * kFeatureRecordBytes]));
     }
     write_reg(reg::STATUS, reg::STATUS_DONE | reg::STATUS_ERROR | reg::STATUS_OVERFLOW);  // acknowledge
     return r;

@@ -22,8 +22,8 @@ struct OrbFrameJob {
 
 struct OrbFrameResult {
     std::uint32_t status = 0, error_code = 0;  // STATUS and ERROR_CODE as read after the wait
-    bool timed_out = false;    // no completion interrupt within OrbFrameJob::irq_timeout_s
-    bool ok() const;           // interrupt taken, DONE without ERROR
+    bool timed_out = false;                    // no completion interrupt within OrbFrameJob::irq_timeout_s
+    bool ok() const;                           // interrupt taken, DONE without ERROR
     bool overflow() const;
     std::vector<int> features_per_level, dropped_per_level;
     std::uint64_t cycles = 0;  // the accelerator's own cycle counter

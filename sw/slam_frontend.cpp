@@ -63,7 +63,8 @@ TrackingResult SlamFrontend::track(const std::vector<Feature>& features) {
                 const int d = distance(p.d, q.d);
                 ++r.distances;
                 if (d < best_cur[i] || (d == best_cur[i] && k < arg_cur[i])) best_cur[i] = d, arg_cur[i] = k;
-                if (d < best_prev[std::size_t(k)] || (d == best_prev[std::size_t(k)] && int(i) < arg_prev[std::size_t(k)]))
+                if (d < best_prev[std::size_t(k)] ||
+                    (d == best_prev[std::size_t(k)] && int(i) < arg_prev[std::size_t(k)]))
                     best_prev[std::size_t(k)] = d, arg_prev[std::size_t(k)] = int(i);
             }
         }

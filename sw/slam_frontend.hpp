@@ -37,8 +37,8 @@ private:
     std::vector<double> scale_;
     double radius_;
     int max_distance_;
-    std::vector<Point> previous_;   // the last frame's features, in grid-cell order
-    std::vector<int> cell_start_;   // first index of each cell in previous_ (+ one past the end)
+    std::vector<Point> previous_;  // the last frame's features, in grid-cell order
+    std::vector<int> cell_start_;  // first index of each cell in previous_ (+ one past the end)
     int grid_w_ = 0, grid_h_ = 0;
 };
 

@@ -3,26 +3,28 @@
 namespace orbvp::sw {
 
 const ParamTable<SoftwareConfig>& SoftwareConfig::params() {
-    static const auto table = ParamTable<SoftwareConfig>()
-        .real("slam.search_radius", &SoftwareConfig::slam_search_radius, 24, 1, 10000, "px",
-              "front-end tracking window in level-0 pixels around a feature's previous position (ORB-SLAM's "
-              "motion-model search uses 15 px at level 0 for monocular; 24 leaves slack without a motion model)")
-        .integer("slam.max_distance", &SoftwareConfig::slam_max_distance, 64, 0, 256, "bits",
-                 "largest Hamming distance of a tracked match (a quarter of the 256 bits, the usual ORB-SLAM bound is "
-                 "50-100)")
-        .choice("cpu.dmi", &SoftwareConfig::cpu_dmi, {{"on", true}, {"off", false}},
-                "the ARM reads feature records through a DMI pointer to DDR (fast; those reads are then not "
-                "in the DDR's activity counters) or through bus transactions")
-        .real("cpu.clock_hz", &SoftwareConfig::cpu_clock_hz, 2.26e9, 1e6, 1e10, "Hz",
-              "ARM core clock (paper's baseline: Krait at 2.26 GHz)")
-        .nest(&SoftwareConfig::frontend, FrontendCost::params())
-        .nest(&SoftwareConfig::sw_orb, SoftwareOrbCost::params())
-        .real("driver.irq_timeout_ms", &SoftwareConfig::driver_irq_timeout_ms, 50, 0.01, 1e6, "ms",
-              "how long the driver waits for the completion interrupt before it reads STATUS and resets: 5x the "
-              "slowest bundled frame (fang2017, 10.5 ms) so a good frame never times out, under 2 camera periods "
-              "at 30 FPS so a lost interrupt costs one frame (assumption)")
-        .choice("cpu.core", &SoftwareConfig::cpu_core, {{"krait", "krait"}, {"core_i5", "core_i5"}},
-                "processor whose active/idle power (technology file cpu.*) the ARM-side software runs on");
+    static const auto table =
+        ParamTable<SoftwareConfig>()
+            .real("slam.search_radius", &SoftwareConfig::slam_search_radius, 24, 1, 10000, "px",
+                  "front-end tracking window in level-0 pixels around a feature's previous position (ORB-SLAM's "
+                  "motion-model search uses 15 px at level 0 for monocular; 24 leaves slack without a motion model)")
+            .integer("slam.max_distance", &SoftwareConfig::slam_max_distance, 64, 0, 256, "bits",
+                     "largest Hamming distance of a tracked match (a quarter of the 256 bits, the usual ORB-SLAM bound "
+                     "is "
+                     "50-100)")
+            .choice("cpu.dmi", &SoftwareConfig::cpu_dmi, {{"on", true}, {"off", false}},
+                    "the ARM reads feature records through a DMI pointer to DDR (fast; those reads are then not "
+                    "in the DDR's activity counters) or through bus transactions")
+            .real("cpu.clock_hz", &SoftwareConfig::cpu_clock_hz, 2.26e9, 1e6, 1e10, "Hz",
+                  "ARM core clock (paper's baseline: Krait at 2.26 GHz)")
+            .nest(&SoftwareConfig::frontend, FrontendCost::params())
+            .nest(&SoftwareConfig::sw_orb, SoftwareOrbCost::params())
+            .real("driver.irq_timeout_ms", &SoftwareConfig::driver_irq_timeout_ms, 50, 0.01, 1e6, "ms",
+                  "how long the driver waits for the completion interrupt before it reads STATUS and resets: 5x the "
+                  "slowest bundled frame (fang2017, 10.5 ms) so a good frame never times out, under 2 camera periods "
+                  "at 30 FPS so a lost interrupt costs one frame (assumption)")
+            .choice("cpu.core", &SoftwareConfig::cpu_core, {{"krait", "krait"}, {"core_i5", "core_i5"}},
+                    "processor whose active/idle power (technology file cpu.*) the ARM-side software runs on");
     return table;
 }
 

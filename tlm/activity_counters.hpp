@@ -60,8 +60,8 @@ public:
         for (const auto& e : entries_) {
             const std::uint64_t before = earlier.get(e.event);
             if (before > e.count)
-                throw std::logic_error("activity counter '" + e.event + "' went backwards (" +
-                                       std::to_string(before) + " -> " + std::to_string(e.count) + ")");
+                throw std::logic_error("activity counter '" + e.event + "' went backwards (" + std::to_string(before) +
+                                       " -> " + std::to_string(e.count) + ")");
             out.entries_.push_back({e.event, e.count - before});
         }
         for (const auto& e : earlier.entries_)

@@ -3,7 +3,10 @@
 namespace orbvp {
 
 AtTarget::AtTarget(sc_core::sc_module_name name, Serve serve, Backward backward)
-    : sc_core::sc_module(name), serve_(std::move(serve)), backward_(std::move(backward)), requests_("requests"),
+    : sc_core::sc_module(name),
+      serve_(std::move(serve)),
+      backward_(std::move(backward)),
+      requests_("requests"),
       responses_("responses") {
     SC_METHOD(on_request);
     sensitive << requests_.get_event();

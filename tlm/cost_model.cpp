@@ -16,9 +16,12 @@ Resources& Resources::operator+=(const Resources& o) {
 }
 
 nlohmann::json Resources::to_json() const {
-    return {{"aluts", std::llround(aluts)},           {"registers", std::llround(registers)},
-            {"dsps", std::llround(dsps)},             {"m20k_blocks", std::llround(m20k_blocks)},
-            {"bram_bytes", std::llround(bram_bytes)}, {"m20k_bytes", std::llround(m20k_bytes)}};
+    return {{"aluts", std::llround(aluts)},
+            {"registers", std::llround(registers)},
+            {"dsps", std::llround(dsps)},
+            {"m20k_blocks", std::llround(m20k_blocks)},
+            {"bram_bytes", std::llround(bram_bytes)},
+            {"m20k_bytes", std::llround(m20k_bytes)}};
 }
 
 Resources CostModel::resources(const LogicPart& p) const {
@@ -73,14 +76,18 @@ double CostModel::event_pj(const HardwareCost& c, const std::string& event) cons
     double pj = 0;
     for (const auto& [name, times] : it->second.parts) {
         const LogicPart* p = c.find_part(name);
-        if (!p) throw std::logic_error("cost model: block '" + c.block + "' event '" + event + "' uses unknown part '" + name + "'");
+        if (!p)
+            throw std::logic_error("cost model: block '" + c.block + "' event '" + event + "' uses unknown part '" +
+                                   name + "'");
         const Resources r = resources(*p);
         pj += times * (toggle * (r.aluts * t_("logic.alut_toggle_pj") + r.registers * t_("logic.register_toggle_pj")) +
                        r.dsps * t_("dsp.multiply_pj"));
     }
     for (const auto& [name, accesses] : it->second.memories) {
         const MemoryPart* m = c.find_memory(name);
-        if (!m) throw std::logic_error("cost model: block '" + c.block + "' event '" + event + "' uses unknown memory '" + name + "'");
+        if (!m)
+            throw std::logic_error("cost model: block '" + c.block + "' event '" + event + "' uses unknown memory '" +
+                                   name + "'");
         pj += accesses * (m20k(*m).per_access * t_("m20k.access_pj") + m->width_bits * t_("m20k.bit_pj"));
     }
     for (const auto& [key, times] : it->second.technology_pj) pj += times * t_(key);

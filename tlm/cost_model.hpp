@@ -21,10 +21,10 @@ struct Resources {
 };
 
 struct M20kMapping {
-    int width_mode = 0;    // the chosen mode: width_mode bits x depth_mode words
+    int width_mode = 0;  // the chosen mode: width_mode bits x depth_mode words
     int depth_mode = 0;
-    int blocks = 0;        // blocks of the logical RAM
-    int per_access = 0;    // blocks one full-width access enables
+    int blocks = 0;      // blocks of the logical RAM
+    int per_access = 0;  // blocks one full-width access enables
 };
 
 class CostModel {

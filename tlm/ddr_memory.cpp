@@ -16,7 +16,11 @@ DdrMemory::DdrMemory(sc_core::sc_module_name name, std::uint64_t size_bytes, con
       size_(size_bytes),
       timing_(timing),
       dmi_burst_(dmi_reference_burst_bytes),
-      at_("at", [this](tlm::tlm_generic_payload& gp) { return serve(gp, sc_core::sc_time_stamp()) - sc_core::sc_time_stamp(); },
+      at_(
+          "at",
+          [this](tlm::tlm_generic_payload& gp) {
+              return serve(gp, sc_core::sc_time_stamp()) - sc_core::sc_time_stamp();
+          },
           [this](int, tlm::tlm_generic_payload& gp, tlm::tlm_phase& ph, sc_core::sc_time& t) {
               return socket->nb_transport_bw(gp, ph, t);
           }) {

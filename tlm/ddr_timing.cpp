@@ -14,22 +14,24 @@ sc_core::sc_time ns(double v) { return sc_core::sc_time(v, sc_core::SC_NS); }
 // DDR3-1600 11-11-11 (Micron MT41K256M16, speed grade -125: tCK 1.25 ns, CL = tRCD = tRP = 11 tCK
 // = 13.75 ns, CWL 8 tCK = 10 ns, 8 banks, 2 KB page per x16 chip).
 const ParamTable<DdrTimingParams>& DdrTimingParams::params() {
-    static const auto table = ParamTable<DdrTimingParams>()
-        .real("ddr.data_rate_mts", &DdrTimingParams::data_rate_mts, 1600, 100, 10000, "MT/s",
-              "DDR transfers per second per pin, in millions (DDR3-1600)")
-        .integer("ddr.width_bytes", &DdrTimingParams::width_bytes, 4, 1, 64, "bytes",
-                 "DDR data bus width: 32 bits, two x16 chips (the Zynq-7000 / Cyclone V HPS width)")
-        .real("ddr.t_rcd_ns", &DdrTimingParams::t_rcd_ns, 13.75, 0, 1000, "ns",
-              "activate to read/write, tRCD (DDR3-1600 11-11-11: 11 x 1.25 ns)")
-        .real("ddr.t_rp_ns", &DdrTimingParams::t_rp_ns, 13.75, 0, 1000, "ns",
-              "precharge, tRP: closing an open row before another (11 x 1.25 ns)")
-        .real("ddr.t_cl_ns", &DdrTimingParams::t_cl_ns, 13.75, 0, 1000, "ns", "read CAS latency CL (11 x 1.25 ns)")
-        .real("ddr.t_cwl_ns", &DdrTimingParams::t_cwl_ns, 10, 0, 1000, "ns", "write CAS latency CWL (8 x 1.25 ns at DDR3-1600)")
-        .integer("ddr.banks", &DdrTimingParams::banks, 8, 1, 64, "", "DDR banks, each with one open row (DDR3: 8)")
-        .integer("ddr.row_bytes", &DdrTimingParams::row_bytes, 4096, 64, 1 << 20, "bytes",
-                 "bytes of one row across the rank (2 KB page per x16 chip x 2 chips); a power of two")
-        .real("ddr.controller_ns", &DdrTimingParams::controller_ns, 20, 0, 1000, "ns",
-              "memory controller + PHY latency added to every access (assumption: a few controller clocks)");
+    static const auto table =
+        ParamTable<DdrTimingParams>()
+            .real("ddr.data_rate_mts", &DdrTimingParams::data_rate_mts, 1600, 100, 10000, "MT/s",
+                  "DDR transfers per second per pin, in millions (DDR3-1600)")
+            .integer("ddr.width_bytes", &DdrTimingParams::width_bytes, 4, 1, 64, "bytes",
+                     "DDR data bus width: 32 bits, two x16 chips (the Zynq-7000 / Cyclone V HPS width)")
+            .real("ddr.t_rcd_ns", &DdrTimingParams::t_rcd_ns, 13.75, 0, 1000, "ns",
+                  "activate to read/write, tRCD (DDR3-1600 11-11-11: 11 x 1.25 ns)")
+            .real("ddr.t_rp_ns", &DdrTimingParams::t_rp_ns, 13.75, 0, 1000, "ns",
+                  "precharge, tRP: closing an open row before another (11 x 1.25 ns)")
+            .real("ddr.t_cl_ns", &DdrTimingParams::t_cl_ns, 13.75, 0, 1000, "ns", "read CAS latency CL (11 x 1.25 ns)")
+            .real("ddr.t_cwl_ns", &DdrTimingParams::t_cwl_ns, 10, 0, 1000, "ns",
+                  "write CAS latency CWL (8 x 1.25 ns at DDR3-1600)")
+            .integer("ddr.banks", &DdrTimingParams::banks, 8, 1, 64, "", "DDR banks, each with one open row (DDR3: 8)")
+            .integer("ddr.row_bytes", &DdrTimingParams::row_bytes, 4096, 64, 1 << 20, "bytes",
+                     "bytes of one row across the rank (2 KB page per x16 chip x 2 chips); a power of two")
+            .real("ddr.controller_ns", &DdrTimingParams::controller_ns, 20, 0, 1000, "ns",
+                  "memory controller + PHY latency added to every access (assumption: a few controller clocks)");
     return table;
 }
 

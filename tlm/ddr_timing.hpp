@@ -26,8 +26,8 @@ struct DdrTimingParams {
     double t_cl_ns;        // read CAS latency
     double t_cwl_ns;       // write CAS latency
     unsigned banks;
-    std::uint64_t row_bytes;  // one row (page) across the rank's chips
-    double controller_ns;     // controller + PHY pipeline, each way counted once
+    std::uint64_t row_bytes;    // one row (page) across the rank's chips
+    double controller_ns;       // controller + PHY pipeline, each way counted once
     unsigned burst_length = 8;  // DDR3: BL8
 
     DdrTimingParams() { params().set_defaults(*this); }
@@ -57,7 +57,7 @@ public:
 
 private:
     struct Bank {
-        std::int64_t row = -1;  // open row, -1 = precharged
+        std::int64_t row = -1;                                // open row, -1 = precharged
         sc_core::sc_time row_ready = sc_core::SC_ZERO_TIME;   // activate done: column commands may go
         sc_core::sc_time busy_until = sc_core::SC_ZERO_TIME;  // its last data beat: precharge may go
     };

@@ -15,7 +15,8 @@ template <sc_core::sc_port_policy POL = sc_core::SC_ONE_OR_MORE_BOUND>
 class DmiInitiatorSocket : public tlm::tlm_initiator_socket<32, tlm::tlm_base_protocol_types, 1, POL>,
                            private tlm::tlm_bw_transport_if<> {
 public:
-    explicit DmiInitiatorSocket(const char* name) : tlm::tlm_initiator_socket<32, tlm::tlm_base_protocol_types, 1, POL>(name) {
+    explicit DmiInitiatorSocket(const char* name)
+        : tlm::tlm_initiator_socket<32, tlm::tlm_base_protocol_types, 1, POL>(name) {
         this->m_export.bind(*this);
     }
 

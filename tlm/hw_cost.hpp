@@ -15,8 +15,8 @@ namespace orbvp {
 // One kind of logic in a block, in primitives whose cost the technology file gives.
 struct LogicPart {
     std::string name;
-    double adder_bits = 0;     // adders, subtractors, comparators: one carry-chain ALUT per bit
-    double mux_bits = 0;       // output bits of multiplexers of `mux_inputs` inputs
+    double adder_bits = 0;  // adders, subtractors, comparators: one carry-chain ALUT per bit
+    double mux_bits = 0;    // output bits of multiplexers of `mux_inputs` inputs
     int mux_inputs = 2;
     double lut_functions = 0;  // random logic of up to six inputs (decoders, AND trees, FSMs): one ALUT each
     double register_bits = 0;
@@ -35,8 +35,8 @@ struct MemoryPart {
 // toggle, its multipliers multiply), memory accesses (a full-width access of the part), and
 // technology energies by key (DDR and I/O per byte).
 struct EventUse {
-    std::vector<std::pair<std::string, double>> parts;     // {logic part, times}
-    std::vector<std::pair<std::string, double>> memories;  // {memory part, accesses}
+    std::vector<std::pair<std::string, double>> parts;          // {logic part, times}
+    std::vector<std::pair<std::string, double>> memories;       // {memory part, accesses}
     std::vector<std::pair<std::string, double>> technology_pj;  // {technology key, times}
 };
 

@@ -7,24 +7,37 @@ namespace orbvp {
 
 const ParamTable<L2Params>& L2Params::params() {
     static const auto table = ParamTable<L2Params>()
-        .integer("l2.size_kb", &L2Params::size_kb, 512, 16, 8192, "KB",
-                 "L2 cache of the ARM cores the records go to with output.path=l2 (Zynq-7000 TRM UG585: 512 KB, "
-                 "the PL310 L2C-310); the output buffer must fit in it")
-        .integer("l2.line_bytes", &L2Params::line_bytes, 32, 16, 256, "bytes",
-                 "L2 line length (PL310 L2C-310 TRM: 32-byte lines)")
-        .real("l2.acp_latency_ns", &L2Params::acp_latency_ns, 60, 0, 10000, "ns",
-              "ACP write request to its lines written in L2, through the snoop control unit (assumption: about "
-              "40 cycles of a 667 MHz Cortex-A9 SCU/L2 pipeline; UG585 gives no figure)")
-        .real("l2.read_ns_per_line", &L2Params::read_ns_per_line, 12, 0, 10000, "ns",
-              "time per 32-byte line the core streams from L2 on a hit (assumption: about 8 cycles of a 667 MHz "
-              "Cortex-A9 with the L2's line-fill pipelining, some 2.7 GB/s)");
+                                  .integer("l2.size_kb", &L2Params::size_kb, 512, 16, 8192, "KB",
+                                           "L2 cache of the ARM cores the records go to with output.path=l2 (Zynq-7000 "
+                                           "TRM UG585: 512 KB, "
+                                           "the PL310 L2C-310); the output buffer must fit in it")
+                                  .integer("l2.line_bytes", &L2Params::line_bytes, 32, 16, 256, "bytes",
+                                           "L2 line length (PL310 L2C-310 TRM: 32-byte lines)")
+                                  .real("l2.acp_latency_ns", &L2Params::acp_latency_ns, 60, 0, 10000, "ns",
+                                        "ACP write request to its lines written in L2, through the snoop control unit "
+                                        "(assumption: about "
+                                        "40 cycles of a 667 MHz Cortex-A9 SCU/L2 pipeline; UG585 gives no figure)")
+                                  .real("l2.read_ns_per_line", &L2Params::read_ns_per_line, 12, 0, 10000, "ns",
+                                        "time per 32-byte line the core streams from L2 on a hit (assumption: about 8 "
+                                        "cycles of a 667 MHz "
+                                        "Cortex-A9 with the L2's line-fill pipelining, some 2.7 GB/s)");
     return table;
 }
 
 L2Cache::L2Cache(sc_core::sc_module_name name, std::uint64_t base, const L2Params& params, sc_core::sc_time acp_period)
-    : sc_core::sc_module(name), acp("acp"), cpu("cpu"), base_(base), params_(params), acp_period_(acp_period),
-      data_(params.size_bytes(), 0), valid_((params.size_bytes() + params.line_bytes - 1) / params.line_bytes, false),
-      at_("at", [this](tlm::tlm_generic_payload& gp) { return write(gp, sc_core::sc_time_stamp()) - sc_core::sc_time_stamp(); },
+    : sc_core::sc_module(name),
+      acp("acp"),
+      cpu("cpu"),
+      base_(base),
+      params_(params),
+      acp_period_(acp_period),
+      data_(params.size_bytes(), 0),
+      valid_((params.size_bytes() + params.line_bytes - 1) / params.line_bytes, false),
+      at_(
+          "at",
+          [this](tlm::tlm_generic_payload& gp) {
+              return write(gp, sc_core::sc_time_stamp()) - sc_core::sc_time_stamp();
+          },
           [this](int, tlm::tlm_generic_payload& gp, tlm::tlm_phase& ph, sc_core::sc_time& t) {
               return acp->nb_transport_bw(gp, ph, t);
           }) {

@@ -23,9 +23,9 @@ namespace orbvp {
 struct L2Params {
     unsigned size_kb;
     unsigned line_bytes;
-    unsigned acp_bytes = 8;    // ACP data width
-    double acp_latency_ns;     // ACP request to the line written in L2
-    double read_ns_per_line;   // the core streaming lines that hit in L2
+    unsigned acp_bytes = 8;   // ACP data width
+    double acp_latency_ns;    // ACP request to the line written in L2
+    double read_ns_per_line;  // the core streaming lines that hit in L2
 
     L2Params() { params().set_defaults(*this); }
     static const ParamTable<L2Params>& params();
@@ -35,7 +35,7 @@ struct L2Params {
 class L2Cache : public sc_core::sc_module {
 public:
     tlm_utils::simple_target_socket_optional<L2Cache> acp;  // the accelerator's writes (unbound without output.path=l2)
-    tlm_utils::simple_target_socket<L2Cache> cpu;  // the core's look-ups
+    tlm_utils::simple_target_socket<L2Cache> cpu;           // the core's look-ups
 
     // acp_period: the ACP's clock (the fabric clock the accelerator's bus port runs at).
     L2Cache(sc_core::sc_module_name name, std::uint64_t base, const L2Params& params, sc_core::sc_time acp_period);
@@ -58,7 +58,9 @@ private:
     sc_core::sc_time write(tlm::tlm_generic_payload& gp, const sc_core::sc_time& arrival);
     // Offset into the window of [address, address + length) if every line of it is held, else -1.
     std::int64_t held(std::uint64_t address, std::uint64_t length) const;
-    std::uint64_t lines_of(std::uint64_t length) const { return (length + params_.line_bytes - 1) / params_.line_bytes; }
+    std::uint64_t lines_of(std::uint64_t length) const {
+        return (length + params_.line_bytes - 1) / params_.line_bytes;
+    }
 
     std::uint64_t base_;
     L2Params params_;

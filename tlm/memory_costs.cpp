@@ -31,7 +31,7 @@ HardwareCost l2_cost(unsigned line_bytes) {
     c.events["acp_writes"] = {{}, {}, {}};  // counted as transactions; their bytes are costed
     c.events["acp_bytes"] = {{}, {}, {{"l2.pj_per_byte", 1}}};
     c.events["cpu_hits"] = {{}, {}, {{"l2.pj_per_byte", double(line_bytes)}}};  // a hit reads a whole line
-    c.events["cpu_misses"] = {{}, {}, {}};  // the miss is a DDR read, costed there
+    c.events["cpu_misses"] = {{}, {}, {}};                                      // the miss is a DDR read, costed there
     return c;
 }
 

@@ -14,7 +14,8 @@ OnChipRam::OnChipRam(sc_core::sc_module_name name, std::uint64_t size_bytes, uns
       period_(clock_period),
       read_cycles_(read_latency_cycles),
       write_cycles_(write_latency_cycles),
-      at_("at",
+      at_(
+          "at",
           [this](tlm::tlm_generic_payload& gp) {
               sc_core::sc_time d = sc_core::SC_ZERO_TIME;
               b_transport(0, gp, d);

@@ -6,8 +6,8 @@
 
 namespace orbvp {
 
-inline void prepare_payload(tlm::tlm_generic_payload& gp, tlm::tlm_command command, std::uint64_t address,
-                            void* data, unsigned length) {
+inline void prepare_payload(tlm::tlm_generic_payload& gp, tlm::tlm_command command, std::uint64_t address, void* data,
+                            unsigned length) {
     gp.set_command(command);
     gp.set_address(address);
     gp.set_data_ptr(static_cast<unsigned char*>(data));

@@ -7,9 +7,9 @@ namespace {
 
 const char* command_name(tlm::tlm_command c) {
     switch (c) {
-        case tlm::TLM_READ_COMMAND: return "READ";
-        case tlm::TLM_WRITE_COMMAND: return "WRITE";
-        case tlm::TLM_IGNORE_COMMAND: return "IGNORE";
+    case tlm::TLM_READ_COMMAND: return "READ";
+    case tlm::TLM_WRITE_COMMAND: return "WRITE";
+    case tlm::TLM_IGNORE_COMMAND: return "IGNORE";
     }
     return "INVALID";
 }
@@ -52,7 +52,7 @@ void ProtocolChecker::violation(const char* where, const tlm::tlm_generic_payloa
 }
 
 ProtocolChecker::Frozen ProtocolChecker::freeze(const tlm::tlm_generic_payload& gp) {
-    return {gp.get_command(),       gp.get_address(),          gp.get_data_ptr(),           gp.get_data_length(),
+    return {gp.get_command(),         gp.get_address(),         gp.get_data_ptr(),          gp.get_data_length(),
             gp.get_streaming_width(), gp.get_byte_enable_ptr(), gp.get_byte_enable_length()};
 }
 
@@ -108,7 +108,7 @@ void ProtocolChecker::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time
 }
 
 tlm::tlm_sync_enum ProtocolChecker::nb_transport_fw(tlm::tlm_generic_payload& gp, tlm::tlm_phase& phase,
-                                                   sc_core::sc_time& t) {
+                                                    sc_core::sc_time& t) {
     ++checked_;
     phase_seen(true, gp, phase, t);
     const tlm::tlm_phase sent = phase;
@@ -118,7 +118,7 @@ tlm::tlm_sync_enum ProtocolChecker::nb_transport_fw(tlm::tlm_generic_payload& gp
 }
 
 tlm::tlm_sync_enum ProtocolChecker::nb_transport_bw(tlm::tlm_generic_payload& gp, tlm::tlm_phase& phase,
-                                                   sc_core::sc_time& t) {
+                                                    sc_core::sc_time& t) {
     ++checked_;
     phase_seen(false, gp, phase, t);
     const tlm::tlm_phase sent = phase;
@@ -141,7 +141,8 @@ void ProtocolChecker::phase_seen(bool forward, tlm::tlm_generic_payload& gp, con
     if (phase != tlm::BEGIN_REQ && phase != tlm::END_REQ && phase != tlm::BEGIN_RESP && phase != tlm::END_RESP)
         return violation(where, &gp, std::string("unknown phase ") + phase.get_name());
     if (request_phase != forward)
-        violation(where, &gp, std::string(phase.get_name()) + " on the " + (forward ? "forward" : "backward") + " path");
+        violation(where, &gp,
+                  std::string(phase.get_name()) + " on the " + (forward ? "forward" : "backward") + " path");
     auto it = in_flight_.find(&gp);
     if (phase == tlm::BEGIN_REQ) {
         if (it != in_flight_.end()) violation(where, &gp, "BEGIN_REQ for a transaction already in flight");
@@ -153,14 +154,17 @@ void ProtocolChecker::phase_seen(bool forward, tlm::tlm_generic_payload& gp, con
         return;
     }
     if (it == in_flight_.end())
-        return violation(where, &gp, std::string(phase.get_name()) + " for a transaction not in flight (responses per ID)");
+        return violation(where, &gp,
+                         std::string(phase.get_name()) + " for a transaction not in flight (responses per ID)");
     InFlight& f = it->second;
-    if (when < f.at) violation(where, &gp, std::string(phase.get_name()) + " earlier in time than " + f.phase.get_name());
+    if (when < f.at)
+        violation(where, &gp, std::string(phase.get_name()) + " earlier in time than " + f.phase.get_name());
     const auto order = [](const tlm::tlm_phase& p) {
         return p == tlm::BEGIN_REQ ? 0 : p == tlm::END_REQ ? 1 : p == tlm::BEGIN_RESP ? 2 : 3;
     };
     if (order(phase) <= order(f.phase) || (phase == tlm::END_RESP && f.phase != tlm::BEGIN_RESP))
-        violation(where, &gp, std::string(phase.get_name()) + " after " + f.phase.get_name() + " (phases out of order)");
+        violation(where, &gp,
+                  std::string(phase.get_name()) + " after " + f.phase.get_name() + " (phases out of order)");
     if (phase == tlm::BEGIN_RESP) {
         if (awaiting_end_resp_ != nullptr && awaiting_end_resp_ != &gp)
             violation(where, &gp, "BEGIN_RESP while another response awaits its END_RESP (response exclusion)");
@@ -202,8 +206,8 @@ unsigned ProtocolChecker::transport_dbg(tlm::tlm_generic_payload& gp) {
     const Frozen before = freeze(gp);
     const unsigned n = initiator_socket->transport_dbg(gp);
     if (n > before.length) violation("transport_dbg", &gp, "target returned more bytes than the data length");
-    if (gp.get_command() != before.command || gp.get_address() != before.address ||
-        gp.get_data_ptr() != before.data || gp.get_data_length() != before.length)
+    if (gp.get_command() != before.command || gp.get_address() != before.address || gp.get_data_ptr() != before.data ||
+        gp.get_data_length() != before.length)
         violation("transport_dbg", &gp, "target modified command, address, data pointer or length");
     return n;
 }

@@ -6,10 +6,10 @@ namespace orbvp {
 
 const char* to_string(Access access) {
     switch (access) {
-        case Access::ReadWrite: return "RW";
-        case Access::ReadOnly: return "RO";
-        case Access::WriteOnly: return "WO";
-        case Access::Write1Clear: return "W1C";
+    case Access::ReadWrite: return "RW";
+    case Access::ReadOnly: return "RO";
+    case Access::WriteOnly: return "WO";
+    case Access::Write1Clear: return "W1C";
     }
     return "?";
 }
@@ -42,10 +42,8 @@ std::uint32_t Register::bus_read() { return read_cb_ ? read_cb_(value_) : value_
 
 void Register::bus_write(std::uint32_t data) {
     const std::uint32_t old = value_;
-    if (access_ == Access::Write1Clear)
-        value_ = old & ~(data & mask_);  // writing 1 clears, writing 0 keeps
-    else
-        value_ = (old & ~mask_) | (data & mask_);  // bits outside the mask keep their value
+    if (access_ == Access::Write1Clear) value_ = old & ~(data & mask_);  // writing 1 clears, writing 0 keeps
+    else value_ = (old & ~mask_) | (data & mask_);                       // bits outside the mask keep their value
     if (write_cb_) write_cb_(old, value_);
 }
 

@@ -20,10 +20,10 @@ public:
     // Called after a bus write was applied (mask and W1C already resolved).
     using WriteCallback = std::function<void(std::uint32_t old_value, std::uint32_t new_value)>;
 
-    Register(std::string name, std::uint32_t offset, std::uint32_t reset_value,
-             Access access = Access::ReadWrite, std::uint32_t write_mask = 0xFFFFFFFFu);
+    Register(std::string name, std::uint32_t offset, std::uint32_t reset_value, Access access = Access::ReadWrite,
+             std::uint32_t write_mask = 0xFFFFFFFFu);
 
-    Register(const Register&) = delete;             // the bank and callbacks hold references
+    Register(const Register&) = delete;  // the bank and callbacks hold references
     Register& operator=(const Register&) = delete;
 
     // Fluent configuration, used right after RegisterBank::add().

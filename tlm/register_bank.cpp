@@ -11,8 +11,7 @@ namespace {
 
 // Registers are little-endian on the bus (ARM), independent of the host.
 std::uint32_t load_le(const unsigned char* p) {
-    return std::uint32_t(p[0]) | std::uint32_t(p[1]) << 8 | std::uint32_t(p[2]) << 16 |
-           std::uint32_t(p[3]) << 24;
+    return std::uint32_t(p[0]) | std::uint32_t(p[1]) << 8 | std::uint32_t(p[2]) << 16 | std::uint32_t(p[3]) << 24;
 }
 
 void store_le(unsigned char* p, std::uint32_t v) {
@@ -28,18 +27,17 @@ RegisterBank::RegisterBank(std::string name, sc_core::sc_time clock_period, unsi
       read_cycles_(read_latency_cycles),
       write_cycles_(write_latency_cycles) {}
 
-Register& RegisterBank::add(const std::string& name, std::uint32_t offset, std::uint32_t reset_value,
-                            Access access, std::uint32_t write_mask) {
+Register& RegisterBank::add(const std::string& name, std::uint32_t offset, std::uint32_t reset_value, Access access,
+                            std::uint32_t write_mask) {
     if (offset % 4 != 0)
-        throw std::invalid_argument("register bank '" + name_ + "': register " + name + " at offset " +
-                                    hex(offset) + " is not 4-byte aligned");
+        throw std::invalid_argument("register bank '" + name_ + "': register " + name + " at offset " + hex(offset) +
+                                    " is not 4-byte aligned");
     for (const auto& r : regs_) {
         if (r->offset() == offset)
             throw std::invalid_argument("register bank '" + name_ + "': register " + name + " at offset " +
                                         hex(offset) + " overlaps register " + r->name());
         if (r->name() == name)
-            throw std::invalid_argument("register bank '" + name_ + "': register name " + name +
-                                        " declared twice");
+            throw std::invalid_argument("register bank '" + name_ + "': register name " + name + " declared twice");
     }
     regs_.push_back(std::make_unique<Register>(name, offset, reset_value, access, write_mask));
     if (by_word_.size() <= offset / 4) by_word_.resize(offset / 4 + 1, nullptr);
@@ -52,12 +50,13 @@ void RegisterBank::set_latency(unsigned read_cycles, unsigned write_cycles) {
     write_cycles_ = write_cycles;
 }
 
-void RegisterBank::reject(tlm::tlm_generic_payload& gp, tlm::tlm_response_status status,
-                          const std::string& why) {
+void RegisterBank::reject(tlm::tlm_generic_payload& gp, tlm::tlm_response_status status, const std::string& why) {
     ++errors_;
     last_error_ = "register bank '" + name_ + "': " + why + " (" +
-                  (gp.is_read() ? "read" : gp.is_write() ? "write" : "ignore") + " at offset " +
-                  hex(gp.get_address()) + ", length " + std::to_string(gp.get_data_length()) + ")";
+                  (gp.is_read()    ? "read"
+                   : gp.is_write() ? "write"
+                                   : "ignore") +
+                  " at offset " + hex(gp.get_address()) + ", length " + std::to_string(gp.get_data_length()) + ")";
     if (warn_) SC_REPORT_WARNING("orbvp/register_bank", last_error_.c_str());
     gp.set_response_status(status);
 }
@@ -104,8 +103,7 @@ std::uint32_t RegisterBank::read(std::uint32_t offset) const {
 
 void RegisterBank::write(std::uint32_t offset, std::uint32_t value) {
     Register* reg = at_offset(offset);
-    if (reg == nullptr)
-        throw std::out_of_range("register bank '" + name_ + "': no register at offset " + hex(offset));
+    if (reg == nullptr) throw std::out_of_range("register bank '" + name_ + "': no register at offset " + hex(offset));
     reg->set(value);
 }
 

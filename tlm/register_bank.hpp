@@ -48,12 +48,12 @@ public:
     std::uint32_t read(std::uint32_t offset) const;
     void write(std::uint32_t offset, std::uint32_t value);
 
-    void reset();                                  // every register back to its reset value
-    Register* find(const std::string& name);       // nullptr when absent
+    void reset();                             // every register back to its reset value
+    Register* find(const std::string& name);  // nullptr when absent
     const Register* find(const std::string& name) const;
-    Register* at_offset(std::uint32_t offset);     // nullptr when reserved
+    Register* at_offset(std::uint32_t offset);       // nullptr when reserved
     std::vector<const Register*> registers() const;  // sorted by offset, for register-map docs
-    nlohmann::json to_json() const;                // the register map as a table
+    nlohmann::json to_json() const;                  // the register map as a table
 
     const std::string& name() const { return name_; }
     void set_clock_period(sc_core::sc_time period) { period_ = period; }

@@ -26,7 +26,7 @@ constexpr double kMaxHz = 1e12;
 constexpr KeySpec kSchema[] = {
     {"device.max_clock_hz", false, 1, kMaxHz},
     {"device.static_w"},
-    {"device.aluts", false, 1, 1e9},              // a block's static power is its share of the device's area
+    {"device.aluts", false, 1, 1e9},  // a block's static power is its share of the device's area
     {"device.m20k_blocks"},
     {"device.dsps"},
     {"area.m20k_in_aluts"},
@@ -36,7 +36,7 @@ constexpr KeySpec kSchema[] = {
     {"logic.toggle_rate", false, 0, 1},
     {"logic.alut_toggle_pj"},
     {"logic.register_toggle_pj"},
-    {"dsp.max_width", false, 1, 1024, true},      // a multiplier takes ceil(width / max_width) DSPs a side
+    {"dsp.max_width", false, 1, 1024, true},  // a multiplier takes ceil(width / max_width) DSPs a side
     {"dsp.multiply_pj"},
     {"m20k.bits", false, 1, 1 << 30, true},
     {"m20k.widths", true, 1, 1 << 16, true},
@@ -53,7 +53,7 @@ constexpr KeySpec kSchema[] = {
     {"l2.pj_per_byte"},
     {"cpu.krait.active_w"},
     {"cpu.krait.idle_w"},
-    {"cpu.krait.nominal_hz", false, 1, kMaxHz},   // the core's power scales by clock / nominal_hz
+    {"cpu.krait.nominal_hz", false, 1, kMaxHz},  // the core's power scales by clock / nominal_hz
     {"cpu.core_i5.active_w"},
     {"cpu.core_i5.idle_w"},
     {"cpu.core_i5.nominal_hz", false, 1, kMaxHz},
@@ -80,19 +80,23 @@ double number(const YAML::Node& n, const std::string& file, const KeySpec& s) {
     } catch (const YAML::BadConversion&) {
         throw TechnologyFileError(file, yaml_line(n), s.key, "expected a number");
     }
-    if (!std::isfinite(v)) throw TechnologyFileError(file, yaml_line(n), s.key, "expected a finite number, not " + n.Scalar());
-    if (v < 0) throw TechnologyFileError(file, yaml_line(n), s.key, "expected a number >= 0 (a cost cannot be negative)");
+    if (!std::isfinite(v))
+        throw TechnologyFileError(file, yaml_line(n), s.key, "expected a finite number, not " + n.Scalar());
+    if (v < 0)
+        throw TechnologyFileError(file, yaml_line(n), s.key, "expected a number >= 0 (a cost cannot be negative)");
     if (v < s.min || v > s.max || (s.integer && v != std::floor(v)))
         throw TechnologyFileError(file, yaml_line(n), s.key,
-                                  "expected " + std::string(s.integer ? "an integer" : "a number") + " in [" + shown(s.min) +
-                                      ", " + shown(s.max) + "]" + (s.min > 0 ? " (orbvp divides by it)" : ""));
+                                  "expected " + std::string(s.integer ? "an integer" : "a number") + " in [" +
+                                      shown(s.min) + ", " + shown(s.max) + "]" +
+                                      (s.min > 0 ? " (orbvp divides by it)" : ""));
     return v;
 }
 
 Technology::Coefficient entry(const YAML::Node& n, const std::string& file, const KeySpec& s) {
     const std::string key = s.key;
     if (!n.IsMap())
-        throw TechnologyFileError(file, yaml_line(n), key, "expected {value: ..., source: ...} or {value: ..., assumption: ...}");
+        throw TechnologyFileError(file, yaml_line(n), key,
+                                  "expected {value: ..., source: ...} or {value: ..., assumption: ...}");
     Technology::Coefficient c;
     c.line = yaml_line(n);
     bool has_value = false;
@@ -109,24 +113,29 @@ Technology::Coefficient entry(const YAML::Node& n, const std::string& file, cons
             }
         } else if (f == "source" || f == "assumption") {
             if (!c.provenance.empty())
-                throw TechnologyFileError(file, yaml_line(kv.first), key, "give either a source or an assumption, not both");
+                throw TechnologyFileError(file, yaml_line(kv.first), key,
+                                          "give either a source or an assumption, not both");
             c.provenance = kv.second.as<std::string>("");
             c.assumption = f == "assumption";
             if (c.provenance.empty())
                 throw TechnologyFileError(file, yaml_line(kv.second), key + "." + f, "expected a non-empty text");
         } else {
-            throw TechnologyFileError(file, yaml_line(kv.first), key + "." + f, "unknown field (expected value, source, assumption)");
+            throw TechnologyFileError(file, yaml_line(kv.first), key + "." + f,
+                                      "unknown field (expected value, source, assumption)");
         }
     }
     if (!has_value) throw TechnologyFileError(file, yaml_line(n), key, "missing value");
     if (c.provenance.empty())
-        throw TechnologyFileError(file, yaml_line(n), key, "missing source (say where the value comes from, or mark it `assumption:` with the reasoning)");
+        throw TechnologyFileError(file, yaml_line(n), key,
+                                  "missing source (say where the value comes from, or mark it `assumption:` with the "
+                                  "reasoning)");
     return c;
 }
 
 }  // namespace
 
-TechnologyFileError::TechnologyFileError(const std::string& file, int line, const std::string& key, const std::string& what)
+TechnologyFileError::TechnologyFileError(const std::string& file, int line, const std::string& key,
+                                         const std::string& what)
     : std::runtime_error("technology file " + file + (line > 0 ? ":" + std::to_string(line) : std::string()) +
                          (key.empty() ? "" : ": key '" + key + "'") + ": " + what) {}
 
@@ -156,7 +165,8 @@ Technology Technology::parse(const std::string& text, const std::string& file) {
             t.name_ = g.second.as<std::string>("");
             continue;
         }
-        if (!g.second.IsMap()) throw TechnologyFileError(file, yaml_line(g.second), group, "expected a group of coefficients");
+        if (!g.second.IsMap())
+            throw TechnologyFileError(file, yaml_line(g.second), group, "expected a group of coefficients");
         for (const auto& kv : g.second) {
             // Nested groups (cpu.krait.active_w) flatten to dotted keys.
             std::vector<std::pair<std::string, YAML::Node>> todo{{group + "." + kv.first.as<std::string>(), kv.second}};
@@ -180,7 +190,8 @@ Technology Technology::parse(const std::string& text, const std::string& file) {
     const Coefficient& depths = t.coefficients_["m20k.depths"];
     if (widths.values.size() != depths.values.size())  // mode i is widths[i] x depths[i]
         throw TechnologyFileError(file, depths.line, "m20k.depths",
-                                  std::to_string(depths.values.size()) + " depths for " + std::to_string(widths.values.size()) +
+                                  std::to_string(depths.values.size()) + " depths for " +
+                                      std::to_string(widths.values.size()) +
                                       " widths: expected one depth per width of m20k.widths");
     return t;
 }
@@ -198,7 +209,8 @@ const std::vector<double>& Technology::list(const std::string& key) const { retu
 nlohmann::json Technology::to_json() const {
     nlohmann::json out = nlohmann::json::object();
     for (const auto& [key, c] : coefficients_) {
-        nlohmann::json v = c.values.size() == 1 && !spec_of(key)->list ? nlohmann::json(c.values.front()) : nlohmann::json(c.values);
+        nlohmann::json v =
+            c.values.size() == 1 && !spec_of(key)->list ? nlohmann::json(c.values.front()) : nlohmann::json(c.values);
         out[key] = {{"value", v}, {c.assumption ? "assumption" : "source", c.provenance}};
     }
     return out;

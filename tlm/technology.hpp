@@ -33,14 +33,14 @@ public:
         std::vector<double> values;  // one for a scalar
         std::string provenance;      // the source, or the assumption's reasoning
         bool assumption = false;
-        int line = 0;                // of the file, for messages
+        int line = 0;  // of the file, for messages
     };
 
     static Technology load(const std::string& path);
     static Technology parse(const std::string& yaml_text, const std::string& source);
 
-    double operator()(const std::string& key) const;                 // a scalar coefficient
-    const std::vector<double>& list(const std::string& key) const;   // a list coefficient
+    double operator()(const std::string& key) const;                // a scalar coefficient
+    const std::vector<double>& list(const std::string& key) const;  // a list coefficient
     const std::string& name() const { return name_; }
     const std::string& file() const { return file_; }
     // {key: {value, source | assumption}} for the report.

@@ -10,9 +10,7 @@ namespace orbvp {
 
 enum class TimingStyle { LooselyTimed, ApproximatelyTimed };
 
-inline const char* to_string(TimingStyle s) {
-    return s == TimingStyle::LooselyTimed ? "lt" : "at";
-}
+inline const char* to_string(TimingStyle s) { return s == TimingStyle::LooselyTimed ? "lt" : "at"; }
 
 // Accepts the report/scenario spelling ("lt", "at") and the long names.
 inline TimingStyle timing_style_from_string(const std::string& s) {

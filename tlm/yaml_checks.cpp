@@ -29,14 +29,17 @@ public:
         Level& l = levels_.back();
         const auto [it, fresh] = l.seen.emplace(text, m.line + 1);
         if (!fresh) fail(m, path(text), "given twice (first at line " + std::to_string(it->second) + ")");
-        if (l.seen.size() > kMaxYamlKeys) fail(m, path(), "more than " + std::to_string(kMaxYamlKeys) + " keys in one mapping");
+        if (l.seen.size() > kMaxYamlKeys)
+            fail(m, path(), "more than " + std::to_string(kMaxYamlKeys) + " keys in one mapping");
         l.key = text;
         l.want_key = false;
     }
-    void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t anchor, YAML::EmitterStyle::value) override {
+    void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t anchor,
+                         YAML::EmitterStyle::value) override {
         open(m, anchor, false);
     }
-    void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t anchor, YAML::EmitterStyle::value) override {
+    void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t anchor,
+                    YAML::EmitterStyle::value) override {
         open(m, anchor, true);
     }
     void OnSequenceEnd() override { close(); }

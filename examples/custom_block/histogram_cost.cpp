@@ -7,7 +7,7 @@ HardwareCost histogram_cost() {
     c.block = "histogram";
     LogicPart& inc = c.part("increment");
     inc.adder_bits = 32;
-    inc.register_bits = 32 + 8;  // the bin read and the pixel that addresses it
+    inc.register_bits = 32 + 8;              // the bin read and the pixel that addresses it
     LogicPart& addr = c.part("addressing");  // line and pixel counters, the RAM1 address
     addr.adder_bits = 2 * 16 + 32;
     addr.register_bits = 2 * 16 + 32;

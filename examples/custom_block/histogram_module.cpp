@@ -44,8 +44,8 @@ void HistogramModule::execute(BlockCommand& c) {
     line_.resize(std::size_t(size.width));
     for (int y = 0; y < size.height; ++y) {
         const std::uint64_t mem =
-            access(ram1, tlm::TLM_READ_COMMAND, cfg_.ram1_offset(c.level) + std::uint64_t(y) * size.width,
-                   line_.data(), unsigned(size.width), c, period_ * double(c.cycles));
+            access(ram1, tlm::TLM_READ_COMMAND, cfg_.ram1_offset(c.level) + std::uint64_t(y) * size.width, line_.data(),
+                   unsigned(size.width), c, period_ * double(c.cycles));
         for (const std::uint8_t px : line_) ++bins[px];
         activity_.add(ev_lines_read_);
         activity_.add(ev_pixels_, std::uint64_t(size.width));

@@ -67,7 +67,8 @@ BOOST_AUTO_TEST_CASE(histogram_block_runs_in_the_platform) {
             const sw::CameraFrame frame = camera.next();
             sw::OrbFrameJob job = t.standard.job;
             job.frame_addr = frame.buffer_addr;
-            const sw::FrameReport r = sw::process_frame(t.io, orb, camera, frontend, job, t.standard.frontend_cost, frame.index);
+            const sw::FrameReport r =
+                sw::process_frame(t.io, orb, camera, frontend, job, t.standard.frontend_cost, frame.index);
             BOOST_TEST((r.status == sw::FrameStatus::Ok));
             t.record(r);
             got.emplace_back();
@@ -80,7 +81,8 @@ BOOST_AUTO_TEST_CASE(histogram_block_runs_in_the_platform) {
 
     for (std::size_t f = 0; f < got.size(); ++f) {
         const GrayImage l0 = load_gray_image(kFrames[f]);
-        const GrayImage l1 = BilinearResizer(l0.width, l0.height, sizes[1].width, sizes[1].height, rule, scale).resize(l0);
+        const GrayImage l1 =
+            BilinearResizer(l0.width, l0.height, sizes[1].width, sizes[1].height, rule, scale).resize(l0);
         BOOST_TEST((got[f][0] == histogram_of(l0)), "frame " << f << " level 0");
         BOOST_TEST((got[f][1] == histogram_of(l1)), "frame " << f << " level 1");
     }
@@ -88,7 +90,8 @@ BOOST_AUTO_TEST_CASE(histogram_block_runs_in_the_platform) {
     nlohmann::json report;
     std::ifstream(out / "report.json") >> report;
     const nlohmann::json& m = report.at("modules").at("histogram");
-    const std::uint64_t pixels = std::uint64_t(sizes[0].width) * sizes[0].height + std::uint64_t(sizes[1].width) * sizes[1].height;
+    const std::uint64_t pixels =
+        std::uint64_t(sizes[0].width) * sizes[0].height + std::uint64_t(sizes[1].width) * sizes[1].height;
     BOOST_TEST(m.at("activity").at("pixels").get<std::uint64_t>() == 2 * pixels);
     BOOST_TEST(m.at("activity").at("lines_read").get<std::uint64_t>() == 2u * (sizes[0].height + sizes[1].height));
     // Each line takes a streaming line's cycles, or longer when its RAM1 read does (a stall).

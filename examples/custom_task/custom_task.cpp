@@ -61,8 +61,9 @@ int sc_main(int argc, char** argv) {
     app.add_option("SCENARIO", options.scenario, "scenario file (YAML)")->required();
     app.add_option("-o,--output", options.outdir, "output folder (default out/<scenario name>)");
     app.add_option("--set", options.sets, "override a parameter: key=value (repeatable)");
-    app.add_option("--target-features", target, "features per frame the threshold aims at")->check(CLI::Range(1, 1 << 20));
+    app.add_option("--target-features", target, "features per frame the threshold aims at")
+        ->check(CLI::Range(1, 1 << 20));
     CLI11_PARSE(app, argc, argv);
-    return orbvp::run_scenario(options, [target](orbvp::TaskContext& t) { adaptive_threshold_task(t, target); },
-                               "custom_task");
+    return orbvp::run_scenario(
+        options, [target](orbvp::TaskContext& t) { adaptive_threshold_task(t, target); }, "custom_task");
 }

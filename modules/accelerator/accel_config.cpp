@@ -11,36 +11,39 @@
 namespace orbvp {
 
 const ParamTable<AccelConfig>& AccelConfig::params() {
-    static const auto table = ParamTable<AccelConfig>()
-        .nest(&AccelConfig::orb, OrbConfig::params())
-        .real("clock.hz", &AccelConfig::clock_hz, 203e6, 1e6, 1e9, "Hz", "accelerator clock (paper: 203 MHz on Stratix V)")
-        .integer("frame.max_width", &AccelConfig::frame_max_width, 640, 64, 8192, "px",
-                 "widest frame the line buffers and RAM1 are sized for (paper: VGA)")
-        .integer("frame.max_height", &AccelConfig::frame_max_height, 480, 64, 8192, "px",
-                 "tallest frame RAM1 is sized for (paper: VGA)")
-        .integer("bus.width_bytes", &AccelConfig::bus_width_bytes, 8, 4, 64, "bytes",
-                 "AXI data width in bytes (paper silent; 64-bit is the Zynq/Stratix HPS norm)")
-        .real("bus.clock_hz", &AccelConfig::bus_clock_hz, 200e6, 1e6, 2e9, "Hz",
-              "AXI interconnect clock, independent of clock.hz (assumption: 200 MHz, a common FPGA-to-HPS / "
-              "Zynq HP port fabric clock)")
-        .nest(&AccelConfig::dma, DmaParams::params())
-        .real("pipeline.pixels_per_clock", &AccelConfig::pipeline_pixels_per_clock, 1, 0.01, 16, "px/cycle",
-              "pixels per cycle the streaming blocks (resize, FAST, Gaussian) consume: one, as a line-buffer design "
-              "does; below 1 for a multi-cycle pipeline")
-        .integer("pipeline.row_overhead_cycles", &AccelConfig::pipeline_row_overhead_cycles, 4, 0, 1000, "cycles",
-                 "cycles per line to fill and drain a streaming pipeline")
-        .nest(&AccelConfig::feature_detection, FeatureDetectionParams::params())
-        .nest(&AccelConfig::orientation, OrientationParams::params())
-        .nest(&AccelConfig::descriptor, DescriptorParams::params())
-        .integer("output.buffer_records", &AccelConfig::output_buffer_records, 64, 1, 65536, "records",
-                 "feature records the Output Buffer holds before the DMA drains it")
-        .integer("ram.port_bytes", &AccelConfig::ram_port_bytes, 8, 1, 64, "bytes/cycle",
-                 "bytes per cycle of one on-chip RAM port")
-        .integer("ram1.ports", &AccelConfig::ram1_ports, 2, 1, 4, "",
-                 "ports of RAM1 shared by the DMA's writes, the resize's reads and writes and the LB1 and LB2 "
-                 "fills (an M20K is true dual-port); an access that finds every port taken waits")
-        .nest(&AccelConfig::paths, DataPaths::params())
-        .nest(&AccelConfig::schedule, LevelSchedule::params());
+    static const auto table =
+        ParamTable<AccelConfig>()
+            .nest(&AccelConfig::orb, OrbConfig::params())
+            .real("clock.hz", &AccelConfig::clock_hz, 203e6, 1e6, 1e9, "Hz",
+                  "accelerator clock (paper: 203 MHz on Stratix V)")
+            .integer("frame.max_width", &AccelConfig::frame_max_width, 640, 64, 8192, "px",
+                     "widest frame the line buffers and RAM1 are sized for (paper: VGA)")
+            .integer("frame.max_height", &AccelConfig::frame_max_height, 480, 64, 8192, "px",
+                     "tallest frame RAM1 is sized for (paper: VGA)")
+            .integer("bus.width_bytes", &AccelConfig::bus_width_bytes, 8, 4, 64, "bytes",
+                     "AXI data width in bytes (paper silent; 64-bit is the Zynq/Stratix HPS norm)")
+            .real("bus.clock_hz", &AccelConfig::bus_clock_hz, 200e6, 1e6, 2e9, "Hz",
+                  "AXI interconnect clock, independent of clock.hz (assumption: 200 MHz, a common FPGA-to-HPS / "
+                  "Zynq HP port fabric clock)")
+            .nest(&AccelConfig::dma, DmaParams::params())
+            .real("pipeline.pixels_per_clock", &AccelConfig::pipeline_pixels_per_clock, 1, 0.01, 16, "px/cycle",
+                  "pixels per cycle the streaming blocks (resize, FAST, Gaussian) consume: one, as a line-buffer "
+                  "design "
+                  "does; below 1 for a multi-cycle pipeline")
+            .integer("pipeline.row_overhead_cycles", &AccelConfig::pipeline_row_overhead_cycles, 4, 0, 1000, "cycles",
+                     "cycles per line to fill and drain a streaming pipeline")
+            .nest(&AccelConfig::feature_detection, FeatureDetectionParams::params())
+            .nest(&AccelConfig::orientation, OrientationParams::params())
+            .nest(&AccelConfig::descriptor, DescriptorParams::params())
+            .integer("output.buffer_records", &AccelConfig::output_buffer_records, 64, 1, 65536, "records",
+                     "feature records the Output Buffer holds before the DMA drains it")
+            .integer("ram.port_bytes", &AccelConfig::ram_port_bytes, 8, 1, 64, "bytes/cycle",
+                     "bytes per cycle of one on-chip RAM port")
+            .integer("ram1.ports", &AccelConfig::ram1_ports, 2, 1, 4, "",
+                     "ports of RAM1 shared by the DMA's writes, the resize's reads and writes and the LB1 and LB2 "
+                     "fills (an M20K is true dual-port); an access that finds every port taken waits")
+            .nest(&AccelConfig::paths, DataPaths::params())
+            .nest(&AccelConfig::schedule, LevelSchedule::params());
     return table;
 }
 
@@ -52,7 +55,8 @@ AccelConfig AccelConfig::from(const ParamSet& p) {
     c.orb = OrbConfig::from(p);
     if (c.orb.pyramid_levels > reg::kMaxLevelRegisters)  // FEATURES_Lk / DROPPED_Lk exist for 8 levels
         throw p.invalid(key_of(&OrbConfig::pyramid_levels), "at most " + std::to_string(reg::kMaxLevelRegisters) +
-                                                                " on the platform (the accelerator's per-level registers)");
+                                                                " on the platform (the accelerator's per-level "
+                                                                "registers)");
     c.orientation.resolve(c.orb.orientation.word_length, c.orb.orientation.frac_bits);
     c.descriptor.resolve(p, c.frame_max_width, c.frame_max_height);
     if (c.orientation.rtl()) OrientationRtl::require(c.orb.orientation.word_length, c.orb.orientation.frac_bits);

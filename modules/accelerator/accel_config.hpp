@@ -23,8 +23,8 @@ struct AccelConfig {
     OrbConfig orb;  // the data path (synthesis-time choices)
     double clock_hz;
     int frame_max_width, frame_max_height;  // largest frame the RAMs are sized for
-    int bus_width_bytes;                     // AXI data width
-    double bus_clock_hz;                     // the AXI interconnect's own clock, which the DMA meets
+    int bus_width_bytes;                    // AXI data width
+    double bus_clock_hz;                    // the AXI interconnect's own clock, which the DMA meets
     DmaParams dma;
     double pipeline_pixels_per_clock;  // resize, FAST and Gaussian stream this many pixels a cycle
     int pipeline_row_overhead_cycles;  // pipeline fill/drain per line of a streaming block

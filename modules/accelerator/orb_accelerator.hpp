@@ -27,7 +27,8 @@ namespace orbvp {
 
 class OrbAccelerator : public sc_core::sc_module {
 public:
-    OrbAccelerator(sc_core::sc_module_name name, const AccelConfig& cfg, std::uint64_t ddr_base, std::uint64_t ddr_size);
+    OrbAccelerator(sc_core::sc_module_name name, const AccelConfig& cfg, std::uint64_t ddr_base,
+                   std::uint64_t ddr_size);
 
     // Bus side.
     tlm_utils::simple_target_socket<ControlUnit>& regs() { return control_unit.regs; }
@@ -40,7 +41,7 @@ public:
 
     // Every part, by its name in the paper, for statistics and tests.
     OnChipRam imem, input_buffer, output_buffer, ram1, ram2, ram3;
-    Ram1Ports ram1_ports;  // every block's way into RAM1
+    Ram1Ports ram1_ports;       // every block's way into RAM1
     LineBufferModule lb1, lb2;  // LB1/RB1 (31 lines), LB2/RB2 (7)
     // LB3/RB3 (descriptor.buffering = synchronized) or the whole-image RAM (whole_image).
     std::unique_ptr<LineBufferModule> lb3;
@@ -59,7 +60,9 @@ public:
 private:
     std::vector<std::unique_ptr<AcceleratorBlock>> registered_;
     tlm_utils::simple_target_socket_optional<OrbAccelerator> no_acp_;
-    void refuse(tlm::tlm_generic_payload& gp, sc_core::sc_time&) { gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE); }
+    void refuse(tlm::tlm_generic_payload& gp, sc_core::sc_time&) {
+        gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
+    }
 
 public:
     std::vector<AcceleratorBlock*> blocks();

@@ -53,8 +53,8 @@ protected:
     // One memory access starting `at` into the command; returns the cycles it took (from the
     // target's annotated delay, or the time an approximately-timed bus waited). A failed access
     // sets c.error.
-    std::uint64_t access(MemorySocket& s, tlm::tlm_command command, std::uint64_t address, void* data,
-                         unsigned length, BlockCommand& c, const sc_core::sc_time& at = sc_core::SC_ZERO_TIME) {
+    std::uint64_t access(MemorySocket& s, tlm::tlm_command command, std::uint64_t address, void* data, unsigned length,
+                         BlockCommand& c, const sc_core::sc_time& at = sc_core::SC_ZERO_TIME) {
         return access(*s.operator->(), s.dmi(), command, address, data, length, c, at);
     }
     std::uint64_t access(OptionalMemorySocket& s, tlm::tlm_command command, std::uint64_t address, void* data,
@@ -82,7 +82,8 @@ protected:
 
 private:
     std::uint64_t access(tlm::tlm_fw_transport_if<>& target, DmiCache& dmi, tlm::tlm_command command,
-                         std::uint64_t address, void* data, unsigned length, BlockCommand& c, const sc_core::sc_time& at);
+                         std::uint64_t address, void* data, unsigned length, BlockCommand& c,
+                         const sc_core::sc_time& at);
     void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
     CommandObserver observer_;
     tlm::tlm_generic_payload payload_;  // for access(): a block has one memory access in flight

@@ -27,15 +27,15 @@ struct BlockCommand : tlm::tlm_extension<BlockCommand> {
     int row = 0;
     int index = 0;
     int count = 0;
-    std::uint64_t address = 0;          // DDR address (LoadFrame, StoreFeatures)
+    std::uint64_t address = 0;              // DDR address (LoadFrame, StoreFeatures)
     int width = 0, height = 0, stride = 0;  // geometry of the frame or level
-    int threshold = 0;                  // FAST threshold (BeginLevel)
-    int capacity = 0;                   // RAM3 features per level (BeginLevel)
+    int threshold = 0;                      // FAST threshold (BeginLevel)
+    int capacity = 0;                       // RAM3 features per level (BeginLevel)
     // Results
-    int produced = 0;          // features written to RAM3 (DetectRow), records (Describe/Store)
-    int dropped = 0;           // features beyond capacity (DetectRow)
-    bool error = false;        // the block could not do it (bus error, bad address)
-    std::uint64_t cycles = 0;  // cycles the block was busy (also added to the delay)
+    int produced = 0;                // features written to RAM3 (DetectRow), records (Describe/Store)
+    int dropped = 0;                 // features beyond capacity (DetectRow)
+    bool error = false;              // the block could not do it (bus error, bad address)
+    std::uint64_t cycles = 0;        // cycles the block was busy (also added to the delay)
     const char* bound_by = nullptr;  // the block or resource that set the command's end
     // Cycles the Control Unit held the block since its previous command, by cause: its stalls.
     struct Held {

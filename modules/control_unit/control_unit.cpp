@@ -17,9 +17,22 @@ namespace orbvp {
 
 ControlUnit::ControlUnit(sc_core::sc_module_name name, const AccelConfig& cfg, IrqLine& irq, std::uint64_t ddr_base,
                          std::uint64_t ddr_size, const std::vector<BlockRegistration>& blocks)
-    : sc_core::sc_module(name), regs("regs"), imem("imem"), dma("dma"), resize("resize"), feature_detection("feature_detection"),
-      gaussian("gaussian"), descriptor("descriptor"), lb2("lb2"), lb3("lb3"), cfg_(cfg), irq_(irq), ddr_base_(ddr_base), ddr_size_(ddr_size),
-      period_(sc_core::sc_time(1.0 / cfg.clock_hz, sc_core::SC_SEC)), bank_("regs", period_) {
+    : sc_core::sc_module(name),
+      regs("regs"),
+      imem("imem"),
+      dma("dma"),
+      resize("resize"),
+      feature_detection("feature_detection"),
+      gaussian("gaussian"),
+      descriptor("descriptor"),
+      lb2("lb2"),
+      lb3("lb3"),
+      cfg_(cfg),
+      irq_(irq),
+      ddr_base_(ddr_base),
+      ddr_size_(ddr_size),
+      period_(sc_core::sc_time(1.0 / cfg.clock_hz, sc_core::SC_SEC)),
+      bank_("regs", period_) {
     regs.register_b_transport(this, &ControlUnit::b_transport);
     regs.register_transport_dbg(this, &ControlUnit::transport_dbg);
     declare_registers();
@@ -38,44 +51,44 @@ void ControlUnit::declare_registers() {
     bank_.add("ID", reg::ID, reg::ID_VALUE, Access::ReadOnly).describe("identification, \"ORB1\"");
     bank_.add("VERSION", reg::VERSION, reg::VERSION_VALUE, Access::ReadOnly).describe("register map version 1.0");
     r_.ctrl = &bank_.add("CTRL", reg::CTRL, 0, Access::ReadWrite, 0x7)
-        .describe("bit0 START, bit1 SOFT_RESET (both self-clearing), bit2 IRQ_EN")
-        .on_write([this](std::uint32_t, std::uint32_t v) { on_ctrl_write(v); });
+                   .describe("bit0 START, bit1 SOFT_RESET (both self-clearing), bit2 IRQ_EN")
+                   .on_write([this](std::uint32_t, std::uint32_t v) { on_ctrl_write(v); });
     r_.status = &bank_.add("STATUS", reg::STATUS, 0, Access::Write1Clear, 0xE)
-        .describe("bit0 BUSY (read-only), bit1 DONE, bit2 ERROR, bit3 OVERFLOW: write 1 to clear")
-        .on_write([this](std::uint32_t, std::uint32_t) { on_status_write(); });
+                     .describe("bit0 BUSY (read-only), bit1 DONE, bit2 ERROR, bit3 OVERFLOW: write 1 to clear")
+                     .on_write([this](std::uint32_t, std::uint32_t) { on_status_write(); });
     r_.error_code = &bank_.add("ERROR_CODE", reg::ERROR_CODE, 0, Access::ReadOnly)
-        .describe("cause of STATUS.ERROR (see error codes)");
+                         .describe("cause of STATUS.ERROR (see error codes)");
     r_.frame_addr = &bank_.add("FRAME_ADDR", reg::FRAME_ADDR, 0).describe("DDR address of the frame's first pixel");
-    r_.frame_width = &bank_.add("FRAME_WIDTH", reg::FRAME_WIDTH, 640, Access::ReadWrite, 0xFFFF)
-        .describe("frame width in pixels");
-    r_.frame_height = &bank_.add("FRAME_HEIGHT", reg::FRAME_HEIGHT, 480, Access::ReadWrite, 0xFFFF)
-        .describe("frame height in lines");
-    r_.frame_stride = &bank_.add("FRAME_STRIDE", reg::FRAME_STRIDE, 640)
-        .describe("bytes from one frame line to the next");
+    r_.frame_width =
+        &bank_.add("FRAME_WIDTH", reg::FRAME_WIDTH, 640, Access::ReadWrite, 0xFFFF).describe("frame width in pixels");
+    r_.frame_height =
+        &bank_.add("FRAME_HEIGHT", reg::FRAME_HEIGHT, 480, Access::ReadWrite, 0xFFFF).describe("frame height in lines");
+    r_.frame_stride =
+        &bank_.add("FRAME_STRIDE", reg::FRAME_STRIDE, 640).describe("bytes from one frame line to the next");
     r_.out_addr = &bank_.add("OUT_ADDR", reg::OUT_ADDR, 0).describe("DDR address of the feature records");
-    r_.out_capacity = &bank_.add("OUT_CAPACITY", reg::OUT_CAPACITY, 0)
-        .describe("records (48 bytes) that fit at OUT_ADDR");
+    r_.out_capacity =
+        &bank_.add("OUT_CAPACITY", reg::OUT_CAPACITY, 0).describe("records (48 bytes) that fit at OUT_ADDR");
     r_.fast_threshold = &bank_.add("FAST_THRESHOLD", reg::FAST_THRESHOLD, std::uint32_t(cfg_.orb.fast_threshold))
-        .describe("FAST threshold, 0..255");
+                             .describe("FAST threshold, 0..255");
     r_.levels = &bank_.add("LEVELS", reg::LEVELS, std::uint32_t(cfg_.orb.pyramid_levels))
-        .describe("pyramid levels, 1..synthesised levels");
+                     .describe("pyramid levels, 1..synthesised levels");
     r_.max_per_level = &bank_.add("MAX_PER_LEVEL", reg::MAX_PER_LEVEL, std::uint32_t(cfg_.orb.features_max_per_level))
-        .describe("features kept per level, 1..RAM3 capacity");
+                            .describe("features kept per level, 1..RAM3 capacity");
     bank_.add("WORD_LENGTH", reg::WORD_LENGTH, std::uint32_t(cfg_.orb.orientation.word_length), Access::ReadOnly)
         .describe("orientation word length N (synthesis parameter)");
-    r_.features_total = &bank_.add("FEATURES_TOTAL", reg::FEATURES_TOTAL, 0, Access::ReadOnly)
-        .describe("records written, last frame");
-    r_.dropped_total = &bank_.add("DROPPED_TOTAL", reg::DROPPED_TOTAL, 0, Access::ReadOnly)
-        .describe("features dropped, last frame");
+    r_.features_total =
+        &bank_.add("FEATURES_TOTAL", reg::FEATURES_TOTAL, 0, Access::ReadOnly).describe("records written, last frame");
+    r_.dropped_total =
+        &bank_.add("DROPPED_TOTAL", reg::DROPPED_TOTAL, 0, Access::ReadOnly).describe("features dropped, last frame");
     r_.frame_cycles_lo = &bank_.add("FRAME_CYCLES_LO", reg::FRAME_CYCLES_LO, 0, Access::ReadOnly)
-        .describe("clock cycles, last frame (low)");
+                              .describe("clock cycles, last frame (low)");
     r_.frame_cycles_hi = &bank_.add("FRAME_CYCLES_HI", reg::FRAME_CYCLES_HI, 0, Access::ReadOnly)
-        .describe("clock cycles, last frame (high)");
+                              .describe("clock cycles, last frame (high)");
     for (int k = 0; k < reg::kMaxLevelRegisters; ++k) {
         r_.features[k] = &bank_.add("FEATURES_L" + std::to_string(k), reg::FEATURES_L0 + 4 * k, 0, Access::ReadOnly)
-            .describe("records of level " + std::to_string(k));
+                              .describe("records of level " + std::to_string(k));
         r_.dropped[k] = &bank_.add("DROPPED_L" + std::to_string(k), reg::DROPPED_L0 + 4 * k, 0, Access::ReadOnly)
-            .describe("features of level " + std::to_string(k) + " dropped (RAM3 or output full)");
+                             .describe("features of level " + std::to_string(k) + " dropped (RAM3 or output full)");
     }
 }
 
@@ -142,13 +155,14 @@ void ControlUnit::on_ctrl_write(std::uint32_t v) {
     job_ = j;
     set_busy(true);
     r_.status->set((r_.status->get() & ~(reg::STATUS_DONE | reg::STATUS_ERROR | reg::STATUS_OVERFLOW)) |
-                                 reg::STATUS_BUSY);
+                   reg::STATUS_BUSY);
     r_.error_code->set(reg::ERR_NONE);
     start_.notify(sc_core::SC_ZERO_TIME);
 }
 
 std::uint32_t ControlUnit::validate(const Job& j) const {
-    if (j.width < 64 || j.height < 64 || j.width > cfg_.frame_max_width || j.height > cfg_.frame_max_height || j.stride < j.width)
+    if (j.width < 64 || j.height < 64 || j.width > cfg_.frame_max_width || j.height > cfg_.frame_max_height ||
+        j.stride < j.width)
         return reg::ERR_BAD_GEOMETRY;
     if (j.levels < 1 || j.levels > cfg_.orb.pyramid_levels || j.threshold > 255 || j.max_per_level < 1 ||
         j.max_per_level > cfg_.orb.features_max_per_level)
@@ -164,7 +178,9 @@ std::uint32_t ControlUnit::validate(const Job& j) const {
     return reg::ERR_NONE;
 }
 
-void ControlUnit::run() { ProcessGuard::run(name(), [this] { run_frames(); }); }
+void ControlUnit::run() {
+    ProcessGuard::run(name(), [this] { run_frames(); });
+}
 
 void ControlUnit::run_frames() {
     for (;;) {
@@ -200,12 +216,13 @@ void ControlUnit::run_frames() {
             // Overlapped: an EXTRACT k followed by RESIZE k+1 runs both at once.
             CommandRecord resize_rec;
             bool with_resize = false;
-            if (cfg_.schedule.overlapped() && command_opcode(word) == Opcode::Extract && pc + 1 < kInstructionMemoryWords) {
+            if (cfg_.schedule.overlapped() && command_opcode(word) == Opcode::Extract &&
+                pc + 1 < kInstructionMemoryWords) {
                 std::uint32_t next = 0;
                 prepare_payload(gp, tlm::TLM_READ_COMMAND, std::uint64_t(pc + 1) * 4, &next, 4);
                 imem->b_transport(gp, local);
-                with_resize = command_opcode(next) == Opcode::Resize && command_level(next) == command_level(word) + 1 &&
-                              command_level(next) < job_.levels;
+                with_resize = command_opcode(next) == Opcode::Resize &&
+                              command_level(next) == command_level(word) + 1 && command_level(next) < job_.levels;
             }
             ok = execute(job_, word, built, records, local, rec, with_resize ? &resize_rec : nullptr);
             rec.end_cycle = cycles_of(sc_core::sc_time_stamp() + local - t0);
@@ -331,8 +348,7 @@ bool ControlUnit::execute(const Job& j, std::uint32_t word, bool built[], int& r
         r_.status->set(r_.status->get() | reg::STATUS_DONE);
         finish_irq();
         return true;
-    default:
-        return run_block(j, word, built, local, rec);
+    default: return run_block(j, word, built, local, rec);
     }
 }
 

@@ -47,7 +47,9 @@ public:
     // Instruction Memory against bus writes meanwhile; fault injection arms on a frame's start).
     void on_busy_change(std::function<void(bool)> f) { busy_hooks_.push_back(std::move(f)); }
     // Called after each command with the simulated time span it took (for the power trace).
-    void on_command(std::function<void(const sc_core::sc_time&, const sc_core::sc_time&)> f) { command_hook_ = std::move(f); }
+    void on_command(std::function<void(const sc_core::sc_time&, const sc_core::sc_time&)> f) {
+        command_hook_ = std::move(f);
+    }
     // Where a frame may be instead of DDR (the camera's stream windows with input.path =
     // camera_stream); checked at START.
     void set_frame_window(std::uint64_t base, std::uint64_t size) { frame_base_ = base, frame_size_ = size; }
@@ -81,9 +83,9 @@ private:
     void on_ctrl_write(std::uint32_t value);
     void on_status_write();
     std::uint32_t validate(const Job& j) const;  // reg::ErrorCode
-    void record_error(std::uint32_t code);  // ERROR_CODE and STATUS.ERROR
-    void fail(std::uint32_t code);        // a START refused: ERROR and the interrupt at once
-    void stop_frame(std::uint32_t code);  // a running frame fails: ERROR now, the interrupt when it has stopped
+    void record_error(std::uint32_t code);       // ERROR_CODE and STATUS.ERROR
+    void fail(std::uint32_t code);               // a START refused: ERROR and the interrupt at once
+    void stop_frame(std::uint32_t code);         // a running frame fails: ERROR now, the interrupt when it has stopped
     void finish_irq();
     void run();  // the SC_THREAD: run_frames() under ProcessGuard
     void run_frames();
@@ -136,14 +138,13 @@ private:
     struct Stream {  // input.path=camera_stream: the frame being taken from the camera
         bool active = false;
         Job job{};
-        int loaded = 0;         // lines in RAM1
-        sc_core::sc_time t;     // the DMA's input timeline
+        int loaded = 0;          // lines in RAM1
+        sc_core::sc_time t;      // the DMA's input timeline
         std::size_t record = 0;  // LOAD_FRAME's place in the frame's timeline
         const char* bound_by = "camera";
     } stream_;
     sc_core::sc_time busy_until_;  // the side timelines (stream, overlapped resize) end here
-    std::uint64_t frames_ = 0, commands_ = 0, hold_cycles_ = 0, detection_wait_cycles_ = 0,
-                  input_wait_cycles_ = 0;
+    std::uint64_t frames_ = 0, commands_ = 0, hold_cycles_ = 0, detection_wait_cycles_ = 0, input_wait_cycles_ = 0;
 };
 
 }  // namespace orbvp

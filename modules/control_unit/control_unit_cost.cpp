@@ -12,9 +12,9 @@ HardwareCost control_unit_cost(const RegisterBank& bank, const LevelSchedule& sc
     rb.mux_bits = 32;
     rb.mux_inputs = int(regs.size());
     rb.lut_functions = double(regs.size());  // one address-match LUT per register
-    LogicPart& seq = c.part("sequencer");  // command fetch/decode, level and row counters, the
-    seq.lut_functions = 80;                // synchronized-buffer hold logic, START checks
-    seq.adder_bits = 3 * 16 + 2 * 32;      // row/column counters; address-range compares
+    LogicPart& seq = c.part("sequencer");    // command fetch/decode, level and row counters, the
+    seq.lut_functions = 80;                  // synchronized-buffer hold logic, START checks
+    seq.adder_bits = 3 * 16 + 2 * 32;        // row/column counters; address-range compares
     seq.register_bits = 3 * 16 + 32 + 16;
     if (schedule.overlapped()) {  // resize row counter, its source-line compare with the lines in RAM1, and
         LogicPart& ov = c.part("resize_sequencer");  // the compare that holds EXTRACT k+1 behind it

@@ -12,13 +12,20 @@
 namespace orbvp {
 LevelExtraction::LevelExtraction(ControlUnit& cu, const ControlUnit::Job& job, int level, int& records,
                                  CommandRecord* resize_rec)
-    : cu_(cu), job_(job), level_(level), next_(level + 1), records_(records), resize_rec_(resize_rec),
+    : cu_(cu),
+      job_(job),
+      level_(level),
+      next_(level + 1),
+      records_(records),
+      resize_rec_(resize_rec),
       size_(pyramid_sizes(job.width, job.height, next_ + 1, cu.cfg_.orb.pyramid_scale)[std::size_t(level)]),
       next_size_(pyramid_sizes(job.width, job.height, next_ + 1, cu.cfg_.orb.pyramid_scale)[std::size_t(next_)]),
-      streaming_(level == 0 && cu.stream_.active), whole_image_(cu.cfg_.descriptor.whole_image()),
+      streaming_(level == 0 && cu.stream_.active),
+      whole_image_(cu.cfg_.descriptor.whole_image()),
       input_cause_(level == 0 ? "camera" : "resize"),
       orient_latency_(cu.period_ * double(cu.cfg_.orientation.latency_cycles)),
-      row_first_(std::size_t(size_.height), 0), row_count_(std::size_t(size_.height), 0) {
+      row_first_(std::size_t(size_.height), 0),
+      row_count_(std::size_t(size_.height), 0) {
     if (resize_rec_)
         taps_ = std::make_unique<BilinearResizer>(size_.width, size_.height, next_size_.width, next_size_.height,
                                                   cu.cfg_.orb.pyramid_rule, cu.cfg_.orb.pyramid_scale);
@@ -39,7 +46,8 @@ void LevelExtraction::begin_level(sc_core::sc_time& local) {
     begin.height = size_.height;
     begin.threshold = job_.threshold;
     begin.capacity = job_.max_per_level;
-    for (Initiator* s : {&cu_.feature_detection, &cu_.gaussian, &cu_.descriptor}) send_command(*s, begin, local, cu_.command_payload_);
+    for (Initiator* s : {&cu_.feature_detection, &cu_.gaussian, &cu_.descriptor})
+        send_command(*s, begin, local, cu_.command_payload_);
 }
 
 bool LevelExtraction::run(sc_core::sc_time& local, CommandRecord& rec) {
@@ -257,8 +265,8 @@ const char* LevelExtraction::bound_by() const {
         // whole_image: the stream, then the descriptor pass (its Output Buffer waits inside it).
         const std::uint64_t waits =
             desc_phase + wait_input_ + (whole_image_ ? wait_det_ : hold_desc_ + wait_out_ + wait_det_);
-        parts.push_back({span > waits ? span - waits : 0,
-                         2 * gauss_memory_rows_ > size_.height ? "ram1_port" : "gaussian"});
+        parts.push_back(
+            {span > waits ? span - waits : 0, 2 * gauss_memory_rows_ > size_.height ? "ram1_port" : "gaussian"});
         parts.push_back({wait_input_, input_cause_});
         parts.push_back({desc_phase > wait_out_ ? desc_phase - wait_out_ : 0,
                          2 * desc_memory_features_ > level_records_ ? "image_ram" : "descriptor"});

@@ -36,12 +36,12 @@ private:
     void begin_level(sc_core::sc_time& local);
     // One line into LB1 and LB2 (and the row at LB3's centre described); false stops the level.
     bool stream_line(int y);
-    void wait_for_orientation();  // the row's sin/cos before its descriptors
+    void wait_for_orientation();                             // the row's sin/cos before its descriptors
     void hold(bool on, const sc_core::sc_time& hold_start);  // LB2 and LB3
     // The features of row `r`, `engines` at a time, from t_sync on (the Output Buffer drained
     // to DDR whenever full); returns the cycles waited for the Output Buffer.
     std::uint64_t describe_row(int r);
-    void describe_level();  // whole_image: every row once the level is smoothed
+    void describe_level();            // whole_image: every row once the level is smoothed
     bool drain(sc_core::sc_time at);  // the Output Buffer to DDR
     // When `line` of this level is in RAM1 (the camera's or the overlapped resize's lines).
     sc_core::sc_time line_at(int line) const;

@@ -20,7 +20,7 @@ constexpr std::uint32_t kDefaultPatternSeed = 0x4F524256;  // "ORBV"
 // Where the default pattern's points may lie (parameter `descriptor.pattern_region`).
 enum class PatternRegion {
     Square,  // the 31x31 patch: rotated points reach up to 15*sqrt(2), so LB3/RB3 need up to 45 lines (43 for the built-in pattern)
-    Disc,    // the radius-15 circular patch: rotated points stay in the paper's 31-line LB3/RB3
+    Disc,  // the radius-15 circular patch: rotated points stay in the paper's 31-line LB3/RB3
 };
 
 // The paper's pattern: each coordinate drawn from an isotropic Gaussian with sigma = 31/5

@@ -43,8 +43,9 @@ HardwareCost descriptor_cost(const AccelConfig& cfg) {
     LogicPart& lanes = c.part("engines");
     lanes.lut_functions = engines * engine.aluts;
     lanes.register_bits = engines * engine.registers;
-    lanes.source = "Yosys (hierarchical, products in logic): modules/descriptor/rtl/synth_results.csv, "
-                   "least squares in 1, T, T F, T (2H+1)^2";
+    lanes.source =
+        "Yosys (hierarchical, products in logic): modules/descriptor/rtl/synth_results.csv, "
+        "least squares in 1, T, T F, T (2H+1)^2";
     // RB3 read ports beyond the two per test the lanes have (descriptor.rb3_read_ports): idle
     // multiplexers, each half of a lane's window term.
     const int spare = cfg.descriptor.read_ports() - 2 * p;

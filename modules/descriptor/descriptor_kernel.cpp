@@ -78,7 +78,8 @@ void rotate_pattern(const BriefPattern& p, const SinCos& sc, int frac_bits, Rota
 }
 
 Descriptor describe(const GrayImage& smoothed, int x, int y, const RotatedPattern& pts, BitPolarity polarity) {
-    return describe(smoothed.row(y) + x, smoothed.width, pts, polarity, smoothed.pixels.data() + smoothed.pixels.size());
+    return describe(smoothed.row(y) + x, smoothed.width, pts, polarity,
+                    smoothed.pixels.data() + smoothed.pixels.size());
 }
 
 namespace {
@@ -94,10 +95,14 @@ __attribute__((target("avx2"))) Descriptor tests_avx2(const std::uint8_t* c, con
     const __m256i low8 = _mm256_set1_epi32(0xFF), evens_first = _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7);
     const unsigned flip = polarity == BitPolarity::Paper ? 0xFFu : 0u;
     for (std::size_t b = 0; b < d.size(); ++b) {
-        const __m256i lo = _mm256_permutevar8x32_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(off + 16 * b)), evens_first);
-        const __m256i hi = _mm256_permutevar8x32_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(off + 16 * b + 8)), evens_first);
-        const __m256i a = _mm256_and_si256(_mm256_i32gather_epi32(base, _mm256_permute2x128_si256(lo, hi, 0x20), 1), low8);
-        const __m256i bb = _mm256_and_si256(_mm256_i32gather_epi32(base, _mm256_permute2x128_si256(lo, hi, 0x31), 1), low8);
+        const __m256i lo = _mm256_permutevar8x32_epi32(
+            _mm256_loadu_si256(reinterpret_cast<const __m256i*>(off + 16 * b)), evens_first);
+        const __m256i hi = _mm256_permutevar8x32_epi32(
+            _mm256_loadu_si256(reinterpret_cast<const __m256i*>(off + 16 * b + 8)), evens_first);
+        const __m256i a =
+            _mm256_and_si256(_mm256_i32gather_epi32(base, _mm256_permute2x128_si256(lo, hi, 0x20), 1), low8);
+        const __m256i bb =
+            _mm256_and_si256(_mm256_i32gather_epi32(base, _mm256_permute2x128_si256(lo, hi, 0x31), 1), low8);
         const unsigned b_greater = unsigned(_mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpgt_epi32(bb, a))));
         d[b] = std::uint8_t(b_greater ^ flip);
     }

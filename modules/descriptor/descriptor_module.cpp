@@ -11,7 +11,11 @@ namespace orbvp {
 HardwareCost DescriptorModule::cost() const { return descriptor_cost(cfg_); }
 
 DescriptorModule::DescriptorModule(sc_core::sc_module_name name, const AccelConfig& cfg)
-    : AcceleratorBlock(name, cfg), lb3("lb3"), image_ram("image_ram"), ram3("ram3"), ram2("ram2"),
+    : AcceleratorBlock(name, cfg),
+      lb3("lb3"),
+      image_ram("image_ram"),
+      ram3("ram3"),
+      ram2("ram2"),
       output_buffer("output_buffer") {
     ev_features_ = activity_.declare("features");
     ev_tests_ = activity_.declare("bit_tests");
@@ -78,7 +82,8 @@ void DescriptorModule::describe_feature(BlockCommand& c) {
     std::uint8_t entry[kCornerEntryBytes];
     std::int32_t sincos[2];
     access(ram3, tlm::TLM_READ_COMMAND, std::uint64_t(c.index) * AccelConfig::kRam3EntryBytes, entry, sizeof entry, c);
-    access(ram2, tlm::TLM_READ_COMMAND, std::uint64_t(c.index) * AccelConfig::kRam2EntryBytes, sincos, sizeof sincos, c);
+    access(ram2, tlm::TLM_READ_COMMAND, std::uint64_t(c.index) * AccelConfig::kRam2EntryBytes, sincos, sizeof sincos,
+           c);
     Feature f;
     f.level = level_;
     const CornerEntry corner = decode_corner(entry);
@@ -101,8 +106,8 @@ void DescriptorModule::describe_feature(BlockCommand& c) {
         f.descriptor = rtl_->describe(centre, stride, cfg_.orb.pattern, {f.sin_q, f.cos_q}, timing);
         compute = timing.cycles;
     } else {
-        rotate_pattern(cfg_.orb.pattern, {f.sin_q, f.cos_q}, cfg_.orb.orientation.frac_bits, cfg_.orb.descriptor_rotation,
-                       points_);
+        rotate_pattern(cfg_.orb.pattern, {f.sin_q, f.cos_q}, cfg_.orb.orientation.frac_bits,
+                       cfg_.orb.descriptor_rotation, points_);
         f.descriptor = describe(centre, stride, points_, cfg_.orb.descriptor_polarity, end);
     }
     std::uint8_t record[kFeatureRecordBytes];

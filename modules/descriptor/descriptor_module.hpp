@@ -32,10 +32,10 @@ private:
     const std::uint8_t* window_at(int x, int y, int& stride, const std::uint8_t*& end, std::uint64_t& load,
                                   BlockCommand& c);
 
-    RotatedPattern points_;  // the rotated pattern of the current feature
+    RotatedPattern points_;               // the rotated pattern of the current feature
     std::unique_ptr<DescriptorRtl> rtl_;  // descriptor.impl = rtl: the clocked Verilated engine
-    std::vector<std::uint8_t> patch_;  // RB3 loaded from the whole-image RAM
-    sc_core::sc_time image_ram_free_;  // when the whole-image RAM's read port is free again
+    std::vector<std::uint8_t> patch_;     // RB3 loaded from the whole-image RAM
+    sc_core::sc_time image_ram_free_;     // when the whole-image RAM's read port is free again
     int level_ = 0, width_ = 0, height_ = 0;
     std::size_t ev_features_, ev_tests_, ev_rotations_, ev_patch_bytes_, stall_image_ram_;
 };

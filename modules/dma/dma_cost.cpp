@@ -9,7 +9,7 @@ HardwareCost dma_cost(const AccelConfig& cfg) {
     LogicPart& addr = c.part("address");  // source and destination address counters + burst length
     addr.adder_bits = 32 + 32 + 16;
     addr.register_bits = 32 + 32 + 16;
-    addr.lut_functions = 40;               // burst FSM (AW/W/B, AR/R handshakes), 4K-boundary check
+    addr.lut_functions = 40;  // burst FSM (AW/W/B, AR/R handshakes), 4K-boundary check
     addr.register_bits += 8;
     LogicPart& data = c.part("datapath");  // one bus word in each direction, steered by a 2:1 mux
     data.register_bits = 2 * bus_bits;

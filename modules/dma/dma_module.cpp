@@ -11,8 +11,13 @@ namespace orbvp {
 HardwareCost DmaModule::cost() const { return dma_cost(cfg_); }
 
 DmaModule::DmaModule(sc_core::sc_module_name name, const AccelConfig& cfg)
-    : AcceleratorBlock(name, cfg), axi("axi"), acp("acp"), input_buffer("input_buffer"), ram1("ram1"),
-      output_buffer("output_buffer"), slots_(std::size_t(std::max(1, cfg.dma.outstanding))) {
+    : AcceleratorBlock(name, cfg),
+      axi("axi"),
+      acp("acp"),
+      input_buffer("input_buffer"),
+      ram1("ram1"),
+      output_buffer("output_buffer"),
+      slots_(std::size_t(std::max(1, cfg.dma.outstanding))) {
     ev_bursts_ = activity_.declare("bursts");
     ev_bytes_in_ = activity_.declare("bytes_in");
     ev_bytes_out_ = activity_.declare("bytes_out");
@@ -58,7 +63,7 @@ std::uint64_t DmaModule::external(std::uint64_t bus_and_far, unsigned length, co
     // Both write ram.port_bytes a cycle; RAM1 is named when its port conflicts make it longer.
     c.bound_by = chip.data_wait >= std::max(chip.input_buffer, chip.ram1) ? transfer
                  : chip.ram1 > chip.input_buffer                          ? "ram1_port"
-                                                                           : "input_buffer";
+                                                                          : "input_buffer";
     return chip.span;
 }
 
@@ -126,8 +131,8 @@ void DmaModule::execute(BlockCommand& c) {
         sc_core::sc_time end = start;
         OnChip chip;
         const sc_core::sc_time last = stream(
-            axi, tlm::TLM_READ_COMMAND, c.address + std::uint64_t(first) * unsigned(c.stride), std::uint64_t(c.stride), w,
-            lines, buffer_.data() + std::size_t(first) * w, c, [&](std::size_t, unsigned) { return start; },
+            axi, tlm::TLM_READ_COMMAND, c.address + std::uint64_t(first) * unsigned(c.stride), std::uint64_t(c.stride),
+            w, lines, buffer_.data() + std::size_t(first) * w, c, [&](std::size_t, unsigned) { return start; },
             [&](unsigned i, const sc_core::sc_time& arrived) {
                 const unsigned y = first + i;
                 std::uint8_t* line = buffer_.data() + std::size_t(y) * w;
@@ -144,7 +149,8 @@ void DmaModule::execute(BlockCommand& c) {
             });
         // The bursts end at `last`; the on-chip writes may run past it.
         chip.span = cycles_of(end - start);
-        c.cycles = external(cycles_of(last - start), w * lines, chip, cfg_.paths.camera_stream() ? stall_camera_ : stall_ddr_, c);
+        c.cycles = external(cycles_of(last - start), w * lines, chip,
+                            cfg_.paths.camera_stream() ? stall_camera_ : stall_ddr_, c);
     } else if (c.op == BlockOp::StoreFeatures) {
         const unsigned bytes = unsigned(c.count) * kFeatureRecordBytes;
         if (bytes == 0) return void(c.bound_by = cfg_.paths.output_l2() ? "l2" : "ddr");
@@ -156,8 +162,8 @@ void DmaModule::execute(BlockCommand& c) {
         const sc_core::sc_time last = stream(
             cfg_.paths.output_l2() ? acp : axi, tlm::TLM_WRITE_COMMAND, c.address, bytes, bytes, 1, buffer_.data(), c,
             [&](std::size_t offset, unsigned n) {
-                read_end += period_ * double(access(output_buffer, tlm::TLM_READ_COMMAND, offset, buffer_.data() + offset,
-                                                    n, c, offset_of(read_end)));
+                read_end += period_ * double(access(output_buffer, tlm::TLM_READ_COMMAND, offset,
+                                                    buffer_.data() + offset, n, c, offset_of(read_end)));
                 return read_end;
             },
             [](unsigned, const sc_core::sc_time&) {});

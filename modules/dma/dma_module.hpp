@@ -33,8 +33,9 @@ private:
     // reads). When line y has fully arrived, on_line(y, time) is called. Returns the time the
     // last burst completed; sets c.error on a bus error.
     template <class Ready, class OnLine>
-    sc_core::sc_time stream(BusMaster& port, tlm::tlm_command cmd, std::uint64_t address, std::uint64_t stride, unsigned line_bytes,
-                            unsigned lines, std::uint8_t* data, BlockCommand& c, Ready ready, OnLine on_line);
+    sc_core::sc_time stream(BusMaster& port, tlm::tlm_command cmd, std::uint64_t address, std::uint64_t stride,
+                            unsigned line_bytes, unsigned lines, std::uint8_t* data, BlockCommand& c, Ready ready,
+                            OnLine on_line);
 
     struct Slot {
         tlm::tlm_generic_payload gp;

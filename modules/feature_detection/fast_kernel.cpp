@@ -59,7 +59,8 @@ int FastDetector::corner_score(const std::uint8_t* p, const int* ofs, int thresh
             lo = std::min(lo, d[k + j]);
             hi = std::max(hi, d[k + j]);
         }
-        best = std::max({best, std::min(lo, d[k]), std::min(lo, d[k + 9]), -std::max(hi, d[k]), -std::max(hi, d[k + 9])});
+        best =
+            std::max({best, std::min(lo, d[k]), std::min(lo, d[k + 9]), -std::max(hi, d[k]), -std::max(hi, d[k + 9])});
     }
     return best - 1;
 #endif
@@ -91,7 +92,8 @@ __m128i no_arc(const __m128i* n) {
     for (int k = 0; k < 16; ++k) o2[k] = _mm_or_si128(n[k], n[(k + 1) & 15]);
     for (int k = 0; k < 16; ++k) o4[k] = _mm_or_si128(o2[k], o2[(k + 2) & 15]);
     __m128i all = _mm_set1_epi8(char(0xFF));
-    for (int k = 0; k < 16; ++k) all = _mm_and_si128(all, _mm_or_si128(_mm_or_si128(o4[k], o4[(k + 4) & 15]), n[(k + 8) & 15]));
+    for (int k = 0; k < 16; ++k)
+        all = _mm_and_si128(all, _mm_or_si128(_mm_or_si128(o4[k], o4[(k + 4) & 15]), n[(k + 8) & 15]));
     return all;
 }
 
@@ -197,8 +199,8 @@ void FastDetector::nms_row(const int* prev, const int* cur, const int* next, int
     auto suppress = [&](int x) {
         const int s = cur[x];
         if (!s) return;
-        if (s > cur[x - 1] && s > cur[x + 1] && s > prev[x - 1] && s > prev[x] && s > prev[x + 1] &&
-            s > next[x - 1] && s > next[x] && s > next[x + 1])
+        if (s > cur[x - 1] && s > cur[x + 1] && s > prev[x - 1] && s > prev[x] && s > prev[x + 1] && s > next[x - 1] &&
+            s > next[x] && s > next[x + 1])
             out.push_back({x, y, s});
     };
     int x = x0;

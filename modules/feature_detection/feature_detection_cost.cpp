@@ -34,8 +34,9 @@ HardwareCost feature_detection_cost(const AccelConfig& cfg) {
     // moments.cycles_per_feature cycles: a slower unit reuses a 1/C slice of the trees behind
     // a C:1 multiplexer on RB1.
     double tree = 0;
-    for (int v = -kPatchRadius; v <= kPatchRadius; ++v) tree += adder_tree_bits(2 * kDiscHalfWidth[std::size_t(std::abs(v))] + 1, level_bits);
-    tree *= 2;  // columns (m10) and rows (m01): the disc is symmetric
+    for (int v = -kPatchRadius; v <= kPatchRadius; ++v)
+        tree += adder_tree_bits(2 * kDiscHalfWidth[std::size_t(std::abs(v))] + 1, level_bits);
+    tree *= 2;                            // columns (m10) and rows (m01): the disc is symmetric
     const int sum_bits = level_bits + 5;  // 31 pixels
     double weighted = 0;
     for (int x = 1; x <= kPatchRadius; ++x)  // col(x) - col(-x), then x times it as shift-adds
@@ -56,9 +57,7 @@ HardwareCost feature_detection_cost(const AccelConfig& cfg) {
     ctl.lut_functions = 12;
 
     // In a streaming pipeline the comparators, score trees and NMS switch on every pixel.
-    c.events["pixels"] = {{{"fast_unit", 1}},
-                          {{"nms_score_lines", 2}},
-                          {}};
+    c.events["pixels"] = {{{"fast_unit", 1}}, {{"nms_score_lines", 2}}, {}};
     c.events["segment_tests"] = {{}, {}, {}};  // the score tree switches on every pixel (counted under pixels)
     c.events["corners"] = {{{"corner_control", 0.5}}, {}, {}};
     c.events["features"] = {{{"corner_control", 1}}, {}, {}};

@@ -12,8 +12,7 @@ constexpr int kLb1Lines = 2 * kPatchRadius + 1;  // 31
 HardwareCost FeatureDetectionModule::cost() const { return feature_detection_cost(cfg_); }
 
 FeatureDetectionModule::FeatureDetectionModule(sc_core::sc_module_name name, const AccelConfig& cfg)
-    : AcceleratorBlock(name, cfg), ram1("ram1"), ram3("ram3"), orientation("orientation"),
-      lb1("lb1") {
+    : AcceleratorBlock(name, cfg), ram1("ram1"), ram3("ram3"), orientation("orientation"), lb1("lb1") {
     ev_pixels_ = activity_.declare("pixels");
     ev_full_tests_ = activity_.declare("segment_tests");
     ev_corners_ = activity_.declare("corners");
@@ -51,9 +50,9 @@ void FeatureDetectionModule::begin(BlockCommand& c) {
 
 void FeatureDetectionModule::detect_row(BlockCommand& c) {
     // Shift level line c.row into LB1.
-    const std::uint64_t mem1 = access(ram1, tlm::TLM_READ_COMMAND,
-                               cfg_.ram1_offset(level_) + std::uint64_t(c.row) * width_, line_.data(),
-                               unsigned(width_), c);
+    const std::uint64_t mem1 =
+        access(ram1, tlm::TLM_READ_COMMAND, cfg_.ram1_offset(level_) + std::uint64_t(c.row) * width_, line_.data(),
+               unsigned(width_), c);
     const std::uint8_t* window = nullptr;
     if (!lb1.shift_in(c.row, line_.data(), width_, local_from(period_ * double(mem1))) || !(window = lb1.window())) {
         c.error = true;
@@ -61,7 +60,8 @@ void FeatureDetectionModule::detect_row(BlockCommand& c) {
     }
     auto lb1_row = [&](int i) { return window + std::size_t(i) * width_; };
     c.produced = c.dropped = 0;
-    std::uint64_t mem3 = 0, compute = std::uint64_t(cfg_.feature_detection.row_cycles(width_, cfg_.pipeline_pixels_per_clock));
+    std::uint64_t mem3 = 0,
+                  compute = std::uint64_t(cfg_.feature_detection.row_cycles(width_, cfg_.pipeline_pixels_per_clock));
     // Window lines: oldest = c.row - 30. Score row c.row - 14 (needs +-3 lines), then the centre
     // row c.row - 15 has all three score rows and its whole disc: it is final.
     const int scored = c.row - (kPatchRadius - 1), centre = c.row - kPatchRadius;
@@ -71,8 +71,8 @@ void FeatureDetectionModule::detect_row(BlockCommand& c) {
     const FastActivity before = fast_activity_;
     if (fast_rtl_) {
         // The RTL streams every line LB1 takes in and measures its clocks.
-        compute = fast_rtl_->line(scorable ? lb1_row(kPatchRadius - 2) : nullptr, scorable, final_row, centre,
-                                  corners_, fast_activity_);
+        compute = fast_rtl_->line(scorable ? lb1_row(kPatchRadius - 2) : nullptr, scorable, final_row, centre, corners_,
+                                  fast_activity_);
     } else if (scorable) {
         fast_->score_line(lb1_row(kPatchRadius + 1), width_, scores(scored), &fast_activity_);
     } else if (scored >= 0 && scored < height_) {
@@ -99,7 +99,7 @@ void FeatureDetectionModule::detect_row(BlockCommand& c) {
             encode_corner({k.x, k.y, k.score, m.m10, m.m01}, entry);
             const sc_core::sc_time at = period_ * double(compute + moments_cycles);
             mem3 += access(ram3, tlm::TLM_WRITE_COMMAND, std::uint64_t(stored_) * kCornerEntryBytes, entry,
-                          sizeof entry, c, at);
+                           sizeof entry, c, at);
             BlockCommand orient;
             orient.op = BlockOp::Orient;
             orient.index = stored_;

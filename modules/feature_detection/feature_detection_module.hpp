@@ -32,13 +32,14 @@ private:
 
     std::unique_ptr<FastDetector> fast_;
     std::unique_ptr<FastRtl> fast_rtl_;  // fast.impl = rtl: the clocked Verilated unit scores and suppresses
-    std::vector<int> score_lines_;  // FAST scores of the last three rows, for NMS
+    std::vector<int> score_lines_;       // FAST scores of the last three rows, for NMS
     std::vector<std::uint8_t> line_;
     std::vector<Corner> corners_;
     int level_ = 0, width_ = 0, height_ = 0, capacity_ = 0, stored_ = 0;
     FastActivity fast_activity_;
     tlm::tlm_generic_payload orient_payload_;  // for the commands to the orientation unit
-    std::size_t ev_pixels_, ev_full_tests_, ev_corners_, ev_features_, ev_dropped_, ev_moment_px_, stall_ram1_, stall_ram3_;
+    std::size_t ev_pixels_, ev_full_tests_, ev_corners_, ev_features_, ev_dropped_, ev_moment_px_, stall_ram1_,
+        stall_ram3_;
 };
 
 }  // namespace orbvp

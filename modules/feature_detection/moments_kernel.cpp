@@ -51,8 +51,8 @@ Moments disc_moments(const std::uint8_t* c, int stride) {
     for (int half = 0; half < 2; ++half) {
         const std::uint8_t* q = c - (half ? 0 : kPatchRadius);
         const __m128i mid = load(q);
-        m10 = _mm_add_epi32(m10, weighted(_mm_unpacklo_epi8(mid, zero), _mm_unpackhi_epi8(mid, zero),
-                                          kDiscWeights.m10[0][half]));
+        m10 = _mm_add_epi32(
+            m10, weighted(_mm_unpacklo_epi8(mid, zero), _mm_unpackhi_epi8(mid, zero), kDiscWeights.m10[0][half]));
         for (int v = 1; v <= kPatchRadius; ++v) {
             const __m128i below = load(q + v * stride), above = load(q - v * stride);
             const __m128i bl = _mm_unpacklo_epi8(below, zero), bh = _mm_unpackhi_epi8(below, zero);

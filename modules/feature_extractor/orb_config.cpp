@@ -6,42 +6,45 @@
 namespace orbvp {
 
 const ParamTable<OrbConfig>& OrbConfig::params() {
-    static const auto table = ParamTable<OrbConfig>()
-        .integer("pyramid.levels", &OrbConfig::pyramid_levels, 2, 1, 16, "",
-                 "pyramid levels; the paper's design has 2 (640x480 and 533x400)")
-        .real("pyramid.scale", &OrbConfig::pyramid_scale, 1.2, 1.01, 4.0, "", "scale factor between levels (paper: 1.2)")
-        .choice("pyramid.rule", &OrbConfig::pyramid_rule,
-                {{"linear_exact", ResizeRule::LinearExact}, {"hw_step", ResizeRule::HardwareStep}},
-                "bilinear rule: OpenCV INTER_LINEAR_EXACT (scale src/dst per axis, Q8 weights) or a fixed "
-                "Q16 step of pyramid.scale with truncated Q8 weights")
-        .integer("fast.threshold", &OrbConfig::fast_threshold, 20, 0, 255, "gray levels",
-                 "FAST-9/16 intensity threshold (paper silent; 20 is OpenCV's and ORB-SLAM2's default)")
-        .integer("features.border", &OrbConfig::features_border, 31, 15, 64, "px",
-                 "keypoints lie this far inside the level: keeps the 31x31 patch and the rotated pattern in "
-                 "the level; 31 is OpenCV's edgeThreshold, so keypoints compare one to one")
-        .integer("features.max_per_level", &OrbConfig::features_max_per_level, 4096, 1, 1 << 20, "features",
-                 "RAM3 / Output Buffer capacity in features per level; beyond it features are dropped (raster "
-                 "order) and counted in the overflow status")
-        .nest(&OrbConfig::orientation, OrientationConfig::params())
-        .choice("gaussian.kernel", &OrbConfig::gaussian_kernel,
-                {{"exact256", GaussianCoefficients::Exact256}, {"rounded257", GaussianCoefficients::Rounded257}},
-                "7x7 sigma-2 Q8 taps: exact256 = 18,34,48,56,48,34,18 (unity gain, OpenCV's bit-exact "
-                "GaussianBlur); rounded257 = 18,34,49,55,49,34,18 (per-tap rounding, sepFilter2D's fixed point)")
-        .choice("descriptor.rotation", &OrbConfig::descriptor_rotation,
-                {{"steer", RotationSense::Steer}, {"paper", RotationSense::PaperLiteral}},
-                "steer: x'=x cos-y sin, y'=x sin+y cos (rotation invariant, as OpenCV); paper: eq. (4) "
-                "literally, which turns the pattern the wrong way")
-        .choice("descriptor.polarity", &OrbConfig::descriptor_polarity,
-                {{"paper", BitPolarity::Paper}, {"opencv", BitPolarity::OpenCv}},
-                "bit = 1 when I(A) >= I(B) (paper eq. 3) or when I(A) < I(B) (OpenCV)")
-        .text("descriptor.pattern", &OrbConfig::descriptor_pattern, "gaussian",
-              "BRIEF pairs: 'gaussian' = the built-in table (sigma 31/5, seed 0x4F524256) or a file "
-              "of 256 lines 'x1 y1 x2 y2'")
-        .choice("descriptor.pattern_region", &OrbConfig::descriptor_pattern_region,
-                {{"square", PatternRegion::Square}, {"disc", PatternRegion::Disc}},
-                "where the built-in pattern's points lie: square = the 31x31 patch (0.92-1.03 of OpenCV's "
-                "correct matches on Oxford graf/boat; LB3/RB3 grow to the rotated reach: 43 lines for the built-in "
-                "pattern), disc = the radius-15 circle (fits the paper's 31-line LB3, 0.80-0.94 of OpenCV's matches)");
+    static const auto table =
+        ParamTable<OrbConfig>()
+            .integer("pyramid.levels", &OrbConfig::pyramid_levels, 2, 1, 16, "",
+                     "pyramid levels; the paper's design has 2 (640x480 and 533x400)")
+            .real("pyramid.scale", &OrbConfig::pyramid_scale, 1.2, 1.01, 4.0, "",
+                  "scale factor between levels (paper: 1.2)")
+            .choice("pyramid.rule", &OrbConfig::pyramid_rule,
+                    {{"linear_exact", ResizeRule::LinearExact}, {"hw_step", ResizeRule::HardwareStep}},
+                    "bilinear rule: OpenCV INTER_LINEAR_EXACT (scale src/dst per axis, Q8 weights) or a fixed "
+                    "Q16 step of pyramid.scale with truncated Q8 weights")
+            .integer("fast.threshold", &OrbConfig::fast_threshold, 20, 0, 255, "gray levels",
+                     "FAST-9/16 intensity threshold (paper silent; 20 is OpenCV's and ORB-SLAM2's default)")
+            .integer("features.border", &OrbConfig::features_border, 31, 15, 64, "px",
+                     "keypoints lie this far inside the level: keeps the 31x31 patch and the rotated pattern in "
+                     "the level; 31 is OpenCV's edgeThreshold, so keypoints compare one to one")
+            .integer("features.max_per_level", &OrbConfig::features_max_per_level, 4096, 1, 1 << 20, "features",
+                     "RAM3 / Output Buffer capacity in features per level; beyond it features are dropped (raster "
+                     "order) and counted in the overflow status")
+            .nest(&OrbConfig::orientation, OrientationConfig::params())
+            .choice("gaussian.kernel", &OrbConfig::gaussian_kernel,
+                    {{"exact256", GaussianCoefficients::Exact256}, {"rounded257", GaussianCoefficients::Rounded257}},
+                    "7x7 sigma-2 Q8 taps: exact256 = 18,34,48,56,48,34,18 (unity gain, OpenCV's bit-exact "
+                    "GaussianBlur); rounded257 = 18,34,49,55,49,34,18 (per-tap rounding, sepFilter2D's fixed point)")
+            .choice("descriptor.rotation", &OrbConfig::descriptor_rotation,
+                    {{"steer", RotationSense::Steer}, {"paper", RotationSense::PaperLiteral}},
+                    "steer: x'=x cos-y sin, y'=x sin+y cos (rotation invariant, as OpenCV); paper: eq. (4) "
+                    "literally, which turns the pattern the wrong way")
+            .choice("descriptor.polarity", &OrbConfig::descriptor_polarity,
+                    {{"paper", BitPolarity::Paper}, {"opencv", BitPolarity::OpenCv}},
+                    "bit = 1 when I(A) >= I(B) (paper eq. 3) or when I(A) < I(B) (OpenCV)")
+            .text("descriptor.pattern", &OrbConfig::descriptor_pattern, "gaussian",
+                  "BRIEF pairs: 'gaussian' = the built-in table (sigma 31/5, seed 0x4F524256) or a file "
+                  "of 256 lines 'x1 y1 x2 y2'")
+            .choice("descriptor.pattern_region", &OrbConfig::descriptor_pattern_region,
+                    {{"square", PatternRegion::Square}, {"disc", PatternRegion::Disc}},
+                    "where the built-in pattern's points lie: square = the 31x31 patch (0.92-1.03 of OpenCV's "
+                    "correct matches on Oxford graf/boat; LB3/RB3 grow to the rotated reach: 43 lines for the built-in "
+                    "pattern), disc = the radius-15 circle (fits the paper's 31-line LB3, 0.80-0.94 of OpenCV's "
+                    "matches)");
     return table;
 }
 
@@ -53,17 +56,18 @@ OrbConfig OrbConfig::from(const ParamSet& p) {
     OrbConfig c;
     params().read(p, c);
     try {
-        c.pattern = c.descriptor_pattern == "gaussian" ? gaussian_pattern(kDefaultPatternSeed, c.descriptor_pattern_region)
-                                                       : load_pattern(c.descriptor_pattern);
+        c.pattern = c.descriptor_pattern == "gaussian"
+                        ? gaussian_pattern(kDefaultPatternSeed, c.descriptor_pattern_region)
+                        : load_pattern(c.descriptor_pattern);
     } catch (const std::runtime_error& e) {
         throw ParamError(key_of(&OrbConfig::descriptor_pattern) + ": " + e.what());
     }
     // Rounded rotated points reach at most ceil(radius); the moments disc needs 15.
     const int needed = std::max(15, int(std::ceil(pattern_radius(c.pattern))));
     if (c.features_border < needed)
-        throw ParamError(key_of(&OrbConfig::features_border) + " = " + std::to_string(c.features_border) + ": the pattern's rotated points reach " +
-                         std::to_string(needed) + " pixels from the keypoint; expected at least " +
-                         std::to_string(needed));
+        throw ParamError(key_of(&OrbConfig::features_border) + " = " + std::to_string(c.features_border) +
+                         ": the pattern's rotated points reach " + std::to_string(needed) +
+                         " pixels from the keypoint; expected at least " + std::to_string(needed));
     return c;
 }
 

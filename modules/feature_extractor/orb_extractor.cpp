@@ -42,7 +42,8 @@ std::vector<GrayImage> OrbExtractor::build_pyramid(const GrayImage& frame) const
     levels.push_back(frame);
     for (int k = 1; k < cfg_.pyramid_levels; ++k) {
         const GrayImage& prev = levels.back();
-        BilinearResizer r(prev.width, prev.height, sizes[k].width, sizes[k].height, cfg_.pyramid_rule, cfg_.pyramid_scale);
+        BilinearResizer r(prev.width, prev.height, sizes[k].width, sizes[k].height, cfg_.pyramid_rule,
+                          cfg_.pyramid_scale);
         levels.push_back(r.resize(prev));
     }
     return levels;

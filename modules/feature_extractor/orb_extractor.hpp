@@ -12,11 +12,11 @@
 namespace orbvp {
 
 struct LevelResult {
-    GrayImage image;     // RAM1: the level, unsmoothed
-    GrayImage smoothed;  // the Gaussian's output, streamed through LB3/RB3 in hardware
+    GrayImage image;                // RAM1: the level, unsmoothed
+    GrayImage smoothed;             // the Gaussian's output, streamed through LB3/RB3 in hardware
     std::vector<Feature> features;  // kept features, raster order
-    int detected = 0;    // corners after NMS and the border rule
-    int dropped = 0;     // detected beyond features.max_per_level
+    int detected = 0;               // corners after NMS and the border rule
+    int dropped = 0;                // detected beyond features.max_per_level
     FastActivity fast_activity;
 };
 

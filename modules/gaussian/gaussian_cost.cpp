@@ -10,7 +10,8 @@ HardwareCost gaussian_cost(const AccelConfig& cfg) {
     // shift-add each (two for 49 and 55), a 4-input adder tree, the rounding add.
     auto pass = [&](LogicPart& p, int in_bits) {
         const int taps_adders = 4 + (cfg.orb.gaussian_kernel == GaussianCoefficients::Rounded257 ? 2 : 0);
-        p.adder_bits = 3.0 * (in_bits + 1) + taps_adders * (in_bits + 7) + adder_tree_bits(4, in_bits + 7) + (in_bits + 8);
+        p.adder_bits =
+            3.0 * (in_bits + 1) + taps_adders * (in_bits + 7) + adder_tree_bits(4, in_bits + 7) + (in_bits + 8);
         p.register_bits = 3.0 * (in_bits + 8);
     };
     pass(c.part("vertical"), 8);

@@ -46,8 +46,7 @@ ORBVP_SIMD_CLONES
 void GaussianFilter::vertical(const std::uint16_t* const l[kGaussianTaps], int width, std::uint8_t* out) const {
     const std::uint32_t k0 = taps_[0], k1 = taps_[1], k2 = taps_[2], k3 = taps_[3];
     // Unaliased locals so that the loop vectorises.
-    const std::uint16_t *__restrict l0 = l[0], *__restrict l1 = l[1], *__restrict l2 = l[2], *__restrict l3 = l[3],
-                                    *__restrict l4 = l[4], *__restrict l5 = l[5], *__restrict l6 = l[6];
+    const std::uint16_t* __restrict l0 = l[0], * __restrict l1 = l[1], * __restrict l2 = l[2], * __restrict l3 = l[3], * __restrict l4 = l[4], * __restrict l5 = l[5], * __restrict l6 = l[6];
     std::uint8_t* __restrict o = out;
     for (int x = 0; x < width; ++x) {
         const std::uint32_t s = k0 * (std::uint32_t(l0[x]) + l6[x]) + k1 * (std::uint32_t(l1[x]) + l5[x]) +

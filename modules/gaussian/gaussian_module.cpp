@@ -7,7 +7,11 @@ namespace orbvp {
 HardwareCost GaussianModule::cost() const { return gaussian_cost(cfg_); }
 
 GaussianModule::GaussianModule(sc_core::sc_module_name name, const AccelConfig& cfg)
-    : AcceleratorBlock(name, cfg), ram1("ram1"), lb2("lb2"), lb3("lb3"), image_ram("image_ram"),
+    : AcceleratorBlock(name, cfg),
+      ram1("ram1"),
+      lb2("lb2"),
+      lb3("lb3"),
+      image_ram("image_ram"),
       filter_(cfg.orb.gaussian_kernel) {
     ev_pixels_ = activity_.declare("pixels");
     stall_ram1_ = declare_stall("ram1_port");
@@ -41,7 +45,8 @@ void GaussianModule::shift_row(BlockCommand& c) {
         mem += access(ram1, tlm::TLM_READ_COMMAND, cfg_.ram1_offset(level_) + std::uint64_t(loaded_) * width_,
                       line_.data(), unsigned(width_), c, period_ * double(mem));
         const std::uint8_t* window = nullptr;
-        if (!lb2.shift_in(loaded_, line_.data(), width_, local_from(period_ * double(mem))) || !(window = lb2.window())) {
+        if (!lb2.shift_in(loaded_, line_.data(), width_, local_from(period_ * double(mem))) ||
+            !(window = lb2.window())) {
             c.error = true;
             return;
         }

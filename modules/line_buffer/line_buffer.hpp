@@ -12,7 +12,8 @@ namespace orbvp {
 
 class LineBuffer {
 public:
-    LineBuffer(int rows, int max_width) : rows_(rows), max_width_(max_width), store_(2 * std::size_t(rows) * max_width) {}
+    LineBuffer(int rows, int max_width)
+        : rows_(rows), max_width_(max_width), store_(2 * std::size_t(rows) * max_width) {}
 
     void begin(int width) {
         width_ = width;

@@ -10,7 +10,10 @@ namespace orbvp {
 namespace map = line_buffer_map;
 
 LineBufferModule::LineBufferModule(sc_core::sc_module_name name, int rows, int max_width, sc_core::sc_time clock_period)
-    : sc_core::sc_module(name), port("port"), store_(rows, max_width), bank_(std::string(name) + ".regs", clock_period, 0, 0),
+    : sc_core::sc_module(name),
+      port("port"),
+      store_(rows, max_width),
+      bank_(std::string(name) + ".regs", clock_period, 0, 0),
       period_(clock_period) {
     port.register_b_transport(this, &LineBufferModule::b_transport);
     port.register_get_direct_mem_ptr(this, &LineBufferModule::get_direct_mem_ptr);
@@ -19,18 +22,21 @@ LineBufferModule::LineBufferModule(sc_core::sc_module_name name, int rows, int m
     bank_.set_warn_on_error(false);
     bank_.add("ROWS", map::ROWS, std::uint32_t(rows), Access::ReadOnly).describe("lines the buffer holds");
     bank_.add("MAX_WIDTH", map::MAX_WIDTH, std::uint32_t(max_width), Access::ReadOnly).describe("widest line it holds");
-    bank_.add("WIDTH", map::WIDTH, 0).describe("width of the level's lines; a write starts a level").on_write(
-        [this](std::uint32_t, std::uint32_t w) {
+    bank_.add("WIDTH", map::WIDTH, 0)
+        .describe("width of the level's lines; a write starts a level")
+        .on_write([this](std::uint32_t, std::uint32_t w) {
             store_.begin(int(w));
             last_line_->set(map::kNoLine);
             valid_lines_->set(0);
             invalidate_window();
         });
     hold_ = &bank_.add("HOLD", map::HOLD, 0, Access::ReadWrite, 0x1)
-        .describe("bit0: hold the buffer (shifts refused) while a block works on the window")
-        .on_write([this](std::uint32_t old_value, std::uint32_t value) { on_hold(old_value, value); });
-    last_line_ = &bank_.add("LAST_LINE", map::LAST_LINE, map::kNoLine, Access::ReadOnly).describe("level line shifted in last");
-    valid_lines_ = &bank_.add("VALID_LINES", map::VALID_LINES, 0, Access::ReadOnly).describe("window lines filled so far");
+                 .describe("bit0: hold the buffer (shifts refused) while a block works on the window")
+                 .on_write([this](std::uint32_t old_value, std::uint32_t value) { on_hold(old_value, value); });
+    last_line_ =
+        &bank_.add("LAST_LINE", map::LAST_LINE, map::kNoLine, Access::ReadOnly).describe("level line shifted in last");
+    valid_lines_ =
+        &bank_.add("VALID_LINES", map::VALID_LINES, 0, Access::ReadOnly).describe("window lines filled so far");
     ev_shifts_ = activity_.declare("shifts");
     ev_bytes_ = activity_.declare("bytes");
     ev_window_reads_ = activity_.declare("window_reads");
@@ -50,7 +56,8 @@ void LineBufferModule::on_hold(std::uint32_t old_value, std::uint32_t value) {
 }
 
 void LineBufferModule::invalidate_window() {
-    for (unsigned i = 0; i < port.size(); ++i) port[i]->invalidate_direct_mem_ptr(map::kWindow, map::kWindow + map::kRegionSize - 1);
+    for (unsigned i = 0; i < port.size(); ++i)
+        port[i]->invalidate_direct_mem_ptr(map::kWindow, map::kWindow + map::kRegionSize - 1);
 }
 
 void LineBufferModule::b_transport(int, tlm::tlm_generic_payload& gp, sc_core::sc_time& delay) {
@@ -86,7 +93,8 @@ void LineBufferModule::shift(tlm::tlm_generic_payload& gp, std::uint64_t line) {
 void LineBufferModule::read_window(tlm::tlm_generic_payload& gp, std::uint64_t offset) {
     const std::uint64_t size = std::uint64_t(store_.rows()) * store_.width(), len = gp.get_data_length();
     if (!gp.is_read()) return gp.set_response_status(tlm::TLM_COMMAND_ERROR_RESPONSE);
-    if (len == 0 || offset >= size || len > size - offset) return gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
+    if (len == 0 || offset >= size || len > size - offset)
+        return gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
     std::memcpy(gp.get_data_ptr(), store_.window() + offset, len);
     activity_.add(ev_window_reads_);
     gp.set_response_status(tlm::TLM_OK_RESPONSE);

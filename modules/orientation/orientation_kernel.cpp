@@ -9,10 +9,10 @@ namespace orbvp {
 
 const ParamTable<OrientationConfig>& OrientationConfig::params() {
     static const auto table = ParamTable<OrientationConfig>()
-        .integer("orientation.word_length", &OrientationConfig::word_length, 8, 4, 21, "bits",
-                 "N, bits kept of the moments after dropping common leading zeros (paper: 8)")
-        .integer("orientation.frac_bits", &OrientationConfig::frac_bits, 14, 6, 20, "bits",
-                 "fraction bits of sin/cos in RAM2: Q1.14 fits a 16-bit word (paper silent)");
+                                  .integer("orientation.word_length", &OrientationConfig::word_length, 8, 4, 21, "bits",
+                                           "N, bits kept of the moments after dropping common leading zeros (paper: 8)")
+                                  .integer("orientation.frac_bits", &OrientationConfig::frac_bits, 14, 6, 20, "bits",
+                                           "fraction bits of sin/cos in RAM2: Q1.14 fits a 16-bit word (paper silent)");
     return table;
 }
 
@@ -42,9 +42,7 @@ int bit_length(std::uint32_t v) {
 TruncatedMoments truncate_moments(std::int32_t m10, std::int32_t m01, int n) {
     const std::uint32_t a = std::uint32_t(std::abs(m10)), b = std::uint32_t(std::abs(m01));
     const int used = bit_length(a | b);
-    auto keep = [&](std::uint32_t mag) {
-        return used >= n ? mag >> (used - n) : mag << (n - used);
-    };
+    auto keep = [&](std::uint32_t mag) { return used >= n ? mag >> (used - n) : mag << (n - used); };
     const std::int32_t ta = std::int32_t(keep(a)), tb = std::int32_t(keep(b));
     return {m10 < 0 ? -ta : ta, m01 < 0 ? -tb : tb};
 }

@@ -5,7 +5,11 @@
 namespace orbvp {
 
 Ram1Ports::Ram1Ports(sc_core::sc_module_name name, const OnChipRam& ram1, int ports, sc_core::sc_time clock_period)
-    : sc_core::sc_module(name), users("users"), ram("ram"), ram1_(ram1), period_(clock_period),
+    : sc_core::sc_module(name),
+      users("users"),
+      ram("ram"),
+      ram1_(ram1),
+      period_(clock_period),
       busy_(std::size_t(ports > 0 ? ports : 1)) {
     users.register_b_transport(this, &Ram1Ports::b_transport);
     users.register_transport_dbg(this, &Ram1Ports::transport_dbg);

@@ -24,12 +24,12 @@ namespace orbvp {
 class Ram1Ports : public sc_core::sc_module, private DirectAccessTap {
 public:
     tlm_utils::multi_passthrough_target_socket<Ram1Ports> users;  // blocks bind here
-    tlm_utils::simple_initiator_socket<Ram1Ports> ram;             // to RAM1
+    tlm_utils::simple_initiator_socket<Ram1Ports> ram;            // to RAM1
 
     Ram1Ports(sc_core::sc_module_name name, const OnChipRam& ram1, int ports, sc_core::sc_time clock_period);
 
     int ports() const { return int(busy_.size()); }
-    std::uint64_t conflicts() const { return conflicts_; }            // accesses that waited
+    std::uint64_t conflicts() const { return conflicts_; }              // accesses that waited
     std::uint64_t conflict_cycles() const { return conflict_cycles_; }  // cycles they waited
 
 private:
@@ -37,7 +37,9 @@ private:
     unsigned transport_dbg(int id, tlm::tlm_generic_payload& gp);
     bool get_direct_mem_ptr(int id, tlm::tlm_generic_payload& gp, tlm::tlm_dmi& dmi);
     void invalidate_direct_mem_ptr(sc_dt::uint64 start, sc_dt::uint64 end);
-    void direct_access(bool write, unsigned length, sc_core::sc_time& delay) override { arbitrate(write, length, delay); }
+    void direct_access(bool write, unsigned length, sc_core::sc_time& delay) override {
+        arbitrate(write, length, delay);
+    }
     // Books the access on the port free first at its time; a wait is a conflict, added to `delay`.
     void arbitrate(bool write, unsigned length, sc_core::sc_time& delay);
 

@@ -5,7 +5,7 @@ namespace orbvp {
 HardwareCost resize_cost(const AccelConfig& cfg) {
     HardwareCost c;
     c.block = "resize";
-    constexpr int kWeightBits = 11;  // INTER_LINEAR_EXACT's Q11 weights (the wider of the two rules)
+    constexpr int kWeightBits = 11;            // INTER_LINEAR_EXACT's Q11 weights (the wider of the two rules)
     LogicPart& coord = c.part("coordinates");  // x and y source positions in Q16
     coord.adder_bits = 2 * 32;
     coord.register_bits = 2 * 32;

@@ -18,8 +18,14 @@ std::vector<ResizeTap> exact_taps(int src, int dst) {
         double f = scale * (d + 0.5) - 0.5;
         int i = int(std::floor(f));
         double frac = f - i;
-        if (i < 0) { i = 0; frac = 0; }
-        if (i >= src - 1) { i = src - 1; frac = 0; }
+        if (i < 0) {
+            i = 0;
+            frac = 0;
+        }
+        if (i >= src - 1) {
+            i = src - 1;
+            frac = 0;
+        }
         int w1 = int(std::lrint(frac * 256.0));
         taps[d] = {i, std::min(i + 1, src - 1), w1};
     }
@@ -35,7 +41,10 @@ std::vector<ResizeTap> step_taps(int src, int dst, double nominal_scale) {
         if (pos < 0) pos = 0;
         int i = int(pos >> 16);
         int w1 = int((pos >> 8) & 0xFF);
-        if (i >= src - 1) { i = src - 1; w1 = 0; }
+        if (i >= src - 1) {
+            i = src - 1;
+            w1 = 0;
+        }
         taps[d] = {i, std::min(i + 1, src - 1), w1};
     }
     return taps;
@@ -68,8 +77,8 @@ namespace {
 // samples index0 and index0 + 1, each weighted and rounded to Q16 as the scalar loop does.
 // Returns the pixels it did (a multiple of 8).
 __attribute__((target("avx2"))) int horizontal_avx2(const std::uint16_t* col, const std::int32_t* index0,
-                                                     const std::int32_t* weight0, const std::int32_t* weight1, int w,
-                                                     std::uint8_t* out) {
+                                                    const std::int32_t* weight0, const std::int32_t* weight1, int w,
+                                                    std::uint8_t* out) {
     const __m256i low16 = _mm256_set1_epi32(0xFFFF), round = _mm256_set1_epi32(1 << 15);
     const int* base = reinterpret_cast<const int*>(col);
     int dx = 0;
@@ -77,12 +86,13 @@ __attribute__((target("avx2"))) int horizontal_avx2(const std::uint16_t* col, co
         const __m256i i0 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(index0 + dx));
         const __m256i pair = _mm256_i32gather_epi32(base, i0, 2);  // col[i0] | col[i0 + 1] << 16
         const __m256i a = _mm256_and_si256(pair, low16), b = _mm256_srli_epi32(pair, 16);
-        const __m256i acc = _mm256_add_epi32(
-            _mm256_mullo_epi32(a, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(weight0 + dx))),
-            _mm256_mullo_epi32(b, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(weight1 + dx))));
+        const __m256i acc =
+            _mm256_add_epi32(_mm256_mullo_epi32(a, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(weight0 + dx))),
+                             _mm256_mullo_epi32(b, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(weight1 + dx))));
         const __m256i p = _mm256_srli_epi32(_mm256_add_epi32(acc, round), 16);
         const __m128i words = _mm_packus_epi32(_mm256_castsi256_si128(p), _mm256_extracti128_si256(p, 1));
-        _mm_storel_epi64(reinterpret_cast<__m128i*>(out + dx), _mm_packus_epi16(words, words));  // saturates as p > 255 ? 255 : p
+        _mm_storel_epi64(reinterpret_cast<__m128i*>(out + dx),
+                         _mm_packus_epi16(words, words));  // saturates as p > 255 ? 255 : p
     }
     return dx;
 }
@@ -109,7 +119,8 @@ void BilinearResizer::output_row(int dy, const std::uint8_t* r0, const std::uint
 #endif
     for (; dx < w; ++dx) {
         const ResizeTap& t = x_taps_[dx];
-        const std::uint32_t acc = std::uint32_t(256 - t.weight1) * col[t.index0] + std::uint32_t(t.weight1) * col[t.index1];
+        const std::uint32_t acc =
+            std::uint32_t(256 - t.weight1) * col[t.index0] + std::uint32_t(t.weight1) * col[t.index1];
         const std::uint32_t p = (acc + (1u << 15)) >> 16;  // Q16
         out[dx] = std::uint8_t(p > 255 ? 255 : p);
     }

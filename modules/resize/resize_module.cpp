@@ -24,7 +24,8 @@ void ResizeModule::execute(BlockCommand& c) {
     const int k = c.level;
     const auto sizes = pyramid_sizes(c.width, c.height, k + 1, cfg_.orb.pyramid_scale);
     const LevelSize src = sizes[k - 1], dst = sizes[k];
-    const BilinearResizer r(src.width, src.height, dst.width, dst.height, cfg_.orb.pyramid_rule, cfg_.orb.pyramid_scale);
+    const BilinearResizer r(src.width, src.height, dst.width, dst.height, cfg_.orb.pyramid_rule,
+                            cfg_.orb.pyramid_scale);
     const std::uint64_t src_base = cfg_.ram1_offset(k - 1), dst_base = cfg_.ram1_offset(k);
     const int first = c.count > 0 ? c.row : 0;
     const int end = c.count > 0 ? std::min(dst.height, c.row + c.count) : dst.height;

@@ -50,7 +50,8 @@ const nlohmann::json* figure(const nlohmann::json& report, const std::string& ke
 // exact --set list (the Jacobian revisits its base point).
 class Evaluator {
 public:
-    Evaluator(const CalibrationSpec& s, std::string runs, unsigned jobs) : spec_(s), runs_(std::move(runs)), jobs_(jobs) {}
+    Evaluator(const CalibrationSpec& s, std::string runs, unsigned jobs)
+        : spec_(s), runs_(std::move(runs)), jobs_(jobs) {}
 
     std::vector<std::string> sets(const Eigen::VectorXd& p, const Measurement& m) const {
         std::vector<std::string> out = m.sets;
@@ -72,7 +73,8 @@ public:
                 Job j{"", sets(batch[b], m)};
                 for (const auto& s : j.sets) j.key += s + "\n";
                 keys[b].push_back(j.key);
-                if (!cache_.count(j.key) && std::none_of(todo.begin(), todo.end(), [&](const Job& t) { return t.key == j.key; }))
+                if (!cache_.count(j.key) &&
+                    std::none_of(todo.begin(), todo.end(), [&](const Job& t) { return t.key == j.key; }))
                     todo.push_back(j);
             }
         std::atomic<std::size_t> next{0};
@@ -85,7 +87,8 @@ public:
                 fs::remove_all(dir, ec);  // our own scratch run: only its report matters
                 fs::remove(dir + ".log", ec);
                 if (!r.ok)
-                    throw std::runtime_error("a calibration point failed (" + spec_.scenario + " with " + todo[i].key + "): " + r.error);
+                    throw std::runtime_error("a calibration point failed (" + spec_.scenario + " with " + todo[i].key +
+                                             "): " + r.error);
                 std::lock_guard<std::mutex> g(lock);
                 cache_[todo[i].key] = std::move(r.report);
             }
@@ -147,7 +150,8 @@ int run_calibrate(const CalibrateOptions& o) {
         for (std::size_t k = 0; k < spec.measurements.size(); ++k)
             for (const auto& fig : spec.measurements[k].figures)
                 if (!figure(first[k], fig.key))
-                    throw ParamError(spec_at(spec, fig.line, fig.key) + ": no report has this figure (report.json of " + spec.scenario + ")");
+                    throw ParamError(spec_at(spec, fig.line, fig.key) + ": no report has this figure (report.json of " +
+                                     spec.scenario + ")");
 
         const BatchEvaluator residuals = [&](const std::vector<Eigen::VectorXd>& batch) {
             const auto reps = ev.reports(batch);
@@ -157,7 +161,8 @@ int run_calibrate(const CalibrateOptions& o) {
                 int i = 0;
                 for (std::size_t k = 0; k < spec.measurements.size(); ++k)
                     for (const auto& fig : spec.measurements[k].figures)  // relative: each figure on its own scale
-                        if (!fig.check) v[i++] = (figure(rep[k], fig.key)->get<double>() - fig.value) / std::abs(fig.value);
+                        if (!fig.check)
+                            v[i++] = (figure(rep[k], fig.key)->get<double>() - fig.value) / std::abs(fig.value);
                 r.push_back(v);
             }
             return r;
@@ -165,18 +170,24 @@ int run_calibrate(const CalibrateOptions& o) {
         const FitOutcome fit = fit_bounded(bounds, figures, residuals, spec.max_condition);
         const auto final_reports = ev.reports({fit.parameters}).front();
 
-        nlohmann::json fitted = nlohmann::json::object(), measurements = nlohmann::json::array(), directions = nlohmann::json::array();
+        nlohmann::json fitted = nlohmann::json::object(), measurements = nlohmann::json::array(),
+                       directions = nlohmann::json::array();
         for (std::size_t i = 0; i < bounds.size(); ++i) {
             const double v = fit.parameters[Eigen::Index(i)];
             fitted[bounds[i].key] = bounds[i].integer ? nlohmann::json(std::llround(v)) : nlohmann::json(v);
         }
         double worst = 0;
         for (std::size_t k = 0; k < spec.measurements.size(); ++k) {
-            nlohmann::json m = {{"name", spec.measurements[k].name}, {"set", spec.measurements[k].sets}, {"figures", nlohmann::json::array()}};
+            nlohmann::json m = {{"name", spec.measurements[k].name},
+                                {"set", spec.measurements[k].sets},
+                                {"figures", nlohmann::json::array()}};
             for (const auto& fig : spec.measurements[k].figures) {
                 const double pred = figure(final_reports[k], fig.key)->get<double>();
                 const double rel = (pred - fig.value) / std::abs(fig.value);
-                m["figures"].push_back({{"key", fig.key}, {"measured", fig.value}, {"predicted", pred}, {"relative_residual", rel},
+                m["figures"].push_back({{"key", fig.key},
+                                        {"measured", fig.value},
+                                        {"predicted", pred},
+                                        {"relative_residual", rel},
                                         {"fitted", !fig.check}});
                 if (!fig.check) worst = std::max(worst, std::abs(rel));
             }
@@ -187,7 +198,8 @@ int run_calibrate(const CalibrateOptions& o) {
             nlohmann::json p = nlohmann::json::object();
             for (const auto& [key, w] : d.parameters) {
                 p[key] = w;
-                if (std::find(undetermined.begin(), undetermined.end(), key) == undetermined.end()) undetermined.push_back(key);
+                if (std::find(undetermined.begin(), undetermined.end(), key) == undetermined.end())
+                    undetermined.push_back(key);
             }
             directions.push_back({{"singular_value", d.singular_value}, {"parameters", p}});
         }
@@ -197,23 +209,28 @@ int run_calibrate(const CalibrateOptions& o) {
             {"fitted", fitted},
             {"identifiable", fit.identifiable},
             {"why_not_identifiable", fit.identifiable ? nlohmann::json(nullptr) : nlohmann::json(fit.why)},
-            {"condition_number", std::isfinite(fit.condition_number) ? nlohmann::json(fit.condition_number) : nlohmann::json(nullptr)},
+            {"condition_number",
+             std::isfinite(fit.condition_number) ? nlohmann::json(fit.condition_number) : nlohmann::json(nullptr)},
             {"max_condition", spec.max_condition},
             {"unidentifiable_directions", directions},
             {"measurements", measurements},
             {"worst_relative_residual", worst},
-            {"bounds", [&] {
+            {"bounds",
+             [&] {
                  nlohmann::json b = nlohmann::json::object();
-                 for (const auto& f : spec.fit) b[f.key] = {{"min", f.min}, {"max", f.max}, {"start", f.start}, {"integer", f.integer}};
+                 for (const auto& f : spec.fit)
+                     b[f.key] = {{"min", f.min}, {"max", f.max}, {"start", f.start}, {"integer", f.integer}};
                  return b;
              }()},
             {"runs", ev.runs()},
             {"levenberg_marquardt_status", fit.lm_status}};
         // The parameter file carries only what the data determined.
-        std::string yaml = "# orbvp calibrate " + spec.path + ": " + (fit.identifiable ? "identifiable" : "NOT identifiable: " + fit.why) +
+        std::string yaml = "# orbvp calibrate " + spec.path + ": " +
+                           (fit.identifiable ? "identifiable" : "NOT identifiable: " + fit.why) +
                            "\n# worst relative residual " + text(worst, false) + "\nparameters:\n";
         for (std::size_t k = 0; k < bounds.size(); ++k) {
-            const bool determined = std::find(undetermined.begin(), undetermined.end(), bounds[k].key) == undetermined.end();
+            const bool determined =
+                std::find(undetermined.begin(), undetermined.end(), bounds[k].key) == undetermined.end();
             yaml += std::string(determined ? "  " : "  # undetermined: ") + bounds[k].key + ": " +
                     text(fit.parameters[Eigen::Index(k)], bounds[k].integer) + "\n";
         }
@@ -222,13 +239,16 @@ int run_calibrate(const CalibrateOptions& o) {
         write_text_file(out.staging() + "/calibrated.yaml", yaml);
         out.commit();
         if (fit.identifiable) {
-            std::printf("calibrate: fitted %s; worst relative residual %.3g; condition number %.3g; %zu runs -> %s\n", fitted.dump().c_str(),
-                        worst, fit.condition_number, ev.runs(), out.target().c_str());
+            std::printf("calibrate: fitted %s; worst relative residual %.3g; condition number %.3g; %zu runs -> %s\n",
+                        fitted.dump().c_str(), worst, fit.condition_number, ev.runs(), out.target().c_str());
         } else {
             std::printf("calibrate: NOT IDENTIFIABLE: %s.\n", fit.why.c_str());
-            for (const auto& d : directions) std::printf("  undetermined together: %s\n", d["parameters"].dump().c_str());
-            std::printf("  the values in calibration.json are one of many that fit as well; calibrated.yaml keeps only the determined ones -> %s\n",
-                        out.target().c_str());
+            for (const auto& d : directions)
+                std::printf("  undetermined together: %s\n", d["parameters"].dump().c_str());
+            std::printf(
+                "  the values in calibration.json are one of many that fit as well; calibrated.yaml keeps only the "
+                "determined ones -> %s\n",
+                out.target().c_str());
         }
         return 0;
     } catch (...) {

@@ -37,12 +37,17 @@ struct Mapping {
     }
     // Forward-difference step: 0.1 % of the range (the platform's figures move in whole cycles,
     // a smaller step sees only their staircase), at least one for an integer.
-    double step(int i) const { return b[i].integer ? std::max(1.0, std::round(1e-3 * (b[i].max - b[i].min))) : 1e-3 * (b[i].max - b[i].min); }
+    double step(int i) const {
+        return b[i].integer ? std::max(1.0, std::round(1e-3 * (b[i].max - b[i].min))) : 1e-3 * (b[i].max - b[i].min);
+    }
 };
 
 struct Residuals : Eigen::DenseFunctor<double> {
     Residuals(const Mapping& m, int figures, const BatchEvaluator& e, int& count)
-        : Eigen::DenseFunctor<double>(int(m.b.size()), std::max<int>(figures, int(m.b.size()))), map(m), eval(e), count(count) {}
+        : Eigen::DenseFunctor<double>(int(m.b.size()), std::max<int>(figures, int(m.b.size()))),
+          map(m),
+          eval(e),
+          count(count) {}
     // LM needs at least as many values as unknowns: missing figures are zero (they carry no information).
     Eigen::VectorXd padded(const Eigen::VectorXd& r) const {
         Eigen::VectorXd out = Eigen::VectorXd::Zero(values());
@@ -80,14 +85,17 @@ struct Residuals : Eigen::DenseFunctor<double> {
 
 }  // namespace
 
-FitOutcome fit_bounded(const std::vector<FitBound>& bounds, int figures, const BatchEvaluator& evaluate, double max_condition) {
+FitOutcome fit_bounded(const std::vector<FitBound>& bounds, int figures, const BatchEvaluator& evaluate,
+                       double max_condition) {
     const int n = int(bounds.size());
     Mapping map{bounds};
     FitOutcome out;
     Eigen::VectorXd p0(n);
     for (int i = 0; i < n; ++i) p0[i] = bounds[i].start;
     // A start on a bound has cos(u) = 0: no gradient. Nudge it inside.
-    for (int i = 0; i < n; ++i) p0[i] = std::clamp(p0[i], bounds[i].min + 1e-3 * (bounds[i].max - bounds[i].min), bounds[i].max - 1e-3 * (bounds[i].max - bounds[i].min));
+    for (int i = 0; i < n; ++i)
+        p0[i] = std::clamp(p0[i], bounds[i].min + 1e-3 * (bounds[i].max - bounds[i].min),
+                           bounds[i].max - 1e-3 * (bounds[i].max - bounds[i].min));
     Eigen::VectorXd u = map.to_u(p0);
     Residuals fn(map, figures, evaluate, out.evaluations);
     Eigen::LevenbergMarquardt<Residuals> lm(fn);
@@ -111,7 +119,8 @@ FitOutcome fit_bounded(const std::vector<FitBound>& bounds, int figures, const B
     out.residuals = r[0];
     Eigen::MatrixXd j(figures, n);
     for (int i = 0; i < n; ++i) {
-        const double scale = std::abs(out.parameters[i]) > 0 ? std::abs(out.parameters[i]) : bounds[i].max - bounds[i].min;
+        const double scale =
+            std::abs(out.parameters[i]) > 0 ? std::abs(out.parameters[i]) : bounds[i].max - bounds[i].min;
         j.col(i) = (r[i + 1] - r[0]) / h[i] * scale;
     }
     Eigen::JacobiSVD<Eigen::MatrixXd> svd(j, Eigen::ComputeFullV);
@@ -130,12 +139,12 @@ FitOutcome fit_bounded(const std::vector<FitBound>& bounds, int figures, const B
         out.directions.push_back(d);
     }
     out.identifiable = figures >= n && out.directions.empty();
-    if (figures < n)
-        out.why = std::to_string(figures) + " measured figures for " + std::to_string(n) + " parameters";
+    if (figures < n) out.why = std::to_string(figures) + " measured figures for " + std::to_string(n) + " parameters";
     else if (!out.directions.empty())
-        out.why = "the figures cannot tell some parameters apart (condition number " +
-                  (std::isfinite(out.condition_number) ? std::to_string(out.condition_number) : std::string("infinite")) +
-                  " above " + std::to_string(max_condition) + "): they move the measured figures the same way, or not at all";
+        out.why =
+            "the figures cannot tell some parameters apart (condition number " +
+            (std::isfinite(out.condition_number) ? std::to_string(out.condition_number) : std::string("infinite")) +
+            " above " + std::to_string(max_condition) + "): they move the measured figures the same way, or not at all";
     return out;
 }
 

@@ -28,13 +28,13 @@ struct WeakDirection {
 };
 
 struct FitOutcome {
-    Eigen::VectorXd parameters;  // fitted, integers rounded
-    Eigen::VectorXd residuals;   // at the fitted parameters
-    double condition_number = 0; // infinity when rank-deficient
+    Eigen::VectorXd parameters;   // fitted, integers rounded
+    Eigen::VectorXd residuals;    // at the fitted parameters
+    double condition_number = 0;  // infinity when rank-deficient
     bool identifiable = false;
-    std::string why;             // when not identifiable
+    std::string why;  // when not identifiable
     std::vector<WeakDirection> directions;
-    int evaluations = 0;         // parameter vectors evaluated
+    int evaluations = 0;  // parameter vectors evaluated
     int lm_status = 0;
 };
 

@@ -18,7 +18,8 @@ std::string at(const std::string& path, const YAML::Node& n, const std::string& 
     return path + ":" + std::to_string(yaml_line(n)) + ": " + key;
 }
 
-const std::vector<std::string> kResourceFields = {"aluts", "registers", "dsps", "m20k_blocks", "bram_bytes", "m20k_bytes"};
+const std::vector<std::string> kResourceFields = {"aluts",       "registers",  "dsps",
+                                                  "m20k_blocks", "bram_bytes", "m20k_bytes"};
 
 // summary key, resources.total.FIELD or resources.blocks.BLOCK.FIELD (the block is checked
 // against the first report).
@@ -40,10 +41,20 @@ bool known_figure(const std::string& key) {
 }  // namespace
 
 const std::vector<std::string>& summary_figures() {
-    static const std::vector<std::string> keys = {
-        "latency_ms", "throughput_fps", "sustained_fps", "energy_per_frame_mj", "energy_per_frame_camera_rate_mj",
-        "accelerator_energy_per_frame_mj", "dynamic_energy_per_frame_mj", "avg_power_w", "camera_rate_power_w",
-        "peak_power_w", "static_power_w", "clocked_power_w", "features_per_frame", "cpu_active_ms"};
+    static const std::vector<std::string> keys = {"latency_ms",
+                                                  "throughput_fps",
+                                                  "sustained_fps",
+                                                  "energy_per_frame_mj",
+                                                  "energy_per_frame_camera_rate_mj",
+                                                  "accelerator_energy_per_frame_mj",
+                                                  "dynamic_energy_per_frame_mj",
+                                                  "avg_power_w",
+                                                  "camera_rate_power_w",
+                                                  "peak_power_w",
+                                                  "static_power_w",
+                                                  "clocked_power_w",
+                                                  "features_per_frame",
+                                                  "cpu_active_ms"};
     return keys;
 }
 
@@ -62,16 +73,19 @@ CalibrationSpec load_calibration_spec(const std::string& path) {
         } else if (key == "fit") {
             fit = kv.second;
             has_fit = true;
-            if (!fit.IsMap() || fit.size() == 0) throw ParamError(at(path, kv.first, "fit") + ": expected a mapping of parameter: {min, max}");
+            if (!fit.IsMap() || fit.size() == 0)
+                throw ParamError(at(path, kv.first, "fit") + ": expected a mapping of parameter: {min, max}");
         } else if (key == "measurements") {
             meas = kv.second;
             has_meas = true;
-            if (!meas.IsSequence() || meas.size() == 0) throw ParamError(at(path, kv.first, "measurements") + ": expected a list");
+            if (!meas.IsSequence() || meas.size() == 0)
+                throw ParamError(at(path, kv.first, "measurements") + ": expected a list");
         } else if (key == "max_condition") {
             spec.max_condition = yaml_number(path, kv.second, key);
             if (spec.max_condition <= 1) throw ParamError(at(path, kv.second, key) + ": expected a number > 1");
         } else if (key != "description") {
-            throw ParamError(at(path, kv.first, key) + ": unknown key (expected scenario, fit, measurements, max_condition, description)");
+            throw ParamError(at(path, kv.first, key) +
+                             ": unknown key (expected scenario, fit, measurements, max_condition, description)");
         }
     }
     if (spec.scenario.empty()) throw ParamError(path + ": no 'scenario'");
@@ -98,12 +112,17 @@ CalibrationSpec load_calibration_spec(const std::string& path) {
             if (bk == "min") f.min = v, has_min = true;
             else if (bk == "max") f.max = v, has_max = true;
             else if (bk == "start") f.start = v, has_start = true;
-            else throw ParamError(at(path, b.first, "fit." + f.key + "." + bk) + ": unknown key (expected min, max, start)");
+            else
+                throw ParamError(at(path, b.first, "fit." + f.key + "." + bk) +
+                                 ": unknown key (expected min, max, start)");
         }
         if (!has_min || !has_max) throw ParamError(where + ": expected both min and max");
-        if (f.min >= f.max) throw ParamError(where + ": bounds reversed or empty (min " + std::to_string(f.min) + " >= max " + std::to_string(f.max) + ")");
+        if (f.min >= f.max)
+            throw ParamError(where + ": bounds reversed or empty (min " + std::to_string(f.min) + " >= max " +
+                             std::to_string(f.max) + ")");
         if (f.min < ps.min || f.max > ps.max)
-            throw ParamError(where + ": bounds outside the parameter's range " + std::to_string(ps.min) + " .. " + std::to_string(ps.max));
+            throw ParamError(where + ": bounds outside the parameter's range " + std::to_string(ps.min) + " .. " +
+                             std::to_string(ps.max));
         if (!has_start) {
             const double v = std::stod(ps.value);
             f.start = v > f.min && v < f.max ? v : 0.5 * (f.min + f.max);
@@ -130,31 +149,42 @@ CalibrationSpec load_calibration_spec(const std::string& path) {
                 ParamSet check = sc.params;
                 for (const auto& s : kv.second) {
                     const std::string sk = s.first.as<std::string>();
-                    if (fitted.count(sk)) throw ParamError(at(path, s.first, "set." + sk) + ": is being fitted; a measurement cannot fix it");
-                    if (!s.second.IsScalar()) throw ParamError(at(path, s.first, "set." + sk) + ": expected a single value");
-                    check.set(sk, s.second.as<std::string>(), at(path, s.first, "set." + sk));  // unknown key or bad value
+                    if (fitted.count(sk))
+                        throw ParamError(at(path, s.first, "set." + sk) +
+                                         ": is being fitted; a measurement cannot fix it");
+                    if (!s.second.IsScalar())
+                        throw ParamError(at(path, s.first, "set." + sk) + ": expected a single value");
+                    check.set(sk, s.second.as<std::string>(),
+                              at(path, s.first, "set." + sk));  // unknown key or bad value
                     out.sets.push_back(sk + "=" + s.second.as<std::string>());
                 }
             } else if (key == "check") {
                 if (!kv.second.IsMap()) throw ParamError(where + ": expected a mapping of figure: measured value");
                 for (const auto& c : kv.second) {
                     const std::string ck = c.first.as<std::string>();
-                    if (!known_figure(ck)) throw ParamError(at(path, c.first, "check." + ck) + ": no report has this figure");
+                    if (!known_figure(ck))
+                        throw ParamError(at(path, c.first, "check." + ck) + ": no report has this figure");
                     const double v = yaml_number(path, c.second, "check." + ck);
-                    if (v == 0) throw ParamError(at(path, c.first, "check." + ck) + ": expected a non-zero measured value");
+                    if (v == 0)
+                        throw ParamError(at(path, c.first, "check." + ck) + ": expected a non-zero measured value");
                     out.figures.push_back({ck, v, yaml_line(c.first), true});
                 }
             } else {
                 if (!known_figure(key))
-                    throw ParamError(where + ": no report has this figure (expected a key of report.json's summary, e.g. latency_ms, "
-                                             "or resources.total.FIELD / resources.blocks.BLOCK.FIELD)");
+                    throw ParamError(where +
+                                     ": no report has this figure (expected a key of report.json's summary, e.g. "
+                                     "latency_ms, "
+                                     "or resources.total.FIELD / resources.blocks.BLOCK.FIELD)");
                 const double v = yaml_number(path, kv.second, key);
                 if (v == 0) throw ParamError(where + ": expected a non-zero measured value (residuals are relative)");
                 out.figures.push_back({key, v, yaml_line(kv.first)});
             }
         }
-        if (out.name.empty()) throw ParamError(path + ":" + std::to_string(out.line) + ": a measurement without a name");
-        if (out.figures.empty()) throw ParamError(path + ":" + std::to_string(out.line) + ": measurement '" + out.name + "' measures nothing");
+        if (out.name.empty())
+            throw ParamError(path + ":" + std::to_string(out.line) + ": a measurement without a name");
+        if (out.figures.empty())
+            throw ParamError(path + ":" + std::to_string(out.line) + ": measurement '" + out.name +
+                             "' measures nothing");
         spec.measurements.push_back(std::move(out));
     }
     return spec;

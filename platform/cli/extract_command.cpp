@@ -38,7 +38,8 @@ int run_extract(const ExtractOptions& o) {
         ParamSet params = model_params(o.sets);
         const OrbConfig cfg = OrbConfig::from(params);
         // The outputs are checked (and their folder proved writable) before the work.
-        if (o.output.back() == '/') throw InputError(o.output + ": names a folder; extract writes a file: give -o OUT.csv");
+        if (o.output.back() == '/')
+            throw InputError(o.output + ": names a folder; extract writes a file: give -o OUT.csv");
         const std::string csv = output_paths::normalized(o.output).string();
         AtomicFiles out({{csv, [](const std::filesystem::path& p) { return starts_with_line(p, kFeatureCsvHeader); }},
                          {sidecar_path(csv), is_extract_sidecar}},
@@ -61,8 +62,12 @@ int run_extract(const ExtractOptions& o) {
             const auto& l = r.levels[k];
             all.insert(all.end(), l.features.begin(), l.features.end());
             scale.push_back(extractor.to_level0(int(k), 1));
-            levels.push_back({{"level", k}, {"width", l.image.width}, {"height", l.image.height},
-                              {"features", l.features.size()}, {"detected", l.detected}, {"dropped", l.dropped}});
+            levels.push_back({{"level", k},
+                              {"width", l.image.width},
+                              {"height", l.image.height},
+                              {"features", l.features.size()},
+                              {"detected", l.detected},
+                              {"dropped", l.dropped}});
         }
         // The CSV's format is fixed; the parameters in force go beside it.
         nlohmann::json meta = {{"source", o.image}, {"levels", levels}, {"parameters", params.to_json()}};

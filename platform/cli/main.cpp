@@ -23,7 +23,9 @@ int sc_main(int argc, char** argv) {
     app.require_subcommand(1);
 
     // An empty -o would otherwise read as "not given" (run's default out/NAME)
-    const auto not_empty = [](const std::string& s) { return s.empty() ? std::string("an empty path: give a folder, e.g. -o out/run1") : std::string(); };
+    const auto not_empty = [](const std::string& s) {
+        return s.empty() ? std::string("an empty path: give a folder, e.g. -o out/run1") : std::string();
+    };
 
     orbvp::ExtractOptions ex;
     auto* extract = app.add_subcommand("extract", "run the bit-accurate reference model on one image, write its CSV");
@@ -38,8 +40,9 @@ int sc_main(int argc, char** argv) {
     auto* runcmd = app.add_subcommand("run", "simulate the platform on a scenario's frames");
     runcmd->add_option("SCENARIO", run.scenario, "scenario file (YAML), e.g. scenarios/default.yaml")->required();
     runcmd->add_option("-o,--output", run.outdir, "output folder (default out/<scenario name>)")->check(not_empty);
-    runcmd->add_option("--params", run.params, "parameter file (parameters: {key: value}), e.g. a calibrated.yaml; "
-                                               "repeatable, applied after the scenario and before --set");
+    runcmd->add_option("--params", run.params,
+                       "parameter file (parameters: {key: value}), e.g. a calibrated.yaml; "
+                       "repeatable, applied after the scenario and before --set");
     runcmd->add_option("--set", run.sets, "override a parameter: key=value (repeatable)");
 
     orbvp::WordlengthOptions wl;
@@ -50,14 +53,20 @@ int sc_main(int argc, char** argv) {
 
     orbvp::SweepOptions sw;
     orbvp::CalibrateOptions cal;
-    auto* calibrate = app.add_subcommand("calibrate", "fit parameters to measured figures: calibration.json, calibrated.yaml");
+    auto* calibrate =
+        app.add_subcommand("calibrate", "fit parameters to measured figures: calibration.json, calibrated.yaml");
     calibrate->add_option("SPEC", cal.spec, "calibration spec (YAML): scenario, fit, measurements")->required();
-    calibrate->add_option("-o,--output", cal.outdir, "output folder (calibration.json, calibrated.yaml)")->required()->check(not_empty);
-    calibrate->add_option("-j,--jobs", cal.jobs, "runs at once (default: the machine's cores)")->check(CLI::Range(1, 1024));
+    calibrate->add_option("-o,--output", cal.outdir, "output folder (calibration.json, calibrated.yaml)")
+        ->required()
+        ->check(not_empty);
+    calibrate->add_option("-j,--jobs", cal.jobs, "runs at once (default: the machine's cores)")
+        ->check(CLI::Range(1, 1024));
     auto* sweep = app.add_subcommand("sweep", "run a design-space sweep or a deadline question: results.csv, plots");
     sweep->add_option("SPEC", sw.spec, "sweep spec (YAML): scenario, set, grid, random, objectives or find");
-    sweep->add_option("-o,--output", sw.outdir, "output folder (runs/, results.csv, results.json, plots)")->check(not_empty);
-    sweep->add_option("-j,--jobs", sw.jobs, "points run at once (default: the machine's cores)")->check(CLI::Range(1, 1024));
+    sweep->add_option("-o,--output", sw.outdir, "output folder (runs/, results.csv, results.json, plots)")
+        ->check(not_empty);
+    sweep->add_option("-j,--jobs", sw.jobs, "points run at once (default: the machine's cores)")
+        ->check(CLI::Range(1, 1024));
     sweep->add_option("--backend", sw.backend, "local (this machine) or slurm (one sbatch job array)")
         ->check(CLI::IsMember({"local", "slurm"}));
     sweep->add_option("--chunk", sw.chunk, "slurm: points per array task (default 1)")->check(CLI::Range(1, 1000000));
@@ -78,7 +87,8 @@ int sc_main(int argc, char** argv) {
     bool quiet = false;
     const std::vector<CLI::App*> commands = app.get_subcommands([](CLI::App*) { return true; });
     for (CLI::App* command : commands) {
-        CLI::Option* v = command->add_flag("-v,--verbose", verbose, "say more: what was checked, SystemC's reports (-vv: debug)");
+        CLI::Option* v =
+            command->add_flag("-v,--verbose", verbose, "say more: what was checked, SystemC's reports (-vv: debug)");
         command->add_flag("-q,--quiet", quiet, "errors only: no summary line, no SystemC warnings")->excludes(v);
     }
 
@@ -88,7 +98,8 @@ int sc_main(int argc, char** argv) {
         std::string known;
         for (const CLI::App* c : commands)
             if (!c->get_group().empty()) known += (known.empty() ? "" : ", ") + c->get_name();
-        std::cerr << "orbvp: unknown command '" << orbvp::printable(argv[1]) << "' (expected one of: " << known << ")\n";
+        std::cerr << "orbvp: unknown command '" << orbvp::printable(argv[1]) << "' (expected one of: " << known
+                  << ")\n";
         return orbvp::kExitBadInput;
     }
     try {

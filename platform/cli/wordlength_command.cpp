@@ -39,7 +39,8 @@ std::vector<std::string> expand_inputs(const std::vector<std::string>& inputs, c
     std::vector<std::string> files;
     const fs::path out = resolved(outdir);
     for (const auto& in : inputs) {
-        if (inside(in, out)) throw InputError(in + ": is inside the output folder " + outdir + ", which this command replaces");
+        if (inside(in, out))
+            throw InputError(in + ": is inside the output folder " + outdir + ", which this command replaces");
         if (fs::is_directory(in)) {
             std::set<std::string> sorted;
             for (const auto& e : fs::directory_iterator(in))
@@ -105,20 +106,23 @@ int run_wordlength(const WordlengthOptions& o) {
 
         write_text_file(out.staging() + "/wordlength.csv", csv);
         write_text_file(plot.file("wordlength.csv"), csv);
-        plot.send("set terminal pngcairo size 800,500\n"
-                  "set output 'wordlength.png'\n"
-                  "set datafile separator ','\n"
-                  "set title 'Orientation word length vs rotation error (" + std::to_string(moments.size()) +
-                      " keypoints, " + std::to_string(files.size()) + " frames)'\n"
-                  "set xlabel 'word length N (bits)'\nset ylabel 'error (pixels)'\n"
-                  "set logscale y\nset grid\nset key top right\n"
-                  "plot 'wordlength.csv' every ::1 using 1:2 with linespoints title 'max error', "
-                  "'' every ::1 using 1:3 with linespoints title 'mean error'\n");
+        plot.send(
+            "set terminal pngcairo size 800,500\n"
+            "set output 'wordlength.png'\n"
+            "set datafile separator ','\n"
+            "set title 'Orientation word length vs rotation error (" +
+            std::to_string(moments.size()) + " keypoints, " + std::to_string(files.size()) +
+            " frames)'\n"
+            "set xlabel 'word length N (bits)'\nset ylabel 'error (pixels)'\n"
+            "set logscale y\nset grid\nset key top right\n"
+            "plot 'wordlength.csv' every ::1 using 1:2 with linespoints title 'max error', "
+            "'' every ::1 using 1:3 with linespoints title 'mean error'\n");
         plot.finish();
         plot.take("wordlength.png", out.staging() + "/wordlength.png");
         out.commit();
-        Verbosity::say(0, "wordlength: %zu keypoints from %zu frames; N=8: max error %.4f px -> %s/wordlength.{csv,png}\n",
-                    moments.size(), files.size(), at8, o.outdir.c_str());
+        Verbosity::say(0,
+                       "wordlength: %zu keypoints from %zu frames; N=8: max error %.4f px -> %s/wordlength.{csv,png}\n",
+                       moments.size(), files.size(), at8, o.outdir.c_str());
         return 0;
     } catch (const std::exception& e) {
         std::cerr << "orbvp wordlength: " << e.what() << "\n";

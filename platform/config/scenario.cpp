@@ -28,7 +28,8 @@ std::vector<std::string> folder_frames(const fs::path& dir, const std::string& o
         if (e.is_regular_file() && (e.path().extension() == ".png" || e.path().extension() == ".jpg" ||
                                     e.path().extension() == ".jpeg" || e.path().extension() == ".pgm"))
             files.insert(e.path().string());
-    if (files.empty()) throw ParamError(origin + ": frames.folder '" + dir.string() + "' holds no .png, .jpg, .jpeg or .pgm file");
+    if (files.empty())
+        throw ParamError(origin + ": frames.folder '" + dir.string() + "' holds no .png, .jpg, .jpeg or .pgm file");
     return {files.begin(), files.end()};
 }
 
@@ -36,7 +37,8 @@ std::vector<std::string> folder_frames(const fs::path& dir, const std::string& o
 // folder as frames are (so the scenario works from any folder); from --set, to the current one.
 std::string parameter_value(const ParamSet& params, const fs::path& file_dir, const std::string& key,
                             const std::string& value) {
-    if (!params.has(key) || !params.spec(key).names_file || value.empty() || fs::path(value).is_absolute()) return value;
+    if (!params.has(key) || !params.spec(key).names_file || value.empty() || fs::path(value).is_absolute())
+        return value;
     return (file_dir / value).lexically_normal().string();
 }
 
@@ -57,7 +59,8 @@ std::string scenario_file(const std::string& given) {
     if (rel.is_relative() && !rel.empty()) {
         if (*rel.begin() == "scenarios") rel = rel.lexically_relative("scenarios");
         if (rel.extension().empty()) rel += ".yaml";
-        if (const std::string bundled = data_paths::find(rel.string()); !bundled.empty() && fs::is_regular_file(bundled, ec))
+        if (const std::string bundled = data_paths::find(rel.string());
+            !bundled.empty() && fs::is_regular_file(bundled, ec))
             return bundled;
     }
     throw ParamError(given + ": no such scenario file");
@@ -111,8 +114,11 @@ Scenario load_scenario(const std::string& given, const std::vector<std::string>&
                     if (!f.second.IsSequence()) throw ParamError(fat + ": 'frames.files': expected a list of paths");
                     for (const auto& file : f.second) {
                         if (!file.IsScalar())
-                            throw ParamError(where(path, file) + ": 'frames.files': expected a path in each item, not " +
-                                             (file.IsSequence() ? "a list" : file.IsMap() ? "a mapping" : "an empty item"));
+                            throw ParamError(where(path, file) +
+                                             ": 'frames.files': expected a path in each item, not " +
+                                             (file.IsSequence() ? "a list"
+                                              : file.IsMap()    ? "a mapping"
+                                                                : "an empty item"));
                         const fs::path p = dir / file.as<std::string>();
                         if (const std::string why = input_file_problem(p.string(), "file"); !why.empty())
                             throw ParamError(where(path, file) + ": frames.files: '" + p.string() + "': " + why);
@@ -124,7 +130,8 @@ Scenario load_scenario(const std::string& given, const std::vector<std::string>&
                     count_at = fat;
                 } else if (fk == "repeat") {
                     repeat = decimal(f.second);
-                    if (repeat < 1 || repeat > 1000000) throw ParamError(fat + ": 'frames.repeat': expected a positive integer (frames to deliver)");
+                    if (repeat < 1 || repeat > 1000000)
+                        throw ParamError(fat + ": 'frames.repeat': expected a positive integer (frames to deliver)");
                 } else if (fk == "resize") {
                     const std::string v = f.second.IsScalar() ? f.second.as<std::string>() : "";
                     const std::size_t x = std::min(v.find('x'), v.size());
@@ -135,7 +142,8 @@ Scenario load_scenario(const std::string& given, const std::vector<std::string>&
                     s.resize_width = int(w);
                     s.resize_height = int(h);
                 } else {
-                    throw ParamError(fat + ": unknown key 'frames." + fk + "' (expected folder, files, count, repeat, resize)");
+                    throw ParamError(fat + ": unknown key 'frames." + fk +
+                                     "' (expected folder, files, count, repeat, resize)");
                 }
             }
             if (s.frames.empty()) throw ParamError(at + ": 'frames' names no frame (give folder or files)");
@@ -144,7 +152,8 @@ Scenario load_scenario(const std::string& given, const std::vector<std::string>&
                                  std::to_string(s.frames.size()) + ", the frames the scenario names");
             if (count > 0) s.frames.resize(std::size_t(count));
             const std::size_t distinct = s.frames.size();
-            for (std::size_t i = distinct; repeat > 0 && i < std::size_t(repeat); ++i) s.frames.push_back(s.frames[i % distinct]);
+            for (std::size_t i = distinct; repeat > 0 && i < std::size_t(repeat); ++i)
+                s.frames.push_back(s.frames[i % distinct]);
             if (repeat > 0) s.frames.resize(std::size_t(repeat));
             have_frames = true;
         } else if (key == "parameters") {
@@ -173,11 +182,14 @@ void apply_overlay(ParamSet& params, const std::string& path) {
     for (const auto& kv : root) {
         const std::string key = kv.first.as<std::string>();
         if (key != "parameters")
-            throw ParamError(where(path, kv.first) + ": unknown key '" + key + "' (a parameter file holds 'parameters' only)");
-        if (!kv.second.IsMap()) throw ParamError(where(path, kv.first) + ": 'parameters': expected a mapping of key: value");
+            throw ParamError(where(path, kv.first) + ": unknown key '" + key +
+                             "' (a parameter file holds 'parameters' only)");
+        if (!kv.second.IsMap())
+            throw ParamError(where(path, kv.first) + ": 'parameters': expected a mapping of key: value");
         for (const auto& p : kv.second) {
             if (!p.second.IsScalar())
-                throw ParamError(where(path, p.first) + ": parameter '" + p.first.as<std::string>() + "': expected a single value");
+                throw ParamError(where(path, p.first) + ": parameter '" + p.first.as<std::string>() +
+                                 "': expected a single value");
             const std::string k = p.first.as<std::string>();
             params.set(k, parameter_value(params, fs::path(path).parent_path(), k, p.second.as<std::string>()),
                        where(path, p.first));

@@ -21,9 +21,9 @@ namespace orbvp {
 
 struct Scenario {
     std::string path, name;
-    std::vector<std::string> frames;  // image files, in order (repeats cycled in)
+    std::vector<std::string> frames;          // image files, in order (repeats cycled in)
     int resize_width = 0, resize_height = 0;  // frames.resize, 0 = as the files are
-    ParamSet params;                  // declared, scenario values applied, then --set
+    ParamSet params;                          // declared, scenario values applied, then --set
 };
 
 // `declare` adds every key a run knows; the scenario's values, then each parameter file of

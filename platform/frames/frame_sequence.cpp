@@ -21,7 +21,8 @@ FrameSequence::FrameSequence(std::vector<std::string> files, int resize_width, i
         if (i == 0) first = h;
         if (!resize && (h.width != first.width || h.height != first.height))
             throw InputError(files_[i] + ": every frame of a scenario must have the size of the first (" +
-                             std::to_string(first.width) + "x" + std::to_string(first.height) + "), or give frames.resize");
+                             std::to_string(first.width) + "x" + std::to_string(first.height) +
+                             "), or give frames.resize");
     }
     if (!resize) {
         width_ = first.width;
@@ -30,8 +31,7 @@ FrameSequence::FrameSequence(std::vector<std::string> files, int resize_width, i
     decoder_ = std::make_shared<FrameDecoder>(files_, width_, height_, resize);
 }
 
-FrameSequence::FrameSequence(std::vector<GrayImage> images)
-    : images_(std::move(images)), count_(int(images_.size())) {
+FrameSequence::FrameSequence(std::vector<GrayImage> images) : images_(std::move(images)), count_(int(images_.size())) {
     if (!images_.empty()) {
         width_ = images_.front().width;
         height_ = images_.front().height;

@@ -111,8 +111,9 @@ GrayImage decode_png(const std::string& path, const std::vector<unsigned char>& 
     const bool wide = h.bit_depth == 16;
     // Gray stays gray (alpha dropped, as imread without IMREAD_UNCHANGED); colour goes through
     // RGBA and the BGR2GRAY weights; 16 bits are scaled by 1/257 first, as the old path did.
-    const int fmt = gray ? (wide ? SPNG_FMT_GA16 : (h.color_type == SPNG_COLOR_TYPE_GRAYSCALE ? SPNG_FMT_G8 : SPNG_FMT_GA8))
-                         : (wide ? SPNG_FMT_RGBA16 : SPNG_FMT_RGBA8);
+    const int fmt =
+        gray ? (wide ? SPNG_FMT_GA16 : (h.color_type == SPNG_COLOR_TYPE_GRAYSCALE ? SPNG_FMT_G8 : SPNG_FMT_GA8))
+             : (wide ? SPNG_FMT_RGBA16 : SPNG_FMT_RGBA8);
     std::size_t len = 0;
     if (const int e = spng_decoded_image_size(c.ctx, fmt, &len))
         throw InputError(path + ": unsupported PNG (" + spng_strerror(e) + ")");
@@ -121,7 +122,11 @@ GrayImage decode_png(const std::string& path, const std::vector<unsigned char>& 
         throw InputError(path + ": corrupt or truncated PNG (" + spng_strerror(e) + ")");
     GrayImage g(w, ht);
     const std::size_t n = std::size_t(w) * std::size_t(ht);
-    auto u16 = [&](std::size_t i) { std::uint16_t v; std::memcpy(&v, px.data() + 2 * i, 2); return unsigned(v); };
+    auto u16 = [&](std::size_t i) {
+        std::uint16_t v;
+        std::memcpy(&v, px.data() + 2 * i, 2);
+        return unsigned(v);
+    };
     for (std::size_t i = 0; i < n; ++i) {
         switch (fmt) {
         case SPNG_FMT_G8: g.pixels[i] = px[i]; break;
@@ -154,7 +159,8 @@ void check_jpeg_trailer(const std::string& path, const std::vector<unsigned char
     // end-of-image marker so a truncated frame is refused, not silently half-grey.
     std::size_t end = b.size();
     while (end > 2 && b[end - 1] == 0) --end;
-    if (end < 4 || b[end - 2] != 0xFF || b[end - 1] != 0xD9) throw InputError(path + ": truncated JPEG (no end-of-image marker)");
+    if (end < 4 || b[end - 2] != 0xFF || b[end - 1] != 0xD9)
+        throw InputError(path + ": truncated JPEG (no end-of-image marker)");
 }
 
 // Header only (rows == nullptr) or the whole image into *rows; returns false with e.message set.
@@ -226,7 +232,8 @@ PgmHeader pgm_header(const std::string& path, const std::vector<unsigned char>& 
     for (long long* f : fields) {
         for (;;) {  // whitespace and # comments
             while (i < b.size() && std::isspace(b[i])) ++i;
-            if (i < b.size() && b[i] == '#') while (i < b.size() && b[i] != '\n') ++i;
+            if (i < b.size() && b[i] == '#')
+                while (i < b.size() && b[i] != '\n') ++i;
             else break;
         }
         if (i >= b.size() || !std::isdigit(b[i])) throw InputError(path + ": not a readable PGM (bad header)");
@@ -235,10 +242,12 @@ PgmHeader pgm_header(const std::string& path, const std::vector<unsigned char>& 
     if (i >= b.size() || !std::isspace(b[i])) throw InputError(path + ": not a readable PGM (bad header)");
     p.data = i + 1;
     check_size(path, p.w, p.h);
-    if (p.maxval < 1 || p.maxval > 65535) throw InputError(path + ": PGM maxval " + std::to_string(p.maxval) + " (expected 1..65535)");
+    if (p.maxval < 1 || p.maxval > 65535)
+        throw InputError(path + ": PGM maxval " + std::to_string(p.maxval) + " (expected 1..65535)");
     const std::size_t need = std::size_t(p.w * p.h) * (p.maxval > 255 ? 2 : 1);
-    if (b.size() - p.data < need) throw InputError(path + ": truncated PGM (" + std::to_string(b.size() - p.data) +
-                                                   " bytes of samples, expected " + std::to_string(need) + ")");
+    if (b.size() - p.data < need)
+        throw InputError(path + ": truncated PGM (" + std::to_string(b.size() - p.data) +
+                         " bytes of samples, expected " + std::to_string(need) + ")");
     return p;
 }
 

@@ -10,9 +10,9 @@ namespace orbvp {
 std::string self_executable();
 
 struct ChildExit {
-    int code = -1;       // exit code; -1 when it could not start or was killed by a signal
-    std::string error;   // why it could not start, or which signal ended it
-    double cpu_s = 0;    // CPU time (user + system) of the child and the children it waited for
+    int code = -1;      // exit code; -1 when it could not start or was killed by a signal
+    std::string error;  // why it could not start, or which signal ended it
+    double cpu_s = 0;   // CPU time (user + system) of the child and the children it waited for
 };
 
 // Runs argv[0] (found on PATH when it has no '/') and waits for it. An empty file name leaves

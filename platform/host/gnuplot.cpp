@@ -41,7 +41,8 @@ std::string private_folder() {
     if (ec) base = "/tmp";
     std::string t = (fs::absolute(base, ec) / "orbvp-gnuplot.XXXXXX").string();
     if (!::mkdtemp(t.data()))
-        throw std::runtime_error("gnuplot: cannot make a private folder in " + base.string() + " (" + std::strerror(errno) + ")");
+        throw std::runtime_error("gnuplot: cannot make a private folder in " + base.string() + " (" +
+                                 std::strerror(errno) + ")");
     return t;
 }
 
@@ -104,7 +105,8 @@ void GnuplotSession::finish() {
     std::ifstream in(log_);
     std::string said((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if (said.size() > 2000) said = said.substr(0, 2000) + "...";
-    throw std::runtime_error("gnuplot failed" + (e.error.empty() ? " (exit " + std::to_string(e.code) + ")" : ": " + e.error) +
+    throw std::runtime_error("gnuplot failed" +
+                             (e.error.empty() ? " (exit " + std::to_string(e.code) + ")" : ": " + e.error) +
                              (said.empty() ? std::string() : ": " + said));
 }
 

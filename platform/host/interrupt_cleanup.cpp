@@ -77,7 +77,8 @@ extern "C" void on_signal(int sig) {
         if (!s.used || !s.folders_from) continue;
         // Each folder, then the one holding it: cut the path at its last '/' (in place: the
         // process ends after this).
-        for (std::size_t n = std::strlen(s.path); n >= s.folders_from && ::unlinkat(AT_FDCWD, s.path, AT_REMOVEDIR) == 0;) {
+        for (std::size_t n = std::strlen(s.path);
+             n >= s.folders_from && ::unlinkat(AT_FDCWD, s.path, AT_REMOVEDIR) == 0;) {
             while (n > 0 && s.path[n - 1] != '/') --n;
             if (n == 0) break;
             s.path[--n] = '\0';

@@ -27,7 +27,8 @@ AtomicFiles::AtomicFiles(std::vector<File> files, const std::vector<std::string>
         for (const auto& in : inputs)
             if (fs::exists(st) && fs::equivalent(t, in, ec))
                 throw InputError(name + ": is the input " + in + "; give the output another name");
-        if (fs::is_directory(st)) throw InputError(name + ": is a folder; give a file name, e.g. " + name + "/features.csv");
+        if (fs::is_directory(st))
+            throw InputError(name + ": is a folder; give a file name, e.g. " + name + "/features.csv");
         if (fs::is_symlink(st)) throw InputError(name + ": is a symbolic link; orbvp will not replace it");
         if (fs::exists(st) && !fs::is_regular_file(st)) throw InputError(name + ": is not a regular file");
         if (fs::exists(st) && !f.written_by_orbvp(t))

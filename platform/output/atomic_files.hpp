@@ -23,7 +23,7 @@ public:
     AtomicFiles(const AtomicFiles&) = delete;
     AtomicFiles& operator=(const AtomicFiles&) = delete;
 
-    const std::string& target(std::size_t i) const { return targets_.at(i); }  // normalised
+    const std::string& target(std::size_t i) const { return targets_.at(i); }   // normalised
     const std::string& staging(std::size_t i) const { return staging_.at(i); }  // write file i here
     void commit();                                                              // rename them all
 

@@ -59,7 +59,8 @@ void check_marker_owner(const fs::path& folder, const std::optional<OutputMarker
                         const std::string& signature) {
     if (!marker || marker->written_by == command) return;
     if (marker->written_by == "orbvp" && marker->files.count(signature)) return;
-    const std::string by = marker->written_by == "orbvp" ? "an orbvp command other than `" + command + "`" : "`" + marker->written_by + "`";
+    const std::string by = marker->written_by == "orbvp" ? "an orbvp command other than `" + command + "`"
+                                                         : "`" + marker->written_by + "`";
     throw InputError(folder.string() + ": was written by " + by + "; `" + command +
                      "` replaces only its own outputs: choose another folder");
 }
@@ -84,7 +85,8 @@ void AtomicOutput::check_replaceable() const {
     for (const auto& f : output_paths::tree(folder)) {
         if (f != kOutputMarker && !marker->files.count(f)) foreign.push_back(f);
         const fs::path p = folder / f;
-        if (read_only.empty() && fs::is_directory(fs::symlink_status(p, ec)) && ::access(p.c_str(), W_OK) != 0) read_only = p;
+        if (read_only.empty() && fs::is_directory(fs::symlink_status(p, ec)) && ::access(p.c_str(), W_OK) != 0)
+            read_only = p;
     }
     if (read_only.empty() && ::access(folder.c_str(), W_OK) != 0) read_only = folder;
     if (!foreign.empty()) {
@@ -95,8 +97,9 @@ void AtomicOutput::check_replaceable() const {
                          "); orbvp will not delete them: move them out or choose another folder");
     }
     if (!read_only.empty())
-        throw InputError(read_only.string() + ": is read-only, so orbvp could not remove the earlier output it would replace: "
-                                              "make it writable (chmod -R u+w) or choose another folder");
+        throw InputError(read_only.string() +
+                         ": is read-only, so orbvp could not remove the earlier output it would replace: "
+                         "make it writable (chmod -R u+w) or choose another folder");
 }
 
 AtomicOutput::AtomicOutput(const std::string& target, const std::string& command, const std::string& signature)
@@ -124,8 +127,8 @@ AtomicOutput::AtomicOutput(const std::string& target, const std::string& command
     if (!fs::create_directory(staging, ec)) {
         lock_.reset();
         forget_parents();
-        throw InputError(staging.parent_path().string() + ": cannot write the output folder here (" +
-                         ec.message() + ")");
+        throw InputError(staging.parent_path().string() + ": cannot write the output folder here (" + ec.message() +
+                         ")");
     }
     InterruptCleanup::add(staging_);
     write_marker(staging, command_, {});  // marks the staging tree as orbvp's, for the stale-tree cleanup
@@ -173,9 +176,9 @@ void AtomicOutput::commit() {
             if (!err && replace) fs::remove_all(old, ec);
         } else if (!err && replace) {
             fs::remove_all(staging, ec);  // the exchange left the earlier output here
-            if (ec)  // the new output is in place; say what is left rather than leave it unsaid
-                std::cerr << "orbvp: warning: the earlier output of " << target_ << " could not be removed (" << ec.message()
-                          << "); it is left as " << staging_ << "\n";
+            if (ec)                       // the new output is in place; say what is left rather than leave it unsaid
+                std::cerr << "orbvp: warning: the earlier output of " << target_ << " could not be removed ("
+                          << ec.message() << "); it is left as " << staging_ << "\n";
         }
         if (err == EEXIST) throw InputError(target_ + ": appeared while orbvp was running; nothing was replaced");
         if (err) throw InputError(target_ + ": cannot put the output in place (" + std::strerror(err) + ")");

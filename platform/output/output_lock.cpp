@@ -36,7 +36,8 @@ OutputLock::OutputLock(const fs::path& target) {
     for (int attempt = 0; attempt < 100; ++attempt) {
         fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0644);
         if (fd_ < 0)
-            throw InputError(abs.parent_path().string() + ": cannot write the output's lock file here (" + std::strerror(errno) + ")");
+            throw InputError(abs.parent_path().string() + ": cannot write the output's lock file here (" +
+                             std::strerror(errno) + ")");
         if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
             const std::string pid = holder(fd_);
             ::close(fd_);
@@ -44,11 +45,13 @@ OutputLock::OutputLock(const fs::path& target) {
             throw InputError(target.string() + ": another orbvp" + (pid.empty() ? "" : " (pid " + pid + ")") +
                              " is writing this output now; wait for it to end or choose another output");
         }
-        struct stat held {}, now {};
+        struct stat held {
+        }, now{};
         if (::fstat(fd_, &held) == 0 && ::lstat(path_.c_str(), &now) == 0 && held.st_ino == now.st_ino &&
             held.st_dev == now.st_dev) {
             const std::string pid = std::to_string(::getpid()) + "\n";
-            const bool noted = ::ftruncate(fd_, 0) == 0 && ::pwrite(fd_, pid.data(), pid.size(), 0) == ssize_t(pid.size());
+            const bool noted =
+                ::ftruncate(fd_, 0) == 0 && ::pwrite(fd_, pid.data(), pid.size(), 0) == ssize_t(pid.size());
             (void)noted;  // the pid only makes the message of a refused second writer clearer
             InterruptCleanup::add(path_);
             return;

@@ -45,7 +45,8 @@ void check_not_root_or_cwd(const fs::path& target) {
     const fs::path cwd = fs::weakly_canonical(fs::current_path(), ec);
     const auto mismatch = std::mismatch(t.begin(), t.end(), cwd.begin(), cwd.end());
     if (!ec && mismatch.first == t.end())
-        throw InputError(target.string() + ": is the current folder or contains it; orbvp replaces its output "
+        throw InputError(target.string() +
+                         ": is the current folder or contains it; orbvp replaces its output "
                          "folder whole, so give a folder of its own, e.g. -o out/run1");
 }
 
@@ -87,7 +88,8 @@ fs::path old_path(const fs::path& target) {
 fs::path lock_path(const fs::path& target) { return target.parent_path() / ("." + target.filename().string() + kLock); }
 
 bool is_lock_name(const std::string& entry) {
-    return entry.size() > kLock.size() && entry[0] == '.' && entry.compare(entry.size() - kLock.size(), kLock.size(), kLock) == 0;
+    return entry.size() > kLock.size() && entry[0] == '.' &&
+           entry.compare(entry.size() - kLock.size(), kLock.size(), kLock) == 0;
 }
 
 void remove_stale(const fs::path& folder, const std::string& marker) {
@@ -114,7 +116,8 @@ void remove_stale(const fs::path& folder, const std::string& marker) {
 
 std::vector<std::string> tree(const fs::path& folder) {
     std::vector<std::string> out;
-    for (const auto& e : fs::recursive_directory_iterator(folder)) out.push_back(e.path().lexically_relative(folder).string());
+    for (const auto& e : fs::recursive_directory_iterator(folder))
+        out.push_back(e.path().lexically_relative(folder).string());
     std::sort(out.begin(), out.end());
     return out;
 }

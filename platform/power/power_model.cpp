@@ -51,13 +51,21 @@ Technology load_technology(const SocConfig& c) {
 }
 
 nlohmann::json EnergyBreakdown::to_json_mj() const {
-    return {{"events", events * 1e3},         {"clocked", clocked * 1e3}, {"device_static", device_static * 1e3},
-            {"ddr_background", ddr_background * 1e3}, {"cpu", cpu * 1e3}, {"total", total() * 1e3}};
+    return {{"events", events * 1e3},
+            {"clocked", clocked * 1e3},
+            {"device_static", device_static * 1e3},
+            {"ddr_background", ddr_background * 1e3},
+            {"cpu", cpu * 1e3},
+            {"total", total() * 1e3}};
 }
 
 PowerModel::PowerModel(const SocConfig& cfg, const Soc& soc, const Technology& tech)
-    : t_(tech), model_(tech), costs_(soc.orb.costs(cfg.accel)), clock_hz_(cfg.accel.clock_hz),
-      gated_(cfg.clock_gating_idle()), accelerator_(!cfg.software_orb()) {
+    : t_(tech),
+      model_(tech),
+      costs_(soc.orb.costs(cfg.accel)),
+      clock_hz_(cfg.accel.clock_hz),
+      gated_(cfg.clock_gating_idle()),
+      accelerator_(!cfg.software_orb()) {
     accelerator_count_ = costs_.size();
     costs_.push_back(axi_cost(unsigned(cfg.accel.bus_width_bytes), soc.bus.initiator_count()));
     costs_.push_back(l2_cost(cfg.l2.line_bytes));
@@ -99,7 +107,8 @@ double PowerModel::clocked_w(const std::string& block) const {
 double PowerModel::clocked_w() const {
     double w = 0;
     if (!accelerator_) return w;
-    for (std::size_t i = 0; i < accelerator_count_; ++i) w += model_.clocked_pj_per_cycle(costs_[i]) * 1e-12 * clock_hz_;
+    for (std::size_t i = 0; i < accelerator_count_; ++i)
+        w += model_.clocked_pj_per_cycle(costs_[i]) * 1e-12 * clock_hz_;
     return w;
 }
 
@@ -140,16 +149,19 @@ nlohmann::json PowerModel::resources_json() const {
         }
         for (const auto& m : c.memories) {
             const M20kMapping map = model_.m20k(m);
-            j["memories"][m.name] = {{"width_bits", m.width_bits}, {"depth", m.depth},
-                                     {"m20k_mode", std::to_string(map.depth_mode) + "x" + std::to_string(map.width_mode)},
-                                     {"m20k_blocks", map.blocks}};
+            j["memories"][m.name] = {
+                {"width_bits", m.width_bits},
+                {"depth", m.depth},
+                {"m20k_mode", std::to_string(map.depth_mode) + "x" + std::to_string(map.width_mode)},
+                {"m20k_blocks", map.blocks}};
         }
         j["static_share_w"] = model_.static_share_w(r);
         blocks[c.block] = j;
     }
     return {{"blocks", blocks},
             {"total", total.to_json()},
-            {"device", {{"aluts", t_("device.aluts")}, {"m20k_blocks", t_("device.m20k_blocks")}, {"dsps", t_("device.dsps")}}},
+            {"device",
+             {{"aluts", t_("device.aluts")}, {"m20k_blocks", t_("device.m20k_blocks")}, {"dsps", t_("device.dsps")}}},
             {"technology", t_.file()}};
 }
 

@@ -13,7 +13,11 @@
 namespace orbvp {
 
 PowerTrace::PowerTrace(const Soc& soc, const PowerModel& power, double window_s, std::string scratch)
-    : soc_(soc), power_(power), window_s_(window_s), scratch_(std::move(scratch)), settled_(scratch_, std::ios::binary),
+    : soc_(soc),
+      power_(power),
+      window_s_(window_s),
+      scratch_(std::move(scratch)),
+      settled_(scratch_, std::ios::binary),
       last_(capture_activity(soc)) {
     if (!settled_) throw std::runtime_error(scratch_ + ": cannot write");
     for (std::size_t i = 0; i < last_.size(); ++i) {
@@ -43,10 +47,12 @@ void PowerTrace::capture(double start_s, double end_s) {
 
 void PowerTrace::capture_until(double now_s) { capture(std::min(last_end_s_, now_s), now_s); }
 
-PowerTrace::Partial PowerTrace::sum(const std::vector<RecordedFrame>& frames, std::size_t first, std::size_t end, std::size_t n) const {
+PowerTrace::Partial PowerTrace::sum(const std::vector<RecordedFrame>& frames, std::size_t first, std::size_t end,
+                                    std::size_t n) const {
     const std::size_t cols = blocks_.size() + 1;  // + ddr
-    const std::size_t stride = cols + 2;            // + static, arm (joules)
-    Partial p{first, end - first, std::vector<double>((end - first) * stride, 0.0), std::vector<std::vector<double>>(end - first)};
+    const std::size_t stride = cols + 2;          // + static, arm (joules)
+    Partial p{first, end - first, std::vector<double>((end - first) * stride, 0.0),
+              std::vector<std::vector<double>>(end - first)};
     // Adds `j` joules spread evenly over [a, b] to column c (add(k, j) of window k), as a sum of
     // the whole run would (the zero-length case goes to the last window once n is known).
     auto spread = [&](double a, double b, double j, const auto& add) {
@@ -70,7 +76,8 @@ PowerTrace::Partial PowerTrace::sum(const std::vector<RecordedFrame>& frames, st
         for (std::size_t c = 0; c < blocks_.size(); ++c) {
             const double w = power_.clocked_w(blocks_[c]);
             for (std::size_t f = frames_from_; f < frames.size(); ++f)
-                spread(frames[f].start_s, frames[f].result.interrupt_s, w * (frames[f].result.interrupt_s - frames[f].start_s), to(c));
+                spread(frames[f].start_s, frames[f].result.interrupt_s,
+                       w * (frames[f].result.interrupt_s - frames[f].start_s), to(c));
         }
     for (std::size_t f = frames_from_; f < frames.size(); ++f)  // active on top of idle while it reads back and tracks
         spread(frames[f].result.interrupt_s, frames[f].tracked_s,
@@ -98,10 +105,14 @@ void PowerTrace::settle(const std::vector<RecordedFrame>& frames, double t_s) {
     settled_windows_ = end - 1;
     // What reaches no window beyond the settled ones is done with.
     const double from_s = double(settled_windows_) * window_s_;
-    auto reaches = [&](double a, double b) { return b <= a ? std::size_t(a / window_s_) >= settled_windows_ : from_s < b; };
-    segments_.erase(std::remove_if(segments_.begin(), segments_.end(), [&](const Segment& s) { return !reaches(s.start_s, s.end_s); }),
+    auto reaches = [&](double a, double b) {
+        return b <= a ? std::size_t(a / window_s_) >= settled_windows_ : from_s < b;
+    };
+    segments_.erase(std::remove_if(segments_.begin(), segments_.end(),
+                                   [&](const Segment& s) { return !reaches(s.start_s, s.end_s); }),
                     segments_.end());
-    while (frames_from_ < frames.size() && !reaches(frames[frames_from_].start_s, frames[frames_from_].result.interrupt_s) &&
+    while (frames_from_ < frames.size() &&
+           !reaches(frames[frames_from_].start_s, frames[frames_from_].result.interrupt_s) &&
            !reaches(frames[frames_from_].result.interrupt_s, frames[frames_from_].tracked_s))
         ++frames_from_;
 }
@@ -117,8 +128,9 @@ void append_g6(std::string& out, double v) {
 
 }  // namespace
 
-PowerTrace::Written PowerTrace::finish(const std::vector<RecordedFrame>& frames, double end_s, const std::string& csv_path,
-                                       const std::string& plot_path, const std::function<void(double, double, bool)>& total) {
+PowerTrace::Written PowerTrace::finish(const std::vector<RecordedFrame>& frames, double end_s,
+                                       const std::string& csv_path, const std::string& plot_path,
+                                       const std::function<void(double, double, bool)>& total) {
     const std::size_t n = std::max<std::size_t>(1, std::size_t(std::ceil(end_s / window_s_)));
     const std::size_t cols = blocks_.size() + 1, stride = cols + 2;
     const Partial rest = sum(frames, settled_windows_, n, n);
@@ -220,8 +232,8 @@ std::string PowerTrace::gnuplot_script(std::size_t n, const std::string& data_na
     // first, each from its own block of the plot data finish() wrote (gnuplot reads only that block).
     const std::size_t areas = blocks_.size() + 3;
     auto area = [&](std::size_t a) {
-        return "'" + gnuplot_text(data_name) + "' binary record=" + std::to_string(n) + " skip=" + std::to_string(a * n * 2 * sizeof(double)) +
-               " format='%2double' using 1:2";
+        return "'" + gnuplot_text(data_name) + "' binary record=" + std::to_string(n) +
+               " skip=" + std::to_string(a * n * 2 * sizeof(double)) + " format='%2double' using 1:2";
     };
     std::string gp = "set terminal pngcairo size 1100,560\nset output '" + gnuplot_text(png_name) +
                      "'\nset termoption noenhanced\nset title 'Power over time (stacked)'\n"
@@ -234,7 +246,8 @@ std::string PowerTrace::gnuplot_script(std::size_t n, const std::string& data_na
                                      "#7f7f7f", "#bcbd22", "#17becf", "#aec7e8", "#ffbb78", "#98df8a", "#ff9896",
                                      "#c5b0d5", "#c49c94", "#f7b6d2", "#dbdb8d", "#9edae5", "#393b79"};
     for (std::size_t a = areas; a-- > 0;)
-        gp += area(a) + " with filledcurves x1 lc rgb '" + kColours[a % 20] + "' title '" + gnuplot_text(names[a]) + "'" + (a > 0 ? ", " : "\n");
+        gp += area(a) + " with filledcurves x1 lc rgb '" + kColours[a % 20] + "' title '" + gnuplot_text(names[a]) +
+              "'" + (a > 0 ? ", " : "\n");
     return gp;
 }
 

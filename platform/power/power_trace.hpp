@@ -70,8 +70,8 @@ private:
     // term); n: the run's window count once known (0 during the run).
     struct Partial {
         std::size_t first = 0, count = 0;
-        std::vector<double> w;                     // per window: the blocks, ddr, static, arm (joules)
-        std::vector<std::vector<double>> active;   // per window: the ARM's active terms in frame order
+        std::vector<double> w;                    // per window: the blocks, ddr, static, arm (joules)
+        std::vector<std::vector<double>> active;  // per window: the ARM's active terms in frame order
     };
     Partial sum(const std::vector<RecordedFrame>& frames, std::size_t first, std::size_t end, std::size_t n) const;
 
@@ -79,10 +79,10 @@ private:
     const PowerModel& power_;
     double window_s_;
     std::string scratch_;
-    std::ofstream settled_;      // the windows [0, settled_windows_): Partial rows, active count, active terms
+    std::ofstream settled_;  // the windows [0, settled_windows_): Partial rows, active count, active terms
     std::size_t settled_windows_ = 0;
-    std::size_t frames_from_ = 0;  // frames before it reach no window beyond the settled ones
-    std::size_t frames_seen_ = 0;  // frames reported at the last settle
+    std::size_t frames_from_ = 0;      // frames before it reach no window beyond the settled ones
+    std::size_t frames_seen_ = 0;      // frames reported at the last settle
     std::vector<std::string> blocks_;  // every block but the DDR, which has its own column
     std::size_t ddr_index_ = 0;
     std::vector<BlockActivity> last_;

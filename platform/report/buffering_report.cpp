@@ -5,8 +5,8 @@ namespace orbvp {
 nlohmann::json buffering_report(const SocConfig& c, const nlohmann::json& resources, const nlohmann::json& modules,
                                 double latency_ms, double frames) {
     const bool whole = c.accel.descriptor.whole_image();
-    const std::vector<std::string> buffers = whole ? std::vector<std::string>{"lb2", "image_ram"}
-                                                   : std::vector<std::string>{"lb2", "lb3"};
+    const std::vector<std::string> buffers =
+        whole ? std::vector<std::string>{"lb2", "image_ram"} : std::vector<std::string>{"lb2", "lb3"};
     const nlohmann::json& blocks = resources.at("blocks");
     double bram = 0, m20k = 0, m20k_bytes = 0, registers = 0;
     for (const auto& b : buffers) {

@@ -38,7 +38,8 @@ void ReportFrames::add(const RecordedFrame& r, std::size_t position, const std::
         {"cpu_active_ms", r.cpu_active_s() * 1e3},
         {"energy_mj", power.frame_energy(r.event_pj, latency_s, r.cpu_active_s(), latency_s).total() * 1e3},
         {"energy_camera_rate_mj",
-         power.frame_energy(r.event_pj, latency_s, r.cpu_active_s(), std::max(camera_period_s, latency_s)).total() * 1e3},
+         power.frame_energy(r.event_pj, latency_s, r.cpu_active_s(), std::max(camera_period_s, latency_s)).total() *
+             1e3},
         // A run whose Control Unit ran other frames than the ARM reported is refused by run_report.
         {"commands", position < timelines.size() ? commands_json(timelines[position]) : nlohmann::json::array()}};
     if (r.status != sw::FrameStatus::Ok)  // what the driver read before it reset the accelerator

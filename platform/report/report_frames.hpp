@@ -25,8 +25,8 @@ public:
 
     // The entry of `r`, the run's frame at `position`: its figures, energy (report.json's model)
     // and the Control Unit's commands (`timelines` is empty with extractor.engine=arm).
-    void add(const RecordedFrame& r, std::size_t position, const std::vector<FrameTimeline>& timelines, const SocConfig& cfg,
-             const PowerModel& power, const std::vector<std::string>& sources);
+    void add(const RecordedFrame& r, std::size_t position, const std::vector<FrameTimeline>& timelines,
+             const SocConfig& cfg, const PowerModel& power, const std::vector<std::string>& sources);
     std::size_t size() const { return count_; }
     // report.json at `path`: `report` (which has no "frames") with the entries as its frames[];
     // throws std::runtime_error naming a file that cannot be written.

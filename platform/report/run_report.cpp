@@ -21,10 +21,14 @@ nlohmann::json run_report(const RunFacts& f) {
     // its error); energy and CPU time are every frame's, since a failed frame cost them too.
     double latency_sum = 0, features_sum = 0, cpu_sum = 0;
     std::size_t good = 0;
-    nlohmann::json faults = {{"frames", 0}, {"error", 0}, {"timeout", 0}, {"dropped", 0},
-                             {"injected", {{"dma_error", f.faults_injected.dma_error},
-                                           {"irq_drop", f.faults_injected.irq_drop},
-                                           {"camera_overrun", f.faults_injected.camera_overrun}}}};
+    nlohmann::json faults = {{"frames", 0},
+                             {"error", 0},
+                             {"timeout", 0},
+                             {"dropped", 0},
+                             {"injected",
+                              {{"dma_error", f.faults_injected.dma_error},
+                               {"irq_drop", f.faults_injected.irq_drop},
+                               {"camera_overrun", f.faults_injected.camera_overrun}}}};
     for (const auto& r : f.frames) {
         cpu_sum += r.cpu_active_s();
         if (r.status != sw::FrameStatus::Ok) {
@@ -37,7 +41,8 @@ nlohmann::json run_report(const RunFacts& f) {
     }
     const double latency_s = latency_sum / double(std::max<std::size_t>(good, 1)), cpu_s = cpu_sum / n;
     // Clock cycles a block's clock runs per frame: the whole period unless gated when idle.
-    const double clocked_full_s = latency_s, clocked_camera_s = power.clock_gated_when_idle() ? latency_s : std::max(camera_period_s, latency_s);
+    const double clocked_full_s = latency_s,
+                 clocked_camera_s = power.clock_gated_when_idle() ? latency_s : std::max(camera_period_s, latency_s);
 
     // Per block over the run: busy and stall cycles, activity, energy per frame.
     nlohmann::json modules;
@@ -51,7 +56,8 @@ nlohmann::json run_report(const RunFacts& f) {
         if (resources["blocks"].contains(b.name)) {
             modules[b.name]["clocked_power_w"] = power.clocked_w(b.name);
             modules[b.name]["clocked_energy_per_frame_mj"] = power.clocked_w(b.name) * clocked_full_s * 1e3;
-            modules[b.name]["clocked_energy_per_frame_camera_rate_mj"] = power.clocked_w(b.name) * clocked_camera_s * 1e3;
+            modules[b.name]["clocked_energy_per_frame_camera_rate_mj"] =
+                power.clocked_w(b.name) * clocked_camera_s * 1e3;
             modules[b.name]["static_share_w"] = power.static_share_w(b.name);
         }
     }
@@ -73,8 +79,8 @@ nlohmann::json run_report(const RunFacts& f) {
     const std::vector<FrameTimeline>& timelines = orb.control_unit.timelines();
     // With extractor.engine=arm the accelerator runs no frame, so frames have no commands.
     if (!timelines.empty() && timelines.size() != f.frames.size())
-        throw std::logic_error("the Control Unit ran " + std::to_string(timelines.size()) + " frames, the ARM reported " +
-                               std::to_string(f.frames.size()));
+        throw std::logic_error("the Control Unit ran " + std::to_string(timelines.size()) +
+                               " frames, the ARM reported " + std::to_string(f.frames.size()));
     for (const auto& r : f.frames) features_sum += double(r.features);
     // Mean frame: the run's activity over its frames. At full rate a frame takes its latency (the
     // ARM works on the previous one meanwhile); at camera rate the camera period, idle after.
@@ -82,7 +88,11 @@ nlohmann::json run_report(const RunFacts& f) {
     const double camera_s = std::max(camera_period_s, latency_s);
     const EnergyBreakdown cam = power.frame_energy(total, latency_s * n, cpu_s * n, camera_s * n);
     auto per_frame = [&](EnergyBreakdown e) {
-        e.events /= n; e.clocked /= n; e.device_static /= n; e.ddr_background /= n; e.cpu /= n;
+        e.events /= n;
+        e.clocked /= n;
+        e.device_static /= n;
+        e.ddr_background /= n;
+        e.cpu /= n;
         return e;
     };
     const EnergyBreakdown full_frame = per_frame(full), cam_frame = per_frame(cam);
@@ -109,15 +119,22 @@ nlohmann::json run_report(const RunFacts& f) {
         {"skipped_frames", f.skipped_frames},
         // Frames completed per simulated second at the camera: the camera delivered every frame
         // of the scenario at camera.fps and the task finished those it did not skip.
-        {"sustained_fps", c.camera_fps * double(f.frames.size()) / double(f.frames.size() + std::size_t(f.skipped_frames))},
+        {"sustained_fps",
+         c.camera_fps * double(f.frames.size()) / double(f.frames.size() + std::size_t(f.skipped_frames))},
         {"camera_fps", c.camera_fps},
         {"simulation_wall_s", f.wall_seconds},
         {"simulation_ms_per_frame", f.wall_seconds * 1e3 / n},
         {"frame_decode_ms_per_frame", f.decode_seconds * 1e3 / n},
         {"frame_decode_wait_ms_per_frame", f.decode_wait_seconds * 1e3 / n},
         {"output_write_ms_per_frame", f.output_write_seconds * 1e3 / n},
-        {"paper_targets", {{"latency_ms", 14.8}, {"throughput_fps", 67}, {"energy_per_frame_mj", 68},
-                           {"aluts", 25648}, {"registers", 21791}, {"bram_bytes", 1180000}, {"dsps", 8}}}};
+        {"paper_targets",
+         {{"latency_ms", 14.8},
+          {"throughput_fps", 67},
+          {"energy_per_frame_mj", 68},
+          {"aluts", 25648},
+          {"registers", 21791},
+          {"bram_bytes", 1180000},
+          {"dsps", 8}}}};
     nlohmann::json bus = nlohmann::json::array();
     // Each initiator's share of the bytes moved and of the time the channels were held.
     double all_bytes = 0, all_bus_s = 0;
@@ -127,24 +144,28 @@ nlohmann::json run_report(const RunFacts& f) {
     }
     for (unsigned p = 0; p < soc.bus.initiator_count() && p < Soc::initiator_names().size(); ++p) {
         const AxiPortStats& s = soc.bus.stats(p);
-        bus.push_back({{"initiator", Soc::initiator_names()[p]}, {"transactions", s.transactions}, {"reads", s.reads},
-                       {"writes", s.writes}, {"bytes", s.bytes}, {"beats", s.beats},
-                       {"stall_ns", s.stall_time.to_seconds() * 1e9}, {"bus_ns", s.bus_time.to_seconds() * 1e9},
+        bus.push_back({{"initiator", Soc::initiator_names()[p]},
+                       {"transactions", s.transactions},
+                       {"reads", s.reads},
+                       {"writes", s.writes},
+                       {"bytes", s.bytes},
+                       {"beats", s.beats},
+                       {"stall_ns", s.stall_time.to_seconds() * 1e9},
+                       {"bus_ns", s.bus_time.to_seconds() * 1e9},
                        {"byte_share", all_bytes > 0 ? double(s.bytes) / all_bytes : 0.0},
                        {"bus_share", all_bus_s > 0 ? s.bus_time.to_seconds() / all_bus_s : 0.0}});
     }
     if (!bus.empty()) bus[0]["dmi_read_bytes"] = soc.cpu0.dmi_bytes();  // cpu0's reads that bypassed the bus
     const DdrStats& ds = soc.ddr.timing().stats();
-    const nlohmann::json memory = {
-        {"bus_clock_hz", c.accel.bus_clock_hz},
-        {"ddr_peak_bytes_per_s", soc.ddr.timing().peak_bytes_per_second()},
-        {"ddr_row_hits", ds.row_hits},
-        {"ddr_row_empty", ds.row_empty},
-        {"ddr_row_conflicts", ds.row_conflicts},
-        {"ddr_data_busy_ns", ds.data_busy.to_seconds() * 1e9},
-        {"traffic_bursts", soc.traffic.bursts()},
-        {"ddr_read_bytes", soc.ddr.read_bytes()},
-        {"ddr_write_bytes", soc.ddr.write_bytes()}};
+    const nlohmann::json memory = {{"bus_clock_hz", c.accel.bus_clock_hz},
+                                   {"ddr_peak_bytes_per_s", soc.ddr.timing().peak_bytes_per_second()},
+                                   {"ddr_row_hits", ds.row_hits},
+                                   {"ddr_row_empty", ds.row_empty},
+                                   {"ddr_row_conflicts", ds.row_conflicts},
+                                   {"ddr_data_busy_ns", ds.data_busy.to_seconds() * 1e9},
+                                   {"traffic_bursts", soc.traffic.bursts()},
+                                   {"ddr_read_bytes", soc.ddr.read_bytes()},
+                                   {"ddr_write_bytes", soc.ddr.write_bytes()}};
     // The ARM's L2 (output.path=l2: the records arrive through the ACP, the core reads them there).
     nlohmann::json l2 = {{"lines_held", soc.l2.lines_held()}, {"cpu_read_bytes", soc.cpu0.l2_bytes()}};
     for (const auto& e : soc.l2.activity().entries()) l2[e.event] = e.count;
@@ -167,12 +188,13 @@ nlohmann::json run_report(const RunFacts& f) {
 }
 
 std::string frame_trace_csv(const RunFacts& f) {
-    std::string out = "frame,start_ms,interrupt_ms,readback_done_ms,latency_ms,accelerator_cycles,features,tracked_matches\n";
+    std::string out =
+        "frame,start_ms,interrupt_ms,readback_done_ms,latency_ms,accelerator_cycles,features,tracked_matches\n";
     char line[160];
     for (const auto& r : f.frames) {
         std::snprintf(line, sizeof line, "%d,%.6f,%.6f,%.6f,%.6f,%llu,%zu,%d\n", r.index, r.start_s * 1e3,
-                      r.result.interrupt_s * 1e3, r.end_s * 1e3, r.latency_s() * 1e3, (unsigned long long)r.result.cycles, r.features,
-                      r.tracking.matches);
+                      r.result.interrupt_s * 1e3, r.end_s * 1e3, r.latency_s() * 1e3,
+                      (unsigned long long)r.result.cycles, r.features, r.tracking.matches);
         out += line;
     }
     return out;

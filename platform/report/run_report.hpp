@@ -22,8 +22,8 @@ struct RunFacts {
     const Technology& tech;
     int skipped_frames;
     double wall_seconds;
-    double decode_seconds;       // CPU time reading and decoding the frame files (the decoding thread's)
-    double decode_wait_seconds;  // of wall_seconds: the simulation waiting for a frame to be decoded
+    double decode_seconds;        // CPU time reading and decoding the frame files (the decoding thread's)
+    double decode_wait_seconds;   // of wall_seconds: the simulation waiting for a frame to be decoded
     double output_write_seconds;  // writing outputs while the simulation ran (not in wall_seconds)
     FaultCounts faults_injected;
 };

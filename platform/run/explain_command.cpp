@@ -63,7 +63,9 @@ int run_explain(const ExplainOptions& o) {
         }
         const nlohmann::json& frames = field(report, "frames", path);
         if (!frames.is_array() || frames.empty()) throw InputFault(path + ": frames: expected a non-empty list");
-        const double clock_hz = field(field(report, "parameters", path), key_of(&AccelConfig::clock_hz), path + ".parameters").get<double>();
+        const double clock_hz =
+            field(field(report, "parameters", path), key_of(&AccelConfig::clock_hz), path + ".parameters")
+                .get<double>();
         std::vector<Row> rows;
         double frame_cycles = 0, latency_ms = 0;
         std::size_t good = 0;  // a frame that failed (frames[].status, see Faults) has no budget to explain
@@ -76,8 +78,8 @@ int run_explain(const ExplainOptions& o) {
             latency_ms += field(frames[i], "latency_ms", where).get<double>();
             if (first) rows.resize(cmds.size());
             if (cmds.size() != rows.size())
-                throw InputFault(where + ".commands: " + std::to_string(cmds.size()) + " commands, the first good frame has " +
-                                 std::to_string(rows.size()));
+                throw InputFault(where + ".commands: " + std::to_string(cmds.size()) +
+                                 " commands, the first good frame has " + std::to_string(rows.size()));
             double covered = 0;  // the frame up to here: a command only adds what lies beyond it
             for (std::size_t k = 0; k < cmds.size(); ++k) {
                 const std::string cw = where + ".commands[" + std::to_string(k) + "]";
@@ -101,10 +103,10 @@ int run_explain(const ExplainOptions& o) {
         frame_cycles /= n;
         latency_ms /= n;
         const double ms_per_cycle = 1e3 / clock_hz;
-        std::printf("Latency budget of %s: %zu frames, clock %.0f MHz, %.0f cycles = %.3f ms per frame on the "
-                    "accelerator, %.3f ms from START to the interrupt\n\n",
-                    o.outdir.c_str(), good, clock_hz / 1e6, frame_cycles, frame_cycles * ms_per_cycle,
-                    latency_ms);
+        std::printf(
+            "Latency budget of %s: %zu frames, clock %.0f MHz, %.0f cycles = %.3f ms per frame on the "
+            "accelerator, %.3f ms from START to the interrupt\n\n",
+            o.outdir.c_str(), good, clock_hz / 1e6, frame_cycles, frame_cycles * ms_per_cycle, latency_ms);
         std::printf("| command | start cycle | cycles | ms | share | bound by |\n|---|---:|---:|---:|---:|---|\n");
         double exposed_sum = 0;
         for (const Row& r : rows) {
@@ -113,15 +115,16 @@ int run_explain(const ExplainOptions& o) {
             for (const auto& [b, v] : r.bound_by)
                 if (v > votes) bound = b, votes = v;
             exposed_sum += r.exposed / n;
-            std::printf("| %s | %.0f | %.0f | %.3f | %.1f %% | %s |\n", with_level(r).c_str(), r.start / n, r.cycles / n,
-                        r.cycles / n * ms_per_cycle, frame_cycles > 0 ? 100.0 * r.exposed / n / frame_cycles : 0.0,
-                        bound.c_str());
+            std::printf("| %s | %.0f | %.0f | %.3f | %.1f %% | %s |\n", with_level(r).c_str(), r.start / n,
+                        r.cycles / n, r.cycles / n * ms_per_cycle,
+                        frame_cycles > 0 ? 100.0 * r.exposed / n / frame_cycles : 0.0, bound.c_str());
         }
         std::printf("| frame | 0 | %.0f | %.3f | 100.0 %% | |\n", frame_cycles, frame_cycles * ms_per_cycle);
         if (exposed_sum + 0.5 < frame_cycles)
             std::printf("\n%.0f cycles per frame lie between commands (command fetch).\n", frame_cycles - exposed_sum);
-        std::printf("\nshare = the cycles a command adds to the frame beyond the commands before it (overlapped "
-                    "commands add only what sticks out).\n\n");
+        std::printf(
+            "\nshare = the cycles a command adds to the frame beyond the commands before it (overlapped "
+            "commands add only what sticks out).\n\n");
 
         std::printf("| block | stall cause | cycles per frame | ms per frame |\n|---|---|---:|---:|\n");
         const nlohmann::json& modules = field(report, "modules", path);

@@ -20,7 +20,8 @@ std::string last_line(const std::string& file) {
 
 nlohmann::json read_run_report(const std::string& run_dir) {
     try {
-        return nlohmann::json::parse(read_input_file((fs::path(run_dir) / "report.json").string(), "file", kMaxReportBytes));
+        return nlohmann::json::parse(
+            read_input_file((fs::path(run_dir) / "report.json").string(), "file", kMaxReportBytes));
     } catch (const FileError&) {
         return nullptr;
     } catch (const nlohmann::json::exception&) {

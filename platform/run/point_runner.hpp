@@ -10,18 +10,18 @@
 namespace orbvp {
 
 struct PointRequest {
-    std::string scenario;               // scenario file
-    std::vector<std::string> sets;      // "key=value", passed as --set
-    std::string run_dir;                // the run's OUTDIR; its log goes to run_dir + ".log"
-    std::string executable;             // orbvp to start; empty = this program (/proc/self/exe)
+    std::string scenario;           // scenario file
+    std::vector<std::string> sets;  // "key=value", passed as --set
+    std::string run_dir;            // the run's OUTDIR; its log goes to run_dir + ".log"
+    std::string executable;         // orbvp to start; empty = this program (/proc/self/exe)
 };
 
 struct PointResult {
     bool ok = false;
-    int exit_code = -1;                 // of the child; 2 = it refused its input
-    std::string error;                  // the child's last error line, when !ok
-    nlohmann::json report;              // the parsed report.json, when ok
-    double wall_s = 0;                  // whole-process wall time
+    int exit_code = -1;     // of the child; 2 = it refused its input
+    std::string error;      // the child's last error line, when !ok
+    nlohmann::json report;  // the parsed report.json, when ok
+    double wall_s = 0;      // whole-process wall time
 };
 
 PointResult run_point(const PointRequest& p);

@@ -12,8 +12,9 @@
 
 namespace orbvp {
 
-RunOutputs::RunOutputs(const std::string& staging, Soc& soc, const SocConfig& cfg, const Technology& tech, const PowerModel& power,
-                       const std::vector<std::string>& frame_files, std::vector<double> level_scale)
+RunOutputs::RunOutputs(const std::string& staging, Soc& soc, const SocConfig& cfg, const Technology& tech,
+                       const PowerModel& power, const std::vector<std::string>& frame_files,
+                       std::vector<double> level_scale)
     : staging_(staging),
       soc_(soc),
       cfg_(cfg),
@@ -56,8 +57,7 @@ void RunOutputs::send_timeline() {
     timeline_sent_ = true;
     if (auto gp = timeline_gnuplot_script(reports_, soc_.orb.control_unit.timelines(), recorder_, 0, "timeline.png"))
         plots_.send(*gp + "reset session\n");
-    else
-        Verbosity::say(1, "no timeline.png: no frame ran on the accelerator\n");
+    else Verbosity::say(1, "no timeline.png: no frame ran on the accelerator\n");
 }
 
 void RunOutputs::on_frame(const sw::FrameReport& r) {
@@ -79,7 +79,8 @@ void RunOutputs::on_frame(const sw::FrameReport& r) {
             vcd_.add(batch);
             power_.settle(reports_, double(reported_tick_) * recorder_.tick_s());
             for (std::size_t i = report_frames_.size(); i + 1 < reports_.size(); ++i)
-                report_frames_.add(reports_[i], i, soc_.orb.control_unit.timelines(), cfg_, report_power(), frame_files_);
+                report_frames_.add(reports_[i], i, soc_.orb.control_unit.timelines(), cfg_, report_power(),
+                                   frame_files_);
         });
     reported_tick_ = sc_core::sc_time_stamp().value();
 }
@@ -99,9 +100,10 @@ nlohmann::json RunOutputs::finish(const RunFacts& facts) {
     plots_.send(power_.gnuplot_script(power_windows.plot_points, "power.bin", "power.png"));
     const TraceBatch rest = recorder_.take_all();
     if (recorder_.late() || power_.late())
-        throw std::runtime_error("trace.json, trace.vcd, power.csv: a record arrived after its time was written (they are "
-                                 "written up to the frame reported before the last: the ARM task reported frames out of "
-                                 "step with its work)");
+        throw std::runtime_error(
+            "trace.json, trace.vcd, power.csv: a record arrived after its time was written (they are "
+            "written up to the frame reported before the last: the ARM task reported frames out of "
+            "step with its work)");
     vcd_.finish(rest, sc_core::sc_time_stamp().value());
     chrome_.finish(rest, reports_, soc_.orb.control_unit.timelines());
     for (std::size_t i = report_frames_.size(); i < reports_.size(); ++i)

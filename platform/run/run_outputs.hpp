@@ -23,8 +23,8 @@ class RunOutputs {
 public:
     // Made before the simulation (gnuplot starts while the SoC elaborates). `frame_files` are
     // the scenario's frames, `level_scale` each level's scale, for the feature CSVs.
-    RunOutputs(const std::string& staging, Soc& soc, const SocConfig& cfg, const Technology& tech, const PowerModel& power,
-               const std::vector<std::string>& frame_files, std::vector<double> level_scale);
+    RunOutputs(const std::string& staging, Soc& soc, const SocConfig& cfg, const Technology& tech,
+               const PowerModel& power, const std::vector<std::string>& frame_files, std::vector<double> level_scale);
     RunOutputs(const RunOutputs&) = delete;
     RunOutputs& operator=(const RunOutputs&) = delete;
 

@@ -4,7 +4,9 @@
 
 namespace orbvp {
 
-sw::OrbDriver TaskContext::driver() const { return sw::OrbDriver(io, SocConfig::kOrbRegsBase, SocConfig::kOrbImemBase); }
+sw::OrbDriver TaskContext::driver() const {
+    return sw::OrbDriver(io, SocConfig::kOrbRegsBase, SocConfig::kOrbImemBase);
+}
 sw::CameraDriver TaskContext::camera() const { return sw::CameraDriver(io, standard.camera_base); }
 sw::SlamFrontend TaskContext::frontend() const {
     return sw::SlamFrontend(level_scale, config.sw.slam_search_radius, config.sw.slam_max_distance);

@@ -22,16 +22,17 @@
 namespace orbvp {
 
 struct TaskContext {
-    sw::BusIo& io;                   // cpu0's view of the SoC
-    const SocConfig& config;         // every parameter of the run
-    sw::FrameTaskConfig standard;    // the scenario's job: frame count, camera, geometry, output buffer, threshold, levels
-    std::vector<double> level_scale; // scale of each pyramid level (1 for level 0)
+    sw::BusIo& io;            // cpu0's view of the SoC
+    const SocConfig& config;  // every parameter of the run
+    sw::FrameTaskConfig
+        standard;  // the scenario's job: frame count, camera, geometry, output buffer, threshold, levels
+    std::vector<double> level_scale;                     // scale of each pyramid level (1 for level 0)
     std::function<void(const sw::FrameReport&)> record;  // hands a processed frame to the run's outputs
-    int skipped_frames = 0;          // camera frames the task did not process (the task sets it)
+    int skipped_frames = 0;                              // camera frames the task did not process (the task sets it)
 
-    sw::OrbDriver driver() const;          // the accelerator at its SoC address
-    sw::CameraDriver camera() const;       // the camera at its SoC address
-    sw::SlamFrontend frontend() const;     // the front end with the run's slam.* parameters
+    sw::OrbDriver driver() const;       // the accelerator at its SoC address
+    sw::CameraDriver camera() const;    // the camera at its SoC address
+    sw::SlamFrontend frontend() const;  // the front end with the run's slam.* parameters
 };
 
 using ArmTask = std::function<void(TaskContext&)>;

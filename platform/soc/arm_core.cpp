@@ -8,10 +8,16 @@
 
 namespace orbvp {
 
-ArmCore::ArmCore(sc_core::sc_module_name name, IrqLine& orb_irq, IrqLine& camera_irq, bool use_dmi,
-                 double clock_hz, TimingStyle style)
-    : sc_core::sc_module(name), master("bus", style), bus(master.socket), l2("l2"), orb_irq_(orb_irq), camera_irq_(camera_irq),
-      use_dmi_(use_dmi), cpu_period_(sc_core::sc_time(1.0 / clock_hz, sc_core::SC_SEC)) {
+ArmCore::ArmCore(sc_core::sc_module_name name, IrqLine& orb_irq, IrqLine& camera_irq, bool use_dmi, double clock_hz,
+                 TimingStyle style)
+    : sc_core::sc_module(name),
+      master("bus", style),
+      bus(master.socket),
+      l2("l2"),
+      orb_irq_(orb_irq),
+      camera_irq_(camera_irq),
+      use_dmi_(use_dmi),
+      cpu_period_(sc_core::sc_time(1.0 / clock_hz, sc_core::SC_SEC)) {
     master.on_invalidate([this](sc_dt::uint64 start, sc_dt::uint64 end) {
         if (dmi_valid_ && start <= dmi_.get_end_address() && end >= dmi_.get_start_address()) dmi_valid_ = false;
     });

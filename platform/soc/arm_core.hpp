@@ -22,7 +22,7 @@ class ArmCore : public sc_core::sc_module, public sw::BusIo {
 public:
     BusMaster master;
     tlm_utils::simple_initiator_socket<BusMaster>& bus;  // master's socket: binds to the interconnect
-    tlm_utils::simple_initiator_socket<ArmCore> l2;       // binds to the L2 cache's core port
+    tlm_utils::simple_initiator_socket<ArmCore> l2;      // binds to the L2 cache's core port
 
     // use_dmi: bulk reads from memory take a direct pointer (DMI) instead of transactions.
     ArmCore(sc_core::sc_module_name name, IrqLine& orb_irq, IrqLine& camera_irq, bool use_dmi = true,

@@ -6,36 +6,40 @@
 namespace orbvp {
 
 const ParamTable<FaultConfig>& FaultConfig::params() {
-    static const auto table = ParamTable<FaultConfig>()
-        .integer("fault.dma_error_frame", &FaultConfig::dma_error_frame, -1, -1, 1 << 20, "frame",
-                 "frame (0-based) one of whose DMA reads the DDR answers with an error response (an uncorrectable "
-                 "ECC error): ERROR_CODE 8; -1 = none")
-        .integer("fault.irq_drop_frame", &FaultConfig::irq_drop_frame, -1, -1, 1 << 20, "frame",
-                 "frame whose completion interrupt is lost: the driver's wait times out (driver.irq_timeout_ms); "
-                 "-1 = none")
-        .integer("fault.camera_overrun_frame", &FaultConfig::camera_overrun_frame, -1, -1, 1 << 20, "frame",
-                 "frame during whose processing the camera writes its next image into that frame's buffer (a "
-                 "missed buffer flip, counted in the camera's OVERRUNS): the frame is dropped; -1 = none");
+    static const auto table =
+        ParamTable<FaultConfig>()
+            .integer("fault.dma_error_frame", &FaultConfig::dma_error_frame, -1, -1, 1 << 20, "frame",
+                     "frame (0-based) one of whose DMA reads the DDR answers with an error response (an uncorrectable "
+                     "ECC error): ERROR_CODE 8; -1 = none")
+            .integer("fault.irq_drop_frame", &FaultConfig::irq_drop_frame, -1, -1, 1 << 20, "frame",
+                     "frame whose completion interrupt is lost: the driver's wait times out (driver.irq_timeout_ms); "
+                     "-1 = none")
+            .integer("fault.camera_overrun_frame", &FaultConfig::camera_overrun_frame, -1, -1, 1 << 20, "frame",
+                     "frame during whose processing the camera writes its next image into that frame's buffer (a "
+                     "missed buffer flip, counted in the camera's OVERRUNS): the frame is dropped; -1 = none");
     return table;
 }
 
 void FaultConfig::check(const ParamSet& p, int frames) const {
     const std::string& engine = p.get_text(key_of(&SocConfig::extractor_engine));
-    for (const auto member : {&FaultConfig::dma_error_frame, &FaultConfig::irq_drop_frame, &FaultConfig::camera_overrun_frame}) {
+    for (const auto member :
+         {&FaultConfig::dma_error_frame, &FaultConfig::irq_drop_frame, &FaultConfig::camera_overrun_frame}) {
         const int frame = this->*member;
         if (frame < 0) continue;
         const std::string& key = key_of(member);
         if (frame >= frames)
             throw p.invalid(key, "a frame of the scenario, 0.." + std::to_string(frames - 1) + " (or -1: none)");
         if (engine != "accelerator")
-            throw p.invalid(key, "-1 with extractor.engine=" + engine + " (faults are injected into the accelerator's frames)");
+            throw p.invalid(key, "-1 with extractor.engine=" + engine +
+                                     " (faults are injected into the accelerator's frames)");
     }
 }
 
 FaultInjector::FaultInjector(Soc& soc, const FaultConfig& cfg) : soc_(soc), cfg_(cfg) {
-    if (cfg_.any()) soc_.orb.control_unit.on_busy_change([this](bool busy) {
-        if (busy) on_frame_start();
-    });
+    if (cfg_.any())
+        soc_.orb.control_unit.on_busy_change([this](bool busy) {
+            if (busy) on_frame_start();
+        });
 }
 
 void FaultInjector::on_frame_start() {

@@ -9,24 +9,32 @@
 
 namespace orbvp {
 
-FrameSource::FrameSource(sc_core::sc_module_name name, FrameSequence frames, double fps,
-                         std::uint64_t buffer0, std::uint64_t buffer_bytes, sc_core::sc_time clock_period,
-                         TimingStyle style, CameraStreaming streaming)
-    : sc_core::sc_module(name), master("axi", style), axi(master.socket), regs("regs"), stream("stream"),
+FrameSource::FrameSource(sc_core::sc_module_name name, FrameSequence frames, double fps, std::uint64_t buffer0,
+                         std::uint64_t buffer_bytes, sc_core::sc_time clock_period, TimingStyle style,
+                         CameraStreaming streaming)
+    : sc_core::sc_module(name),
+      master("axi", style),
+      axi(master.socket),
+      regs("regs"),
+      stream("stream"),
       frames_(std::move(frames)),
-      fps_(fps), buffer0_(buffer0), buffer_bytes_(buffer_bytes), bank_("camera_regs", clock_period),
+      fps_(fps),
+      buffer0_(buffer0),
+      buffer_bytes_(buffer_bytes),
+      bank_("camera_regs", clock_period),
       regs_at_("regs_at", bank_.at_serve(),
                [this](int, tlm::tlm_generic_payload& gp, tlm::tlm_phase& ph, sc_core::sc_time& t) {
                    return regs->nb_transport_bw(gp, ph, t);
                }),
       streaming_(streaming),
-      stream_at_("stream_at",
-                 [this](tlm::tlm_generic_payload& gp) {
-                     return serve_stream(gp, sc_core::sc_time_stamp()) - sc_core::sc_time_stamp();
-                 },
-                 [this](int, tlm::tlm_generic_payload& gp, tlm::tlm_phase& ph, sc_core::sc_time& t) {
-                     return stream->nb_transport_bw(gp, ph, t);
-                 }) {
+      stream_at_(
+          "stream_at",
+          [this](tlm::tlm_generic_payload& gp) {
+              return serve_stream(gp, sc_core::sc_time_stamp()) - sc_core::sc_time_stamp();
+          },
+          [this](int, tlm::tlm_generic_payload& gp, tlm::tlm_phase& ph, sc_core::sc_time& t) {
+              return stream->nb_transport_bw(gp, ph, t);
+          }) {
     regs.register_b_transport(this, &FrameSource::b_transport);
     stream.register_b_transport(this, &FrameSource::stream_b_transport);
     stream.register_nb_transport_fw(this, &FrameSource::stream_nb_transport_fw);
@@ -44,7 +52,9 @@ FrameSource::FrameSource(sc_core::sc_module_name name, FrameSequence frames, dou
     frames_.prefetch();  // frame 0 is decoded while the SoC elaborates
 }
 
-void FrameSource::run() { ProcessGuard::run(name(), [this] { deliver(); }); }
+void FrameSource::run() {
+    ProcessGuard::run(name(), [this] { deliver(); });
+}
 
 int FrameSource::frame_in_buffer(std::uint64_t address) const {
     for (int i = delivered_ - 1; i >= 0 && i >= delivered_ - 2; --i)
@@ -75,7 +85,7 @@ void FrameSource::overrun() {
     overrun_address_ = kNoOverrun;
     ++overruns_;
     bank_.write(sw::camera_reg::OVERRUNS, std::uint32_t(overruns_));  // marked before the first line lands
-    write_frame(frames_.frame(delivered_ % frames_.size()), base);      // the sensor's next image
+    write_frame(frames_.frame(delivered_ % frames_.size()), base);    // the sensor's next image
 }
 
 void FrameSource::wait_serving_overruns(const sc_core::sc_time& due) {
@@ -98,7 +108,8 @@ sc_core::sc_time FrameSource::serve_stream(tlm::tlm_generic_payload& gp, const s
         gp.set_response_status(tlm::TLM_COMMAND_ERROR_RESPONSE);  // a sensor's output cannot be written
         return arrival;
     }
-    if (!w.valid || off >= 2 * buffer_bytes_ || len == 0 || in + len > frame_bytes || gp.get_byte_enable_ptr() != nullptr) {
+    if (!w.valid || off >= 2 * buffer_bytes_ || len == 0 || in + len > frame_bytes ||
+        gp.get_byte_enable_ptr() != nullptr) {
         gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
         return arrival;
     }
@@ -121,8 +132,7 @@ void FrameSource::deliver() {
         const std::uint64_t base = buffer_address(i);
         if (streaming_.enabled)  // the interrupt at the first line; the lines follow at the line rate
             windows_[i % 2] = {frames_.frame(i), sc_core::sc_time_stamp(), true};
-        else
-            write_frame(frames_.frame(i), base);  // decoded now, not held for the whole run
+        else write_frame(frames_.frame(i), base);  // decoded now, not held for the whole run
         ++delivered_;
         bank_.write(sw::camera_reg::SEQUENCE, std::uint32_t(delivered_));
         bank_.write(sw::camera_reg::BUFFER_ADDR, std::uint32_t(base));

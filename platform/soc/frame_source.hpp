@@ -38,13 +38,13 @@ public:
     tlm_utils::simple_target_socket_optional<FrameSource> stream;  // the line stream (input.path=camera_stream)
     IrqLine irq;
 
-    FrameSource(sc_core::sc_module_name name, FrameSequence frames, double fps,
-                std::uint64_t buffer0, std::uint64_t buffer_bytes, sc_core::sc_time clock_period,
+    FrameSource(sc_core::sc_module_name name, FrameSequence frames, double fps, std::uint64_t buffer0,
+                std::uint64_t buffer_bytes, sc_core::sc_time clock_period,
                 TimingStyle style = TimingStyle::LooselyTimed, CameraStreaming streaming = {});
     SC_HAS_PROCESS(FrameSource);
 
     int delivered() const { return delivered_; }
-    double decode_seconds() const { return frames_.decode_seconds(); }  // host time decoding the frames
+    double decode_seconds() const { return frames_.decode_seconds(); }            // host time decoding the frames
     double decode_wait_seconds() const { return frames_.decode_wait_seconds(); }  // of it, the simulation waited for
     std::uint64_t buffer_address(int frame) const {
         return (streaming_.enabled ? streaming_.base : buffer0_) + std::uint64_t(frame % 2) * buffer_bytes_;
@@ -68,7 +68,8 @@ private:
         return regs_at_.forward(0, gp, phase, t);
     }
     void stream_b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
-    tlm::tlm_sync_enum stream_nb_transport_fw(tlm::tlm_generic_payload& gp, tlm::tlm_phase& phase, sc_core::sc_time& t) {
+    tlm::tlm_sync_enum stream_nb_transport_fw(tlm::tlm_generic_payload& gp, tlm::tlm_phase& phase,
+                                              sc_core::sc_time& t) {
         return stream_at_.forward(0, gp, phase, t);
     }
     // A read of a stream window (offset from window 0) reaching the camera at `arrival`: the

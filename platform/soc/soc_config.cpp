@@ -23,16 +23,20 @@ void check_memory_system(const ParamSet& p, const SocConfig& c) {
         inconsistent(p, row, "a row must hold one BL8 burst of ddr.width_bytes (" + std::to_string(burst) + " bytes)");
     const int beat = c.accel.bus_width_bytes, dma = c.accel.dma.burst_bytes;
     const std::string& dma_burst = key_of(&DmaParams::burst_bytes);
-    if (dma % beat != 0) inconsistent(p, dma_burst, "expected a multiple of bus.width_bytes (" + std::to_string(beat) + ")");
+    if (dma % beat != 0)
+        inconsistent(p, dma_burst, "expected a multiple of bus.width_bytes (" + std::to_string(beat) + ")");
     if (dma / beat > 256)
-        inconsistent(p, dma_burst, "an AXI burst has at most 256 beats of bus.width_bytes (" +
-                                       std::to_string(256 * beat) + " bytes)");
+        inconsistent(p, dma_burst,
+                     "an AXI burst has at most 256 beats of bus.width_bytes (" + std::to_string(256 * beat) +
+                         " bytes)");
     if (int(c.traffic.burst_bytes) % beat != 0 || c.traffic.burst_bytes / unsigned(beat) > 256)
         inconsistent(p, key_of(&TrafficConfig::burst_bytes),
                      "expected a multiple of bus.width_bytes (" + std::to_string(beat) + ") of at most 256 beats");
-    const std::string in_flight = "more than bus.max_outstanding (" + std::to_string(c.bus_max_outstanding) + ") in flight";
+    const std::string in_flight =
+        "more than bus.max_outstanding (" + std::to_string(c.bus_max_outstanding) + ") in flight";
     if (c.accel.dma.outstanding > c.bus_max_outstanding) inconsistent(p, key_of(&DmaParams::outstanding), in_flight);
-    if (int(c.traffic.outstanding) > c.bus_max_outstanding) inconsistent(p, key_of(&TrafficConfig::outstanding), in_flight);
+    if (int(c.traffic.outstanding) > c.bus_max_outstanding)
+        inconsistent(p, key_of(&TrafficConfig::outstanding), in_flight);
     const std::string why = c.ddr.inconsistency();
     if (!why.empty()) throw ParamError("DDR parameters: " + why);
 }
@@ -44,32 +48,38 @@ void check_alternatives(const ParamSet& p, const SocConfig& c) {
                       &schedule = key_of(&LevelSchedule::levels);
     if (c.software_orb()) {
         if (a.paths.camera_stream())
-            inconsistent(p, input, "camera_stream feeds the accelerator's Input Buffer; with extractor.engine=arm "
-                                   "the ARM reads the frame from DDR (use input.path=ddr)");
+            inconsistent(p, input,
+                         "camera_stream feeds the accelerator's Input Buffer; with extractor.engine=arm "
+                         "the ARM reads the frame from DDR (use input.path=ddr)");
         if (a.paths.output_l2())
-            inconsistent(p, output, "l2 is where the accelerator's DMA writes its records; with "
-                                    "extractor.engine=arm there are none (use output.path=ddr)");
+            inconsistent(p, output,
+                         "l2 is where the accelerator's DMA writes its records; with "
+                         "extractor.engine=arm there are none (use output.path=ddr)");
         if (a.schedule.overlapped())
-            inconsistent(p, schedule, "overlapped schedules the accelerator's commands; with "
-                                      "extractor.engine=arm it runs none (use sequential)");
+            inconsistent(p, schedule,
+                         "overlapped schedules the accelerator's commands; with "
+                         "extractor.engine=arm it runs none (use sequential)");
     }
     if (a.schedule.overlapped() && a.orb.pyramid_levels < 2)
         inconsistent(p, schedule, "overlapped runs RESIZE k+1 beside EXTRACT k: it needs pyramid.levels >= 2");
     const std::uint64_t out_bytes = std::uint64_t(c.output_capacity()) * 48;
     if (a.paths.output_l2() && out_bytes > c.l2.size_bytes())
-        inconsistent(p, output, "l2 needs the output buffer (pyramid.levels x features.max_per_level x 48 bytes = " +
-                                    std::to_string(out_bytes >> 10) + " KB) to fit in l2.size_kb (" +
-                                    std::to_string(c.l2.size_kb) + " KB)");
+        inconsistent(p, output,
+                     "l2 needs the output buffer (pyramid.levels x features.max_per_level x 48 bytes = " +
+                         std::to_string(out_bytes >> 10) + " KB) to fit in l2.size_kb (" +
+                         std::to_string(c.l2.size_kb) + " KB)");
     if (a.paths.camera_stream() && c.fault.camera_overrun_frame >= 0)
-        inconsistent(p, key_of(&FaultConfig::camera_overrun_frame), "a camera overrun rewrites a DDR frame buffer; with "
-                                                                   "input.path=camera_stream the camera writes none");
+        inconsistent(p, key_of(&FaultConfig::camera_overrun_frame),
+                     "a camera overrun rewrites a DDR frame buffer; with "
+                     "input.path=camera_stream the camera writes none");
     if (a.paths.output_l2() && c.l2.line_bytes % 8 != 0)
         inconsistent(p, key_of(&L2Params::line_bytes), "expected a multiple of the ACP's 8-byte beat");
-    if (a.paths.camera_stream() &&
-        c.camera_fps * (a.frame_max_height + c.camera_vblank_lines) * a.frame_max_width > a.bus_clock_hz * a.bus_width_bytes)
-        inconsistent(p, key_of(&SocConfig::camera_fps), "the camera's pixel rate at this rate exceeds what the bus carries "
-                                                        "(bus.clock_hz x bus.width_bytes): the stream would overrun the "
-                                                        "Input Buffer");
+    if (a.paths.camera_stream() && c.camera_fps * (a.frame_max_height + c.camera_vblank_lines) * a.frame_max_width >
+                                       a.bus_clock_hz * a.bus_width_bytes)
+        inconsistent(p, key_of(&SocConfig::camera_fps),
+                     "the camera's pixel rate at this rate exceeds what the bus carries "
+                     "(bus.clock_hz x bus.width_bytes): the stream would overrun the "
+                     "Input Buffer");
 }
 
 }  // namespace
@@ -77,47 +87,52 @@ void check_alternatives(const ParamSet& p, const SocConfig& c) {
 const ParamTable<SocConfig>& SocConfig::params() {
     // The memory system runs on its own clocks: the bus at bus.clock_hz (declared beside the
     // accelerator's bus width, which its DMA meets), the DDR in nanoseconds.
-    static const auto table = ParamTable<SocConfig>()
-        .nest(&SocConfig::accel, AccelConfig::params())
-        .integer("ddr.size_mb", &SocConfig::ddr_size_mb, 64, 4, 2048, "MB",
-                 "DDR the SoC maps at 0x80000000 (frames, features)")
-        .integer("bus.max_outstanding", &SocConfig::bus_max_outstanding, 8, 1, 256, "transactions",
-                 "transactions one initiator may have in flight through the interconnect (assumption; AXI "
-                 "interconnects are configured with 2-32)")
-        .nest(&SocConfig::ddr, DdrTimingParams::params())
-        .nest(&SocConfig::traffic, TrafficConfig::params())
-        .choice("debug.protocol_check", &SocConfig::debug_protocol_check, {{"off", false}, {"on", true}},
-                "on: a base-protocol checker on every bus link; a violation stops the run naming the rule and "
-                "the link (exit 2)")
-        .choice("debug.dmi", &SocConfig::debug_dmi, {{"on", true}, {"off", false}},
-                "loosely timed: the blocks reach their on-chip memories through DMI pointers, with the same cycles, "
-                "port conflicts and counters as transactions (faster); off: every access a transaction. "
-                "Approximately timed always uses transactions")
-        .real("camera.fps", &SocConfig::camera_fps, 30, 0.1, 1000, "frames/s",
-              "rate at which the camera delivers the scenario's frames (TUM: 30 Hz)")
-        .integer("camera.vblank_lines", &SocConfig::camera_vblank_lines, 45, 0, 10000, "lines",
-                 "input.path=camera_stream: line periods of vertical blanking per frame, so lines come at camera.fps x "
-                 "(height + this) a second (assumption: 45, the CEA-861 / VESA 640x480 timing's 525 lines per frame)")
-        .nest(&SocConfig::l2, L2Params::params())
-        .choice("timing.style", &SocConfig::timing_style,
-                {{"lt", TimingStyle::LooselyTimed}, {"at", TimingStyle::ApproximatelyTimed}},
-                "lt: loosely timed, temporal decoupling (fast); at: approximately timed bus arbitration")
-        .real("timing.quantum_ns", &SocConfig::timing_quantum_ns, 1000, 1, 1e9, "ns",
-              "global quantum of the temporally decoupled initiators")
-        .file("power.technology", &SocConfig::power_technology, "",
-              "technology file (device, memory, DSP, DDR, I/O and CPU coefficients, each with its source); empty = "
-              "the bundled scenarios/tech/stratix_v.yaml")
-        .choice("power.clock_gating", &SocConfig::power_clock_gating, {{"none", ClockGating::None}, {"idle", ClockGating::Idle}},
-                "none: the accelerator's clock tree runs all the time (no gating in the paper's design); idle: its "
-                "clock is gated while no frame is being processed")
-        .real("power.window_us", &SocConfig::power_window_us, 100, 1, 1e6, "us",
-              "time window of power.csv (and power.png) in microseconds of simulated time")
-        .choice("extractor.engine", &SocConfig::extractor_engine,
-                {{"accelerator", ExtractorEngine::Accelerator}, {"arm", ExtractorEngine::Arm}},
-                "who extracts ORB: the accelerator, or cpu0 in software (the paper's Table II baselines: the "
-                "reference model's features, the sw_orb.* cost model's time, the core's power)")
-        .nest(&SocConfig::sw, sw::SoftwareConfig::params())
-        .nest(&SocConfig::fault, FaultConfig::params());
+    static const auto table =
+        ParamTable<SocConfig>()
+            .nest(&SocConfig::accel, AccelConfig::params())
+            .integer("ddr.size_mb", &SocConfig::ddr_size_mb, 64, 4, 2048, "MB",
+                     "DDR the SoC maps at 0x80000000 (frames, features)")
+            .integer("bus.max_outstanding", &SocConfig::bus_max_outstanding, 8, 1, 256, "transactions",
+                     "transactions one initiator may have in flight through the interconnect (assumption; AXI "
+                     "interconnects are configured with 2-32)")
+            .nest(&SocConfig::ddr, DdrTimingParams::params())
+            .nest(&SocConfig::traffic, TrafficConfig::params())
+            .choice("debug.protocol_check", &SocConfig::debug_protocol_check, {{"off", false}, {"on", true}},
+                    "on: a base-protocol checker on every bus link; a violation stops the run naming the rule and "
+                    "the link (exit 2)")
+            .choice("debug.dmi", &SocConfig::debug_dmi, {{"on", true}, {"off", false}},
+                    "loosely timed: the blocks reach their on-chip memories through DMI pointers, with the same "
+                    "cycles, "
+                    "port conflicts and counters as transactions (faster); off: every access a transaction. "
+                    "Approximately timed always uses transactions")
+            .real("camera.fps", &SocConfig::camera_fps, 30, 0.1, 1000, "frames/s",
+                  "rate at which the camera delivers the scenario's frames (TUM: 30 Hz)")
+            .integer("camera.vblank_lines", &SocConfig::camera_vblank_lines, 45, 0, 10000, "lines",
+                     "input.path=camera_stream: line periods of vertical blanking per frame, so lines come at "
+                     "camera.fps x "
+                     "(height + this) a second (assumption: 45, the CEA-861 / VESA 640x480 timing's 525 lines per "
+                     "frame)")
+            .nest(&SocConfig::l2, L2Params::params())
+            .choice("timing.style", &SocConfig::timing_style,
+                    {{"lt", TimingStyle::LooselyTimed}, {"at", TimingStyle::ApproximatelyTimed}},
+                    "lt: loosely timed, temporal decoupling (fast); at: approximately timed bus arbitration")
+            .real("timing.quantum_ns", &SocConfig::timing_quantum_ns, 1000, 1, 1e9, "ns",
+                  "global quantum of the temporally decoupled initiators")
+            .file("power.technology", &SocConfig::power_technology, "",
+                  "technology file (device, memory, DSP, DDR, I/O and CPU coefficients, each with its source); empty = "
+                  "the bundled scenarios/tech/stratix_v.yaml")
+            .choice("power.clock_gating", &SocConfig::power_clock_gating,
+                    {{"none", ClockGating::None}, {"idle", ClockGating::Idle}},
+                    "none: the accelerator's clock tree runs all the time (no gating in the paper's design); idle: its "
+                    "clock is gated while no frame is being processed")
+            .real("power.window_us", &SocConfig::power_window_us, 100, 1, 1e6, "us",
+                  "time window of power.csv (and power.png) in microseconds of simulated time")
+            .choice("extractor.engine", &SocConfig::extractor_engine,
+                    {{"accelerator", ExtractorEngine::Accelerator}, {"arm", ExtractorEngine::Arm}},
+                    "who extracts ORB: the accelerator, or cpu0 in software (the paper's Table II baselines: the "
+                    "reference model's features, the sw_orb.* cost model's time, the core's power)")
+            .nest(&SocConfig::sw, sw::SoftwareConfig::params())
+            .nest(&SocConfig::fault, FaultConfig::params());
     return table;
 }
 
@@ -148,11 +163,12 @@ void SocConfig::check_frame_time(int width, int height) const {
     if (seconds <= sw.driver_irq_timeout_s()) return;
     char b[320];
     std::snprintf(b, sizeof b,
-                  "driver.irq_timeout_ms = %g: a frame of %dx%d takes at least %.1f ms on the accelerator (its level 0 at "
+                  "driver.irq_timeout_ms = %g: a frame of %dx%d takes at least %.1f ms on the accelerator (its level 0 "
+                  "at "
                   "pipeline.pixels_per_clock %g, clock.hz %.0f), so every frame would time out; raise "
                   "driver.irq_timeout_ms (5x the frame, as its default is: %.0f)",
-                  sw.driver_irq_timeout_ms, width, height, seconds * 1e3, accel.pipeline_pixels_per_clock, accel.clock_hz,
-                  std::ceil(5 * seconds * 1e3));
+                  sw.driver_irq_timeout_ms, width, height, seconds * 1e3, accel.pipeline_pixels_per_clock,
+                  accel.clock_hz, std::ceil(5 * seconds * 1e3));
     throw ParamError(b);
 }
 

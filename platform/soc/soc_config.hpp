@@ -24,7 +24,7 @@ struct SocConfig {
     unsigned ddr_size_mb;
     DdrTimingParams ddr;
     int bus_max_outstanding;
-    TrafficConfig traffic;  // the background bus master
+    TrafficConfig traffic;      // the background bus master
     bool debug_protocol_check;  // a ProtocolChecker on every bus link
     bool debug_dmi;             // the blocks' memories through DMI (loosely timed only: accel.dmi)
     double camera_fps;

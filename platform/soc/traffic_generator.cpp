@@ -9,22 +9,27 @@ namespace orbvp {
 
 const ParamTable<TrafficConfig>& TrafficConfig::params() {
     static const auto table = ParamTable<TrafficConfig>()
-        .real("traffic.bytes_per_s", &TrafficConfig::bytes_per_s, 0, 0, 1e11, "bytes/s",
-              "load a background bus master offers (the ARM's other tasks, a GPU, a second camera); 0 = none")
-        .integer("traffic.burst_bytes", &TrafficConfig::burst_bytes, 64, 4, 4096, "bytes",
-                 "bytes per background burst (64: a cache line)")
-        .real("traffic.write_fraction", &TrafficConfig::write_fraction, 0.5, 0, 1, "",
-              "share of the background bursts that are writes")
-        .integer("traffic.outstanding", &TrafficConfig::outstanding, 4, 1, 64, "bursts",
-                 "background bursts in flight; at most bus.max_outstanding")
-        .integer("traffic.region_kb", &TrafficConfig::region_kb, 1024, 4, 1 << 20, "KB",
-                 "DDR the background master walks, after the feature records");
+                                  .real("traffic.bytes_per_s", &TrafficConfig::bytes_per_s, 0, 0, 1e11, "bytes/s",
+                                        "load a background bus master offers (the ARM's other tasks, a GPU, a second "
+                                        "camera); 0 = none")
+                                  .integer("traffic.burst_bytes", &TrafficConfig::burst_bytes, 64, 4, 4096, "bytes",
+                                           "bytes per background burst (64: a cache line)")
+                                  .real("traffic.write_fraction", &TrafficConfig::write_fraction, 0.5, 0, 1, "",
+                                        "share of the background bursts that are writes")
+                                  .integer("traffic.outstanding", &TrafficConfig::outstanding, 4, 1, 64, "bursts",
+                                           "background bursts in flight; at most bus.max_outstanding")
+                                  .integer("traffic.region_kb", &TrafficConfig::region_kb, 1024, 4, 1 << 20, "KB",
+                                           "DDR the background master walks, after the feature records");
     return table;
 }
 
 TrafficGenerator::TrafficGenerator(sc_core::sc_module_name name, const TrafficConfig& cfg, TimingStyle style,
                                    std::function<bool()> running)
-    : sc_core::sc_module(name), master("axi", style), axi(master.socket), cfg_(cfg), running_(std::move(running)),
+    : sc_core::sc_module(name),
+      master("axi", style),
+      axi(master.socket),
+      cfg_(cfg),
+      running_(std::move(running)),
       data_(std::size_t(cfg.burst_bytes) * std::max(1u, cfg.outstanding), 0x5A) {
     for (unsigned i = 0; i < std::max(1u, cfg.outstanding); ++i)
         slots_.push_back(std::make_unique<tlm::tlm_generic_payload>());
@@ -48,10 +53,11 @@ void TrafficGenerator::run() {
         if (next > sc_core::sc_time_stamp()) sc_core::wait(next - sc_core::sc_time_stamp());
         if (!running_()) break;
         // Writes spread evenly: burst k is a write when the running write count steps up.
-        const bool write = std::floor(double(k + 1) * cfg_.write_fraction) > std::floor(double(k) * cfg_.write_fraction);
+        const bool write =
+            std::floor(double(k + 1) * cfg_.write_fraction) > std::floor(double(k) * cfg_.write_fraction);
         prepare_payload(gp, write ? tlm::TLM_WRITE_COMMAND : tlm::TLM_READ_COMMAND,
-                        cfg_.region_base + (k % positions) * cfg_.burst_bytes, data_.data() + (k % n) * cfg_.burst_bytes,
-                        cfg_.burst_bytes);
+                        cfg_.region_base + (k % positions) * cfg_.burst_bytes,
+                        data_.data() + (k % n) * cfg_.burst_bytes, cfg_.burst_bytes);
         master.begin(gp, next);
         busy[k % n] = true;
         ++bursts_;

@@ -79,7 +79,8 @@ private:
         return n;
     }
     NodeP logical(N::Op op, NodeP a, NodeP b, std::size_t at) {
-        if (!a->boolean() || !b->boolean()) fail_at(at, std::string(op == N::And ? "and" : "or") + " joins conditions, not numbers");
+        if (!a->boolean() || !b->boolean())
+            fail_at(at, std::string(op == N::And ? "and" : "or") + " joins conditions, not numbers");
         return make(op, std::move(a), std::move(b));
     }
     NodeP disjunction() {

@@ -33,7 +33,8 @@ std::vector<PointRecord> collect_points(const std::string& outdir, const std::ve
             continue;
         }
         const std::string log = point_run_dir(outdir, points[i]) + ".log";
-        r.result.error = fs::exists(log) ? last_line(log) : "not run (its Slurm task has not run it yet, or failed first)";
+        r.result.error =
+            fs::exists(log) ? last_line(log) : "not run (its Slurm task has not run it yet, or failed first)";
         if (r.result.error.empty()) r.result.error = "the run left no report.json (see " + log + ")";
     }
     return records;
@@ -62,20 +63,22 @@ std::vector<PointRecord> SlurmBackend::evaluate(const std::vector<SweepPoint>& p
         write_file(script, "#!" + exe + " sweep-task\n#SBATCH --job-name=orbvp-sweep\n");
         const int tasks = int((todo.size() + std::size_t(chunk_) - 1) / std::size_t(chunk_));
         std::vector<std::string> argv{"sbatch", "--parsable", "--array=0-" + std::to_string(tasks - 1),
-                                      "--output=" + (dir / (tag + "_%a.log")).string(), "--chdir=" + fs::current_path().string()};
+                                      "--output=" + (dir / (tag + "_%a.log")).string(),
+                                      "--chdir=" + fs::current_path().string()};
         if (wait_) argv.push_back("--wait");
         argv.push_back(script);
         argv.push_back(batch_file);
         const std::string out = (dir / (tag + ".submit")).string();
-        std::cerr << "sweep: " << todo.size() << " points in a Slurm job array of " << tasks << " tasks ("
-                  << chunk_ << " per task)" << (wait_ ? ", waiting" : "") << "\n";
+        std::cerr << "sweep: " << todo.size() << " points in a Slurm job array of " << tasks << " tasks (" << chunk_
+                  << " per task)" << (wait_ ? ", waiting" : "") << "\n";
         const ChildExit e = run_child(argv, out, out + ".err");
         std::istringstream id(last_line(out));
         std::getline(id, job_id_, ';');  // --parsable: "jobid[;cluster]"
         if (!e.error.empty() || (e.code != 0 && job_id_.empty()))
             throw std::runtime_error("sbatch failed: " + (e.error.empty() ? last_line(out + ".err") : e.error) +
                                      " (is Slurm running here? see " + out + ".err)");
-        std::cerr << "sweep: Slurm job " << job_id_ << (wait_ ? " finished" : " submitted; collect with: orbvp sweep --collect " + outdir_) << "\n";
+        std::cerr << "sweep: Slurm job " << job_id_
+                  << (wait_ ? " finished" : " submitted; collect with: orbvp sweep --collect " + outdir_) << "\n";
     }
     return collect_points(outdir_, points);
 }
@@ -91,9 +94,12 @@ int run_sweep_task(const std::string& batch_file) {
         int failed = 0;
         for (std::size_t i = task * chunk; i < std::min(points.size(), (task + 1) * chunk); ++i) {
             const auto& p = points[i];
-            const std::string run_dir = (fs::path(batch.at("outdir").get<std::string>()) / "runs" / p.at("hash").get<std::string>()).string();
-            const PointResult r = run_point({batch.at("scenario"), p.at("sets").get<std::vector<std::string>>(), run_dir, ""});
-            std::printf("point %zu (%s): %s\n", i, p.at("hash").get<std::string>().c_str(), r.ok ? "ok" : r.error.c_str());
+            const std::string run_dir =
+                (fs::path(batch.at("outdir").get<std::string>()) / "runs" / p.at("hash").get<std::string>()).string();
+            const PointResult r =
+                run_point({batch.at("scenario"), p.at("sets").get<std::vector<std::string>>(), run_dir, ""});
+            std::printf("point %zu (%s): %s\n", i, p.at("hash").get<std::string>().c_str(),
+                        r.ok ? "ok" : r.error.c_str());
             failed += r.ok ? 0 : 1;
         }
         return failed ? 1 : 0;

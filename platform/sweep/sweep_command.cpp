@@ -39,7 +39,8 @@ int run_sweep(SweepOptions o) {
         if (!o.collect.empty()) {
             const std::string plan = plan_file(o.collect);
             try {
-                o.spec = nlohmann::json::parse(read_input_file(plan, "file", kMaxReportBytes)).at("spec").get<std::string>();
+                o.spec =
+                    nlohmann::json::parse(read_input_file(plan, "file", kMaxReportBytes)).at("spec").get<std::string>();
             } catch (const FileError& e) {
                 throw InputError(o.collect + ": not a sweep folder (sweep.json: " + e.problem + ")");
             } catch (const nlohmann::json::exception& e) {
@@ -48,17 +49,20 @@ int run_sweep(SweepOptions o) {
             o.outdir = o.collect;
         }
         if (o.spec.empty() || o.outdir.empty()) throw InputError("expected SPEC and -o OUTDIR, or --collect OUTDIR");
-        if (o.backend != "local" && o.backend != "slurm") throw InputError("--backend: expected local or slurm, not '" + o.backend + "'");
+        if (o.backend != "local" && o.backend != "slurm")
+            throw InputError("--backend: expected local or slurm, not '" + o.backend + "'");
         const SweepSpec spec = load_sweep_spec(o.spec);  // every error before anything runs
         if (spec.find && (!o.wait || !o.collect.empty()))
-            throw InputError(o.spec + ": a find: spec decides each round from the last: it cannot --no-wait or --collect");
+            throw InputError(o.spec +
+                             ": a find: spec decides each round from the last: it cannot --no-wait or --collect");
         const std::vector<SweepPoint> points = spec.find ? std::vector<SweepPoint>{} : spec.points();
         // a foreign folder is refused before anything runs
         const std::unique_ptr<OutputLock> lock = claim_sweep_outdir(o.outdir, spec, o.collect.empty());
         if (o.collect.empty()) {
             AtomicFiles plan({{plan_file(o.outdir), rewritten_by_sweep}}, {});
             write_text_file(plan.staging(0),
-                            nlohmann::json{{"spec", fs::absolute(o.spec).string()}, {"backend", o.backend}}.dump(2) + "\n");
+                            nlohmann::json{{"spec", fs::absolute(o.spec).string()}, {"backend", o.backend}}.dump(2) +
+                                "\n");
             plan.commit();
         }
         const unsigned jobs = o.jobs > 0 ? unsigned(o.jobs) : std::max(1u, std::thread::hardware_concurrency());
@@ -72,14 +76,14 @@ int run_sweep(SweepOptions o) {
             std::size_t failed = 0;
             for (const auto& r : records) failed += r.result.ok ? 0 : 1;
             plot_sweep(o.outdir, spec, records);
-            std::printf("sweep: collected %zu points, %zu failed or not done -> %s/results.csv\n", records.size(), failed,
-                        o.outdir.c_str());
+            std::printf("sweep: collected %zu points, %zu failed or not done -> %s/results.csv\n", records.size(),
+                        failed, o.outdir.c_str());
             return failed > 0 ? 1 : 0;
         }
         if (o.backend == "slurm" && !o.wait) {
             slurm.evaluate(points);
-            std::printf("sweep: Slurm job %s submitted; when it is done: orbvp sweep --collect %s\n", slurm.job_id().c_str(),
-                        o.outdir.c_str());
+            std::printf("sweep: Slurm job %s submitted; when it is done: orbvp sweep --collect %s\n",
+                        slurm.job_id().c_str(), o.outdir.c_str());
             return 0;
         }
 
@@ -92,11 +96,11 @@ int run_sweep(SweepOptions o) {
             write_text_file(a.staging(0), f.answer.dump(2) + "\n");
             a.commit();
             if (f.answered)
-                Verbosity::say(0, "sweep: %s = %s is the smallest value that meets \"%s\" (%zu runs) -> %s/answer.json\n",
-                            spec.find->parameter.c_str(), f.answer["value"].dump().c_str(), spec.find->require.text().c_str(),
-                            records.size(), o.outdir.c_str());
-            else
-                std::fprintf(stderr, "orbvp sweep: no answer: %s\n", f.answer["reason"].get<std::string>().c_str());
+                Verbosity::say(0,
+                               "sweep: %s = %s is the smallest value that meets \"%s\" (%zu runs) -> %s/answer.json\n",
+                               spec.find->parameter.c_str(), f.answer["value"].dump().c_str(),
+                               spec.find->require.text().c_str(), records.size(), o.outdir.c_str());
+            else std::fprintf(stderr, "orbvp sweep: no answer: %s\n", f.answer["reason"].get<std::string>().c_str());
             code = f.answered ? 0 : 1;
         } else {
             records = backend.evaluate(points);
@@ -106,7 +110,8 @@ int run_sweep(SweepOptions o) {
         std::size_t failed = 0;
         for (const auto& r : records) failed += r.result.ok ? 0 : 1;
         plot_sweep(o.outdir, spec, records);
-        Verbosity::say(0, "sweep: %zu points, %zu failed -> %s/results.csv\n", records.size(), failed, o.outdir.c_str());
+        Verbosity::say(0, "sweep: %zu points, %zu failed -> %s/results.csv\n", records.size(), failed,
+                       o.outdir.c_str());
         return failed > 0 ? 1 : code;
     } catch (...) {
         return command_failed("orbvp sweep");

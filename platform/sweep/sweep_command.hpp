@@ -7,11 +7,11 @@ namespace orbvp {
 
 struct SweepOptions {
     std::string spec, outdir;
-    int jobs = 0;                       // 0 = the machine's cores
-    std::string backend = "local";      // local | slurm
-    int chunk = 1;                      // slurm: points per array task
-    bool wait = true;                   // slurm: false = submit, then `--collect`
-    std::string collect;                // OUTDIR of a submitted sweep to gather
+    int jobs = 0;                   // 0 = the machine's cores
+    std::string backend = "local";  // local | slurm
+    int chunk = 1;                  // slurm: points per array task
+    bool wait = true;               // slurm: false = submit, then `--collect`
+    std::string collect;            // OUTDIR of a submitted sweep to gather
 };
 int run_sweep(SweepOptions o);
 int run_sweep_task(const std::string& batch_file);  // inside a Slurm array task

@@ -75,8 +75,12 @@ FindOutcome run_find(const SweepSpec& spec, SweepBackend& backend, unsigned prob
 
     double lo = snap(f.min), hi = snap(f.max);
     evaluate({lo, hi});
-    nlohmann::json answer = {{"parameter", f.parameter}, {"require", f.require.text()}, {"min", f.min},
-                             {"max", f.max}, {"tolerance", f.tolerance}, {"value", nullptr}};
+    nlohmann::json answer = {{"parameter", f.parameter},
+                             {"require", f.require.text()},
+                             {"min", f.min},
+                             {"max", f.max},
+                             {"tolerance", f.tolerance},
+                             {"value", nullptr}};
     std::string why;
     const PointRecord* bad = failed();
     if (bad) {

@@ -11,9 +11,9 @@
 namespace orbvp {
 
 struct FindOutcome {
-    nlohmann::json answer;              // answer.json
-    std::vector<PointRecord> records;   // every evaluated point, in parameter order
-    bool answered = false;              // a value was found and the figures were monotone
+    nlohmann::json answer;             // answer.json
+    std::vector<PointRecord> records;  // every evaluated point, in parameter order
+    bool answered = false;             // a value was found and the figures were monotone
 };
 
 FindOutcome run_find(const SweepSpec& spec, SweepBackend& backend, unsigned probes_per_round);

@@ -41,12 +41,14 @@ std::unique_ptr<OutputLock> claim_sweep_outdir(const std::string& outdir, const 
     const fs::file_status st = fs::symlink_status(dir, ec);
     std::set<std::string> listed;
     if (fs::exists(st)) {
-        if (fs::is_symlink(st)) throw InputError(outdir + ": is a symbolic link; orbvp sweep writes only into a folder");
+        if (fs::is_symlink(st))
+            throw InputError(outdir + ": is a symbolic link; orbvp sweep writes only into a folder");
         if (!fs::is_directory(st)) throw InputError(outdir + ": exists and is not a folder");
         const std::optional<OutputMarker> marker = read_output_marker(dir);
         if (!fs::is_empty(dir, ec) && !marker)
             throw InputError(outdir + ": exists and is not an orbvp sweep output (no " + kOutputMarker + " marker of " +
-                             kWrittenBy + "); orbvp writes only into a new folder or one a sweep wrote: choose another");
+                             kWrittenBy +
+                             "); orbvp writes only into a new folder or one a sweep wrote: choose another");
         check_marker_owner(dir, marker, kWrittenBy, "results.csv");
         if (marker) listed = marker->files;
         std::vector<std::string> foreign;
@@ -72,14 +74,15 @@ std::unique_ptr<OutputLock> claim_sweep_outdir(const std::string& outdir, const 
     } catch (const fs::filesystem_error& e) {
         throw InputError(outdir + ": cannot create it (" + e.code().message() + ")");
     }
-    for (const char* n : {"sweep.json", "runs", "plots", "slurm", "results.csv", "results.json", "answer.json", "pareto.png"})
+    for (const char* n :
+         {"sweep.json", "runs", "plots", "slurm", "results.csv", "results.json", "answer.json", "pareto.png"})
         listed.insert(n);
     for (const auto& k : spec.varied_keys()) listed.insert(k + ".png");
     AtomicFiles marker({{(dir / kOutputMarker).string(), rewritten_by_sweep}}, {});
-    write_text_file(marker.staging(0),
-                    nlohmann::json{{"written_by", kWrittenBy}, {"files", std::vector<std::string>(listed.begin(), listed.end())}}
-                            .dump(1) +
-                        "\n");
+    write_text_file(marker.staging(0), nlohmann::json{{"written_by", kWrittenBy},
+                                                      {"files", std::vector<std::string>(listed.begin(), listed.end())}}
+                                               .dump(1) +
+                                           "\n");
     marker.commit();
     return lock;
 }

@@ -61,13 +61,14 @@ void pareto_plot(PlotFiles& files, const SweepSpec& spec, const std::vector<Poin
     files.write("pareto_all.dat", all);
     files.write("pareto_front.dat", front);
     const std::string title = "Pareto front over " + std::to_string(spec.objectives.size()) + " objectives";
-    files.draw("pareto", "set terminal pngcairo size 900,640\nset output 'pareto.png'\nset termoption noenhanced\nset title " +
-                             quoted(title) + "\nset grid\nset key outside bottom center horizontal\n" +
-                             "set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\n" + "set xlabel " + quoted(label(x)) +
-                             "\nset ylabel " + quoted(y.empty() ? "point" : label(y)) + "\n" +
-                             "plot 'pareto_all.dat' using 1:2 with points pt 7 ps 0.8 lc rgb '#a0a0a0' title 'all points', "
-                             "'pareto_front.dat' using 1:2 with points pt 7 ps 1.4 lc rgb '#d62728' title 'Pareto front (over "
-                             "every objective)'\n");
+    files.draw("pareto",
+               "set terminal pngcairo size 900,640\nset output 'pareto.png'\nset termoption noenhanced\nset title " +
+                   quoted(title) + "\nset grid\nset key outside bottom center horizontal\n" +
+                   "set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\n" + "set xlabel " + quoted(label(x)) +
+                   "\nset ylabel " + quoted(y.empty() ? "point" : label(y)) + "\n" +
+                   "plot 'pareto_all.dat' using 1:2 with points pt 7 ps 0.8 lc rgb '#a0a0a0' title 'all points', "
+                   "'pareto_front.dat' using 1:2 with points pt 7 ps 1.4 lc rgb '#d62728' title 'Pareto front (over "
+                   "every objective)'\n");
 }
 
 void parameter_plot(PlotFiles& files, const std::string& name, const std::string& key, std::size_t column,
@@ -86,10 +87,11 @@ void parameter_plot(PlotFiles& files, const std::string& name, const std::string
     }
     files.write(name + ".dat", data);
     const std::size_t n = spec.objectives.size();
-    std::string gp = "set terminal pngcairo size " + std::to_string(360 * n + 80) + ",420\nset output '" + name +
-                     ".png'\nset termoption noenhanced\nset grid\nunset key\nset format x '%.3g'\nset xtics rotate by 30 right\n"
-                     "set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\nset multiplot layout 1," + std::to_string(n) +
-                     " title " + quoted("objectives against " + key + " (every point of the sweep)") + "\n";
+    std::string gp =
+        "set terminal pngcairo size " + std::to_string(360 * n + 80) + ",420\nset output '" + name +
+        ".png'\nset termoption noenhanced\nset grid\nunset key\nset format x '%.3g'\nset xtics rotate by 30 right\n"
+        "set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\nset multiplot layout 1," +
+        std::to_string(n) + " title " + quoted("objectives against " + key + " (every point of the sweep)") + "\n";
     if (all_numeric) gp += "set xlabel " + quoted(key) + "\n";
     for (std::size_t i = 0; i < n; ++i) {
         gp += "set title " + quoted(label(spec.objectives[i])) + "\n";

@@ -79,7 +79,8 @@ std::string results_csv(const SweepSpec& spec, const std::vector<PointRecord>& r
     for (const auto& r : records) {
         for (const auto& [k, v] : r.point.values) out += csv_field(v) + ",";
         for (const auto& f : sweep_figures()) out += (r.result.ok ? number(r.figures.at(f)) : "") + ",";
-        out += std::string(r.pareto ? "1" : "0") + "," + (r.result.ok ? "ok" : "failed") + "," + csv_field(r.run_dir) + "\n";
+        out += std::string(r.pareto ? "1" : "0") + "," + (r.result.ok ? "ok" : "failed") + "," + csv_field(r.run_dir) +
+               "\n";
     }
     return out;
 }
@@ -90,9 +91,10 @@ nlohmann::json results_json(const SweepSpec& spec, const std::vector<PointRecord
         nlohmann::json params = nlohmann::json::object(), figures = nlohmann::json::object();
         for (const auto& [k, v] : r.point.values) params[k] = v;
         for (const auto& [k, v] : r.figures) figures[k] = v;
-        nlohmann::json p = {{"parameters", params}, {"figures", figures}, {"pareto", r.pareto},
-                            {"status", r.result.ok ? "ok" : "failed"}, {"run_dir", r.run_dir}, {"hash", r.point.hash},
-                            {"reused", r.reused}, {"wall_s", r.result.wall_s}};
+        nlohmann::json p = {{"parameters", params}, {"figures", figures},
+                            {"pareto", r.pareto},   {"status", r.result.ok ? "ok" : "failed"},
+                            {"run_dir", r.run_dir}, {"hash", r.point.hash},
+                            {"reused", r.reused},   {"wall_s", r.result.wall_s}};
         if (!r.result.ok) {
             p["error"] = r.result.error;
             p["exit_code"] = r.result.exit_code;
@@ -101,8 +103,12 @@ nlohmann::json results_json(const SweepSpec& spec, const std::vector<PointRecord
     }
     nlohmann::json fixed = nlohmann::json::object();
     for (const auto& [k, v] : spec.fixed) fixed[k] = v;
-    return {{"spec", spec.path}, {"scenario", spec.scenario}, {"set", fixed}, {"varied", spec.varied_keys()},
-            {"objectives", spec.objectives}, {"points", points}};
+    return {{"spec", spec.path},
+            {"scenario", spec.scenario},
+            {"set", fixed},
+            {"varied", spec.varied_keys()},
+            {"objectives", spec.objectives},
+            {"points", points}};
 }
 
 void write_results(const std::string& outdir, const SweepSpec& spec, const std::vector<PointRecord>& records) {

@@ -14,14 +14,14 @@ namespace orbvp {
 struct PointRecord {
     SweepPoint point;
     PointResult result;
-    bool reused = false;                   // its run folder was there from an earlier sweep
-    std::map<std::string, double> figures; // sweep_figures(), when result.ok
+    bool reused = false;                    // its run folder was there from an earlier sweep
+    std::map<std::string, double> figures;  // sweep_figures(), when result.ok
     // Frames the run completed (status ok). With none (every frame timed out, say) the per-frame
     // figures are averages over nothing: such a point meets no requirement and is on no front.
     int completed_frames = 0;
     bool completed() const { return result.ok && completed_frames > 0; }
     bool pareto = false;
-    std::string run_dir;                   // relative to the sweep's OUTDIR
+    std::string run_dir;  // relative to the sweep's OUTDIR
 };
 
 // The run folder of a point inside OUTDIR.

@@ -16,9 +16,9 @@ namespace orbvp {
 namespace fs = std::filesystem;
 
 const std::vector<std::string>& sweep_figures() {
-    static const std::vector<std::string> f{"latency_ms", "throughput_fps", "sustained_fps", "energy_per_frame_mj",
-                                            "avg_power_w", "aluts", "registers", "bram_bytes", "dsps",
-                                            "skipped_frames", "features_per_frame"};
+    static const std::vector<std::string> f{"latency_ms",  "throughput_fps", "sustained_fps",     "energy_per_frame_mj",
+                                            "avg_power_w", "aluts",          "registers",         "bram_bytes",
+                                            "dsps",        "skipped_frames", "features_per_frame"};
     return f;
 }
 
@@ -99,7 +99,8 @@ SweepPoint SweepSpec::point(std::vector<std::pair<std::string, std::string>> val
         throw ParamError(path + ": point {" + named + "}: " + e.what());
     }
     SweepPoint p;
-    std::string key = "scenario=" + fs::weakly_canonical(scenario).string() + "\n" + read_input_file(scenario, "scenario file", kMaxYamlBytes) + "\n";
+    std::string key = "scenario=" + fs::weakly_canonical(scenario).string() + "\n" +
+                      read_input_file(scenario, "scenario file", kMaxYamlBytes) + "\n";
     for (const auto& [k, v] : fixed) {
         p.fixed.push_back(k + "=" + shown(sc.params.spec(k)));
         key += p.fixed.back() + "\n";
@@ -127,7 +128,8 @@ std::vector<SweepPoint> SweepSpec::points() const {
                 const double u = double(rng() >> 11) * 0x1.0p-53;
                 if (p.spec(k).kind == ParamSet::Kind::Int) {
                     const long long lo = std::llround(r.first), hi = std::llround(r.second);
-                    s.emplace_back(k, std::to_string(lo + std::min<long long>(hi - lo, (long long)(u * double(hi - lo + 1)))));
+                    s.emplace_back(
+                        k, std::to_string(lo + std::min<long long>(hi - lo, (long long)(u * double(hi - lo + 1)))));
                 } else {
                     s.emplace_back(k, format_number(r.first + u * (r.second - r.first)));
                 }
@@ -168,8 +170,8 @@ SweepSpec load_sweep_spec(const std::string& path) {
             factors += (factors.empty() ? "" : " x ") + std::to_string(values.size()) + " " + k;
         }
         if (points > double(kMaxSweepPoints))
-            throw ParamError((grid_at.empty() ? random_at : grid_at) + ": " + format_number(points) + " points (" + factors +
-                             "); a sweep runs at most " + std::to_string(kMaxSweepPoints));
+            throw ParamError((grid_at.empty() ? random_at : grid_at) + ": " + format_number(points) + " points (" +
+                             factors + "); a sweep runs at most " + std::to_string(kMaxSweepPoints));
     };
     const fs::path dir = fs::path(path).parent_path();
     bool have_random = false;
@@ -187,12 +189,14 @@ SweepSpec load_sweep_spec(const std::string& path) {
             for (const auto& p : v) {
                 const std::string k = p.first.as<std::string>();
                 check_key(params, k, at(path, p.first) + ": set");
-                if (!p.second.IsScalar()) throw ParamError(at(path, p.first) + ": set." + k + ": expected a single value");
+                if (!p.second.IsScalar())
+                    throw ParamError(at(path, p.first) + ": set." + k + ": expected a single value");
                 params.set(k, p.second.Scalar(), at(path, p.second) + ": set." + k);
                 s.fixed.emplace_back(k, p.second.as<std::string>());
             }
         } else if (key == "grid") {
-            if (!v.IsMap() || v.size() == 0) throw ParamError(where + ": grid: expected a mapping of parameter: values");
+            if (!v.IsMap() || v.size() == 0)
+                throw ParamError(where + ": grid: expected a mapping of parameter: values");
             grid_at = where;
             for (const auto& g : v) {
                 const std::string k = g.first.as<std::string>();
@@ -212,16 +216,21 @@ SweepSpec load_sweep_spec(const std::string& path) {
                         if (fk == "from") from = yaml_number(path, f.second, "grid." + k + ".from");
                         else if (fk == "to") to = yaml_number(path, f.second, "grid." + k + ".to");
                         else if (fk == "step") step = yaml_number(path, f.second, "grid." + k + ".step");
-                        else throw ParamError(at(path, f.first) + ": unknown key 'grid." + k + "." + fk + "' (expected from, to, step)");
+                        else
+                            throw ParamError(at(path, f.first) + ": unknown key 'grid." + k + "." + fk +
+                                             "' (expected from, to, step)");
                     }
                     if (std::isnan(from) || std::isnan(to) || std::isnan(step))
                         throw ParamError(gw + ": grid." + k + ": expected from, to and step");
                     if (step <= 0) throw ParamError(gw + ": grid." + k + ".step: expected a positive number");
-                    if (from > to) throw ParamError(gw + ": grid." + k + ": bounds reversed (from " + format_number(from) + " > to " + format_number(to) + ")");
+                    if (from > to)
+                        throw ParamError(gw + ": grid." + k + ": bounds reversed (from " + format_number(from) +
+                                         " > to " + format_number(to) + ")");
                     const double count = std::floor((to - from) / step + 1e-9) + 1;
                     if (count > double(kMaxSweepPoints))
-                        throw ParamError(gw + ": grid." + k + ": " + format_number(count) + " values; a sweep runs at most " +
-                                         std::to_string(kMaxSweepPoints) + " points");
+                        throw ParamError(gw + ": grid." + k + ": " + format_number(count) +
+                                         " values; a sweep runs at most " + std::to_string(kMaxSweepPoints) +
+                                         " points");
                     for (long i = 0; i < long(count); ++i) values.push_back(format_number(from + double(i) * step));
                     params.set(k, values.front(), gw + ": grid." + k + ".from");
                     params.set(k, values.back(), gw + ": grid." + k + ".to");
@@ -243,10 +252,12 @@ SweepSpec load_sweep_spec(const std::string& path) {
                 if (rk == "samples" || rk == "seed") {
                     const double x = yaml_number(path, r.second, "random." + rk);
                     if (x < (rk == "samples" ? 1 : 0) || x != std::floor(x) || x > 1e9)
-                        throw ParamError(rw + ": random." + rk + ": expected a " + (rk == "samples" ? "positive" : "non-negative") + " integer");
+                        throw ParamError(rw + ": random." + rk + ": expected a " +
+                                         (rk == "samples" ? "positive" : "non-negative") + " integer");
                     if (rk == "samples" && x > double(kMaxSweepPoints))
-                        throw ParamError(rw + ": random.samples: " + format_number(x) + " samples; a sweep runs at most " +
-                                         std::to_string(kMaxSweepPoints) + " points");
+                        throw ParamError(rw + ": random.samples: " + format_number(x) +
+                                         " samples; a sweep runs at most " + std::to_string(kMaxSweepPoints) +
+                                         " points");
                     if (rk == "samples") {
                         s.samples = int(x);
                         have_samples = true;
@@ -267,10 +278,13 @@ SweepSpec load_sweep_spec(const std::string& path) {
                             throw ParamError(gw + ": random.ranges." + k + ": expected [low, high]");
                         const double lo = yaml_number(path, g.second[0], "random.ranges." + k);
                         const double hi = yaml_number(path, g.second[1], "random.ranges." + k);
-                        if (lo > hi) throw ParamError(gw + ": random.ranges." + k + ": bounds reversed (" + format_number(lo) + " > " + format_number(hi) + ")");
+                        if (lo > hi)
+                            throw ParamError(gw + ": random.ranges." + k + ": bounds reversed (" + format_number(lo) +
+                                             " > " + format_number(hi) + ")");
                         if (lo < params.spec(k).min || hi > params.spec(k).max)
-                            throw ParamError(gw + ": random.ranges." + k + ": [" + format_number(lo) + ", " + format_number(hi) +
-                                             "] outside the parameter's range [" + format_number(params.spec(k).min) + ", " +
+                            throw ParamError(gw + ": random.ranges." + k + ": [" + format_number(lo) + ", " +
+                                             format_number(hi) + "] outside the parameter's range [" +
+                                             format_number(params.spec(k).min) + ", " +
                                              format_number(params.spec(k).max) + "]");
                         s.ranges.emplace_back(k, std::make_pair(lo, hi));
                     }
@@ -308,26 +322,36 @@ SweepSpec load_sweep_spec(const std::string& path) {
                 else if (fk == "require") {
                     require = yaml_text(path, f.second, "find.require");
                     require_node = f.second;
-                } else throw ParamError(at(path, f.first) + ": unknown key 'find." + fk + "' (expected parameter, min, max, tolerance, require)");
+                } else
+                    throw ParamError(at(path, f.first) + ": unknown key 'find." + fk +
+                                     "' (expected parameter, min, max, tolerance, require)");
             }
             if (parameter.empty() || std::isnan(lo) || std::isnan(hi) || std::isnan(tol) || !require_node)
                 throw ParamError(where + ": find: expected parameter, min, max, tolerance and require");
-            if (lo >= hi) throw ParamError(where + ": find: bounds reversed (min " + format_number(lo) + " >= max " + format_number(hi) + ")");
+            if (lo >= hi)
+                throw ParamError(where + ": find: bounds reversed (min " + format_number(lo) + " >= max " +
+                                 format_number(hi) + ")");
             if (tol <= 0) throw ParamError(where + ": find.tolerance: expected a positive number");
             const std::set<std::string> figures(sweep_figures().begin(), sweep_figures().end());
             try {
-                s.find = FindSpec{parameter, lo, hi, tol, params.spec(parameter).kind == ParamSet::Kind::Int,
+                s.find = FindSpec{parameter,
+                                  lo,
+                                  hi,
+                                  tol,
+                                  params.spec(parameter).kind == ParamSet::Kind::Int,
                                   RequireExpr(require, figures)};
             } catch (const std::invalid_argument& e) {
                 throw ParamError(at(path, require_node) + ": find." + e.what());
             }
             if (s.find->integer) s.find->tolerance = std::max(1.0, std::round(tol));
         } else {
-            throw ParamError(where + ": unknown key '" + key + "' (expected scenario, set, grid, random, objectives, find)");
+            throw ParamError(where + ": unknown key '" + key +
+                             "' (expected scenario, set, grid, random, objectives, find)");
         }
     }
     if (s.scenario.empty()) throw ParamError(path + ": no 'scenario'");
-    if (s.find && (!s.grid.empty() || have_random)) throw ParamError(path + ": find: cannot be combined with grid or random");
+    if (s.find && (!s.grid.empty() || have_random))
+        throw ParamError(path + ": find: cannot be combined with grid or random");
     if (!s.find && s.grid.empty() && !have_random) throw ParamError(path + ": expected 'grid', 'random' or 'find'");
     for (const auto& k : s.varied_keys())
         for (const auto& [fk, fv] : s.fixed)

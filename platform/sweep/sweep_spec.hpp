@@ -35,20 +35,20 @@ bool figure_is_maximized(const std::string& figure);  // throughput, sustained r
 struct FindSpec {
     std::string parameter;
     double min = 0, max = 0, tolerance = 0;
-    bool integer = false;       // an integer parameter: bisection on whole numbers
+    bool integer = false;  // an integer parameter: bisection on whole numbers
     RequireExpr require;
 };
 
 struct SweepPoint {
     std::vector<std::pair<std::string, std::string>> values;  // the varied keys, canonical text
-    std::string hash;                                          // 16 hex digits: scenario + every --set
-    std::vector<std::string> sets() const;                     // fixed + varied, as key=value
-    std::vector<std::string> fixed;                            // the spec's `set`, canonical
+    std::string hash;                                         // 16 hex digits: scenario + every --set
+    std::vector<std::string> sets() const;                    // fixed + varied, as key=value
+    std::vector<std::string> fixed;                           // the spec's `set`, canonical
 };
 
 struct SweepSpec {
-    std::string path;                    // the spec file
-    std::string scenario;                // resolved scenario path
+    std::string path;      // the spec file
+    std::string scenario;  // resolved scenario path
     std::vector<std::pair<std::string, std::string>> fixed;
     std::vector<std::pair<std::string, std::vector<std::string>>> grid;
     int samples = 0;

@@ -144,8 +144,10 @@ std::string command_name(const CommandRecord& c) {
 
 std::string nested_name(const BlockRecord& r, int runs) {
     switch (r.op) {
-    case BlockOp::Describe: return (runs > 1 ? std::to_string(runs) + " holds (" : "hold (") + std::to_string(r.items) + " features)";
-    case BlockOp::Orient: return (runs > 1 ? std::to_string(runs) + " orients (" : "orient (") + std::to_string(r.items) + " features)";
+    case BlockOp::Describe:
+        return (runs > 1 ? std::to_string(runs) + " holds (" : "hold (") + std::to_string(r.items) + " features)";
+    case BlockOp::Orient:
+        return (runs > 1 ? std::to_string(runs) + " orients (" : "orient (") + std::to_string(r.items) + " features)";
     case BlockOp::StoreFeatures: return "store " + std::to_string(r.count) + " records";
     default: return {};
     }
@@ -173,7 +175,8 @@ void block_command(Events& ev, int tid, const Records& recs, std::size_t i, std:
         const BlockRecord& r = recs[k];
         if (is_line(r.op)) {  // a batch: lines of one level in the same kLinesPerBatch block
             std::size_t e = k + 1;
-            while (e < j && recs[e].op == r.op && recs[e].level == r.level && recs[e].row / kLinesPerBatch == r.row / kLinesPerBatch)
+            while (e < j && recs[e].op == r.op && recs[e].level == r.level &&
+                   recs[e].row / kLinesPerBatch == r.row / kLinesPerBatch)
                 ++e;
             TraceSpan s = r.span;
             std::uint64_t cyc = 0;
@@ -195,7 +198,8 @@ void block_command(Events& ev, int tid, const Records& recs, std::size_t i, std:
                 sum.cycles += recs[e].cycles;
                 ++e;
             }
-            ev.slice(nested_name(sum, int(e - k)), tid, sum.span, {{"level", r.level}, {"features", sum.items}, {"busy_cycles", sum.cycles}});
+            ev.slice(nested_name(sum, int(e - k)), tid, sum.span,
+                     {{"level", r.level}, {"features", sum.items}, {"busy_cycles", sum.cycles}});
             if (detailed && r.op == BlockOp::Describe) {
                 fill(ev.us(r.span.start), r.fill_first);
                 fill(ev.us(r.span.end), r.fill_last);
@@ -222,8 +226,8 @@ void block_command(Events& ev, int tid, const Records& recs, std::size_t i, std:
 // their count and held time (each hold is on the descriptor's track). A hold lies between two
 // shifts; those after a level's last shift are the batch's too. Beyond the first
 // kDetailedFrames frames only the command's slice, with its shifts, holds and held time.
-void line_buffer_command(Events& ev, int tid, const Records& recs, std::size_t i, std::size_t j, const std::string& name,
-                         bool detailed) {
+void line_buffer_command(Events& ev, int tid, const Records& recs, std::size_t i, std::size_t j,
+                         const std::string& name, bool detailed) {
     TraceSpan whole = recs[i].span;
     int shifts = 0, holds = 0;
     std::uint64_t held_ticks = 0;
@@ -237,7 +241,9 @@ void line_buffer_command(Events& ev, int tid, const Records& recs, std::size_t i
     if (!detailed) return;  // the batches repeat detection's and the Gaussian's
     for (std::size_t k = i; k < j;) {
         std::size_t e = k + 1;
-        while (e < j && (recs[e].hold || (recs[e].level == recs[k].level && recs[e].row / kLinesPerBatch == recs[k].row / kLinesPerBatch))) ++e;
+        while (e < j && (recs[e].hold || (recs[e].level == recs[k].level &&
+                                          recs[e].row / kLinesPerBatch == recs[k].row / kLinesPerBatch)))
+            ++e;
         TraceSpan lines_span{~std::uint64_t(0), 0}, held_span = lines_span;
         int lines = 0, held = 0, first_row = 0, last_row = 0;
         std::uint64_t held_ticks = 0;
@@ -272,7 +278,8 @@ struct ChromeTrace::Section {
     std::string path;
     std::ofstream file;
     Events ev;
-    Section(std::string p, double tick_s, bool head) : path(std::move(p)), file(path, std::ios::binary), ev(file, tick_s, head) {
+    Section(std::string p, double tick_s, bool head)
+        : path(std::move(p)), file(path, std::ios::binary), ev(file, tick_s, head) {
         if (!file) throw std::runtime_error(path + ": cannot write");
     }
 };
@@ -285,14 +292,17 @@ struct ChromeTrace::Track {
 };
 
 ChromeTrace::ChromeTrace(const std::string& path, const TraceRecorder& rec, double camera_fps, int camera_frames)
-    : path_(path), rec_(rec), main_(std::make_unique<Section>(path, rec.tick_s(), true)),
+    : path_(path),
+      rec_(rec),
+      main_(std::make_unique<Section>(path, rec.tick_s(), true)),
       tracks_(rec.blocks().size() + rec.line_buffers().size()) {
     Events& ev = main_->ev;
     ev.process("orbvp SoC");
     ev.track(kCpu, "cpu0 (ARM task)");
     ev.track(kAccelerator, "orb accelerator");
     ev.track(kInterrupts, "interrupts");
-    for (int i = 0; i < camera_frames; ++i) ev.instant("camera frame " + std::to_string(i) + " due", i / camera_fps * 1e6);
+    for (int i = 0; i < camera_frames; ++i)
+        ev.instant("camera frame " + std::to_string(i) + " due", i / camera_fps * 1e6);
     for (std::size_t b = 0; b < rec.blocks().size(); ++b) section(b).ev.track(kBlocks + int(b), rec.blocks()[b].name);
     for (std::size_t b = 0; b < rec.line_buffers().size(); ++b)
         section(rec.blocks().size() + b).ev.track(kLineBuffers + int(b), rec.line_buffers()[b].name);
@@ -318,7 +328,8 @@ ChromeTrace::Section& ChromeTrace::bus_section(std::size_t p) {
     const std::size_t i = tracks_.size() + 2 + p;
     if (i < sections_.size() && sections_[i]) return *sections_[i];
     Section& s = section(i);
-    s.ev.track(kBus + int(p), "bus: " + (p < rec_.initiators().size() ? rec_.initiators()[p] : "initiator " + std::to_string(p)));
+    s.ev.track(kBus + int(p),
+               "bus: " + (p < rec_.initiators().size() ? rec_.initiators()[p] : "initiator " + std::to_string(p)));
     return s;
 }
 
@@ -346,7 +357,10 @@ void ChromeTrace::frames_until(std::size_t end, bool all, const std::vector<Reco
             if (span_ >= spans.size()) break;
             names_.push_back({command_name(cmd), frame_});
             ev.slice(names_.back().name, kAccelerator, spans[span_],
-                     {{"frame", r.index}, {"start_cycle", cmd.start_cycle}, {"end_cycle", cmd.end_cycle}, {"bound_by", cmd.bound_by}});
+                     {{"frame", r.index},
+                      {"start_cycle", cmd.start_cycle},
+                      {"end_cycle", cmd.end_cycle},
+                      {"bound_by", cmd.bound_by}});
             ++span_;
         }
     }
@@ -374,11 +388,11 @@ void ChromeTrace::tracks(const TraceBatch& batch) {
             if (j == 0) continue;
             const CommandName& name = names_[c - names_base_];
             const bool detailed = name.frame < std::size_t(kDetailedFrames);
-            if (lb)
-                line_buffer_command(ev, tid, track.pending, 0, j, name.name, detailed);
+            if (lb) line_buffer_command(ev, tid, track.pending, 0, j, name.name, detailed);
             else
-                block_command(ev, tid, track.pending, 0, j, name.name, detailed,
-                              [&](double t_us, int records) { fill_.push_back({t_us, t, records}); });
+                block_command(ev, tid, track.pending, 0, j, name.name, detailed, [&](double t_us, int records) {
+                    fill_.push_back({t_us, t, records});
+                });
             track.pending.erase(track.pending.begin(), track.pending.begin() + std::ptrdiff_t(j));
         }
         if (batch.last) track.pending.clear();  // beyond the last command (the original dropped them too)
@@ -389,10 +403,12 @@ void ChromeTrace::tracks(const TraceBatch& batch) {
     for (std::size_t p = 0; p < batch.bus.size(); ++p) {
         Section& s = bus_section(p);
         for (const BusRun& r : batch.bus[p]) {
-            const std::string name = r.transactions == 1 ? std::string(r.reads ? "read " : "write ") + std::to_string(r.bytes) + " B"
-                                                         : std::to_string(r.transactions) + " transactions";
-            s.ev.slice(name, kBus + int(p), r.span,
-                       {{"transactions", r.transactions}, {"reads", r.reads}, {"writes", r.writes}, {"bytes", r.bytes}});
+            const std::string name = r.transactions == 1
+                                         ? std::string(r.reads ? "read " : "write ") + std::to_string(r.bytes) + " B"
+                                         : std::to_string(r.transactions) + " transactions";
+            s.ev.slice(
+                name, kBus + int(p), r.span,
+                {{"transactions", r.transactions}, {"reads", r.reads}, {"writes", r.writes}, {"bytes", r.bytes}});
         }
     }
 }
@@ -405,11 +421,13 @@ void ChromeTrace::fill_until(double t_us) {
     });
     Events& ev = section(tracks_.size()).ev;
     std::size_t n = 0;
-    for (; n < fill_.size() && fill_[n].t_us < t_us; ++n) ev.counter("output_buffer_fill", fill_[n].t_us, "records", fill_[n].records);
+    for (; n < fill_.size() && fill_[n].t_us < t_us; ++n)
+        ev.counter("output_buffer_fill", fill_[n].t_us, "records", fill_[n].records);
     fill_.erase(fill_.begin(), fill_.begin() + std::ptrdiff_t(n));
 }
 
-void ChromeTrace::add(const TraceBatch& batch, const std::vector<RecordedFrame>& frames, const std::vector<FrameTimeline>& timelines) {
+void ChromeTrace::add(const TraceBatch& batch, const std::vector<RecordedFrame>& frames,
+                      const std::vector<FrameTimeline>& timelines) {
     if (!frames.empty()) frames_until(frames.size() - 1, false, frames, timelines);
     tracks(batch);
     // Fill comes from records starting at batch.until or later, or from those still pending.
@@ -420,13 +438,15 @@ void ChromeTrace::add(const TraceBatch& batch, const std::vector<RecordedFrame>&
 }
 
 void ChromeTrace::power(double start_ms, double total_w, bool first_or_last) {
-    if (first_or_last || std::abs(total_w - power_shown_) > 1e-6 * std::abs(power_shown_)) {  // idle windows differ only by rounding
+    if (first_or_last ||
+        std::abs(total_w - power_shown_) > 1e-6 * std::abs(power_shown_)) {  // idle windows differ only by rounding
         section(tracks_.size() + 1).ev.counter("power_w", start_ms * 1e3, "total_w", total_w);
         power_shown_ = total_w;
     }
 }
 
-void ChromeTrace::finish(const TraceBatch& last, const std::vector<RecordedFrame>& frames, const std::vector<FrameTimeline>& timelines) {
+void ChromeTrace::finish(const TraceBatch& last, const std::vector<RecordedFrame>& frames,
+                         const std::vector<FrameTimeline>& timelines) {
     frames_until(frames.size(), true, frames, timelines);
     tracks(last);
     fill_until(std::numeric_limits<double>::infinity());
@@ -451,8 +471,10 @@ void ChromeTrace::finish(const TraceBatch& last, const std::vector<RecordedFrame
     for (std::size_t i = tracks_.size() + 2; i < sections_.size(); ++i) append(i);
     append(tracks_.size() + 1);
     append(tracks_.size());
-    const nlohmann::json other = {{"source", "orbvp run"}, {"time", "simulated microseconds"},
-                                  {"lines_per_batch", kLinesPerBatch}, {"detailed_frames", kDetailedFrames},
+    const nlohmann::json other = {{"source", "orbvp run"},
+                                  {"time", "simulated microseconds"},
+                                  {"lines_per_batch", kLinesPerBatch},
+                                  {"detailed_frames", kDetailedFrames},
                                   {"feature_runs_per_slice", kFeatureRunsPerSlice}};
     main_->ev.finish("\"displayTimeUnit\":\"ms\",\"otherData\":" + other.dump());
     out.close();

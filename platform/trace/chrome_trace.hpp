@@ -50,18 +50,21 @@ public:
 
     // The frames reported so far but the last (its command spans may still be coming), and the
     // blocks', line buffers' and bus records of `batch`.
-    void add(const TraceBatch& batch, const std::vector<RecordedFrame>& frames, const std::vector<FrameTimeline>& timelines);
+    void add(const TraceBatch& batch, const std::vector<RecordedFrame>& frames,
+             const std::vector<FrameTimeline>& timelines);
     // power.csv's windows in order, for the power counter (a sample where the total changes by
     // more than power.csv's 6 digits show, and the first and last windows).
     void power(double start_ms, double total_w, bool first_or_last);
     // At the end, with TraceRecorder::take_all(): everything left, and the file put together;
     // throws std::runtime_error when a file cannot be written.
-    void finish(const TraceBatch& last, const std::vector<RecordedFrame>& frames, const std::vector<FrameTimeline>& timelines);
+    void finish(const TraceBatch& last, const std::vector<RecordedFrame>& frames,
+                const std::vector<FrameTimeline>& timelines);
 
 private:
     struct Section;
     struct Track;
-    void frames_until(std::size_t end, bool all, const std::vector<RecordedFrame>& frames, const std::vector<FrameTimeline>& timelines);
+    void frames_until(std::size_t end, bool all, const std::vector<RecordedFrame>& frames,
+                      const std::vector<FrameTimeline>& timelines);
     void tracks(const TraceBatch& batch);
     void fill_until(double t_us);
     Section& section(std::size_t i);
@@ -70,8 +73,9 @@ private:
     std::string path_;
     const TraceRecorder& rec_;
     std::unique_ptr<Section> main_;
-    std::vector<std::unique_ptr<Section>> sections_;  // blocks, line buffers, the fill counter, the power counter, bus initiators
-    std::vector<Track> tracks_;                       // blocks, then line buffers
+    std::vector<std::unique_ptr<Section>>
+        sections_;               // blocks, line buffers, the fill counter, the power counter, bus initiators
+    std::vector<Track> tracks_;  // blocks, then line buffers
     struct CommandName {
         std::string name;
         std::size_t frame;  // position in the run

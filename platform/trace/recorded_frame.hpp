@@ -12,7 +12,8 @@ namespace orbvp {
 struct RecordedFrame : sw::FrameReport {
     std::size_t features = 0;  // result.features.size() of the report (result.features is left empty)
     double event_pj = 0;       // PowerModel::event_pj of the blocks' activity since the frame before
-    RecordedFrame(const sw::FrameReport& r, double event_pj) : sw::FrameReport(r), features(r.result.features.size()), event_pj(event_pj) {
+    RecordedFrame(const sw::FrameReport& r, double event_pj)
+        : sw::FrameReport(r), features(r.result.features.size()), event_pj(event_pj) {
         result.features = std::vector<Feature>();  // frees them ("= {}" would keep the capacity)
     }
 };

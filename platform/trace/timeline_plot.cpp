@@ -26,8 +26,10 @@ std::string fmt(const char* f, A... a) {
 
 }  // namespace
 
-std::optional<std::string> timeline_gnuplot_script(const std::vector<RecordedFrame>& frames, const std::vector<FrameTimeline>& timelines,
-                                                   const TraceRecorder& rec, std::size_t frame, const std::string& png_name) {
+std::optional<std::string> timeline_gnuplot_script(const std::vector<RecordedFrame>& frames,
+                                                   const std::vector<FrameTimeline>& timelines,
+                                                   const TraceRecorder& rec, std::size_t frame,
+                                                   const std::string& png_name) {
     if (frame >= frames.size() || frame >= timelines.size()) return std::nullopt;
     std::size_t first = 0;  // the frame's first command span
     for (std::size_t i = 0; i < frame; ++i) first += timelines[i].commands.size();
@@ -78,13 +80,15 @@ std::optional<std::string> timeline_gnuplot_script(const std::vector<RecordedFra
     }
 
     const int nrows = int(rows.size());
-    std::string gp = "set terminal pngcairo size 1200," + std::to_string(140 + 34 * nrows) + "\nset output '" + gnuplot_text(png_name) +
-                     "'\nset termoption noenhanced\n";
+    std::string gp = "set terminal pngcairo size 1200," + std::to_string(140 + 34 * nrows) + "\nset output '" +
+                     gnuplot_text(png_name) + "'\nset termoption noenhanced\n";
     gp += fmt("set title 'Frame %d on the accelerator: START to interrupt %.3f ms (blocks coloured by command)'\n",
               r.index, r.latency_s() * 1e3);
-    gp += "set xlabel 'time from START (ms)'\nset grid xtics\nset style fill solid 0.9 noborder\nset key outside right top\n";
-    gp += fmt("set xrange [0:%.6f]\nset yrange [%d.5:-0.5]\nset ytics (", std::max((r.tracked_s - t0) * 1e3, ms(hi)) * 1.01,
-              nrows - 1);
+    gp +=
+        "set xlabel 'time from START (ms)'\nset grid xtics\nset style fill solid 0.9 noborder\nset key outside right "
+        "top\n";
+    gp += fmt("set xrange [0:%.6f]\nset yrange [%d.5:-0.5]\nset ytics (",
+              std::max((r.tracked_s - t0) * 1e3, ms(hi)) * 1.01, nrows - 1);
     for (int i = 0; i < nrows; ++i) gp += (i ? ", '" : "'") + gnuplot_text(rows[i]) + "' " + std::to_string(i);
     gp += ")\n";
     for (int k = 0; k < 8; ++k) gp += "set linetype " + std::to_string(k + 1) + " lc rgb '" + kColours[k] + "'\n";
@@ -94,10 +98,13 @@ std::optional<std::string> timeline_gnuplot_script(const std::vector<RecordedFra
     gp += "EOD\nplot $boxes using (($1+$2)/2):3:(($2-$1)/2):(0.38):4 with boxxyerror lc variable notitle";
     for (std::size_t k = 0; k < n && k < 8; ++k) {
         const CommandRecord& c = timelines[frame].commands[k];
-        const std::string name = c.command == "RESIZE" || c.command == "EXTRACT" ? c.command + " " + std::to_string(c.level) : c.command;
+        const std::string name =
+            c.command == "RESIZE" || c.command == "EXTRACT" ? c.command + " " + std::to_string(c.level) : c.command;
         gp += ", NaN with boxes lc " + std::to_string(k + 1) + " title '" + gnuplot_text(name) + "'";
     }
-    gp += ", NaN with boxes lc 9 title 'program + run', NaN with boxes lc 10 title 'read back', NaN with boxes lc 11 title 'track'\n";
+    gp +=
+        ", NaN with boxes lc 9 title 'program + run', NaN with boxes lc 10 title 'read back', NaN with boxes lc 11 "
+        "title 'track'\n";
     return gp;
 }
 

@@ -15,7 +15,9 @@ namespace orbvp {
 
 // The gnuplot script drawing frame `frame` (a position in `frames`, whose records `rec` still
 // holds) into `png_name`, a fixed name in gnuplot's folder (GnuplotSession::file); nothing when that frame did not run on the accelerator (ORB in software).
-std::optional<std::string> timeline_gnuplot_script(const std::vector<RecordedFrame>& frames, const std::vector<FrameTimeline>& timelines,
-                                                   const TraceRecorder& rec, std::size_t frame, const std::string& png_name);
+std::optional<std::string> timeline_gnuplot_script(const std::vector<RecordedFrame>& frames,
+                                                   const std::vector<FrameTimeline>& timelines,
+                                                   const TraceRecorder& rec, std::size_t frame,
+                                                   const std::string& png_name);
 
 }  // namespace orbvp

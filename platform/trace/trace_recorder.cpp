@@ -7,7 +7,8 @@
 namespace orbvp {
 
 TraceRecorder::TraceRecorder(Soc& soc)
-    : bus_(Soc::initiator_names().size()), initiators_(Soc::initiator_names()),
+    : bus_(Soc::initiator_names().size()),
+      initiators_(Soc::initiator_names()),
       tick_s_(sc_core::sc_get_time_resolution().to_seconds()) {
     const std::vector<AcceleratorBlock*> blocks = soc.orb.blocks();
     blocks_.reserve(blocks.size());  // the observers keep references into it
@@ -90,7 +91,8 @@ void TraceRecorder::transaction(unsigned initiator, bool read, unsigned bytes, s
         bus_taken_end_.resize(initiator + 1, 0);
     }
     std::vector<BusRun>& runs = bus_[initiator];
-    late_ = late_ || start < taken_until_ || (runs.empty() && bus_taken_end_[initiator] && start <= bus_taken_end_[initiator]);
+    late_ = late_ || start < taken_until_ ||
+            (runs.empty() && bus_taken_end_[initiator] && start <= bus_taken_end_[initiator]);
     if (runs.empty() || start > runs.back().span.end) runs.push_back({{start, end}, 0, 0, 0, 0});
     BusRun& r = runs.back();
     r.span.start = std::min(r.span.start, start);
@@ -134,7 +136,8 @@ TraceBatch TraceRecorder::take(std::uint64_t until, bool last) {
                 else rest.push_back(r);
             }
             b.records.swap(rest);
-            std::stable_sort(taken.begin(), taken.end(), [](const BlockRecord& x, const BlockRecord& y) { return x.span.start < y.span.start; });
+            std::stable_sort(taken.begin(), taken.end(),
+                             [](const BlockRecord& x, const BlockRecord& y) { return x.span.start < y.span.start; });
             for (const BlockRecord& r : taken) b.taken_end = std::max(b.taken_end, r.span.end);
         }
     };
@@ -145,9 +148,11 @@ TraceBatch TraceRecorder::take(std::uint64_t until, bool last) {
     for (std::size_t p = 0; p < bus_.size(); ++p) {
         std::vector<BusRun>& runs = bus_[p];
         std::size_t n = 0;
-        while (n < runs.size() && runs[n].span.end < promised) bus_taken_end_[p] = std::max(bus_taken_end_[p], runs[n++].span.end);
+        while (n < runs.size() && runs[n].span.end < promised)
+            bus_taken_end_[p] = std::max(bus_taken_end_[p], runs[n++].span.end);
         batch.bus.emplace_back(runs.begin(), runs.begin() + std::ptrdiff_t(n));
-        batch.bus_open.push_back(n < runs.size() && runs[n].span.start < until ? runs[n].span.start : TraceBatch::kNone);
+        batch.bus_open.push_back(n < runs.size() && runs[n].span.start < until ? runs[n].span.start
+                                                                               : TraceBatch::kNone);
         runs.erase(runs.begin(), runs.begin() + std::ptrdiff_t(n));
     }
     taken_until_ = std::max(taken_until_, until);

@@ -25,14 +25,14 @@ struct TraceSpan {
 // the small fields last: a long run records every line of every frame.
 struct BlockRecord {
     TraceSpan span;
-    std::uint64_t cycles = 0;  // busy cycles of the block, summed over the run
-    int row = 0;               // DetectRow, ShiftRow
-    int items = 1;             // commands in the run
-    int count = 0;             // StoreFeatures: records; LoadFrame: 0
+    std::uint64_t cycles = 0;           // busy cycles of the block, summed over the run
+    int row = 0;                        // DetectRow, ShiftRow
+    int items = 1;                      // commands in the run
+    int count = 0;                      // StoreFeatures: records; LoadFrame: 0
     int fill_first = 0, fill_last = 0;  // Describe: Output Buffer records before the first, after the last
     BlockOp op = BlockOp::BeginLevel;
-    std::int8_t level = 0;     // pyramid levels are few
-    bool hold = false;         // a line buffer's hold (HOLD set over the span); its shifts are ShiftRow instants
+    std::int8_t level = 0;  // pyramid levels are few
+    bool hold = false;      // a line buffer's hold (HOLD set over the span); its shifts are ShiftRow instants
 };
 
 struct BusRun {
@@ -66,9 +66,9 @@ public:
         // In the order the block finished them, those not yet taken; a deque grows without a
         // vector's copy of everything at each doubling.
         std::deque<BlockRecord> records;
-        int level = 0;         // of the last BeginLevel (line and feature commands carry none)
-        int last_row = -1;     // line buffers: the last line shifted in
-        bool held = false;     // line buffers: HOLD set (its record is records.back())
+        int level = 0;                // of the last BeginLevel (line and feature commands carry none)
+        int last_row = -1;            // line buffers: the last line shifted in
+        bool held = false;            // line buffers: HOLD set (its record is records.back())
         std::uint64_t taken_end = 0;  // the latest end of a record taken
     };
 

@@ -84,7 +84,8 @@ std::uint32_t Waveform::add_signal(const std::string& name, int width, bool decl
 std::uint32_t Waveform::bus_signal(std::size_t p) {
     while (bus_grant_.size() <= p) {
         const std::size_t q = bus_grant_.size();
-        bus_grant_.push_back(add_signal("bus_grant_" + (q < rec_.initiators().size() ? rec_.initiators()[q] : std::to_string(q)), 1, true));
+        bus_grant_.push_back(add_signal(
+            "bus_grant_" + (q < rec_.initiators().size() ? rec_.initiators()[q] : std::to_string(q)), 1, true));
     }
     return bus_grant_[p];
 }
@@ -112,7 +113,8 @@ void Waveform::close(Signal& sig, std::uint32_t s) {
 void Waveform::add(const TraceBatch& batch) {
     const std::uint64_t until = batch.last ? std::numeric_limits<std::uint64_t>::max() : batch.until;
     auto edges = [&](std::uint32_t s, const std::vector<IrqEdge>& e, std::size_t& next) {
-        for (; next < e.size() && (batch.last || e[next].tick < until); ++next) pending_.push_back({e[next].tick, s, e[next].level ? 1u : 0u});
+        for (; next < e.size() && (batch.last || e[next].tick < until); ++next)
+            pending_.push_back({e[next].tick, s, e[next].level ? 1u : 0u});
     };
     edges(orb_irq_, rec_.orb_irq(), orb_edges_);
     edges(camera_irq_, rec_.camera_irq(), camera_edges_);
@@ -122,7 +124,8 @@ void Waveform::add(const TraceBatch& batch) {
     const auto by_start = [](const TraceSpan& a, const TraceSpan& b) { return a.start < b.start; };
     std::stable_sort(open_commands_.begin(), open_commands_.end(), by_start);
     std::size_t n = 0;
-    for (; n < open_commands_.size() && (batch.last || open_commands_[n].start < until); ++n) busy(orb_busy_, open_commands_[n]);
+    for (; n < open_commands_.size() && (batch.last || open_commands_[n].start < until); ++n)
+        busy(orb_busy_, open_commands_[n]);
     open_commands_.erase(open_commands_.begin(), open_commands_.begin() + std::ptrdiff_t(n));
     for (std::size_t b = 0; b < batch.blocks.size(); ++b)
         for (const BlockRecord& r : batch.blocks[b]) {
@@ -162,7 +165,8 @@ void Waveform::add(const TraceBatch& batch) {
     std::size_t m = 0;
     while (m < pending_.size() && pending_[m].tick < until) ++m;
     for (std::size_t i = 0; i < m; ++i) {
-        if (i + 1 < m && pending_[i + 1].tick == pending_[i].tick && pending_[i + 1].signal == pending_[i].signal) continue;
+        if (i + 1 < m && pending_[i + 1].tick == pending_[i].tick && pending_[i + 1].signal == pending_[i].signal)
+            continue;
         const Change& c = pending_[i];
         Signal& sig = signals_[c.signal];
         if (c.value == sig.value) continue;
@@ -186,7 +190,8 @@ void Waveform::finish(const TraceBatch& last, std::uint64_t end_tick) {
 
     std::ofstream out(path_, std::ios::binary);
     out << "$version orbvp run $end\n$timescale " << timescale(rec_.tick_s()) << " $end\n$scope module soc $end\n";
-    std::vector<std::string> id_of_body(static_cast<std::size_t>(body_ids_));  // the declared identifier of each body identifier
+    std::vector<std::string> id_of_body(
+        static_cast<std::size_t>(body_ids_));  // the declared identifier of each body identifier
     std::vector<const Signal*> declared;
     for (const Signal& s : signals_) {
         if (!s.declared) continue;

@@ -39,8 +39,8 @@ private:
     struct Signal {
         std::string name;
         int width = 1;
-        bool declared = true;    // a line counter or a HOLD: once it has something to show
-        int body_id = -1;        // its identifier in the body, from its first change on
+        bool declared = true;  // a line counter or a HOLD: once it has something to show
+        int body_id = -1;      // its identifier in the body, from its first change on
         std::uint32_t value = 0;
         // A 1-bit signal high over a union of spans: the union being built (it may still grow).
         bool open = false, rose = false;

@@ -27,8 +27,8 @@ struct MmioWindowSpec {
 
 struct InterruptSpec {
     InterruptLine line = IRQ_ORB;
-    std::string device;             // /dev/uioN
-    bool unmask_by_write = true;    // UIO's irqcontrol (see UioInterrupt)
+    std::string device;           // /dev/uioN
+    bool unmask_by_write = true;  // UIO's irqcontrol (see UioInterrupt)
 };
 
 class LinuxMmioBus : public BusIo {
@@ -43,7 +43,7 @@ public:
     // Word by word, since device memory may not take the unaligned or wide accesses of memcpy.
     void read_block(std::uint64_t address, void* data, std::size_t length) override;
     bool wait_for_interrupt(InterruptLine line, double timeout_s) override;
-    double now_seconds() override;      // CLOCK_MONOTONIC
+    double now_seconds() override;           // CLOCK_MONOTONIC
     void compute(std::uint64_t) override {}  // the CPU has already spent it
 
 private:

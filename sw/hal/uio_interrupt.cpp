@@ -12,7 +12,8 @@
 
 namespace orbvp::sw {
 
-UioInterrupt::UioInterrupt(const std::string& device, bool unmask_by_write) : device_(device), unmask_(unmask_by_write) {
+UioInterrupt::UioInterrupt(const std::string& device, bool unmask_by_write)
+    : device_(device), unmask_(unmask_by_write) {
     fd_ = ::open(device.c_str(), O_RDWR | O_CLOEXEC);
     if (fd_ < 0) throw MmioError(device + ": cannot open the interrupt (" + std::strerror(errno) + ")");
 }
@@ -44,7 +45,8 @@ bool UioInterrupt::wait(double timeout_s) {
     do n = ::read(fd_, &count, sizeof count);
     while (n < 0 && errno == EINTR);
     if (n != ssize_t(sizeof count))
-        throw MmioError(device_ + ": reading the interrupt failed (" + (n < 0 ? std::strerror(errno) : "short read") + ")");
+        throw MmioError(device_ + ": reading the interrupt failed (" + (n < 0 ? std::strerror(errno) : "short read") +
+                        ")");
     return true;
 }
 

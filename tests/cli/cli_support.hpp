@@ -69,7 +69,8 @@ inline CliRun run_program(const std::string& program, const std::string& args, c
                           const std::string& cwd = "", const std::string& wrapper = "") {
     const std::string out = scratch / "stdout.txt", err = scratch / "stderr.txt";
     const std::string cd = cwd.empty() ? "" : "cd '" + cwd + "' && ";
-    const int st = std::system((cd + wrapper + "'" + program + "' " + args + " >'" + out + "' 2>'" + err + "'").c_str());
+    const int st =
+        std::system((cd + wrapper + "'" + program + "' " + args + " >'" + out + "' 2>'" + err + "'").c_str());
     CliRun r;
     r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
     r.out = slurp(out);
@@ -82,8 +83,9 @@ inline CliRun run_program(const std::string& program, const std::string& args, c
 inline std::string tum_scenario(const ScratchDir& scratch, const std::string& file, const std::string& name, int count,
                                 const std::string& extra = "") {
     const std::string p = scratch / file;
-    std::ofstream(p) << "name: " << name << "\nframes:\n  folder: "
-                     << std::filesystem::absolute("scenarios/frames/tum_fr3_office").string() << "\n  count: " << count << "\n"
+    std::ofstream(p) << "name: " << name
+                     << "\nframes:\n  folder: " << std::filesystem::absolute("scenarios/frames/tum_fr3_office").string()
+                     << "\n  count: " << count << "\n"
                      << extra;
     return p;
 }
@@ -93,7 +95,8 @@ inline std::string tum_scenario(const ScratchDir& scratch, const std::string& fi
 inline std::string technology_variant(const ScratchDir& scratch, const std::string& file, const std::string& pattern,
                                       const std::string& replacement) {
     const std::string text = slurp("scenarios/tech/stratix_v.yaml");
-    const std::string changed = std::regex_replace(text, std::regex(pattern), replacement, std::regex_constants::format_first_only);
+    const std::string changed =
+        std::regex_replace(text, std::regex(pattern), replacement, std::regex_constants::format_first_only);
     if (changed == text) throw std::logic_error("technology_variant: '" + pattern + "' is not in the bundled file");
     const std::string p = scratch / file;
     std::ofstream(p, std::ios::binary) << changed;

@@ -77,14 +77,14 @@ BOOST_AUTO_TEST_CASE(overlapped_levels_hide_the_resize_behind_extraction) {
         BOOST_TEST(ex1["start_cycle"].get<double>() >= ex0["end_cycle"].get<double>());  // one set of line buffers
     }
     // What RESIZE 1 took in the sequential schedule is (nearly) gone: at least 80 % of it.
-    const double resize_ms = (seq.command(0, 2)["end_cycle"].get<double>() - seq.command(0, 2)["start_cycle"].get<double>()) /
-                             203e3;
+    const double resize_ms =
+        (seq.command(0, 2)["end_cycle"].get<double>() - seq.command(0, 2)["start_cycle"].get<double>()) / 203e3;
     BOOST_TEST(ovl.latency() < seq.latency() - 0.8 * resize_ms);
     // Its RAM1 accesses now meet the extraction's LB1 and LB2 fills: conflicts are counted.
     BOOST_TEST(seq.report["modules"]["ram1"]["port_conflicts"] == 0);
     BOOST_TEST(ovl.report["modules"]["ram1"]["port_conflicts"].get<double>() > 0);
     BOOST_TEST(ovl.registers() > seq.registers());  // the second sequencer
-    BOOST_TEST(ovl.energy() < seq.energy());  // at full rate: less static and clock-tree energy a frame
+    BOOST_TEST(ovl.energy() < seq.energy());        // at full rate: less static and clock-tree energy a frame
     same_features(ovl, seq);
 }
 
@@ -112,7 +112,8 @@ BOOST_AUTO_TEST_CASE(camera_stream_overlaps_loading_with_extraction) {
         BOOST_TEST(load["end_cycle"].get<double>() / 203e3 == readout_ms, boost::test_tools::tolerance(0.01));
         // Extraction starts on the first lines, not after the frame, and ends just after its last line.
         BOOST_TEST(ex0["start_cycle"].get<double>() < 100);
-        BOOST_TEST(ex0["end_cycle"].get<double>() - load["end_cycle"].get<double>() < 0.02 * load["end_cycle"].get<double>());
+        BOOST_TEST(ex0["end_cycle"].get<double>() - load["end_cycle"].get<double>() <
+                   0.02 * load["end_cycle"].get<double>());
         BOOST_TEST(ex0["bound_by"] == "camera");
     }
     // Latency counts from the camera's first line: the readout, then what follows EXTRACT 0,
@@ -124,8 +125,9 @@ BOOST_AUTO_TEST_CASE(camera_stream_overlaps_loading_with_extraction) {
     BOOST_TEST(stall(cam, "dma", "camera") > 100 * stall(cam, "dma", "ddr"));  // the DDR: only the records' stores
     BOOST_TEST(cam.report["modules"]["control_unit"]["input_wait_cycles"].get<double>() > 0);
     // The frame never goes through DDR: the DMA reads none of it.
-    BOOST_TEST(cam.report["memory"]["ddr_read_bytes"].get<double>() < 0.01 * ddr.report["memory"]["ddr_read_bytes"].get<double>());
-    BOOST_TEST(cam.registers() > ddr.registers());  // the DMA's line counter and handshake
+    BOOST_TEST(cam.report["memory"]["ddr_read_bytes"].get<double>() <
+               0.01 * ddr.report["memory"]["ddr_read_bytes"].get<double>());
+    BOOST_TEST(cam.registers() > ddr.registers());            // the DMA's line counter and handshake
     BOOST_TEST(cam.energy("ddr") < 0.5 * ddr.energy("ddr"));  // neither written by the camera nor read by the DMA
     same_features(cam, ddr);
     same_features(fast, ddr);
@@ -139,7 +141,8 @@ BOOST_AUTO_TEST_CASE(results_in_l2_are_read_back_fast) {
                    0.5 * ddr.report["frames"][f]["readback_ms"].get<double>());
     // The records no longer cross the bus to DDR: the DMA's stores wait for the L2, not the DDR.
     BOOST_TEST(stall(l2, "dma", "l2") > 0);
-    BOOST_TEST(l2.report["memory"]["ddr_write_bytes"].get<double>() < ddr.report["memory"]["ddr_write_bytes"].get<double>());
+    BOOST_TEST(l2.report["memory"]["ddr_write_bytes"].get<double>() <
+               ddr.report["memory"]["ddr_write_bytes"].get<double>());
     BOOST_TEST(l2.report["l2"]["acp_bytes"].get<double>() ==
                48.0 * (l2.report["frames"][0]["features_per_level"][0].get<double>() +
                        l2.report["frames"][0]["features_per_level"][1].get<double>() +
@@ -170,7 +173,8 @@ BOOST_AUTO_TEST_CASE(all_alternatives_agree_between_lt_and_at) {
 }
 
 BOOST_AUTO_TEST_CASE(camera_stream_without_the_accelerator_is_refused) {
-    refused("stream_arm", "  extractor.engine: arm\n  input.path: camera_stream\n", 6, "input.path", "extractor.engine=arm");
+    refused("stream_arm", "  extractor.engine: arm\n  input.path: camera_stream\n", 6, "input.path",
+            "extractor.engine=arm");
 }
 
 BOOST_AUTO_TEST_CASE(l2_output_without_the_accelerator_is_refused) {

@@ -56,7 +56,8 @@ BOOST_AUTO_TEST_CASE(whole_image_and_synchronized_give_the_same_features) {
     BOOST_TEST(bw["buffers"] == json::array({"lb2", "image_ram"}));
     const json& rs = sync["resources"]["blocks"];
     const json& rw = whole["resources"]["blocks"];
-    BOOST_TEST(bs["bram_bytes"].get<double>() == rs["lb2"]["bram_bytes"].get<double>() + rs["lb3"]["bram_bytes"].get<double>());
+    BOOST_TEST(bs["bram_bytes"].get<double>() ==
+               rs["lb2"]["bram_bytes"].get<double>() + rs["lb3"]["bram_bytes"].get<double>());
     BOOST_TEST(rw["image_ram"]["bram_bytes"].get<double>() == 640.0 * 480);  // sized for the largest level
     BOOST_TEST(!rw.contains("lb3"));
     BOOST_TEST(!rs.contains("image_ram"));

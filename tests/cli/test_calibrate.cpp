@@ -65,7 +65,8 @@ BOOST_AUTO_TEST_CASE(ill_posed_problems_are_reported_not_fitted) {
     BOOST_TEST(few.why.find("1 measured figures for 2 parameters") != std::string::npos);
     BOOST_TEST(!std::isfinite(few.condition_number));
     // Two parameters that move every figure the same way: only a + b is determined.
-    const FitOutcome sum = fit_bounded({{"a", 0.1, 10, 5}, {"b", 0.1, 10, 1}}, 3, line_model({1, 2, 3}, 4, 0, true), 1e3);
+    const FitOutcome sum =
+        fit_bounded({{"a", 0.1, 10, 5}, {"b", 0.1, 10, 1}}, 3, line_model({1, 2, 3}, 4, 0, true), 1e3);
     BOOST_TEST(!sum.identifiable);
     BOOST_REQUIRE(sum.directions.size() == 1u);
     BOOST_TEST(sum.directions[0].parameters.size() == 2u);  // a and b together
@@ -82,18 +83,29 @@ BOOST_AUTO_TEST_CASE(bad_specs_are_refused_with_file_line_and_key) {
     };
     const std::vector<Case> cases = {
         {"unknown_key", "scenario: " + sc + "\n" + good_fit + good_meas + "tolerance: 3\n", "tolerance", 7},
-        {"reversed", "scenario: " + sc + "\nfit:\n  pipeline.pixels_per_clock: {min: 2, max: 0.1}\n" + good_meas, "bounds reversed", 3},
+        {"reversed", "scenario: " + sc + "\nfit:\n  pipeline.pixels_per_clock: {min: 2, max: 0.1}\n" + good_meas,
+         "bounds reversed", 3},
         {"outside_range", "scenario: " + sc + "\nfit:\n  pipeline.pixels_per_clock: {min: 0.001, max: 2}\n" + good_meas,
          "outside the parameter's range", 3},
-        {"unknown_param", "scenario: " + sc + "\nfit:\n  pipeline.pixel_per_clock: {min: 0.1, max: 2}\n" + good_meas, "unknown parameter", 3},
-        {"choice_param", "scenario: " + sc + "\nfit:\n  timing.style: {min: 0, max: 1}\n" + good_meas, "only numeric", 3},
-        {"bad_start", "scenario: " + sc + "\nfit:\n  pipeline.pixels_per_clock: {min: 0.1, max: 2, start: 3}\n" + good_meas, "start", 3},
-        {"no_such_figure", "scenario: " + sc + "\n" + good_fit + "measurements:\n  - name: a\n    latency_mss: 10\n", "no report has this figure", 6},
-        {"fixed_fitted", "scenario: " + sc + "\n" + good_fit + "measurements:\n  - name: a\n    set: {pipeline.pixels_per_clock: 1}\n    latency_ms: 1\n",
+        {"unknown_param", "scenario: " + sc + "\nfit:\n  pipeline.pixel_per_clock: {min: 0.1, max: 2}\n" + good_meas,
+         "unknown parameter", 3},
+        {"choice_param", "scenario: " + sc + "\nfit:\n  timing.style: {min: 0, max: 1}\n" + good_meas, "only numeric",
+         3},
+        {"bad_start",
+         "scenario: " + sc + "\nfit:\n  pipeline.pixels_per_clock: {min: 0.1, max: 2, start: 3}\n" + good_meas, "start",
+         3},
+        {"no_such_figure", "scenario: " + sc + "\n" + good_fit + "measurements:\n  - name: a\n    latency_mss: 10\n",
+         "no report has this figure", 6},
+        {"fixed_fitted",
+         "scenario: " + sc + "\n" + good_fit +
+             "measurements:\n  - name: a\n    set: {pipeline.pixels_per_clock: 1}\n    latency_ms: 1\n",
          "is being fitted", 6},
-        {"bad_set", "scenario: " + sc + "\n" + good_fit + "measurements:\n  - name: a\n    set: {fast.threshold: 300}\n    latency_ms: 1\n",
+        {"bad_set",
+         "scenario: " + sc + "\n" + good_fit +
+             "measurements:\n  - name: a\n    set: {fast.threshold: 300}\n    latency_ms: 1\n",
          "fast.threshold", 6},
-        {"not_a_number", "scenario: " + sc + "\n" + good_fit + "measurements:\n  - name: a\n    latency_ms: fast\n", "expected a number", 6},
+        {"not_a_number", "scenario: " + sc + "\n" + good_fit + "measurements:\n  - name: a\n    latency_ms: fast\n",
+         "expected a number", 6},
         {"no_scenario_file", "scenario: nowhere.yaml\n" + good_fit + good_meas, "nowhere.yaml", 0},
         {"no_measurements", "scenario: " + sc + "\n" + good_fit, "no 'measurements'", 0},
     };
@@ -116,7 +128,8 @@ BOOST_AUTO_TEST_CASE(parameter_files_apply_after_the_scenario_and_before_set) {
     const std::string a = tmp() / "a.yaml", b = tmp() / "b.yaml", out = tmp() / "params_out";
     std::ofstream(a) << "parameters:\n  fast.threshold: 30\n  pipeline.pixels_per_clock: 0.5\n";
     std::ofstream(b) << "parameters:\n  fast.threshold: 35\n";
-    const auto r = orbvp_cli("run " + sc + " -o " + out + " --params " + a + " --params " + b + " --set pipeline.pixels_per_clock=0.75");
+    const auto r = orbvp_cli("run " + sc + " -o " + out + " --params " + a + " --params " + b +
+                             " --set pipeline.pixels_per_clock=0.75");
     BOOST_REQUIRE(r.code == 0);
     const nlohmann::json rep = nlohmann::json::parse(orbvp::test::slurp(out + "/report.json"));
     BOOST_TEST(rep["parameters"]["fast.threshold"].get<double>() == 35);  // the later file wins

@@ -35,8 +35,8 @@ BOOST_AUTO_TEST_CASE(recovers_parameters_from_the_platforms_own_figures) {
     for (const auto& m : c["measurements"])
         for (const auto& f : m["figures"]) BOOST_TEST(std::abs(f["relative_residual"].get<double>()) < 1e-3);
     // The parameter file reproduces the measured latency.
-    const auto run = orbvp_cli("run tests/cli/data/calibration/one_frame.yaml -o " + tmp() / "rerun" + " --params " + out +
-                               "/calibrated.yaml --set fast.threshold=10");
+    const auto run = orbvp_cli("run tests/cli/data/calibration/one_frame.yaml -o " + tmp() / "rerun" + " --params " +
+                               out + "/calibrated.yaml --set fast.threshold=10");
     BOOST_REQUIRE(run.code == 0);
     const nlohmann::json rep = nlohmann::json::parse(orbvp::test::slurp(tmp() / "rerun/report.json"));
     BOOST_TEST(rep["summary"]["latency_ms"].get<double>() == 10.287218358, boost::test_tools::tolerance(1e-3));
@@ -47,7 +47,8 @@ BOOST_AUTO_TEST_CASE(one_figure_cannot_fix_two_parameters) {
     std::ofstream(spec) << "scenario: " << fs::absolute("tests/cli/data/calibration/one_frame.yaml").string()
                         << "\nfit:\n  pipeline.pixels_per_clock: {min: 0.1, max: 2, start: 1}\n"
                            "  descriptor.latency_cycles: {min: 0, max: 100, start: 6}\n"
-                           "measurements:\n  - name: t10\n    set: {fast.threshold: 10}\n    latency_ms: 10.287218358\n";
+                           "measurements:\n  - name: t10\n    set: {fast.threshold: 10}\n    latency_ms: "
+                           "10.287218358\n";
     const auto r = orbvp_cli("calibrate " + spec + " -o " + out);
     BOOST_TEST_INFO(r.output());
     BOOST_REQUIRE(r.code == 0);

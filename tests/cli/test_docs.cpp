@@ -57,11 +57,12 @@ std::set<std::string> anchors(const fs::path& page) {
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(the_references_are_the_programs_output) {
-    for (const auto& [page, command] : {std::pair<std::string, std::string>{"docs/parameters.md", "params"}, {"docs/registers.md", "regmap"}}) {
+    for (const auto& [page, command] :
+         {std::pair<std::string, std::string>{"docs/parameters.md", "params"}, {"docs/registers.md", "regmap"}}) {
         const orbvp::test::CliRun r = orbvp::test::run_program(ORBVP_BIN, command, tmp());
         BOOST_TEST_REQUIRE(r.code == 0, r.output());
-        BOOST_TEST(generated(page, command) == r.out, page << " differs from `orbvp " << command
-                                                            << "`: paste its output between the markers");
+        BOOST_TEST(generated(page, command) == r.out,
+                   page << " differs from `orbvp " << command << "`: paste its output between the markers");
     }
 }
 
@@ -82,7 +83,8 @@ BOOST_AUTO_TEST_CASE(every_relative_link_resolves) {
             ++checked;
             BOOST_TEST(fs::exists(file), page.string() << ": link to " << target << ": no such file");
             if (hash != std::string::npos && file.extension() == ".md" && fs::exists(file))
-                BOOST_TEST(anchors(file).count(target.substr(hash + 1)), page.string() << ": link to " << target << ": no such heading");
+                BOOST_TEST(anchors(file).count(target.substr(hash + 1)),
+                           page.string() << ": link to " << target << ": no such heading");
         }
     }
     BOOST_TEST(checked > 20);

@@ -46,7 +46,8 @@ struct SocBench {
     std::vector<sw::FrameReport> reports;
     int skipped = -1;
     SocBench() {
-        const sw::FrameTaskConfig task = standard_task_config(cfg, int(frames.size()), frames[0].width, frames[0].height);
+        const sw::FrameTaskConfig task =
+            standard_task_config(cfg, int(frames.size()), frames[0].width, frames[0].height);
         soc.cpu0.set_task([this, task](sw::BusIo& io) {
             sw::OrbDriver driver(io, SocConfig::kOrbRegsBase, SocConfig::kOrbImemBase);
             sw::SlamFrontend frontend(level_scales(cfg));

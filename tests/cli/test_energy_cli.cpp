@@ -30,7 +30,8 @@ std::string scenario() {
 nlohmann::json summary(const std::string& sets) {
     static int n = 0;
     const std::string out = tmp() / ("out" + std::to_string(n++));
-    const orbvp::test::CliRun r = orbvp::test::run_program(ORBVP_BIN, "run " + scenario() + " -o " + out + " " + sets, tmp());
+    const orbvp::test::CliRun r =
+        orbvp::test::run_program(ORBVP_BIN, "run " + scenario() + " -o " + out + " " + sets, tmp());
     BOOST_TEST_INFO(r.output());
     BOOST_REQUIRE(r.code == 0);
     return nlohmann::json::parse(orbvp::test::slurp(out + "/report.json"));
@@ -58,7 +59,8 @@ BOOST_AUTO_TEST_CASE(clock_sweep_is_a_trade_off) {
     // Idle time and the ARM's work are in the camera-rate figure.
     const auto& cam = fast["summary"]["energy_breakdown_mj"]["camera_rate"];
     BOOST_TEST(cam["cpu"].get<double>() > 0.0);
-    BOOST_TEST(cam["device_static"].get<double>() == 1e3 * get(fast, "static_power_w") / 30.0, boost::test_tools::tolerance(1e-6));
+    BOOST_TEST(cam["device_static"].get<double>() == 1e3 * get(fast, "static_power_w") / 30.0,
+               boost::test_tools::tolerance(1e-6));
 }
 
 BOOST_AUTO_TEST_CASE(energy_follows_the_work) {
@@ -74,24 +76,28 @@ BOOST_AUTO_TEST_CASE(energy_follows_the_work) {
     BOOST_TEST(n21["resources"]["blocks"]["orientation"]["aluts"].get<double>() >
                base["resources"]["blocks"]["orientation"]["aluts"].get<double>());
     const nlohmann::json disc = summary("--set descriptor.pattern_region=disc");  // the 31-line RB3
-    BOOST_TEST(disc["resources"]["total"]["registers"].get<double>() < base["resources"]["total"]["registers"].get<double>());
+    BOOST_TEST(disc["resources"]["total"]["registers"].get<double>() <
+               base["resources"]["total"]["registers"].get<double>());
     BOOST_TEST(get(disc, "clocked_power_w") < get(base, "clocked_power_w"));
     // Resolution: the same frames at 1280x720 (line buffers sized for it) cost more a frame.
-    const std::string hd = orbvp::test::tum_scenario(
-        tmp(), "hd.yaml", "hd", 2, "  resize: 1280x720\nparameters:\n  frame.max_width: 1280\n  frame.max_height: 720\n");
+    const std::string hd = orbvp::test::tum_scenario(tmp(), "hd.yaml", "hd", 2,
+                                                     "  resize: 1280x720\nparameters:\n  frame.max_width: 1280\n  "
+                                                     "frame.max_height: 720\n");
     const orbvp::test::CliRun r = orbvp::test::run_program(ORBVP_BIN, "run " + hd + " -o " + (tmp() / "out_hd"), tmp());
     BOOST_TEST_REQUIRE(r.code == 0, r.output());
     const nlohmann::json big = nlohmann::json::parse(orbvp::test::slurp(tmp() / "out_hd/report.json"));
     BOOST_TEST(get(big, "latency_ms") > 2 * get(base, "latency_ms"));
     BOOST_TEST(get(big, "dynamic_energy_per_frame_mj") > 2 * get(base, "dynamic_energy_per_frame_mj"));
-    BOOST_TEST(big["resources"]["total"]["bram_bytes"].get<double>() > base["resources"]["total"]["bram_bytes"].get<double>());
+    BOOST_TEST(big["resources"]["total"]["bram_bytes"].get<double>() >
+               base["resources"]["total"]["bram_bytes"].get<double>());
     // Every technology coefficient the run used is in its report, with its provenance.
     BOOST_TEST(base["technology"]["coefficients"]["device.static_w"].contains("assumption"));
 }
 
 BOOST_AUTO_TEST_CASE(clock_above_the_device_maximum_is_refused_before_simulating) {
     const std::string out = tmp() / "too_fast";
-    const auto r = orbvp::test::run_program(ORBVP_BIN, "run " + scenario() + " -o " + out + " --set clock.hz=1e9", tmp());
+    const auto r =
+        orbvp::test::run_program(ORBVP_BIN, "run " + scenario() + " -o " + out + " --set clock.hz=1e9", tmp());
     BOOST_TEST(r.code == 2);
     BOOST_TEST_INFO(r.output());
     BOOST_TEST(r.output().find("device.max_clock_hz") != std::string::npos);
@@ -108,7 +114,8 @@ BOOST_AUTO_TEST_CASE(bad_technology_file_is_refused_with_file_line_key) {
     text.replace(at, needle.size(), "  static_w: {value: -1.5, assumption:");
     const std::string tech = tmp() / "bad_tech.yaml", out = tmp() / "bad_tech_out";
     std::ofstream(tech) << text;
-    const auto r = orbvp::test::run_program(ORBVP_BIN, "run " + scenario() + " -o " + out + " --set power.technology=" + tech, tmp());
+    const auto r = orbvp::test::run_program(
+        ORBVP_BIN, "run " + scenario() + " -o " + out + " --set power.technology=" + tech, tmp());
     BOOST_TEST(r.code == 2);
     BOOST_TEST_INFO(r.output());
     BOOST_TEST(r.output().find("bad_tech.yaml:" + std::to_string(line)) != std::string::npos);
@@ -118,7 +125,8 @@ BOOST_AUTO_TEST_CASE(bad_technology_file_is_refused_with_file_line_key) {
 
 BOOST_AUTO_TEST_CASE(power_over_time_adds_up_to_the_run_energy) {
     const std::string out = tmp() / "trace";
-    const auto r = orbvp::test::run_program(ORBVP_BIN, "run " + scenario() + " -o " + out + " --set power.window_us=50", tmp());
+    const auto r =
+        orbvp::test::run_program(ORBVP_BIN, "run " + scenario() + " -o " + out + " --set power.window_us=50", tmp());
     BOOST_REQUIRE(r.code == 0);
     BOOST_TEST(fs::file_size(out + "/power.png") > 1000u);
     const nlohmann::json rep = nlohmann::json::parse(orbvp::test::slurp(out + "/report.json"));
@@ -154,17 +162,25 @@ BOOST_AUTO_TEST_CASE(power_over_time_adds_up_to_the_run_energy) {
     // The blocks' columns hold their events and their clock trees over the run, nothing else.
     double events_j = 0;
     for (const auto& [name, m] : rep["modules"].items())
-        if (name != "ddr") events_j += m["energy_per_frame_mj"].get<double>() * 1e-3 * rep["summary"]["frames"].get<double>();
-    BOOST_TEST(blocks_j == events_j + rep["summary"]["clocked_power_w"].get<double>() * end_s, boost::test_tools::tolerance(1e-3));
+        if (name != "ddr")
+            events_j += m["energy_per_frame_mj"].get<double>() * 1e-3 * rep["summary"]["frames"].get<double>();
+    BOOST_TEST(blocks_j == events_j + rep["summary"]["clocked_power_w"].get<double>() * end_s,
+               boost::test_tools::tolerance(1e-3));
     BOOST_TEST(rep["summary"]["peak_power_w"].get<double>() == peak, boost::test_tools::tolerance(1e-4));
-    BOOST_TEST(peak > rep["summary"]["static_power_w"].get<double>() + rep["summary"]["ddr_background_power_w"].get<double>());
+    BOOST_TEST(peak >
+               rep["summary"]["static_power_w"].get<double>() + rep["summary"]["ddr_background_power_w"].get<double>());
 }
 
 BOOST_AUTO_TEST_CASE(orb_in_software_on_the_arm) {
     const std::string hw = tmp() / "hw", sw1 = tmp() / "sw1", sw2 = tmp() / "sw2";
     BOOST_REQUIRE(orbvp::test::run_program(ORBVP_BIN, "run " + scenario() + " -o " + hw, tmp()).code == 0);
-    BOOST_REQUIRE(orbvp::test::run_program(ORBVP_BIN, "run " + scenario() + " -o " + sw1 + " --set extractor.engine=arm", tmp()).code == 0);
-    BOOST_REQUIRE(orbvp::test::run_program(ORBVP_BIN, "run " + scenario() + " -o " + sw2 + " --set extractor.engine=arm --set cpu.ipc=2", tmp()).code == 0);
+    BOOST_REQUIRE(
+        orbvp::test::run_program(ORBVP_BIN, "run " + scenario() + " -o " + sw1 + " --set extractor.engine=arm", tmp())
+            .code == 0);
+    BOOST_REQUIRE(
+        orbvp::test::run_program(
+            ORBVP_BIN, "run " + scenario() + " -o " + sw2 + " --set extractor.engine=arm --set cpu.ipc=2", tmp())
+            .code == 0);
     // The same features, bit for bit: the reference model is the accelerator's golden model.
     for (const char* f : {"/features/frame_0000.csv", "/features/frame_0001.csv"})
         BOOST_TEST(orbvp::test::slurp(hw + f) == orbvp::test::slurp(sw1 + f));

@@ -115,7 +115,8 @@ BOOST_AUTO_TEST_CASE(good_run_writes_documented_csv_and_sidecar) {
 
 BOOST_AUTO_TEST_CASE(parameters_apply) {
     const std::string csv = scratch() / "t40.csv";
-    const CliRun r = run(quoted(kFrame) + " --set fast.threshold=40 --set features.max_per_level=100 -o " + quoted(csv));
+    const CliRun r =
+        run(quoted(kFrame) + " --set fast.threshold=40 --set features.max_per_level=100 -o " + quoted(csv));
     BOOST_REQUIRE_MESSAGE(r.code == 0, r.err);
     const auto per_level = check_csv(csv, double(1.2f));
     BOOST_TEST(per_level[0] == 100);

@@ -91,7 +91,8 @@ BOOST_AUTO_TEST_CASE(no_faults_every_frame_ok) {
 // the interrupt once the frame has stopped (halfway through LOAD_FRAME), then SOFT_RESET.
 BOOST_AUTO_TEST_CASE(dma_error_frame) {
     const fs::path out = tmp().dir / "dma_error";
-    const orbvp::test::CliRun r = run("run scenarios/default.yaml -o " + out.string() + " --set fault.dma_error_frame=3");
+    const orbvp::test::CliRun r =
+        run("run scenarios/default.yaml -o " + out.string() + " --set fault.dma_error_frame=3");
     BOOST_TEST_REQUIRE(r.code == 0, r.output());
     BOOST_TEST(r.out.find("1 fault: 1 error") != std::string::npos, r.out);
     const nlohmann::json rep = report(out), ref = report(baseline("lt"));
@@ -149,8 +150,9 @@ BOOST_AUTO_TEST_CASE(camera_overrun_frame) {
 // All three in one approximately-timed run, the overrun on the last frame (after the camera's
 // last delivery), and a lost interrupt right after a bus error.
 BOOST_AUTO_TEST_CASE(all_faults_approximately_timed) {
-    const fs::path out = run_default("all_at", " --set timing.style=at --set fault.dma_error_frame=1"
-                                               " --set fault.irq_drop_frame=2 --set fault.camera_overrun_frame=7");
+    const fs::path out = run_default("all_at",
+                                     " --set timing.style=at --set fault.dma_error_frame=1"
+                                     " --set fault.irq_drop_frame=2 --set fault.camera_overrun_frame=7");
     const nlohmann::json rep = report(out);
     BOOST_TEST(rep["frames"][1]["status"] == "error");
     BOOST_TEST(rep["frames"][2]["status"] == "timeout");
@@ -172,7 +174,8 @@ BOOST_AUTO_TEST_CASE(bad_fault_values) {
             BOOST_TEST(!fs::exists(out));
         }
     };
-    refused("beyond_frames", " --set fault.dma_error_frame=8", "'fault.dma_error_frame' = '8': expected a frame of the scenario, 0..7");
+    refused("beyond_frames", " --set fault.dma_error_frame=8",
+            "'fault.dma_error_frame' = '8': expected a frame of the scenario, 0..7");
     refused("negative", " --set fault.irq_drop_frame=-2", "fault.irq_drop_frame");
     refused("not_a_number", " --set fault.camera_overrun_frame=last", "fault.camera_overrun_frame");
     refused("software_orb", " --set extractor.engine=arm --set fault.irq_drop_frame=0",
@@ -195,7 +198,8 @@ BOOST_AUTO_TEST_CASE(bad_fault_values) {
 // and orbvp warns that driver.irq_timeout_ms is too short.
 BOOST_AUTO_TEST_CASE(timeout_shorter_than_a_frame) {
     const fs::path out = tmp().dir / "short_timeout";
-    const orbvp::test::CliRun r = run("run scenarios/default.yaml -o " + out.string() + " --set driver.irq_timeout_ms=2");
+    const orbvp::test::CliRun r =
+        run("run scenarios/default.yaml -o " + out.string() + " --set driver.irq_timeout_ms=2");
     BOOST_TEST_REQUIRE(r.code == 0, r.output());
     BOOST_TEST(r.err.find("driver.irq_timeout_ms (2) is shorter than the frame takes") != std::string::npos, r.err);
     const nlohmann::json rep = report(out);

@@ -53,9 +53,9 @@ json pick(const json& from, std::initializer_list<const char*> keys) {
 json golden_projection(const json& report, const fs::path& outdir) {
     json g;
     g["float_relative_tolerance"] = kRelativeTolerance;
-    g["summary"] = pick(report.at("summary"), {"frames", "latency_ms", "throughput_fps", "energy_per_frame_mj",
-                                               "dynamic_energy_per_frame_mj", "static_power_w", "avg_power_w",
-                                               "features_per_frame", "skipped_frames"});
+    g["summary"] = pick(report.at("summary"),
+                        {"frames", "latency_ms", "throughput_fps", "energy_per_frame_mj", "dynamic_energy_per_frame_mj",
+                         "static_power_w", "avg_power_w", "features_per_frame", "skipped_frames"});
     g["frames"] = json::array();
     for (const json& f : report.at("frames")) {
         json p = pick(f, {"index", "source", "accelerator_cycles", "latency_ms", "features_per_level",
@@ -66,7 +66,8 @@ json golden_projection(const json& report, const fs::path& outdir) {
         g["frames"].push_back(p);
     }
     for (const auto& [block, m] : report.at("modules").items())
-        g["modules"][block] = pick(m, {"busy_cycles", "stall_cycles", "energy_per_frame_mj", "clocked_energy_per_frame_mj"});
+        g["modules"][block] =
+            pick(m, {"busy_cycles", "stall_cycles", "energy_per_frame_mj", "clocked_energy_per_frame_mj"});
     g["resources"] = pick(report.at("resources"), {"blocks", "total"});
     return g;
 }
@@ -84,7 +85,8 @@ void compare(const json& expected, const json& actual, const std::string& path) 
             BOOST_TEST(expected.contains(k), path << "/" << k << ": not in the golden file (" << v.dump() << ")");
     } else if (expected.is_array()) {
         BOOST_TEST_REQUIRE(actual.is_array(), path << ": expected an array, got " << actual.dump());
-        BOOST_TEST(actual.size() == expected.size(), path << ": " << actual.size() << " entries, golden " << expected.size());
+        BOOST_TEST(actual.size() == expected.size(),
+                   path << ": " << actual.size() << " entries, golden " << expected.size());
         for (std::size_t i = 0; i < std::min(actual.size(), expected.size()); ++i)
             compare(expected[i], actual[i], path + "/" + std::to_string(i));
     } else if (expected.is_number_float() || actual.is_number_float()) {
@@ -109,7 +111,8 @@ bool update_requested() {
 BOOST_AUTO_TEST_CASE(default_scenario_matches_golden) {
     const orbvp::test::ScratchDir scratch("golden");
     const fs::path out = scratch.dir / "default";
-    const orbvp::test::CliRun r = orbvp::test::run_program(ORBVP_BIN, "run scenarios/default.yaml -o '" + out.string() + "'", scratch);
+    const orbvp::test::CliRun r =
+        orbvp::test::run_program(ORBVP_BIN, "run scenarios/default.yaml -o '" + out.string() + "'", scratch);
     BOOST_TEST_REQUIRE(r.code == 0, r.output());
     const json actual = golden_projection(json::parse(orbvp::test::slurp(out / "report.json")), out);
     if (update_requested()) {

@@ -115,7 +115,8 @@ void safely(const std::vector<std::string>& args, const std::vector<std::string>
         if (!before.count(path) && !below_output(path)) {
             // a parent folder created for an output
             bool holds_output = false;
-            for (const auto& o : outputs) holds_output = holds_output || (home().cwd / o).string().rfind(path + "/", 0) == 0;
+            for (const auto& o : outputs)
+                holds_output = holds_output || (home().cwd / o).string().rfind(path + "/", 0) == 0;
             BOOST_TEST(holds_output, args.front() << ": left " << path);
         }
     for (const auto& o : outputs) BOOST_TEST(fs::exists(home().cwd / o), args.front() << ": no " << o);
@@ -124,7 +125,8 @@ void safely(const std::vector<std::string>& args, const std::vector<std::string>
 // `text` as a YAML double-quoted scalar, which holds every byte (a newline as \n).
 std::string yaml_quoted(const std::string& text) {
     std::string q = "\"";
-    for (char c : text) q += c == '\n' ? std::string("\\n") : c == '"' || c == '\\' ? std::string("\\") + c : std::string(1, c);
+    for (char c : text)
+        q += c == '\n' ? std::string("\\n") : c == '"' || c == '\\' ? std::string("\\") + c : std::string(1, c);
     return q + "\"";
 }
 
@@ -133,7 +135,8 @@ void write(const std::string& file, const std::string& text) { std::ofstream(hom
 
 // NAME.yaml: a one-frame scenario whose `name:` is NAME too.
 void scenario_file(const std::string& name) {
-    write(name + ".yaml", "name: " + yaml_quoted(name) + "\nframes:\n  files:\n    - " + orbvp::test::bundled_frame(0) + "\n");
+    write(name + ".yaml",
+          "name: " + yaml_quoted(name) + "\nframes:\n  files:\n    - " + orbvp::test::bundled_frame(0) + "\n");
 }
 
 void fresh_outputs() {
@@ -175,7 +178,8 @@ BOOST_AUTO_TEST_CASE(sweep) {
     for (const auto& name : kNames) {
         fresh_outputs();
         scenario_file(name);
-        write(name + " spec.yaml", "scenario: " + yaml_quoted(name + ".yaml") + "\ngrid:\n  clock.hz: [150e6, 200e6]\n");
+        write(name + " spec.yaml",
+              "scenario: " + yaml_quoted(name + ".yaml") + "\ngrid:\n  clock.hz: [150e6, 200e6]\n");
         safely({"sweep", name + " spec.yaml", "-o", name + " sweep", "-j", "2"}, {name + " sweep"});
         for (const char* f : {"results.csv", "pareto.png", "clock.hz.png", "plots/pareto.gp"})
             BOOST_TEST(fs::is_regular_file(home().cwd / (name + " sweep") / f), name << ": no " << f);

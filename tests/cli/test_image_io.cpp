@@ -152,7 +152,8 @@ BOOST_AUTO_TEST_CASE(bad_images_are_refused_with_their_name) {
     const std::vector<unsigned char> jpg = bytes_of(write("whole.jpg", colour()));
     const std::string cut_jpg = write_bytes("cut.jpg", {jpg.begin(), jpg.begin() + std::ptrdiff_t(jpg.size() / 2)});
     BOOST_TEST(refused(cut_jpg).find("cut.jpg: truncated JPEG") != std::string::npos, refused(cut_jpg));
-    const std::string cut_pgm = write_bytes("cut.pgm", {'P', '5', '\n', '6', '4', ' ', '6', '4', '\n', '2', '5', '5', '\n', 0, 0});
+    const std::string cut_pgm =
+        write_bytes("cut.pgm", {'P', '5', '\n', '6', '4', ' ', '6', '4', '\n', '2', '5', '5', '\n', 0, 0});
     BOOST_TEST(refused(cut_pgm).find("cut.pgm: truncated PGM") != std::string::npos, refused(cut_pgm));
     const std::string text = write_bytes("text.png", {'h', 'e', 'l', 'l', 'o'});
     BOOST_TEST(refused(text).find("text.png: not a readable image") != std::string::npos, refused(text));
@@ -170,14 +171,16 @@ BOOST_AUTO_TEST_CASE(frame_sequence_repeats_resizes_and_keeps_one_frame) {
     BOOST_TEST(seq.width() == 1280);
     BOOST_TEST(seq.height() == 720);
     const GrayImage src = load_gray_image(files[1]);
-    const GrayImage expected = BilinearResizer(src.width, src.height, 1280, 720, ResizeRule::LinearExact, 1.0).resize(src);
+    const GrayImage expected =
+        BilinearResizer(src.width, src.height, 1280, 720, ResizeRule::LinearExact, 1.0).resize(src);
     BOOST_TEST((seq.frame(3).pixels == expected.pixels));
     // The resize is OpenCV's INTER_LINEAR_EXACT, upwards too.
     cv::Mat up;
     cv::resize(cv::imread(files[1], cv::IMREAD_GRAYSCALE), up, cv::Size(1280, 720), 0, 0, cv::INTER_LINEAR_EXACT);
     BOOST_TEST((std::vector<std::uint8_t>(up.data, up.data + up.total()) == expected.pixels));
-    BOOST_TEST((seq.frame(4).pixels == BilinearResizer(640, 480, 1280, 720, ResizeRule::LinearExact, 1.0)
-                                          .resize(load_gray_image(files[0])).pixels));
+    BOOST_TEST(
+        (seq.frame(4).pixels ==
+         BilinearResizer(640, 480, 1280, 720, ResizeRule::LinearExact, 1.0).resize(load_gray_image(files[0])).pixels));
     // Different sizes without frames.resize are refused, naming the odd one.
     try {
         FrameSequence({files[0], std::string("tests/data/oxford/graf/img1.png")});
@@ -220,12 +223,14 @@ BOOST_AUTO_TEST_CASE(command_line_refuses_a_huge_header_and_runs_resized_repeate
     BOOST_TEST(rep["frames"][0]["features_per_level"] == rep["frames"][4]["features_per_level"]);
     BOOST_TEST(rep["parameters"]["frame.max_width"] == 640);
 
-    for (const auto& [text, needle] : {std::pair<std::string, std::string>{"  resize: 12x\n", ":4: 'frames.resize': expected WxH"},
-                                       {"  resize: 20000x20\n", ":4: 'frames.resize'"},
-                                       {"  repeat: 0\n", ":4: 'frames.repeat': expected a positive integer"}}) {
+    for (const auto& [text, needle] :
+         {std::pair<std::string, std::string>{"  resize: 12x\n", ":4: 'frames.resize': expected WxH"},
+          {"  resize: 20000x20\n", ":4: 'frames.resize'"},
+          {"  repeat: 0\n", ":4: 'frames.repeat': expected a positive integer"}}) {
         const std::string bad = tmp() / "bad_frames.yaml";
         std::ofstream(bad) << "frames:\n  folder: " << fs::absolute("scenarios/frames/tum_fr3_office").string()
-                           << "\n  count: 2\n" << text;
+                           << "\n  count: 2\n"
+                           << text;
         const auto r = test::run_program(ORBVP_BIN, "run " + bad + " -o " + (tmp() / "bad_out"), tmp());
         BOOST_TEST(r.code == 2);
         BOOST_TEST(r.err.find("bad_frames.yaml" + needle) != std::string::npos, r.err);

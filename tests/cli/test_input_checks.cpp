@@ -44,9 +44,11 @@ void expect_refused(const std::string& what, const fs::path& scenario, const std
                     const std::vector<std::string>& needles) {
     BOOST_TEST_CONTEXT(what) {
         const fs::path out = tmp().dir / ("out_" + what);
-        const CliRun r = orbvp::test::run_program(ORBVP_BIN, "run " + q(scenario) + " -o " + q(out) + " " + args, tmp());
+        const CliRun r =
+            orbvp::test::run_program(ORBVP_BIN, "run " + q(scenario) + " -o " + q(out) + " " + args, tmp());
         BOOST_TEST(r.code == 2);
-        for (const auto& n : needles) BOOST_TEST(r.output().find(n) != std::string::npos, "'" << n << "' in: " << r.output());
+        for (const auto& n : needles)
+            BOOST_TEST(r.output().find(n) != std::string::npos, "'" << n << "' in: " << r.output());
         BOOST_TEST(r.output().find("simulated in") == std::string::npos);
         BOOST_TEST(!fs::exists(out));
     }
@@ -75,7 +77,8 @@ BOOST_AUTO_TEST_CASE(a_bad_technology_file_is_named_with_line_and_key) {
                    {"technology file /nonexistent/tech.yaml", "no such file"});
     const fs::path syntax = write("syntax.yaml", "device:\n  static_w: [1, 2\n");
     expect_refused("tech_syntax", sc, "--set power.technology=" + q(syntax), {"syntax.yaml:", "YAML syntax error"});
-    const fs::path twice = technology("twice.yaml", "(\ndevice:\n)", "$1  static_w: {value: 9, assumption: \"again\"}\n");
+    const fs::path twice =
+        technology("twice.yaml", "(\ndevice:\n)", "$1  static_w: {value: 9, assumption: \"again\"}\n");
     expect_refused("tech_twice", sc, "--set power.technology=" + q(twice),
                    {"twice.yaml:", "key 'device.static_w': given twice (first at line"});
     const fs::path word = technology("word.yaml", "toggle_rate: \\{value: [0-9.]+", "toggle_rate: {value: abc");
@@ -86,7 +89,8 @@ BOOST_AUTO_TEST_CASE(a_bad_technology_file_is_named_with_line_and_key) {
 BOOST_AUTO_TEST_CASE(scenario_keys_and_counts) {
     const std::string folder = "frames:\n  folder: " + fs::absolute("scenarios/frames/tum_fr3_office").string() + "\n";
     const fs::path twice = write("twice.yaml", folder + "parameters:\n  fast.threshold: 20\n  fast.threshold: 30\n");
-    expect_refused("duplicate_parameter", twice, "", {"twice.yaml:5: 'parameters.fast.threshold': given twice (first at line 4)"});
+    expect_refused("duplicate_parameter", twice, "",
+                   {"twice.yaml:5: 'parameters.fast.threshold': given twice (first at line 4)"});
     const fs::path top = write("top.yaml", "name: a\n" + folder + "name: b\n");
     expect_refused("duplicate_name", top, "", {"top.yaml:4: 'name': given twice (first at line 1)"});
     const fs::path key = write("key.yaml", "? [a, b]\n: 1\n" + folder);
@@ -95,13 +99,16 @@ BOOST_AUTO_TEST_CASE(scenario_keys_and_counts) {
     expect_refused("list_entry", entry, "", {"entry.yaml:3: 'frames.files': expected a path in each item, not a list"});
     // Found by the fuzzer (tests/fuzz/corpus/scenario/nested_file_list.yaml): a list in a flow list.
     const fs::path nested = write("nested.yaml", "name: n\nframes:\n  files: [[a.png], b.png]\n");
-    expect_refused("nested_list", nested, "", {"nested.yaml:3: 'frames.files': expected a path in each item, not a list"});
+    expect_refused("nested_list", nested, "",
+                   {"nested.yaml:3: 'frames.files': expected a path in each item, not a list"});
     const fs::path map_entry = write("map_entry.yaml", "frames:\n  files:\n    - {a: b}\n");
-    expect_refused("map_entry", map_entry, "", {"map_entry.yaml:3: 'frames.files': expected a path in each item, not a mapping"});
+    expect_refused("map_entry", map_entry, "",
+                   {"map_entry.yaml:3: 'frames.files': expected a path in each item, not a mapping"});
     const fs::path many = write("many.yaml", folder + "  count: 18\n");
     expect_refused("count_above_frames", many, "", {"many.yaml:3: 'frames.count' = 18: expected at most 17"});
     const fs::path octal = write("octal.yaml", kOneFrame + "  count: 0x1\n");
-    expect_refused("count_not_decimal", octal, "", {"octal.yaml:4: 'frames.count': expected a positive decimal integer"});
+    expect_refused("count_not_decimal", octal, "",
+                   {"octal.yaml:4: 'frames.count': expected a positive decimal integer"});
 }
 
 BOOST_AUTO_TEST_CASE(leading_zeros_are_decimal) {
@@ -120,11 +127,13 @@ BOOST_AUTO_TEST_CASE(leading_zeros_are_decimal) {
 BOOST_AUTO_TEST_CASE(technology_path_relative_to_the_scenario) {
     const fs::path project = tmp().dir / "project";
     fs::create_directories(project / "tech");
-    fs::copy_file("scenarios/tech/stratix_v.yaml", project / "tech" / "mine.yaml", fs::copy_options::overwrite_existing);
+    fs::copy_file("scenarios/tech/stratix_v.yaml", project / "tech" / "mine.yaml",
+                  fs::copy_options::overwrite_existing);
     std::ofstream(project / "sc.yaml") << kOneFrame << "parameters:\n  power.technology: tech/mine.yaml\n";
     const fs::path cwd = tmp().dir / "cwd";
     fs::create_directories(cwd);
-    const CliRun r = orbvp::test::run_program(ORBVP_BIN, "run " + q(project / "sc.yaml") + " -o out_tech", tmp(), cwd.string());
+    const CliRun r =
+        orbvp::test::run_program(ORBVP_BIN, "run " + q(project / "sc.yaml") + " -o out_tech", tmp(), cwd.string());
     BOOST_TEST_REQUIRE(r.code == 0, r.output());
     std::ifstream in(cwd / "out_tech" / "report.json");
     const auto report = nlohmann::json::parse(in);
@@ -135,7 +144,8 @@ BOOST_AUTO_TEST_CASE(technology_path_relative_to_the_scenario) {
     // A missing one named in the scenario: its resolved path and the scenario's line.
     std::ofstream(project / "missing.yaml") << kOneFrame << "parameters:\n  power.technology: tech/none.yaml\n";
     expect_refused("tech_relative_missing", project / "missing.yaml", "",
-                   {"missing.yaml:5: power.technology: technology file " + (project / "tech" / "none.yaml").string(), "no such file"});
+                   {"missing.yaml:5: power.technology: technology file " + (project / "tech" / "none.yaml").string(),
+                    "no such file"});
 }
 
 BOOST_AUTO_TEST_CASE(runs_from_any_folder) {
@@ -178,7 +188,8 @@ BOOST_AUTO_TEST_CASE(an_exception_in_a_process_ends_the_run_cleanly) {
 // was checked; the data of params stays.
 BOOST_AUTO_TEST_CASE(quiet_and_verbose) {
     const fs::path sc = write("one.yaml", kOneFrame);
-    const CliRun quiet = orbvp::test::run_program(ORBVP_BIN, "run " + q(sc) + " -q -o " + q(tmp().dir / "q_out"), tmp());
+    const CliRun quiet =
+        orbvp::test::run_program(ORBVP_BIN, "run " + q(sc) + " -q -o " + q(tmp().dir / "q_out"), tmp());
     BOOST_TEST(quiet.code == 0, quiet.output());
     BOOST_TEST(quiet.out.empty(), quiet.out);
     BOOST_TEST(fs::is_regular_file(tmp().dir / "q_out" / "report.json"));
@@ -186,11 +197,12 @@ BOOST_AUTO_TEST_CASE(quiet_and_verbose) {
     BOOST_TEST(loud.code == 0, loud.output());
     BOOST_TEST(loud.out.find("parameters checked, technology ") != std::string::npos, loud.out);
     BOOST_TEST(loud.out.find("simulated in") != std::string::npos, loud.out);
-    const CliRun both = orbvp::test::run_program(ORBVP_BIN, "run " + q(sc) + " -q -v -o " + q(tmp().dir / "qv_out"), tmp());
+    const CliRun both =
+        orbvp::test::run_program(ORBVP_BIN, "run " + q(sc) + " -q -v -o " + q(tmp().dir / "qv_out"), tmp());
     BOOST_TEST(both.code == 2);
     BOOST_TEST(!fs::exists(tmp().dir / "qv_out"));
-    const CliRun extract = orbvp::test::run_program(
-        ORBVP_BIN, "extract " + q(frame(0)) + " --quiet -o " + q(tmp().dir / "q.csv"), tmp());
+    const CliRun extract =
+        orbvp::test::run_program(ORBVP_BIN, "extract " + q(frame(0)) + " --quiet -o " + q(tmp().dir / "q.csv"), tmp());
     BOOST_TEST(extract.code == 0, extract.output());
     BOOST_TEST(extract.out.empty(), extract.out);
     const CliRun refused = orbvp::test::run_program(ORBVP_BIN, "run " + q(sc) + " -q --set bogus=1", tmp());

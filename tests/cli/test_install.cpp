@@ -62,10 +62,10 @@ void install_once() {
 
 BOOST_AUTO_TEST_CASE(install_tree) {
     install_once();
-    for (const char* f : {"bin/orbvp", "include/orbvp/platform/run/scenario_run.hpp", "include/orbvp/sw/hal/bus_io.hpp",
-                          "include/orbvp/modules/feature_extractor/orb_extractor.hpp",
-                          "share/orbvp/scenarios/default.yaml", "share/orbvp/scenarios/tech/stratix_v.yaml",
-                          "share/orbvp/scenarios/frames/PROVENANCE.md"})
+    for (const char* f :
+         {"bin/orbvp", "include/orbvp/platform/run/scenario_run.hpp", "include/orbvp/sw/hal/bus_io.hpp",
+          "include/orbvp/modules/feature_extractor/orb_extractor.hpp", "share/orbvp/scenarios/default.yaml",
+          "share/orbvp/scenarios/tech/stratix_v.yaml", "share/orbvp/scenarios/frames/PROVENANCE.md"})
         BOOST_TEST(fs::is_regular_file(prefix() / f), f);
     BOOST_TEST(fs::is_directory(prefix() / "share/orbvp/scenarios/frames/tum_fr3_office"));
     bool config = false, version = false, model = false;
@@ -85,17 +85,20 @@ BOOST_AUTO_TEST_CASE(install_tree) {
     const fs::path cwd = scratch().dir / "anywhere", out = scratch().dir / "orbvp_out";
     fs::create_directories(cwd);
     const CliRun r = run_program((prefix() / "bin/orbvp").string(),
-                                 "run " + q(prefix() / "share/orbvp/scenarios/default.yaml") + " -o " + q(out), scratch(), cwd.string());
+                                 "run " + q(prefix() / "share/orbvp/scenarios/default.yaml") + " -o " + q(out),
+                                 scratch(), cwd.string());
     BOOST_TEST(r.code == 0, r.output());
     BOOST_TEST(fs::is_regular_file(out / "report.json"));
 }
 
 BOOST_AUTO_TEST_CASE(custom_task_out_of_tree) {
     install_once();
-    const fs::path build = build_against_prefix(fs::path(ORBVP_SOURCE_DIR) / "examples/custom_task", "custom_task_build");
+    const fs::path build =
+        build_against_prefix(fs::path(ORBVP_SOURCE_DIR) / "examples/custom_task", "custom_task_build");
     cmake("--install " + q(build) + " --prefix " + q(prefix()));
     // Run from a folder of its own: the bundled data comes from the install tree.
-    const fs::path share = prefix() / "share/orbvp", out = scratch().dir / "custom_out", cwd = scratch().dir / "elsewhere";
+    const fs::path share = prefix() / "share/orbvp", out = scratch().dir / "custom_out",
+                   cwd = scratch().dir / "elsewhere";
     fs::create_directories(cwd);
     const CliRun r = run_program((prefix() / "bin/custom_task").string(),
                                  q(share / "scenarios/default.yaml") + " -o " + q(out) + " --target-features 1000",
@@ -134,9 +137,10 @@ BOOST_AUTO_TEST_CASE(custom_task_out_of_tree) {
     const std::string source = report["frames"][7]["source"].get<std::string>();
     const fs::path image = fs::path(source).is_absolute() ? fs::path(source) : share / source;
     const fs::path ref = scratch().dir / "ref.csv";
-    const CliRun x = run_program((prefix() / "bin/orbvp").string(),
-                                 "extract " + q(image) + " --set fast.threshold=" + std::to_string(thresholds[7]) + " -o " + q(ref),
-                                 scratch(), cwd.string());
+    const CliRun x =
+        run_program((prefix() / "bin/orbvp").string(),
+                    "extract " + q(image) + " --set fast.threshold=" + std::to_string(thresholds[7]) + " -o " + q(ref),
+                    scratch(), cwd.string());
     BOOST_TEST_REQUIRE(x.code == 0, x.output());
     BOOST_TEST(slurp(ref) == slurp(out / "features" / "frame_0007.csv"));
 }
@@ -159,9 +163,11 @@ BOOST_AUTO_TEST_CASE(model_component_without_systemc) {
                                        "  orbvp::GrayImage img(320, 240, 20);\n"
                                        "  for (int y = 40; y < 200; ++y) for (int x = 40; x < 280; ++x)\n"
                                        "    if ((x / 40 + y / 40) % 2) img.at(x, y) = 220;\n"
-                                       "  const orbvp::ExtractResult r = orbvp::OrbExtractor(orbvp::OrbConfig::from(p)).extract(img);\n"
+                                       "  const orbvp::ExtractResult r = "
+                                       "orbvp::OrbExtractor(orbvp::OrbConfig::from(p)).extract(img);\n"
                                        "  std::printf(\"%d\\n\", r.total_features());\n"
-                                       "  orbvp::sw::LinuxMmioBus board({}, {});  // the real-chip HAL links without SystemC too\n"
+                                       "  orbvp::sw::LinuxMmioBus board({}, {});  // the real-chip HAL links without "
+                                       "SystemC too\n"
                                        "  return r.total_features() > 0 && board.now_seconds() > 0 ? 0 : 1;\n}\n";
     const fs::path build = build_against_prefix(src, "model_consumer_build");
     const CliRun r = run_program((build / "model_consumer").string(), "", scratch());
@@ -173,13 +179,17 @@ BOOST_AUTO_TEST_CASE(add_subdirectory_works) {
     fs::create_directories(src);
     std::ofstream(src / "CMakeLists.txt") << "cmake_minimum_required(VERSION 3.25)\nproject(parent CXX)\n"
                                              "set(CMAKE_CXX_STANDARD 17)\n"
-                                             "add_subdirectory(" << "\"" ORBVP_SOURCE_DIR "\"" << " orbvp)\n"
+                                             "add_subdirectory("
+                                          << "\"" ORBVP_SOURCE_DIR "\""
+                                          << " orbvp)\n"
                                              "if(TARGET test_golden OR NOT TARGET orbvp::platform)\n"
-                                             "  message(FATAL_ERROR \"orbvp's targets are not those of a subproject\")\nendif()\n"
+                                             "  message(FATAL_ERROR \"orbvp's targets are not those of a "
+                                             "subproject\")\nendif()\n"
                                              "add_executable(parent main.cpp)\n"
                                              "target_link_libraries(parent PRIVATE orbvp::model)\n";
     std::ofstream(src / "main.cpp") << "#include \"modules/feature_extractor/orb_extractor.hpp\"\n"
-                                       "int main() { return orbvp::OrbExtractor(orbvp::OrbConfig{}).config().levels > 0 ? 0 : 1; }\n";
+                                       "int main() { return orbvp::OrbExtractor(orbvp::OrbConfig{}).config().levels > "
+                                       "0 ? 0 : 1; }\n";
     const fs::path build = scratch().dir / "parent_build";
     cmake("-S " + q(src) + " -B " + q(build) + " " ORBVP_CONFIGURE_ARGS);
     cmake("--build " + q(build) + " -j2 --target parent");

@@ -150,7 +150,8 @@ BOOST_AUTO_TEST_CASE(a_scenario_name_is_a_name_not_a_path) {
                 orbvp::load_scenario(sc.string(), {}, &orbvp::SocConfig::declare);
                 BOOST_ERROR("accepted");
             } catch (const orbvp::ParamError& e) {
-                BOOST_TEST(std::string(e.what()).find(sc.filename().string() + ":1: 'name'") != std::string::npos, e.what());
+                BOOST_TEST(std::string(e.what()).find(sc.filename().string() + ":1: 'name'") != std::string::npos,
+                           e.what());
             }
         }
     }
@@ -221,10 +222,12 @@ BOOST_AUTO_TEST_CASE(each_command_replaces_only_its_own_output) {
     BOOST_TEST_REQUIRE(run("run " + q(one) + " -o " + q(ran)).code == 0);
     BOOST_TEST_REQUIRE(run("wordlength " + frame(0) + " -o " + q(studied)).code == 0);
     BOOST_TEST(nlohmann::json::parse(slurp(studied / orbvp::kOutputMarker))["written_by"] == "orbvp wordlength");
-    expect_refused("wordlength " + frame(0) + " -o " + q(ran), "was written by `orbvp run`; `orbvp wordlength` replaces only", ran);
+    expect_refused("wordlength " + frame(0) + " -o " + q(ran),
+                   "was written by `orbvp run`; `orbvp wordlength` replaces only", ran);
     expect_refused("run " + q(one) + " -o " + q(studied), "was written by `orbvp wordlength`", studied);
     const fs::path cal = tmp().dir / "cal.yaml";
-    std::ofstream(cal) << "scenario: one.yaml\nfit:\n  clock.hz: {min: 100e6, max: 400e6}\nmeasurements:\n  - name: m\n    latency_ms: 5\n";
+    std::ofstream(cal) << "scenario: one.yaml\nfit:\n  clock.hz: {min: 100e6, max: 400e6}\nmeasurements:\n  - name: "
+                          "m\n    latency_ms: 5\n";
     expect_refused("calibrate " + q(cal) + " -o " + q(ran), "was written by `orbvp run`; `orbvp calibrate`", ran);
     // A sweep's folder, named as such (not "no marker").
     const fs::path swept = tmp().dir / "owned_sweep";
@@ -237,7 +240,8 @@ BOOST_AUTO_TEST_CASE(each_command_replaces_only_its_own_output) {
     fs::create_directories(legacy);
     std::ofstream(legacy / orbvp::kOutputMarker) << R"({"written_by": "orbvp", "files": ["report.json"]})";
     std::ofstream(legacy / "report.json") << "{}\n";
-    expect_refused("wordlength " + frame(0) + " -o " + q(legacy), "an orbvp command other than `orbvp wordlength`", legacy);
+    expect_refused("wordlength " + frame(0) + " -o " + q(legacy), "an orbvp command other than `orbvp wordlength`",
+                   legacy);
     const CliRun r = run("run " + q(one) + " -o " + q(legacy));
     BOOST_TEST(r.code == 0, r.output());
     BOOST_TEST(nlohmann::json::parse(slurp(legacy / orbvp::kOutputMarker))["written_by"] == "orbvp run");
@@ -269,8 +273,7 @@ BOOST_AUTO_TEST_CASE(a_read_only_earlier_output_is_refused_before_the_run) {
     fs::permissions(out / "features", fs::perms::owner_write, fs::perm_options::remove);
     if (::geteuid() != 0)  // root removes it all the same: nothing to refuse
         expect_refused("run " + q(one) + " -o " + q(out), "features: is read-only", out);
-    else
-        BOOST_TEST(run("run " + q(one) + " -o " + q(out)).code == 0);
+    else BOOST_TEST(run("run " + q(one) + " -o " + q(out)).code == 0);
     fs::permissions(out / "features", fs::perms::owner_write, fs::perm_options::add);
     BOOST_TEST(!has_temporary(tmp().dir));
 }
@@ -322,7 +325,9 @@ BOOST_AUTO_TEST_SUITE_END()
 BOOST_AUTO_TEST_SUITE(atomic_output)
 
 // What `orbvp run` takes (C++17 returns the uncopyable object in place).
-orbvp::AtomicOutput run_output(const std::string& target) { return orbvp::AtomicOutput(target, "orbvp run", "report.json"); }
+orbvp::AtomicOutput run_output(const std::string& target) {
+    return orbvp::AtomicOutput(target, "orbvp run", "report.json");
+}
 
 void write_output(const orbvp::AtomicOutput& out, const std::string& text) {
     fs::create_directories(out.staging() + "/features");

@@ -54,7 +54,8 @@ void expect_refused(const std::string& what, const std::string& text, int line, 
         const Result r = run("run " + sc.string() + " -o " + out.string() + extra);
         BOOST_TEST(r.code == 2);
         BOOST_TEST_INFO("output: " << r.output);
-        if (line > 0) BOOST_TEST(r.output.find(sc.filename().string() + ":" + std::to_string(line)) != std::string::npos);
+        if (line > 0)
+            BOOST_TEST(r.output.find(sc.filename().string() + ":" + std::to_string(line)) != std::string::npos);
         BOOST_TEST_INFO("output: " << r.output);
         BOOST_TEST(r.output.find(needle) != std::string::npos);
         BOOST_TEST(!fs::exists(out));
@@ -85,9 +86,10 @@ BOOST_AUTO_TEST_CASE(default_scenario) {
     BOOST_TEST(rep["summary"]["frames"].get<int>() == 8);
     // The front end's CPU time: features x cycles + distances x cycles at cpu.clock_hz.
     const auto& f1 = rep["frames"][1];
-    const double expected_ms = (150.0 * f1["features_per_level"][0].get<double>() +
-                                150.0 * f1["features_per_level"][1].get<double>() +
-                                12.0 * f1["descriptor_distances"].get<double>()) / 2.26e9 * 1e3;
+    const double expected_ms =
+        (150.0 * f1["features_per_level"][0].get<double>() + 150.0 * f1["features_per_level"][1].get<double>() +
+         12.0 * f1["descriptor_distances"].get<double>()) /
+        2.26e9 * 1e3;
     BOOST_TEST(f1["descriptor_distances"].get<double>() > 1000.0);
     BOOST_TEST(std::fabs(f1["tracking_ms"].get<double>() - expected_ms) < 0.002);
     BOOST_REQUIRE(rep["frames"].size() == 8u);
@@ -104,7 +106,8 @@ BOOST_AUTO_TEST_CASE(default_scenario) {
     }
     // The waveform really holds the handshakes, with changes in it.
     const std::string vcd = slurp(out / "trace.vcd");
-    for (const char* signal : {"orb_irq", "orb_busy", "camera_irq"}) BOOST_TEST(vcd.find(signal) != std::string::npos, signal);
+    for (const char* signal : {"orb_irq", "orb_busy", "camera_irq"})
+        BOOST_TEST(vcd.find(signal) != std::string::npos, signal);
     BOOST_TEST(std::count(vcd.begin(), vcd.end(), '#') > 30);
     BOOST_REQUIRE(rep["parameters"].contains("fast.threshold"));
     BOOST_TEST(rep["parameters"]["fast.threshold"].dump() == "20");
@@ -152,7 +155,8 @@ BOOST_AUTO_TEST_CASE(approximately_timed_same_bits_same_latency_without_contenti
     BOOST_REQUIRE_MESSAGE(b.code == 0, b.output);
     for (const char* f : {"frame_0000.csv", "frame_0001.csv"})
         BOOST_TEST(slurp(lt / "features" / f) == slurp(at / "features" / f), f);
-    const auto rl = nlohmann::json::parse(slurp(lt / "report.json")), ra = nlohmann::json::parse(slurp(at / "report.json"));
+    const auto rl = nlohmann::json::parse(slurp(lt / "report.json")), ra = nlohmann::json::parse(slurp(at / "report."
+                                                                                                            "json"));
     BOOST_TEST(ra["parameters"]["timing.style"].get<std::string>() == "at");
     const double l = rl["summary"]["latency_ms"].get<double>(), t = ra["summary"]["latency_ms"].get<double>();
     BOOST_TEST(t == l, boost::test_tools::tolerance(0.02));
@@ -188,7 +192,10 @@ BOOST_AUTO_TEST_CASE(contention_shows_in_approximately_timed_and_checkers_stay_s
     BOOST_REQUIRE_MESSAGE(l.code == 0, l.output);
     for (const fs::path& d : {busy, lt_checked})
         BOOST_TEST(slurp(d / "features" / "frame_0000.csv") == slurp(quiet / "features" / "frame_0000.csv"));
-    const auto rq = nlohmann::json::parse(slurp(quiet / "report.json")), rb = nlohmann::json::parse(slurp(busy / "report.json"));
+    const auto rq = nlohmann::json::parse(slurp(quiet / "report.json")), rb = nlohmann::json::parse(slurp(busy / "repor"
+                                                                                                                 "t."
+                                                                                                                 "jso"
+                                                                                                                 "n"));
     const double lq = rq["summary"]["latency_ms"].get<double>(), lb = rb["summary"]["latency_ms"].get<double>();
     BOOST_TEST_MESSAGE("latency without / with background traffic: " << lq << " / " << lb << " ms");
     BOOST_TEST(lb > 1.02 * lq);

@@ -25,7 +25,8 @@ const orbvp::test::ScratchDir& tmp() {
 // `orbvp run` with the environment's PATH replaced by `path` when it is given.
 orbvp::test::CliRun run(const std::string& args, const std::string& path = "") {
     if (path.empty()) return orbvp::test::run_program(ORBVP_BIN, args, tmp());
-    return orbvp::test::run_program("/usr/bin/env", "PATH='" + path + "' '" + std::string(ORBVP_BIN) + "' " + args, tmp());
+    return orbvp::test::run_program("/usr/bin/env", "PATH='" + path + "' '" + std::string(ORBVP_BIN) + "' " + args,
+                                    tmp());
 }
 
 // Every regular file below `dir`, by its path relative to it.
@@ -47,10 +48,22 @@ BOOST_AUTO_TEST_CASE(two_runs_write_byte_identical_files_and_nothing_else) {
     const auto fa = files_of(a), fb = files_of(b);
     std::set<std::string> names;
     for (const auto& [name, text] : fa) names.insert(name);
-    const std::set<std::string> expected = {".orbvp-output", "report.json", "trace.csv", "trace.json", "trace.vcd", "power.csv",
-                                            "power.png", "timeline.png", "features/frame_0000.csv", "features/frame_0001.csv",
-                                            "features/frame_0002.csv", "features/frame_0003.csv", "features/frame_0004.csv",
-                                            "features/frame_0005.csv", "features/frame_0006.csv", "features/frame_0007.csv"};
+    const std::set<std::string> expected = {".orbvp-output",
+                                            "report.json",
+                                            "trace.csv",
+                                            "trace.json",
+                                            "trace.vcd",
+                                            "power.csv",
+                                            "power.png",
+                                            "timeline.png",
+                                            "features/frame_0000.csv",
+                                            "features/frame_0001.csv",
+                                            "features/frame_0002.csv",
+                                            "features/frame_0003.csv",
+                                            "features/frame_0004.csv",
+                                            "features/frame_0005.csv",
+                                            "features/frame_0006.csv",
+                                            "features/frame_0007.csv"};
     BOOST_TEST(names == expected, "no script, log or plot data is left behind");
     BOOST_REQUIRE(fb.size() == fa.size());
     for (const auto& [name, text] : fa) {
@@ -98,7 +111,8 @@ BOOST_AUTO_TEST_CASE(decoded_ahead_frames_give_the_features_of_orbvp_extract) {
     const fs::path scenario = tmp().dir / "cycled.yaml";
     {
         std::ofstream s(scenario);
-        s << "name: cycled\nframes:\n  files: [" << files[0] << ", " << files[1] << ", " << files[2] << "]\n  repeat: 7\n";
+        s << "name: cycled\nframes:\n  files: [" << files[0] << ", " << files[1] << ", " << files[2]
+          << "]\n  repeat: 7\n";
     }
     const fs::path out = tmp().dir / "cycled";
     const auto r = run("run " + scenario.string() + " -o " + out.string());

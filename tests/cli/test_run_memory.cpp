@@ -31,7 +31,8 @@ double peak_mb(int frames, int window_us) {
     const std::string id = std::to_string(frames) + "_" + std::to_string(window_us);
     const std::string scenario = tmp() / ("long_" + id + ".yaml");
     std::ofstream(scenario) << "name: long\nframes:\n  folder: "
-                            << std::filesystem::absolute("scenarios/frames/tum_fr3_office").string() << "\n  repeat: " << frames
+                            << std::filesystem::absolute("scenarios/frames/tum_fr3_office").string()
+                            << "\n  repeat: " << frames
                             << "\nparameters:\n  camera.fps: 30\n  power.window_us: " << window_us << "\n";
     const std::string out = tmp() / ("out_" + id);
     const pid_t pid = fork();
@@ -50,8 +51,8 @@ double peak_mb(int frames, int window_us) {
 double growth_mb_per_frame(int window_us) {
     const double short_mb = peak_mb(20, window_us), long_mb = peak_mb(100, window_us);
     const double per_frame = (long_mb - short_mb) / 80;
-    BOOST_TEST_MESSAGE("power.window_us " << window_us << ": peak RSS 20 frames " << short_mb << " MB, 100 frames " << long_mb
-                                          << " MB: " << per_frame << " MB/frame");
+    BOOST_TEST_MESSAGE("power.window_us " << window_us << ": peak RSS 20 frames " << short_mb << " MB, 100 frames "
+                                          << long_mb << " MB: " << per_frame << " MB/frame");
     return per_frame;
 }
 

@@ -23,7 +23,9 @@ const orbvp::test::ScratchDir& tmp() {
     return t;
 }
 
-orbvp::test::CliRun sweep(const std::string& args) { return orbvp::test::run_program(ORBVP_BIN, "sweep " + args, tmp()); }
+orbvp::test::CliRun sweep(const std::string& args) {
+    return orbvp::test::run_program(ORBVP_BIN, "sweep " + args, tmp());
+}
 
 // Two real frames, so that each point is a short run.
 std::string two_frames() {
@@ -65,7 +67,8 @@ BOOST_AUTO_TEST_CASE(grid_sweep_results_plots_and_reuse) {
     two_frames();
     const std::string spec = write_spec("grid.yaml",
                                         "set: {camera.fps: 60}\n"
-                                        "grid:\n  clock.hz: [100e6, 203e6]\n  fast.threshold: {from: 20, to: 30, step: 10}\n"
+                                        "grid:\n  clock.hz: [100e6, 203e6]\n  fast.threshold: {from: 20, to: 30, step: "
+                                        "10}\n"
                                         "objectives: [latency_ms, energy_per_frame_mj, aluts]\n");
     const fs::path out = tmp().dir / "grid_out";
     const auto r = sweep(spec + " -o " + out.string() + " -j 2");
@@ -73,9 +76,10 @@ BOOST_AUTO_TEST_CASE(grid_sweep_results_plots_and_reuse) {
     BOOST_TEST(r.err.find("sweep: 4/4") != std::string::npos, r.err);  // not a terminal: plain lines
     const auto rows = read_csv(out / "results.csv");
     BOOST_REQUIRE(rows.size() == 5u);
-    const std::vector<std::string> header{"clock.hz", "fast.threshold", "latency_ms", "throughput_fps", "sustained_fps",
-                                          "energy_per_frame_mj", "avg_power_w", "aluts", "registers", "bram_bytes", "dsps",
-                                          "skipped_frames", "features_per_frame", "pareto", "status", "run_dir"};
+    const std::vector<std::string> header{
+        "clock.hz",           "fast.threshold", "latency_ms", "throughput_fps", "sustained_fps", "energy_per_frame_mj",
+        "avg_power_w",        "aluts",          "registers",  "bram_bytes",     "dsps",          "skipped_frames",
+        "features_per_frame", "pareto",         "status",     "run_dir"};
     BOOST_TEST(rows[0] == header, boost::test_tools::per_element());
     BOOST_TEST(rows[1][0] == "100000000");
     BOOST_TEST(rows[1][1] == "20");
@@ -90,8 +94,8 @@ BOOST_AUTO_TEST_CASE(grid_sweep_results_plots_and_reuse) {
         BOOST_TEST(rep["parameters"]["clock.hz"].get<double>() == std::stod(rows[i][0]));
         BOOST_TEST(rep["parameters"]["fast.threshold"].get<int>() == std::stoi(rows[i][1]));
         BOOST_TEST(rep["parameters"]["camera.fps"].get<double>() == 60.0);
-        BOOST_TEST(std::stod(rows[i][column(header, "latency_ms")]) ==
-                   rep["summary"]["latency_ms"].get<double>(), boost::test_tools::tolerance(1e-8));
+        BOOST_TEST(std::stod(rows[i][column(header, "latency_ms")]) == rep["summary"]["latency_ms"].get<double>(),
+                   boost::test_tools::tolerance(1e-8));
         BOOST_TEST(std::stod(rows[i][column(header, "aluts")]) == rep["resources"]["total"]["aluts"].get<double>());
         BOOST_TEST(std::stod(rows[i][column(header, "sustained_fps")]) == rep["summary"]["sustained_fps"].get<double>(),
                    boost::test_tools::tolerance(1e-8));
@@ -144,9 +148,9 @@ BOOST_AUTO_TEST_CASE(failing_point_is_recorded_and_the_sweep_goes_on) {
 BOOST_AUTO_TEST_CASE(deadline_question) {
     two_frames();
     // The slowest clock at which the two frames take at most 8 ms each and none is dropped.
-    const std::string spec = write_spec(
-        "find.yaml", "find: {parameter: clock.hz, min: 50e6, max: 400e6, tolerance: 2e6, "
-                     "require: \"skipped_frames == 0 and latency_ms <= 8\"}\n");
+    const std::string spec = write_spec("find.yaml",
+                                        "find: {parameter: clock.hz, min: 50e6, max: 400e6, tolerance: 2e6, "
+                                        "require: \"skipped_frames == 0 and latency_ms <= 8\"}\n");
     const fs::path out = tmp().dir / "find_out";
     const auto r = sweep(spec + " -o " + out.string() + " -j 2");
     BOOST_REQUIRE_MESSAGE(r.code == 0, r.output());
@@ -177,8 +181,11 @@ BOOST_AUTO_TEST_CASE(deadline_question) {
 BOOST_AUTO_TEST_CASE(bad_spec_refused_before_anything_runs) {
     two_frames();
     for (const auto& [name, body, needle] :
-         {std::tuple<std::string, std::string, std::string>{"empty.yaml", "grid:\n  clock.hz: []\n", "empty.yaml:3: grid.clock.hz: empty list"},
-          {"req.yaml", "find: {parameter: clock.hz, min: 5e7, max: 4e8, tolerance: 1e6, require: \"latency_ms << 3\"}\n", "req.yaml:2: find.require"},
+         {std::tuple<std::string, std::string, std::string>{"empty.yaml", "grid:\n  clock.hz: []\n",
+                                                            "empty.yaml:3: grid.clock.hz: empty list"},
+          {"req.yaml",
+           "find: {parameter: clock.hz, min: 5e7, max: 4e8, tolerance: 1e6, require: \"latency_ms << 3\"}\n",
+           "req.yaml:2: find.require"},
           {"unknown.yaml", "grid:\n  clock.hz: [1e8]\nsamples: 3\n", "unknown.yaml:4: unknown key 'samples'"}}) {
         BOOST_TEST_CONTEXT(name) {
             const fs::path out = tmp().dir / ("bad_" + name);

@@ -39,7 +39,8 @@ struct DaemonStopper {
             pid_t pid = 0;
             if (in >> pid && pid > 1) {
                 ::kill(pid, SIGTERM);
-                for (int i = 0; i < 50 && ::kill(pid, 0) == 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+                for (int i = 0; i < 50 && ::kill(pid, 0) == 0; ++i)
+                    std::this_thread::sleep_for(std::chrono::milliseconds(100));
             }
         }
     }
@@ -79,13 +80,16 @@ struct LocalSlurm {
                             << "PartitionName=local Nodes=localhost Default=YES MaxTime=INFINITE State=UP\n";
         ::setenv("SLURM_CONF", conf.c_str(), 1);  // for sbatch/sinfo here and in orbvp sweep
         BOOST_REQUIRE_MESSAGE(run({"slurmctld", "-f", conf}, d + "/slurmctld.out") == 0, slurp(d + "/slurmctld.log"));
-        BOOST_REQUIRE_MESSAGE(run({"slurmd", "-f", conf, "-N", "localhost"}, d + "/slurmd.out") == 0, slurp(d + "/slurmd.log"));
+        BOOST_REQUIRE_MESSAGE(run({"slurmd", "-f", conf, "-N", "localhost"}, d + "/slurmd.out") == 0, slurp(d + "/slurm"
+                                                                                                                "d."
+                                                                                                                "log"));
         for (int i = 0; i < 60 && !up; ++i) {  // idle within a few seconds
             run({"sinfo", "-h", "-o", "%T"}, d + "/sinfo.out");
             up = slurp(d + "/sinfo.out").find("idle") != std::string::npos;
             if (!up) std::this_thread::sleep_for(std::chrono::milliseconds(500));
         }
-        BOOST_REQUIRE_MESSAGE(up, "the node did not come up: " << slurp(d + "/slurmctld.log") << slurp(d + "/slurmd.log"));
+        BOOST_REQUIRE_MESSAGE(up,
+                              "the node did not come up: " << slurp(d + "/slurmctld.log") << slurp(d + "/slurmd.log"));
     }
 };
 

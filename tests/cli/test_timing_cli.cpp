@@ -47,9 +47,9 @@ const Run& run_with(const std::string& sets) { return orbvp::test::run_once(tmp(
 
 BOOST_AUTO_TEST_CASE(commands_cover_the_frame_in_order) {
     const Run& r = run_with("");
-    const std::set<std::string> causes = {"detection", "gaussian", "descriptor_hold", "output_buffer", "ram1_port",
-                                          "ram3_port", "bus",      "ddr",             "resize",        "control_unit",
-                                          "input_buffer"};
+    const std::set<std::string> causes = {
+        "detection", "gaussian", "descriptor_hold", "output_buffer", "ram1_port",   "ram3_port",
+        "bus",       "ddr",      "resize",          "control_unit",  "input_buffer"};
     for (const auto& f : r.report["frames"]) {
         const auto& cmds = f["commands"];
         BOOST_TEST_REQUIRE(cmds.size() == 5u);
@@ -109,8 +109,8 @@ BOOST_AUTO_TEST_CASE(load_frame_is_bound_by_what_ends_it) {
 BOOST_AUTO_TEST_CASE(dma_beats_take_bus_cycles) {
     for (const double bus_hz : {100e6, 200e6}) {
         BOOST_TEST_CONTEXT("bus.clock_hz " << bus_hz) {
-            const Run& r = run_with("--set clock.hz=200e6 --set ram.port_bytes=32 --set bus.clock_hz=" +
-                                    std::to_string(bus_hz));
+            const Run& r =
+                run_with("--set clock.hz=200e6 --set ram.port_bytes=32 --set bus.clock_hz=" + std::to_string(bus_hz));
             const auto& load = r.command(0, 0);
             const double cycles = load["end_cycle"].get<double>() - load["start_cycle"].get<double>();
             BOOST_TEST(cycles == 38400 * 200e6 / bus_hz, boost::test_tools::tolerance(0.02));
@@ -188,8 +188,8 @@ BOOST_AUTO_TEST_CASE(explain_prints_the_latency_budget) {
     const Run& r = run_with("");
     const auto e = orbvp_cli("explain " + r.dir);
     BOOST_TEST_REQUIRE(e.code == 0, e.output());
-    for (const char* row : {"| LOAD_FRAME |", "| EXTRACT 0 |", "| RESIZE 1 |", "| EXTRACT 1 |", "| SIGNAL |", "| frame |",
-                            "| gaussian | descriptor_hold |", "| dma | ddr |"})
+    for (const char* row : {"| LOAD_FRAME |", "| EXTRACT 0 |", "| RESIZE 1 |", "| EXTRACT 1 |", "| SIGNAL |",
+                            "| frame |", "| gaussian | descriptor_hold |", "| dma | ddr |"})
         BOOST_TEST(e.out.find(row) != std::string::npos, row);
     // The shares of a sequential schedule add up to the frame.
     double share = 0;
@@ -210,7 +210,8 @@ BOOST_AUTO_TEST_CASE(explain_refuses_what_is_not_a_run) {
     BOOST_TEST(missing.code == 2);
     BOOST_TEST(missing.err.find("no_such_run/report.json") != std::string::npos, missing.err);
     fs::create_directories(tmp().dir / "broken");
-    std::ofstream(tmp() / "broken/report.json") << "{\"frames\": [{\"latency_ms\": 1}], \"parameters\": {\"clock.hz\": 1e8}}";
+    std::ofstream(tmp() / "broken/report.json") << "{\"frames\": [{\"latency_ms\": 1}], \"parameters\": {\"clock.hz\": "
+                                                   "1e8}}";
     const auto broken = orbvp_cli("explain " + tmp() / "broken");
     BOOST_TEST(broken.code == 2);
     BOOST_TEST(broken.err.find("frames[0].commands: missing") != std::string::npos, broken.err);
@@ -222,10 +223,19 @@ BOOST_AUTO_TEST_CASE(explain_refuses_what_is_not_a_run) {
 BOOST_AUTO_TEST_CASE(fang2017_scenario_is_sourced_and_its_result_pinned) {
     std::ifstream in("scenarios/fang2017.yaml");
     BOOST_TEST_REQUIRE(bool(in));
-    const std::set<std::string> allowed = {"clock.hz", "pyramid.levels", "pyramid.scale", "orientation.word_length",
-                                           "descriptor.pattern_region", "descriptor.engines",
-                                           "descriptor.tests_per_cycle", "pipeline.pixels_per_clock", "ram.port_bytes",
-                                           "ram1.ports", "fast.threshold", "output.path", "input.path"};
+    const std::set<std::string> allowed = {"clock.hz",
+                                           "pyramid.levels",
+                                           "pyramid.scale",
+                                           "orientation.word_length",
+                                           "descriptor.pattern_region",
+                                           "descriptor.engines",
+                                           "descriptor.tests_per_cycle",
+                                           "pipeline.pixels_per_clock",
+                                           "ram.port_bytes",
+                                           "ram1.ports",
+                                           "fast.threshold",
+                                           "output.path",
+                                           "input.path"};
     std::set<std::string> keys;
     int calibrated = 0;
     bool in_parameters = false;

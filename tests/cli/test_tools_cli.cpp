@@ -56,8 +56,8 @@ BOOST_AUTO_TEST_CASE(wordlength_study) {
     BOOST_REQUIRE(max_err.size() == 18u);  // N = 4 .. 21
     // Each bit halves the error until the fixed-point floor of sin/cos (paper Fig. 5's shape).
     for (std::size_t i = 1; i < 10; ++i) BOOST_TEST(max_err[i] < 0.7 * max_err[i - 1], "N=" << i + 4);
-    BOOST_TEST(max_err[4] > 0.05);   // N = 8: visible ...
-    BOOST_TEST(max_err[4] < 0.5);    // ... but under half a pixel
+    BOOST_TEST(max_err[4] > 0.05);  // N = 8: visible ...
+    BOOST_TEST(max_err[4] < 0.5);   // ... but under half a pixel
     BOOST_TEST(max_err.back() < 0.002);
     const std::string png = slurp(out / "wordlength.png");
     BOOST_REQUIRE(png.size() > 1000u);

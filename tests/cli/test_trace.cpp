@@ -57,8 +57,9 @@ BOOST_AUTO_TEST_CASE(trace_json_tracks_and_times_agree_with_the_report) {
         if (ph == "i" && e["name"].get<std::string>().rfind("orb interrupt", 0) == 0) irqs.push_back(e);
         if (ph == "C") power.push_back(e);
     }
-    for (const char* t : {"cpu0 (ARM task)", "orb accelerator", "interrupts", "dma", "resize", "feature_detection",
-                          "orientation", "gaussian", "descriptor", "bus: cpu0", "bus: camera", "bus: orb.dma", "bus: traffic"}) {
+    for (const char* t :
+         {"cpu0 (ARM task)", "orb accelerator", "interrupts", "dma", "resize", "feature_detection", "orientation",
+          "gaussian", "descriptor", "bus: cpu0", "bus: camera", "bus: orb.dma", "bus: traffic"}) {
         bool found = false;
         for (const auto& [tid, name] : tracks) found = found || name == t;
         BOOST_TEST(found, "track " << t);
@@ -66,7 +67,7 @@ BOOST_AUTO_TEST_CASE(trace_json_tracks_and_times_agree_with_the_report) {
     const auto& frames = report["frames"];
     BOOST_REQUIRE(accel_frames.size() == frames.size());
     BOOST_TEST(irqs.size() == frames.size());
-    BOOST_TEST(cpu.size() == 4 * frames.size());  // wait, program + run, read back, track
+    BOOST_TEST(cpu.size() == 4 * frames.size());       // wait, program + run, read back, track
     BOOST_TEST(commands.size() == frames.size() * 5);  // LOAD_FRAME, EXTRACT 0, RESIZE 1, EXTRACT 1, SIGNAL
     BOOST_TEST(!power.empty());
     // The kernel's clock period: whole picoseconds (4926 ps at 203 MHz), as the platform counts cycles.
@@ -75,7 +76,8 @@ BOOST_AUTO_TEST_CASE(trace_json_tracks_and_times_agree_with_the_report) {
         // The accelerator's slice lasts the frame's latency, and its interrupt closes it.
         BOOST_TEST(accel_frames[i]["dur"].get<double>() == frames[i]["latency_ms"].get<double>() * 1e3,
                    boost::test_tools::tolerance(1e-6));
-        BOOST_TEST(irqs[i]["ts"].get<double>() == accel_frames[i]["ts"].get<double>() + accel_frames[i]["dur"].get<double>(),
+        BOOST_TEST(irqs[i]["ts"].get<double>() ==
+                       accel_frames[i]["ts"].get<double>() + accel_frames[i]["dur"].get<double>(),
                    boost::test_tools::tolerance(1e-9));
         BOOST_TEST(accel_frames[i]["args"]["accelerator_cycles"] == frames[i]["accelerator_cycles"]);
         // Each command slice carries report.json's cycles and lasts them (within a cycle), at
@@ -90,7 +92,8 @@ BOOST_AUTO_TEST_CASE(trace_json_tracks_and_times_agree_with_the_report) {
             BOOST_TEST(got["args"]["bound_by"] == want[k]["bound_by"]);
             const double cycles = want[k]["end_cycle"].get<double>() - want[k]["start_cycle"].get<double>();
             BOOST_TEST(std::abs(got["dur"].get<double>() / period_us - cycles) <= 1.0, got.dump());
-            BOOST_TEST(std::abs((got["ts"].get<double>() - t0) / period_us - want[k]["start_cycle"].get<double>()) <= 1.0);
+            BOOST_TEST(std::abs((got["ts"].get<double>() - t0) / period_us - want[k]["start_cycle"].get<double>()) <=
+                       1.0);
         }
     }
     std::set<std::string> names;
@@ -268,10 +271,10 @@ BOOST_AUTO_TEST_CASE(equal_runs_give_equal_waveforms) {
         std::string var, wire, width, code, name;
         if (w >> var >> wire >> width >> code >> name && var == "$var") id[name] = code;
     }
-    for (const char* s : {"orb_irq", "camera_irq", "orb_busy", "dma_busy", "resize_busy", "feature_detection_busy",
-                          "orientation_busy", "gaussian_busy", "descriptor_busy", "feature_detection_line", "gaussian_line",
-                          "bus_grant_cpu0", "bus_grant_camera", "bus_grant_orb_dma", "bus_grant_traffic", "lb2_hold",
-                          "lb3_hold"})
+    for (const char* s :
+         {"orb_irq", "camera_irq", "orb_busy", "dma_busy", "resize_busy", "feature_detection_busy", "orientation_busy",
+          "gaussian_busy", "descriptor_busy", "feature_detection_line", "gaussian_line", "bus_grant_cpu0",
+          "bus_grant_camera", "bus_grant_orb_dma", "bus_grant_traffic", "lb2_hold", "lb3_hold"})
         BOOST_TEST(id.count(s), "signal " << s);
     std::map<std::string, int> rises;
     std::map<std::string, int> max_line;
@@ -296,8 +299,8 @@ BOOST_AUTO_TEST_CASE(equal_runs_give_equal_waveforms) {
     BOOST_TEST(rises["camera_irq"] >= 8);
     BOOST_TEST(rises["bus_grant_orb_dma"] >= 8);
     BOOST_TEST(rises["bus_grant_cpu0"] >= 8);
-    BOOST_TEST(rises["bus_grant_traffic"] == 0);  // no background traffic in the default scenario
-    BOOST_TEST(rises["descriptor_busy"] > 8 * 100);  // a rise per hold
+    BOOST_TEST(rises["bus_grant_traffic"] == 0);         // no background traffic in the default scenario
+    BOOST_TEST(rises["descriptor_busy"] > 8 * 100);      // a rise per hold
     BOOST_TEST(rises["lb2_hold"] == rises["lb3_hold"]);  // held together, once per row of features
     BOOST_TEST(rises["lb3_hold"] > 8 * 100);
     BOOST_TEST(max_line["feature_detection_line"] == 479);

@@ -21,8 +21,8 @@ namespace fs = std::filesystem;
 BOOST_AUTO_TEST_CASE(a_task_reporting_frames_out_of_step_fails_the_run_instead_of_writing_wrong_traces) {
     const orbvp::test::ScratchDir tmp("trace_streaming");
     const fs::path sc = tmp.dir / "two.yaml";
-    std::ofstream(sc) << "frames:\n  files:\n    - " << orbvp::test::bundled_frame(0) << "\n    - " << orbvp::test::bundled_frame(1)
-                      << "\nparameters:\n  power.window_us: 10\n  timing.style: at\n";
+    std::ofstream(sc) << "frames:\n  files:\n    - " << orbvp::test::bundled_frame(0) << "\n    - "
+                      << orbvp::test::bundled_frame(1) << "\nparameters:\n  power.window_us: 10\n  timing.style: at\n";
     const fs::path out = tmp.dir / "out";
     std::ostringstream err;
     std::streambuf* const old = std::cerr.rdbuf(err.rdbuf());
@@ -43,7 +43,8 @@ BOOST_AUTO_TEST_CASE(a_task_reporting_frames_out_of_step_fails_the_run_instead_o
     });
     std::cerr.rdbuf(old);
     BOOST_TEST(code == 1, err.str());
-    BOOST_TEST(err.str().find("trace.json, trace.vcd, power.csv: a record arrived after its time was written") != std::string::npos,
+    BOOST_TEST(err.str().find("trace.json, trace.vcd, power.csv: a record arrived after its time was written") !=
+                   std::string::npos,
                err.str());
     BOOST_TEST(!fs::exists(out));
 }

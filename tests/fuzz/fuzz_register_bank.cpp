@@ -42,7 +42,9 @@ bool allowed(std::uint64_t address, bool write) {
     }
 }
 
-std::uint32_t le32(const std::uint8_t* p) { return std::uint32_t(p[0]) | p[1] << 8 | p[2] << 16 | std::uint32_t(p[3]) << 24; }
+std::uint32_t le32(const std::uint8_t* p) {
+    return std::uint32_t(p[0]) | p[1] << 8 | p[2] << 16 | std::uint32_t(p[3]) << 24;
+}
 
 }  // namespace
 

@@ -26,7 +26,8 @@ struct Scratch {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     static const Scratch scratch;
-    std::ofstream(scratch.dir / "report.json", std::ios::binary).write(reinterpret_cast<const char*>(data), std::streamsize(size));
+    std::ofstream(scratch.dir / "report.json", std::ios::binary)
+        .write(reinterpret_cast<const char*>(data), std::streamsize(size));
     orbvp::PointRecord r;
     r.result.report = orbvp::read_run_report(scratch.dir.string());
     r.result.ok = !r.result.report.is_null();

@@ -28,11 +28,17 @@ const std::vector<orbvp::HardwareCost>& costs() {
         orbvp::ParamSet p;
         orbvp::SocConfig::declare(p);
         const orbvp::AccelConfig a = orbvp::SocConfig::from(p).accel;
-        return std::vector<orbvp::HardwareCost>{
-            orbvp::dma_cost(a),         orbvp::resize_cost(a),   orbvp::feature_detection_cost(a),
-            orbvp::orientation_cost(a), orbvp::gaussian_cost(a), orbvp::descriptor_cost(a),
-            orbvp::line_buffer_cost("line_buffer", 7, a.frame_max_width), orbvp::onchip_ram_cost("ram", 1 << 20, 8),
-            orbvp::ddr_cost(),          orbvp::l2_cost(32),      orbvp::axi_cost(8, 3)};
+        return std::vector<orbvp::HardwareCost>{orbvp::dma_cost(a),
+                                                orbvp::resize_cost(a),
+                                                orbvp::feature_detection_cost(a),
+                                                orbvp::orientation_cost(a),
+                                                orbvp::gaussian_cost(a),
+                                                orbvp::descriptor_cost(a),
+                                                orbvp::line_buffer_cost("line_buffer", 7, a.frame_max_width),
+                                                orbvp::onchip_ram_cost("ram", 1 << 20, 8),
+                                                orbvp::ddr_cost(),
+                                                orbvp::l2_cost(32),
+                                                orbvp::axi_cost(8, 3)};
     }();
     return c;
 }

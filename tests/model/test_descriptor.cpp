@@ -17,7 +17,9 @@ struct TempFile {
     std::string path;
     explicit TempFile(const std::string& text) {
         static int n = 0;
-        path = (fs::temp_directory_path() / ("orbvp_pattern_" + std::to_string(::getpid()) + "_" + std::to_string(n++) + ".txt")).string();
+        path = (fs::temp_directory_path() /
+                ("orbvp_pattern_" + std::to_string(::getpid()) + "_" + std::to_string(n++) + ".txt"))
+                   .string();
         std::ofstream(path) << text;
     }
     ~TempFile() { fs::remove(path); }
@@ -26,7 +28,8 @@ struct TempFile {
 std::string pattern_text(const BriefPattern& p) {
     std::string s;
     for (const auto& q : p)
-        s += std::to_string(q.x1) + " " + std::to_string(q.y1) + " " + std::to_string(q.x2) + " " + std::to_string(q.y2) + "\n";
+        s += std::to_string(q.x1) + " " + std::to_string(q.y1) + " " + std::to_string(q.x2) + " " +
+             std::to_string(q.y2) + "\n";
     return s;
 }
 
@@ -61,7 +64,7 @@ BOOST_AUTO_TEST_CASE(gaussian_pattern_properties) {
     BOOST_TEST(std::fabs(mean) < 0.6);
     BOOST_TEST(sd > 5.5);
     BOOST_TEST(sd < 6.5);
-    BOOST_TEST(pattern_radius(p) > 15.0);   // the square's corners are used
+    BOOST_TEST(pattern_radius(p) > 15.0);  // the square's corners are used
     BOOST_TEST(pattern_radius(p) <= 15.0 * std::sqrt(2.0));
     // The disc variant stays in the radius-15 circle, so it fits the paper's 31-line LB3.
     BOOST_TEST(pattern_radius(gaussian_pattern(kDefaultPatternSeed, PatternRegion::Disc)) <= 15.0);
@@ -85,7 +88,8 @@ BOOST_AUTO_TEST_CASE(load_pattern_round_trip_with_comments) {
 }
 
 BOOST_AUTO_TEST_CASE(load_pattern_errors_name_file_and_line) {
-    BOOST_TEST(message_of("/nonexistent/p.txt").find("/nonexistent/p.txt: no such BRIEF pattern file") != std::string::npos);
+    BOOST_TEST(message_of("/nonexistent/p.txt").find("/nonexistent/p.txt: no such BRIEF pattern file") !=
+               std::string::npos);
     {
         TempFile f("1 2 3 4\n");
         BOOST_TEST(message_of(f.path).find("1 point pairs, expected 256") != std::string::npos);
@@ -146,14 +150,17 @@ BOOST_AUTO_TEST_CASE(rotation_is_the_fixed_point_formula_at_every_angle_and_widt
             for (int a = 0; a < 360; a += 7)
                 for (RotationSense sense : {RotationSense::Steer, RotationSense::PaperLiteral}) {
                     const double r = a * 3.14159265358979 / 180, one = double(1 << f);
-                    const SinCos sc{std::int32_t(std::lround(std::sin(r) * one)), std::int32_t(std::lround(std::cos(r) * one))};
+                    const SinCos sc{std::int32_t(std::lround(std::sin(r) * one)),
+                                    std::int32_t(std::lround(std::cos(r) * one))};
                     const auto out = rotate_pattern(p, sc, f, sense);
-                    const std::int32_t c = sc.cos_q, s = sense == RotationSense::Steer ? sc.sin_q : -sc.sin_q, h = 1 << (f - 1);
+                    const std::int32_t c = sc.cos_q, s = sense == RotationSense::Steer ? sc.sin_q : -sc.sin_q,
+                                       h = 1 << (f - 1);
                     for (std::size_t i = 0; i < p.size(); ++i) {
                         const int xs[2] = {p[i].x1, p[i].x2}, ys[2] = {p[i].y1, p[i].y2};
                         for (int k = 0; k < 2; ++k, ++checked) {
                             const PixelOffset& o = out[2 * i + std::size_t(k)];
-                            if (o.dx != (xs[k] * c - ys[k] * s + h) >> f || o.dy != (xs[k] * s + ys[k] * c + h) >> f) ++mismatches;
+                            if (o.dx != (xs[k] * c - ys[k] * s + h) >> f || o.dy != (xs[k] * s + ys[k] * c + h) >> f)
+                                ++mismatches;
                         }
                     }
                 }
@@ -175,7 +182,8 @@ BOOST_AUTO_TEST_CASE(tests_read_with_gathers_give_the_same_bits) {
     for (const BriefPattern& p : patterns)
         for (int a = 0; a < 360; a += 5) {
             const double r = a * 3.14159265358979 / 180;
-            const SinCos sc{std::int32_t(std::lround(std::sin(r) * 16384)), std::int32_t(std::lround(std::cos(r) * 16384))};
+            const SinCos sc{std::int32_t(std::lround(std::sin(r) * 16384)),
+                            std::int32_t(std::lround(std::cos(r) * 16384))};
             const auto pts = rotate_pattern(p, sc, 14, RotationSense::Steer);
             for (BitPolarity pol : {BitPolarity::Paper, BitPolarity::OpenCv}) {
                 const std::uint8_t* c = noise.row(48) + 48;
@@ -198,8 +206,8 @@ BOOST_AUTO_TEST_CASE(tests_polarity_and_byte_layout) {
     for (int y = 0; y < 64; ++y)
         for (int x = 0; x < 64; ++x) ramp.at(x, y) = std::uint8_t(x);
     BriefPattern p(256, PointPair{0, 0, 0, 5});  // same column: equal intensities
-    p[9] = {1, 0, -1, 0};                          // I(A) > I(B)
-    p[200] = {-2, 0, 3, 0};                        // I(A) < I(B)
+    p[9] = {1, 0, -1, 0};                        // I(A) > I(B)
+    p[200] = {-2, 0, 3, 0};                      // I(A) < I(B)
     const auto pts = rotate_pattern(p, kZero, 14, RotationSense::Steer);
     const Descriptor paper = describe(ramp, 32, 32, pts, BitPolarity::Paper);
     const Descriptor cv = describe(ramp, 32, 32, pts, BitPolarity::OpenCv);
@@ -217,8 +225,10 @@ BOOST_AUTO_TEST_CASE(rotated_sampling_follows_the_image) {
     for (int y = 0; y < 64; ++y)
         for (int x = 0; x < 64; ++x) ramp.at(x, y) = std::uint8_t(4 * y);
     BriefPattern p(256, PointPair{0, -3, 0, 3});
-    const Descriptor d0 = describe(ramp, 32, 32, rotate_pattern(p, kZero, 14, RotationSense::Steer), BitPolarity::OpenCv);
-    const Descriptor d90 = describe(ramp, 32, 32, rotate_pattern(p, kQuarter, 14, RotationSense::Steer), BitPolarity::OpenCv);
+    const Descriptor d0 =
+        describe(ramp, 32, 32, rotate_pattern(p, kZero, 14, RotationSense::Steer), BitPolarity::OpenCv);
+    const Descriptor d90 =
+        describe(ramp, 32, 32, rotate_pattern(p, kQuarter, 14, RotationSense::Steer), BitPolarity::OpenCv);
     for (int i = 0; i < 32; ++i) {
         BOOST_TEST(int(d0[i]) == 0xFF);
         BOOST_TEST(int(d90[i]) == 0x00);

@@ -13,8 +13,8 @@ using namespace orbvp::test;
 namespace {
 
 bool same(const Feature& a, const Feature& b) {
-    return a.level == b.level && a.x == b.x && a.y == b.y && a.score == b.score && a.m10 == b.m10 &&
-           a.m01 == b.m01 && a.sin_q == b.sin_q && a.cos_q == b.cos_q && a.descriptor == b.descriptor;
+    return a.level == b.level && a.x == b.x && a.y == b.y && a.score == b.score && a.m10 == b.m10 && a.m01 == b.m01 &&
+           a.sin_q == b.sin_q && a.cos_q == b.cos_q && a.descriptor == b.descriptor;
 }
 
 bool same(const ExtractResult& a, const ExtractResult& b) {
@@ -67,7 +67,8 @@ BOOST_AUTO_TEST_CASE(composition_of_the_blocks) {
         BOOST_REQUIRE_EQUAL(corners.size(), l.features.size());
         for (std::size_t i = 0; i < corners.size(); ++i) {
             const Feature& f = l.features[i];
-            BOOST_TEST_REQUIRE((f.level == k && f.x == corners[i].x && f.y == corners[i].y && f.score == corners[i].score));
+            BOOST_TEST_REQUIRE(
+                (f.level == k && f.x == corners[i].x && f.y == corners[i].y && f.score == corners[i].score));
             const Moments m = disc_moments(pyr[k], f.x, f.y);
             BOOST_TEST_REQUIRE((f.m10 == m.m10 && f.m01 == m.m01));
             const SinCos sc = orientation(m.m10, m.m01, cfg.orientation);

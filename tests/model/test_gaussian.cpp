@@ -27,7 +27,8 @@ BOOST_AUTO_TEST_CASE(flat_image_gain) {
     const GrayImage flat(40, 30, 200);
     for (auto p : GaussianFilter(GaussianCoefficients::Exact256).smooth(flat).pixels) BOOST_TEST_REQUIRE(int(p) == 200);
     // 200 * 257^2 / 2^16 = 201.56 -> 202, and 255 saturates.
-    for (auto p : GaussianFilter(GaussianCoefficients::Rounded257).smooth(flat).pixels) BOOST_TEST_REQUIRE(int(p) == 202);
+    for (auto p : GaussianFilter(GaussianCoefficients::Rounded257).smooth(flat).pixels)
+        BOOST_TEST_REQUIRE(int(p) == 202);
     for (auto p : GaussianFilter(GaussianCoefficients::Rounded257).smooth(GrayImage(20, 20, 255)).pixels)
         BOOST_TEST_REQUIRE(int(p) == 255);
 }

@@ -52,7 +52,8 @@ Recovery recover_opencv_pattern() {
     constexpr int side = 31, offsets = side * side;
     std::vector<int> val(std::size_t(offsets) * n);
     for (int o = 0; o < offsets; ++o)
-        for (int k = 0; k < n; ++k) val[std::size_t(o) * n + k] = blurred.at(kx[k] + o % side - 15, ky[k] + o / side - 15);
+        for (int k = 0; k < n; ++k)
+            val[std::size_t(o) * n + k] = blurred.at(kx[k] + o % side - 15, ky[k] + o / side - 15);
     auto mask64 = [&](int a, int b) {
         std::uint64_t m = 0;
         const int* va = &val[std::size_t(a) * n];
@@ -104,7 +105,8 @@ const Recovery& recovered() {
 }
 
 std::string write_pattern(const BriefPattern& p) {
-    const auto path = std::filesystem::temp_directory_path() / ("orbvp_opencv_pattern_" + std::to_string(::getpid()) + ".txt");
+    const auto path =
+        std::filesystem::temp_directory_path() / ("orbvp_opencv_pattern_" + std::to_string(::getpid()) + ".txt");
     std::ofstream out(path);
     out << "# OpenCV ORB bit_pattern_31_, recovered through ORB::compute\n";
     for (const auto& q : p) out << q.x1 << ' ' << q.y1 << ' ' << q.x2 << ' ' << q.y2 << '\n';
@@ -187,11 +189,12 @@ BOOST_AUTO_TEST_CASE(descriptors_bit_identical_with_opencv_angles) {
                 if (it == ref.end()) continue;
                 ++matched;
                 const std::uint8_t* theirs = desc.ptr<std::uint8_t>(it->second.index);
-                const Descriptor injected =
-                    describe(blurred, f20[i].x, f20[i].y, opencv_rotate(pattern, it->second.angle), BitPolarity::OpenCv);
+                const Descriptor injected = describe(blurred, f20[i].x, f20[i].y,
+                                                     opencv_rotate(pattern, it->second.angle), BitPolarity::OpenCv);
                 const int d = hamming(injected.data(), theirs);
                 identical += d == 0;
-                BOOST_TEST(d == 0, f << " L" << lv << " (" << f20[i].x << "," << f20[i].y << "): " << d << " bits differ");
+                BOOST_TEST(d == 0,
+                           f << " L" << lv << " (" << f20[i].x << "," << f20[i].y << "): " << d << " bits differ");
                 const Feature* fs[2] = {&f20[i], &f8[i]};
                 for (int w = 0; w < 2; ++w) {
                     const RotatedPattern pts =
@@ -207,10 +210,10 @@ BOOST_AUTO_TEST_CASE(descriptors_bit_identical_with_opencv_angles) {
     BOOST_TEST(matched > 5000);
     BOOST_TEST(identical == matched);
     for (int w = 0; w < 2; ++w) {
-        BOOST_TEST_MESSAGE("own fixed-point angles, word_length " << (w ? 8 : 20) << ": Hamming distance to OpenCV mean "
-                                                                  << own[w].mean() << ", identical " << own[w].zeros()
-                                                                  << "/" << own[w].d.size() << ", p99 "
-                                                                  << own[w].percentile(0.99) << ", max " << own[w].max());
+        BOOST_TEST_MESSAGE("own fixed-point angles, word_length "
+                           << (w ? 8 : 20) << ": Hamming distance to OpenCV mean " << own[w].mean() << ", identical "
+                           << own[w].zeros() << "/" << own[w].d.size() << ", p99 " << own[w].percentile(0.99)
+                           << ", max " << own[w].max());
     }
     // A few cvRound flips of rotated points per descriptor at most (measured 0.024 and 0.73).
     BOOST_TEST(own[0].mean() < 0.1);

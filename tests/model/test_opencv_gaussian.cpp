@@ -76,13 +76,13 @@ BOOST_AUTO_TEST_CASE(standalone_blur_equals_exact256_orb_blur_equals_float_filte
                                  << e_orb << " (" << 100.0 * e_orb / n << " %, worst " << worst
                                  << "), vs float reproduction " << float_orb << "; standalone GaussianBlur vs exact256 "
                                  << e_plain << ", vs rounded257 " << r_plain);
-            BOOST_TEST(e_plain == 0);          // standalone GaussianBlur == exact256, bit for bit
-            BOOST_TEST(float_orb == 0);        // ORB's sub-matrix blur == the float sepFilter2D reproduction
-            BOOST_TEST(r_orb > 0.5 * n);       // ... and not rounded257
-            BOOST_TEST(e_orb > 0);             // ... nor exact256, though close:
+            BOOST_TEST(e_plain == 0);     // standalone GaussianBlur == exact256, bit for bit
+            BOOST_TEST(float_orb == 0);   // ORB's sub-matrix blur == the float sepFilter2D reproduction
+            BOOST_TEST(r_orb > 0.5 * n);  // ... and not rounded257
+            BOOST_TEST(e_orb > 0);        // ... nor exact256, though close:
             BOOST_TEST(e_orb < 0.03 * n);
             BOOST_TEST(worst <= 1);
-            BOOST_TEST(r_plain > 0.5 * n);     // the two Q8 kernels really differ (257/256 gain)
+            BOOST_TEST(r_plain > 0.5 * n);  // the two Q8 kernels really differ (257/256 gain)
         }
     }
 }

@@ -134,7 +134,8 @@ void check_pair(const std::string& scene, int to) {
 
 BOOST_AUTO_TEST_CASE(cross_check_equals_bfmatcher) {
     // The fast matcher against OpenCV's on a subset: the same matches.
-    const cv::Mat i1 = read_gray_mat("tests/data/oxford/graf/img1.png"), i2 = read_gray_mat("tests/data/oxford/graf/img2.png");
+    const cv::Mat i1 = read_gray_mat("tests/data/oxford/graf/img1.png"),
+                  i2 = read_gray_mat("tests/data/oxford/graf/img2.png");
     const Detections a = opencv_detect(i1, 1500), b = opencv_detect(i2, 1500);
     std::vector<cv::DMatch> ref;
     cv::BFMatcher(cv::NORM_HAMMING, true).match(a.desc, b.desc, ref);

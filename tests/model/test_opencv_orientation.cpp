@@ -43,8 +43,8 @@ AngleStats compare_angles(int word_length) {
             }
     }
     BOOST_TEST_MESSAGE("orientation.word_length=" << word_length << ": " << st.matched << " keypoints matched ("
-                                                  << st.unmatched << " not kept by OpenCV), mean |dangle| "
-                                                  << st.mean() << " deg, worst " << st.worst << " deg");
+                                                  << st.unmatched << " not kept by OpenCV), mean |dangle| " << st.mean()
+                                                  << " deg, worst " << st.worst << " deg");
     return st;
 }
 
@@ -63,5 +63,5 @@ BOOST_AUTO_TEST_CASE(paper_word_length_8_error_reported) {
     // N = 8 keeps 7 magnitude bits of the larger moment: a step of about 1/128 rad (0.45 deg),
     // so the error grows, but stays a fraction of a degree on average.
     BOOST_TEST(st.mean() < 0.15);  // measured 0.103 deg
-    BOOST_TEST(st.worst < 0.6);   // measured 0.424 deg
+    BOOST_TEST(st.worst < 0.6);    // measured 0.424 deg
 }

@@ -61,7 +61,7 @@ BOOST_AUTO_TEST_CASE(steer_is_rotation_invariant_paper_is_not) {
         const RotationResult paper = rotated_distances("paper", f);
         BOOST_TEST(steer.pairs > 500);
         BOOST_TEST(paper.pairs == steer.pairs);  // detection does not depend on the rotation sense
-        BOOST_TEST(steer.mean < 0.1);  // measured 0 and 0.0004: fixed-point rounding flips only
+        BOOST_TEST(steer.mean < 0.1);            // measured 0 and 0.0004: fixed-point rounding flips only
         BOOST_TEST(steer.invariant_fraction > 0.99);
         BOOST_TEST(paper.mean > 100.0);  // measured 156 and 152: the pattern is turned by 180 deg relative
         BOOST_TEST(paper.mean > 20 * steer.mean);

@@ -22,9 +22,9 @@ BOOST_AUTO_TEST_CASE(linear_exact_row_taps_480_to_400) {
     const BilinearResizer r(640, 480, 533, 400, ResizeRule::LinearExact, 1.2);
     BOOST_TEST(r.dst_width() == 533);
     BOOST_TEST(r.dst_height() == 400);
-    check_tap(r.row_tap(0), 0, 1, 26);      // 0.1
-    check_tap(r.row_tap(1), 1, 2, 77);      // 1.3
-    check_tap(r.row_tap(2), 2, 3, 128);     // 2.5: round half to even of 128.0
+    check_tap(r.row_tap(0), 0, 1, 26);         // 0.1
+    check_tap(r.row_tap(1), 1, 2, 77);         // 1.3
+    check_tap(r.row_tap(2), 2, 3, 128);        // 2.5: round half to even of 128.0
     check_tap(r.row_tap(399), 478, 479, 230);  // 478.9
 }
 
@@ -74,10 +74,10 @@ BOOST_AUTO_TEST_CASE(exact_two_by_two_mix) {
     for (int i = 0; i < 16; ++i) src.pixels[i] = std::uint8_t(v[i]);
     const GrayImage out = BilinearResizer(4, 4, 2, 2, ResizeRule::LinearExact, 2.0).resize(src);
     auto mean4 = [&](int a, int b, int c, int d) { return ((a + b + c + d) * 128 * 128 + 32768) >> 16; };
-    BOOST_TEST(int(out.at(0, 0)) == mean4(0, 10, 40, 50));      // 25
-    BOOST_TEST(int(out.at(1, 0)) == mean4(20, 30, 60, 70));     // 45
-    BOOST_TEST(int(out.at(0, 1)) == mean4(80, 90, 120, 130));   // 105
-    BOOST_TEST(int(out.at(1, 1)) == mean4(100, 110, 140, 255)); // 151.25 -> 151
+    BOOST_TEST(int(out.at(0, 0)) == mean4(0, 10, 40, 50));       // 25
+    BOOST_TEST(int(out.at(1, 0)) == mean4(20, 30, 60, 70));      // 45
+    BOOST_TEST(int(out.at(0, 1)) == mean4(80, 90, 120, 130));    // 105
+    BOOST_TEST(int(out.at(1, 1)) == mean4(100, 110, 140, 255));  // 151.25 -> 151
     BOOST_TEST(int(out.at(1, 1)) == 151);
 }
 

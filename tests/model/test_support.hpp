@@ -27,14 +27,22 @@ inline const std::vector<std::string>& tum_office_frames() {
 
 inline const std::vector<std::string>& all_tum_office_frames() {
     static const std::vector<std::string> f = {
-        "scenarios/frames/tum_fr3_office/1341847980.722988.png", "scenarios/frames/tum_fr3_office/1341847981.726650.png",
-        "scenarios/frames/tum_fr3_office/1341847982.730674.png", "scenarios/frames/tum_fr3_office/1341847983.738736.png",
-        "scenarios/frames/tum_fr3_office/1341847984.743352.png", "scenarios/frames/tum_fr3_office/1341847985.746954.png",
-        "scenarios/frames/tum_fr3_office/1341847986.762616.png", "scenarios/frames/tum_fr3_office/1341847987.758741.png",
-        "scenarios/frames/tum_fr3_office/1341847988.769740.png", "scenarios/frames/tum_fr3_office/1341847989.802890.png",
-        "scenarios/frames/tum_fr3_office/1341847990.810771.png", "scenarios/frames/tum_fr3_office/1341847991.814748.png",
-        "scenarios/frames/tum_fr3_office/1341847992.818723.png", "scenarios/frames/tum_fr3_office/1341847993.826735.png",
-        "scenarios/frames/tum_fr3_office/1341847994.866828.png", "scenarios/frames/tum_fr3_office/1341847995.870641.png",
+        "scenarios/frames/tum_fr3_office/1341847980.722988.png",
+        "scenarios/frames/tum_fr3_office/1341847981.726650.png",
+        "scenarios/frames/tum_fr3_office/1341847982.730674.png",
+        "scenarios/frames/tum_fr3_office/1341847983.738736.png",
+        "scenarios/frames/tum_fr3_office/1341847984.743352.png",
+        "scenarios/frames/tum_fr3_office/1341847985.746954.png",
+        "scenarios/frames/tum_fr3_office/1341847986.762616.png",
+        "scenarios/frames/tum_fr3_office/1341847987.758741.png",
+        "scenarios/frames/tum_fr3_office/1341847988.769740.png",
+        "scenarios/frames/tum_fr3_office/1341847989.802890.png",
+        "scenarios/frames/tum_fr3_office/1341847990.810771.png",
+        "scenarios/frames/tum_fr3_office/1341847991.814748.png",
+        "scenarios/frames/tum_fr3_office/1341847992.818723.png",
+        "scenarios/frames/tum_fr3_office/1341847993.826735.png",
+        "scenarios/frames/tum_fr3_office/1341847994.866828.png",
+        "scenarios/frames/tum_fr3_office/1341847995.870641.png",
         "scenarios/frames/tum_fr3_office/1341847996.874766.png",
     };
     return f;

@@ -51,7 +51,8 @@ Frame& frame_run() {
     });
     testing::run(sc_core::sc_time(100, sc_core::SC_MS));
     BOOST_REQUIRE(done);
-    f.records.assign(b.ddr.data() + (kOutAddr - kDdr), b.ddr.data() + (kOutAddr - kDdr) + f.total * kFeatureRecordBytes);
+    f.records.assign(b.ddr.data() + (kOutAddr - kDdr),
+                     b.ddr.data() + (kOutAddr - kDdr) + f.total * kFeatureRecordBytes);
     return f;
 }
 
@@ -61,7 +62,9 @@ GrayImage ram1_level(AccelBench& b, int k, int w, int h) {
     return g;
 }
 
-std::vector<LevelSize> sizes() { return pyramid_sizes(bench().frame.width, bench().frame.height, 2, bench().cfg.orb.pyramid_scale); }
+std::vector<LevelSize> sizes() {
+    return pyramid_sizes(bench().frame.width, bench().frame.height, 2, bench().cfg.orb.pyramid_scale);
+}
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(dma_load_frame) {
@@ -79,7 +82,8 @@ BOOST_AUTO_TEST_CASE(resize_level1) {
     const auto sz = sizes();
     BOOST_TEST(sz[1].width == 213);
     BOOST_TEST(sz[1].height == 160);
-    const BilinearResizer r(sz[0].width, sz[0].height, sz[1].width, sz[1].height, b.cfg.orb.pyramid_rule, b.cfg.orb.pyramid_scale);
+    const BilinearResizer r(sz[0].width, sz[0].height, sz[1].width, sz[1].height, b.cfg.orb.pyramid_rule,
+                            b.cfg.orb.pyramid_scale);
     const GrayImage expected = r.resize(b.frame);
     const GrayImage l1 = ram1_level(b, 1, sz[1].width, sz[1].height);
     BOOST_TEST(l1.pixels == expected.pixels);
@@ -88,8 +92,8 @@ BOOST_AUTO_TEST_CASE(resize_level1) {
     BOOST_TEST(cycles > 0u);
     BOOST_TEST(cycles >= streaming);  // each line: max(streaming, RAM1 traffic)
     // RAM1 traffic: at most both source lines and the output line per output line, 8 bytes/cycle.
-    const std::uint64_t mem_bound = std::uint64_t(sz[1].height) *
-                                    ((2 * sz[0].width + sz[1].width) / b.cfg.ram_port_bytes + 8);
+    const std::uint64_t mem_bound =
+        std::uint64_t(sz[1].height) * ((2 * sz[0].width + sz[1].width) / b.cfg.ram_port_bytes + 8);
     BOOST_TEST(cycles <= std::max(streaming, mem_bound) + std::uint64_t(sz[1].height) * 8);
 }
 

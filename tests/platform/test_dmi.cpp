@@ -30,8 +30,13 @@ struct Twin : sc_core::sc_module {
     Ram1Ports ports;
     DmiInitiatorSocket<> a, b, c;
     Twin(sc_core::sc_module_name n)
-        : sc_core::sc_module(n), ram1("ram1", 4096, 8, kPeriod), ram2("ram2", 1024, 8, kPeriod),
-          ports("ports", ram1, 2, kPeriod), a("a"), b("b"), c("c") {
+        : sc_core::sc_module(n),
+          ram1("ram1", 4096, 8, kPeriod),
+          ram2("ram2", 1024, 8, kPeriod),
+          ports("ports", ram1, 2, kPeriod),
+          a("a"),
+          b("b"),
+          c("c") {
         ports.ram.bind(ram1.ports);
         a.bind(ports.users);
         b.bind(ports.users);
@@ -61,7 +66,8 @@ Result access(Socket& s, bool use_dmi, tlm::tlm_command cmd, std::uint64_t addre
 }
 
 void same_counters(const OnChipRam& x, const OnChipRam& y) {
-    for (const char* e : {"reads", "writes", "read_bytes", "write_bytes"}) BOOST_TEST(x.activity().get(e) == y.activity().get(e), e);
+    for (const char* e : {"reads", "writes", "read_bytes", "write_bytes"})
+        BOOST_TEST(x.activity().get(e) == y.activity().get(e), e);
 }
 
 }  // namespace
@@ -93,7 +99,7 @@ BOOST_AUTO_TEST_CASE(dmi_and_transactions_give_the_same_cycles_conflicts_and_cou
         BOOST_TEST(u.delay == v.delay);
         conflicts_seen = int(b.dmi.ports.conflicts());
     }
-    BOOST_TEST(direct == 60);  // every access was served through the grant
+    BOOST_TEST(direct == 60);        // every access was served through the grant
     BOOST_TEST(conflicts_seen > 0);  // the sequence does contend for RAM1's ports
     BOOST_TEST(b.dmi.ports.conflicts() == b.txn.ports.conflicts());
     BOOST_TEST(b.dmi.ports.conflict_cycles() == b.txn.ports.conflict_cycles());

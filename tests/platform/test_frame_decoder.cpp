@@ -51,7 +51,8 @@ BOOST_AUTO_TEST_CASE(memory_stays_a_few_frames_over_120_hd_frames) {
     for (int i = 0; i < seq.size(); ++i) sum += seq.frame(i).pixels[std::size_t(i) * 997 % (1280 * 720)];
     const long grown_kb = peak_rss_kb() - before;
     const long frame_kb = 1280 * 720 / 1024;
-    BOOST_TEST_MESSAGE("peak RSS grew " << grown_kb << " KB over 120 frames of " << frame_kb << " KB (sum " << sum << ")");
+    BOOST_TEST_MESSAGE("peak RSS grew " << grown_kb << " KB over 120 frames of " << frame_kb << " KB (sum " << sum
+                                        << ")");
     BOOST_TEST(grown_kb < long(FrameDecoder::kAhead + 4) * frame_kb, grown_kb << " KB");
     BOOST_TEST(seq.decode_seconds() > 0.0);
 }

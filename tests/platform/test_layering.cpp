@@ -41,8 +41,11 @@ BOOST_AUTO_TEST_CASE(every_file_is_in_a_declared_room) {
     BOOST_TEST_REQUIRE(order.size() >= 10u);
     for (const auto& e : fs::directory_iterator("platform")) {
         const std::string name = e.path().filename().string();
-        if (e.is_directory()) BOOST_TEST(order.count(name), "platform/" << name << "/ is no room of platform/CMakeLists.txt");
-        else BOOST_TEST((name == "CMakeLists.txt" || name == "orbvpConfig.cmake.in"), "platform/" << name << " is in no room");
+        if (e.is_directory())
+            BOOST_TEST(order.count(name), "platform/" << name << "/ is no room of platform/CMakeLists.txt");
+        else
+            BOOST_TEST((name == "CMakeLists.txt" || name == "orbvpConfig.cmake.in"),
+                       "platform/" << name << " is in no room");
     }
 }
 
@@ -58,7 +61,8 @@ BOOST_AUTO_TEST_CASE(no_room_includes_a_room_above_it) {
                 ++includes;
                 BOOST_TEST(order.count(to), e.path().string() << " includes platform/" << to << "/, no room");
                 BOOST_TEST((!order.count(to) || order.at(to) <= position),
-                           e.path().string() << " (room " << room << ") includes platform/" << to << "/, a room above it");
+                           e.path().string()
+                               << " (room " << room << ") includes platform/" << to << "/, a room above it");
             }
         }
     BOOST_TEST(includes > 100);

@@ -82,8 +82,8 @@ void shift_and_check(Pair& p, int w, int first, int n) {
     std::vector<std::uint8_t> line(w);
     BOOST_TEST(raw(p, tlm::TLM_READ_COMMAND, map::kWindow, line.data(), unsigned(w)) == tlm::TLM_OK_RESPONSE);
     BOOST_TEST(std::memcmp(line.data(), f.row(first + n - rows), std::size_t(w)) == 0);
-    BOOST_TEST(raw(p, tlm::TLM_READ_COMMAND, map::kWindow + std::uint64_t(rows - 1) * w + 8, line.data(), unsigned(w - 8)) ==
-               tlm::TLM_OK_RESPONSE);
+    BOOST_TEST(raw(p, tlm::TLM_READ_COMMAND, map::kWindow + std::uint64_t(rows - 1) * w + 8, line.data(),
+                   unsigned(w - 8)) == tlm::TLM_OK_RESPONSE);
     BOOST_TEST(std::memcmp(line.data(), f.row(first + n - 1) + 8, std::size_t(w - 8)) == 0);
 }
 
@@ -135,17 +135,19 @@ void hold_and_misuse(Pair& p) {
     BOOST_TEST(p.lb.activity().get("hold_cycles") == cycles + 40);
     BOOST_TEST(p.port.shift_in(1, f.row(1), 320));
     std::uint8_t buf[640] = {};
-    BOOST_TEST(raw(p, tlm::TLM_WRITE_COMMAND, map::kShift + 2, buf, 319) == tlm::TLM_BURST_ERROR_RESPONSE);  // not a line
-    BOOST_TEST(raw(p, tlm::TLM_WRITE_COMMAND, map::kWindow, buf, 8) == tlm::TLM_COMMAND_ERROR_RESPONSE);  // window is RO
+    BOOST_TEST(raw(p, tlm::TLM_WRITE_COMMAND, map::kShift + 2, buf, 319) ==
+               tlm::TLM_BURST_ERROR_RESPONSE);  // not a line
+    BOOST_TEST(raw(p, tlm::TLM_WRITE_COMMAND, map::kWindow, buf, 8) ==
+               tlm::TLM_COMMAND_ERROR_RESPONSE);  // window is RO
     BOOST_TEST(raw(p, tlm::TLM_READ_COMMAND, map::kShift, buf, 320) == tlm::TLM_COMMAND_ERROR_RESPONSE);
     BOOST_TEST(raw(p, tlm::TLM_READ_COMMAND, map::kWindow + std::uint64_t(p.lb.rows()) * 320 - 4, buf, 8) ==
                tlm::TLM_ADDRESS_ERROR_RESPONSE);  // past the window
-    std::uint32_t w = 641;  // wider than the buffer
+    std::uint32_t w = 641;                        // wider than the buffer
     BOOST_TEST(raw(p, tlm::TLM_WRITE_COMMAND, map::WIDTH, &w, 4) == tlm::TLM_COMMAND_ERROR_RESPONSE);
     w = 0;
     BOOST_TEST(raw(p, tlm::TLM_WRITE_COMMAND, map::WIDTH, &w, 4) == tlm::TLM_COMMAND_ERROR_RESPONSE);
     BOOST_TEST(raw(p, tlm::TLM_WRITE_COMMAND, map::ROWS, &w, 4) == tlm::TLM_COMMAND_ERROR_RESPONSE);  // read-only
-    BOOST_TEST(raw(p, tlm::TLM_READ_COMMAND, 0x40, &w, 4) == tlm::TLM_ADDRESS_ERROR_RESPONSE);      // reserved
+    BOOST_TEST(raw(p, tlm::TLM_READ_COMMAND, 0x40, &w, 4) == tlm::TLM_ADDRESS_ERROR_RESPONSE);        // reserved
     BOOST_TEST(reg(p, map::WIDTH) == 320u);
 }
 

@@ -118,24 +118,27 @@ BOOST_AUTO_TEST_CASE(bad_geometry) {
         b.wr(reg::FRAME_STRIDE, 700);
     });
     expect_start_error("height > max", E, [](AccelBench& b) { b.wr(reg::FRAME_HEIGHT, 481); });
-    expect_start_error("stride < width", E, [](AccelBench& b) { b.wr(reg::FRAME_STRIDE, std::uint32_t(b.frame.width - 1)); });
+    expect_start_error("stride < width", E,
+                       [](AccelBench& b) { b.wr(reg::FRAME_STRIDE, std::uint32_t(b.frame.width - 1)); });
 }
 
 BOOST_AUTO_TEST_CASE(bad_buffers) {
     expect_start_error("frame below DDR", reg::ERR_FRAME_OUTSIDE_DDR,
                        [](AccelBench& b) { b.wr(reg::FRAME_ADDR, std::uint32_t(kDdr - 0x1000)); });
-    expect_start_error("frame past DDR end", reg::ERR_FRAME_OUTSIDE_DDR,
-                       [](AccelBench& b) { b.wr(reg::FRAME_ADDR, std::uint32_t(kDdr + kDdrBytes - std::uint64_t(b.frame.width) * (b.frame.height - 1))); });
+    expect_start_error("frame past DDR end", reg::ERR_FRAME_OUTSIDE_DDR, [](AccelBench& b) {
+        b.wr(reg::FRAME_ADDR, std::uint32_t(kDdr + kDdrBytes - std::uint64_t(b.frame.width) * (b.frame.height - 1)));
+    });
     expect_start_error("output below DDR", reg::ERR_OUTPUT_OUTSIDE_DDR,
                        [](AccelBench& b) { b.wr(reg::OUT_ADDR, 0x1000); });
     expect_start_error("output past DDR end", reg::ERR_OUTPUT_OUTSIDE_DDR,
                        [](AccelBench& b) { b.wr(reg::OUT_ADDR, std::uint32_t(kDdr + kDdrBytes - 48 * 100)); });
-    expect_start_error("OUT_CAPACITY 0", reg::ERR_OUTPUT_OUTSIDE_DDR, [](AccelBench& b) { b.wr(reg::OUT_CAPACITY, 0); });
-    expect_start_error("output overlaps frame", reg::ERR_BUFFERS_OVERLAP,
-                       [](AccelBench& b) { b.wr(reg::OUT_ADDR, std::uint32_t(kFrameAddr + std::uint64_t(b.frame.width) * 50)); });
-    expect_start_error("frame overlaps output end", reg::ERR_BUFFERS_OVERLAP, [](AccelBench& b) {
-        b.wr(reg::FRAME_ADDR, std::uint32_t(kOutAddr + 48 * kOutCapacity - 1));
+    expect_start_error("OUT_CAPACITY 0", reg::ERR_OUTPUT_OUTSIDE_DDR,
+                       [](AccelBench& b) { b.wr(reg::OUT_CAPACITY, 0); });
+    expect_start_error("output overlaps frame", reg::ERR_BUFFERS_OVERLAP, [](AccelBench& b) {
+        b.wr(reg::OUT_ADDR, std::uint32_t(kFrameAddr + std::uint64_t(b.frame.width) * 50));
     });
+    expect_start_error("frame overlaps output end", reg::ERR_BUFFERS_OVERLAP,
+                       [](AccelBench& b) { b.wr(reg::FRAME_ADDR, std::uint32_t(kOutAddr + 48 * kOutCapacity - 1)); });
 }
 
 BOOST_AUTO_TEST_CASE(bad_parameters) {
@@ -244,7 +247,8 @@ BOOST_AUTO_TEST_CASE(extract_twice_keeps_the_counters_consistent) {
         BOOST_REQUIRE(once > 0u);
         b.fresh(1);
         b.load_program({encode_command(Opcode::LoadFrame), encode_command(Opcode::Extract, 0),
-                        encode_command(Opcode::Extract, 0), encode_command(Opcode::Signal), encode_command(Opcode::End)});
+                        encode_command(Opcode::Extract, 0), encode_command(Opcode::Signal),
+                        encode_command(Opcode::End)});
         b.wr(reg::CTRL, reg::CTRL_START);
         BOOST_REQUIRE(b.wait_idle());
         BOOST_TEST(b.rd(reg::STATUS) == reg::STATUS_DONE);
@@ -303,13 +307,14 @@ BOOST_AUTO_TEST_CASE(bad_command_lists) {
     };
     std::vector<Case> cases = {
         {"unknown opcode", {encode_command(Opcode::LoadFrame), 0x90000000u, encode_command(Opcode::End)}},
-        {"RESIZE of level 0", {encode_command(Opcode::LoadFrame), encode_command(Opcode::Resize, 0),
-                               encode_command(Opcode::End)}},
-        {"EXTRACT of a level not built", {encode_command(Opcode::LoadFrame), encode_command(Opcode::Extract, 1),
-                                          encode_command(Opcode::End)}},
+        {"RESIZE of level 0",
+         {encode_command(Opcode::LoadFrame), encode_command(Opcode::Resize, 0), encode_command(Opcode::End)}},
+        {"EXTRACT of a level not built",
+         {encode_command(Opcode::LoadFrame), encode_command(Opcode::Extract, 1), encode_command(Opcode::End)}},
         {"EXTRACT before LOAD_FRAME", {encode_command(Opcode::Extract, 0), encode_command(Opcode::End)}},
-        {"RESIZE beyond LEVELS", {encode_command(Opcode::LoadFrame), encode_command(Opcode::Resize, 1),
-                                  encode_command(Opcode::Resize, 2), encode_command(Opcode::End)}},
+        {"RESIZE beyond LEVELS",
+         {encode_command(Opcode::LoadFrame), encode_command(Opcode::Resize, 1), encode_command(Opcode::Resize, 2),
+          encode_command(Opcode::End)}},
     };
     std::vector<std::uint32_t> no_end(kInstructionMemoryWords, encode_command(Opcode::Signal));
     cases.push_back({"no END in 256 words", no_end});

@@ -85,9 +85,10 @@ BOOST_AUTO_TEST_CASE(table_one_orientation_unit_is_a_check) {
     // the model (which comes from Yosys), never its input.
     const Resources n21 = of(orientation_cost(config({"orientation.word_length=21"})));
     const Resources n8 = of(orientation_cost(config({"orientation.word_length=8"})));
-    std::printf("Table I check: N=21 %.0f ALUTs %.0f registers %.0f DSPs (paper 2416 / 3114 / 3); "
-                "N=8 %.0f / %.0f / %.0f (paper 848 / 576 / 3)\n",
-                n21.aluts, n21.registers, n21.dsps, n8.aluts, n8.registers, n8.dsps);
+    std::printf(
+        "Table I check: N=21 %.0f ALUTs %.0f registers %.0f DSPs (paper 2416 / 3114 / 3); "
+        "N=8 %.0f / %.0f / %.0f (paper 848 / 576 / 3)\n",
+        n21.aluts, n21.registers, n21.dsps, n8.aluts, n8.registers, n8.dsps);
     // The unit shrinks with N as Table I does, by less: its sin/cos keep
     // orientation.frac_bits = 14 fraction bits whatever N is.
     BOOST_TEST(n21.aluts > n8.aluts);
@@ -97,7 +98,9 @@ BOOST_AUTO_TEST_CASE(table_one_orientation_unit_is_a_check) {
 }
 
 BOOST_AUTO_TEST_CASE(descriptor_engine_resources_are_the_yosys_table) {
-    const auto table = yosys_table("modules/descriptor/rtl/synth_results.csv", "T,F,H,aluts,registers,dsps,memory_bits");
+    const auto table = yosys_table("modules/descriptor/rtl/synth_results.csv",
+                                   "T,F,H,aluts,registers,dsps,memory_"
+                                   "bits");
     bool has_32 = false;
     for (const auto& row : table) {
         BOOST_TEST_CONTEXT("T = " << row[0] << ", F = " << row[1] << ", H = " << row[2]) {
@@ -126,14 +129,16 @@ BOOST_AUTO_TEST_CASE(descriptor_resources_follow_parallelism_and_pattern_region)
     const Resources disc = of(descriptor_cost(config({"descriptor.pattern_region=disc"})));
     BOOST_TEST(disc.aluts < p8.aluts);  // 961:1 read multiplexers instead of 2025:1
     const Resources lb3_disc = of(line_buffer_cost("lb3", 31, 640)), lb3_square = of(line_buffer_cost("lb3", 45, 640));
-    BOOST_TEST(lb3_disc.registers < lb3_square.registers);  // RB3 31x31 instead of 43x43
+    BOOST_TEST(lb3_disc.registers < lb3_square.registers);      // RB3 31x31 instead of 43x43
     BOOST_TEST(lb3_disc.m20k_blocks < lb3_square.m20k_blocks);  // LB3 31 lines instead of 45
     BOOST_TEST(lb3_disc.registers >= 31 * 31 * 8);
     // whole_image: RB3 is the descriptor's own, loaded from the RAM.
-    const Resources whole = of(descriptor_cost(config({"descriptor.pattern_region=disc", "descriptor.buffering=whole_image"})));
+    const Resources whole =
+        of(descriptor_cost(config({"descriptor.pattern_region=disc", "descriptor.buffering=whole_image"})));
     BOOST_TEST(whole.registers == disc.registers + 31 * 31 * 8, boost::test_tools::tolerance(1e-9));
     // Read ports beyond the lanes' own are idle multiplexers: more ALUTs, the same engines.
-    const HardwareCost spare = descriptor_cost(config({"descriptor.pattern_region=disc", "descriptor.rb3_read_ports=20"}));
+    const HardwareCost spare =
+        descriptor_cost(config({"descriptor.pattern_region=disc", "descriptor.rb3_read_ports=20"}));
     BOOST_TEST_REQUIRE(spare.find_part("spare_read_ports"));
     BOOST_TEST(of(spare).aluts > disc.aluts);
 }
@@ -147,7 +152,8 @@ BOOST_AUTO_TEST_CASE(line_buffers_follow_the_frame_width) {
     BOOST_TEST(of(gaussian_cost(config({"frame.max_width=1280"}))).aluts == of(gaussian_cost(config())).aluts);
     // RAM1 holds every level: more levels, more blocks.
     const AccelConfig two = config(), three = config({"pyramid.levels=3"});
-    BOOST_TEST(of(onchip_ram_cost("ram1", three.ram1_bytes(), 8)).m20k_blocks > of(onchip_ram_cost("ram1", two.ram1_bytes(), 8)).m20k_blocks);
+    BOOST_TEST(of(onchip_ram_cost("ram1", three.ram1_bytes(), 8)).m20k_blocks >
+               of(onchip_ram_cost("ram1", two.ram1_bytes(), 8)).m20k_blocks);
 }
 
 BOOST_AUTO_TEST_CASE(slower_moments_unit_trades_adders_for_a_multiplexer) {
@@ -160,7 +166,8 @@ BOOST_AUTO_TEST_CASE(clocked_energy_per_cycle_is_the_clock_load) {
     const CostModel m(tech());
     const HardwareCost d = descriptor_cost(config());
     const Resources r = m.resources(d);
-    BOOST_TEST(m.clocked_pj_per_cycle(d) == r.registers * tech()("clock.register_pj") + r.m20k_blocks * tech()("clock.m20k_pj") +
+    BOOST_TEST(m.clocked_pj_per_cycle(d) == r.registers * tech()("clock.register_pj") +
+                                                r.m20k_blocks * tech()("clock.m20k_pj") +
                                                 r.dsps * tech()("clock.dsp_pj"),
                boost::test_tools::tolerance(1e-12));
 }
@@ -168,7 +175,8 @@ BOOST_AUTO_TEST_CASE(clocked_energy_per_cycle_is_the_clock_load) {
 // The FAST unit's ALUTs and registers are its RTL's as Yosys counted them: the committed table's
 // row (modules/feature_detection/rtl/synth_results.csv), not a structural estimate.
 BOOST_AUTO_TEST_CASE(fast_unit_resources_are_the_yosys_table) {
-    const auto table = yosys_table("modules/feature_detection/rtl/synth_results.csv", "MAXW,XW,aluts,registers,dsps,memory_bits");
+    const auto table =
+        yosys_table("modules/feature_detection/rtl/synth_results.csv", "MAXW,XW,aluts,registers,dsps,memory_bits");
     BOOST_TEST_REQUIRE(table.size() == 1u);
     const double aluts = table[0][2], registers = table[0][3];
     const HardwareCost fd = feature_detection_cost(config());

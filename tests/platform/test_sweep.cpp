@@ -74,8 +74,8 @@ BOOST_AUTO_TEST_CASE(require_language) {
     BOOST_TEST(!p.holds(figures(7.5, 0)));
     BOOST_TEST(p.holds(figures(7.5, 2)));
     BOOST_TEST(RequireExpr("-latency_ms < -1e1", kFigures).holds(figures(11, 0)));
-    for (const char* bad : {"latency_ms <=", "latency_ms", "latency_ms <= 3 and 4", "latncy_ms < 3",
-                            "(latency_ms < 3", "latency_ms < 3 $", "latency_ms < 3 < 4", ""}) {
+    for (const char* bad : {"latency_ms <=", "latency_ms", "latency_ms <= 3 and 4", "latncy_ms < 3", "(latency_ms < 3",
+                            "latency_ms < 3 $", "latency_ms < 3 < 4", ""}) {
         BOOST_TEST_CONTEXT(bad) { BOOST_CHECK_THROW(RequireExpr(bad, kFigures), std::invalid_argument); }
     }
     try {
@@ -117,23 +117,26 @@ BOOST_AUTO_TEST_CASE(bad_specs_name_file_line_and_key) {
                 BOOST_ERROR("accepted");
             } catch (const ParamError& e) {
                 BOOST_TEST(std::string(e.what()).find(needle) != std::string::npos, e.what());
-                BOOST_TEST(std::string(e.what()).find(fs::path(path).filename().string()) != std::string::npos, e.what());
+                BOOST_TEST(std::string(e.what()).find(fs::path(path).filename().string()) != std::string::npos,
+                           e.what());
             }
         }
     }
 }
 
 BOOST_AUTO_TEST_CASE(grid_and_random_points) {
-    const SweepSpec s = load_sweep_spec(write_spec(
-        "grid.yaml", "set: {camera.fps: 60}\ngrid:\n  clock.hz: [100e6, 203e6]\n  fast.threshold: {from: 10, to: 30, step: 10}\n"
-                     "random: {samples: 4, seed: 7, ranges: {bus.max_outstanding: [10, 200], timing.quantum_ns: [100, 900]}}\n"));
-    BOOST_TEST((s.varied_keys() == std::vector<std::string>{"clock.hz", "fast.threshold", "bus.max_outstanding",
-                                                            "timing.quantum_ns"}));
+    const SweepSpec s = load_sweep_spec(write_spec("grid.yaml",
+                                                   "set: {camera.fps: 60}\ngrid:\n  clock.hz: [100e6, 203e6]\n  "
+                                                   "fast.threshold: {from: 10, to: 30, step: 10}\n"
+                                                   "random: {samples: 4, seed: 7, ranges: {bus.max_outstanding: [10, "
+                                                   "200], timing.quantum_ns: [100, 900]}}\n"));
+    BOOST_TEST((s.varied_keys() ==
+                std::vector<std::string>{"clock.hz", "fast.threshold", "bus.max_outstanding", "timing.quantum_ns"}));
     const auto pts = s.points();
     BOOST_REQUIRE(pts.size() == 2u * 3u * 4u);
     BOOST_TEST(pts[0].values[0].second == "100000000");
     BOOST_TEST(pts[0].values[1].second == "10");
-    BOOST_TEST(pts[4].values[1].second == "20");    // first key outermost, samples innermost
+    BOOST_TEST(pts[4].values[1].second == "20");  // first key outermost, samples innermost
     BOOST_TEST(pts[12].values[0].second == "203000000");
     BOOST_TEST(pts[0].sets().front() == "camera.fps=60");
     std::set<std::string> hashes;
@@ -185,8 +188,9 @@ BOOST_AUTO_TEST_CASE(a_point_that_completed_no_frame_is_on_no_front_and_meets_no
     BOOST_TEST(rs[0].pareto);
     BOOST_TEST(!rs[1].pareto);
     // Below 100 MHz the driver times out on every frame: the bisection still answers, monotone.
-    const SweepSpec s = load_sweep_spec(write_spec(
-        "find_to.yaml", "find: {parameter: clock.hz, min: 50e6, max: 400e6, tolerance: 1e6, require: \"latency_ms <= 16.7\"}\n"));
+    const SweepSpec s = load_sweep_spec(write_spec("find_to.yaml",
+                                                   "find: {parameter: clock.hz, min: 50e6, max: 400e6, tolerance: 1e6, "
+                                                   "require: \"latency_ms <= 16.7\"}\n"));
     FunctionBackend b;
     b.f = [](double clock) { return figures(clock < 1e8 ? 0 : 3e9 / clock, 0); };
     b.completed = [](double clock) { return clock < 1e8 ? 0 : 8; };
@@ -198,9 +202,9 @@ BOOST_AUTO_TEST_CASE(a_point_that_completed_no_frame_is_on_no_front_and_meets_no
 
 BOOST_AUTO_TEST_CASE(bisection_finds_the_smallest_value) {
     // latency = 3e9 / clock (ms), a deadline of 16.7 ms: the answer is 3e9 / 16.7 = 179.64 MHz.
-    const SweepSpec s = load_sweep_spec(write_spec(
-        "find.yaml", "find: {parameter: clock.hz, min: 50e6, max: 400e6, tolerance: 1e6, "
-                     "require: \"skipped_frames == 0 and latency_ms <= 16.7\"}\n"));
+    const SweepSpec s = load_sweep_spec(write_spec("find.yaml",
+                                                   "find: {parameter: clock.hz, min: 50e6, max: 400e6, tolerance: 1e6, "
+                                                   "require: \"skipped_frames == 0 and latency_ms <= 16.7\"}\n"));
     for (unsigned probes : {1u, 2u, 5u}) {
         FunctionBackend b;
         b.f = [](double clock) { return figures(3e9 / clock, 0); };
@@ -213,7 +217,8 @@ BOOST_AUTO_TEST_CASE(bisection_finds_the_smallest_value) {
             BOOST_TEST(o.answer["monotone"].get<bool>());
             BOOST_TEST(o.records.size() == std::size_t(b.calls));
             for (std::size_t i = 1; i < o.records.size(); ++i)  // in parameter order
-                BOOST_TEST(std::stod(o.records[i - 1].point.values[0].second) < std::stod(o.records[i].point.values[0].second));
+                BOOST_TEST(std::stod(o.records[i - 1].point.values[0].second) <
+                           std::stod(o.records[i].point.values[0].second));
         }
     }
     FunctionBackend never;
@@ -224,8 +229,9 @@ BOOST_AUTO_TEST_CASE(bisection_finds_the_smallest_value) {
 }
 
 BOOST_AUTO_TEST_CASE(non_monotone_bisection_is_reported) {
-    const SweepSpec s = load_sweep_spec(write_spec(
-        "find_nm.yaml", "find: {parameter: clock.hz, min: 50e6, max: 400e6, tolerance: 1e6, require: \"latency_ms <= 16.7\"}\n"));
+    const SweepSpec s = load_sweep_spec(write_spec("find_nm.yaml",
+                                                   "find: {parameter: clock.hz, min: 50e6, max: 400e6, tolerance: 1e6, "
+                                                   "require: \"latency_ms <= 16.7\"}\n"));
     FunctionBackend b;  // latency falls with the clock but has a bump around 300 MHz
     b.f = [](double clock) { return figures(3e9 / clock + (std::abs(clock - 3e8) < 4e7 ? 5 : 0), 0); };
     const FindOutcome o = run_find(s, b, 4);

@@ -31,7 +31,8 @@ int mismatches(int tests_per_cycle, const std::vector<std::string>& frames,
                const std::vector<std::pair<std::string, std::string>>& set, std::size_t& described) {
     const AccelConfig cfg = config(set);
     const OrbExtractor ex{cfg.orb};
-    DescriptorRtl rtl(tests_per_cycle, cfg.orb.orientation.frac_bits, cfg.lb3_half, cfg.orb.descriptor_rotation, cfg.orb.descriptor_polarity);
+    DescriptorRtl rtl(tests_per_cycle, cfg.orb.orientation.frac_bits, cfg.lb3_half, cfg.orb.descriptor_rotation,
+                      cfg.orb.descriptor_polarity);
     int bad = 0;
     for (const auto& path : frames) {
         const ExtractResult r = ex.extract(load_gray_image(path));
@@ -96,7 +97,8 @@ BOOST_AUTO_TEST_CASE(tlm_timing_equals_the_measured_rtl_cycles) {
     for (const auto& p : descriptor_rtl_points()) {
         BOOST_TEST_CONTEXT("tests_per_cycle " << p.tests_per_cycle) {
             const AccelConfig cfg = config({{"descriptor.tests_per_cycle", std::to_string(p.tests_per_cycle)}});
-            DescriptorRtl rtl(p.tests_per_cycle, p.frac_bits, cfg.lb3_half, cfg.orb.descriptor_rotation, cfg.orb.descriptor_polarity);
+            DescriptorRtl rtl(p.tests_per_cycle, p.frac_bits, cfg.lb3_half, cfg.orb.descriptor_rotation,
+                              cfg.orb.descriptor_polarity);
             DescriptorRtlTiming t;
             rtl.describe(level.smoothed.row(f.y) + f.x, level.smoothed.width, cfg.orb.pattern, {f.sin_q, f.cos_q}, t);
             BOOST_TEST(t.cycles == std::uint64_t(cfg.descriptor.cycles_per_feature()));
@@ -118,7 +120,8 @@ BOOST_AUTO_TEST_CASE(the_other_polarity_gives_the_complement) {
     DescriptorRtl rtl(8, orb.orientation.frac_bits, cfg.lb3_half, orb.descriptor_rotation, BitPolarity::OpenCv);
     for (const Feature& f : level.features) {
         DescriptorRtlTiming t;
-        Descriptor d = rtl.describe(level.smoothed.row(f.y) + f.x, level.smoothed.width, orb.pattern, {f.sin_q, f.cos_q}, t);
+        Descriptor d =
+            rtl.describe(level.smoothed.row(f.y) + f.x, level.smoothed.width, orb.pattern, {f.sin_q, f.cos_q}, t);
         for (auto& b : d) b = std::uint8_t(~b);
         BOOST_TEST((d == f.descriptor));
     }

@@ -48,8 +48,9 @@ const std::vector<Moments>& keypoint_moments() {
 // and a uniform sweep over the ports' whole range.
 std::vector<Moments> corner_cases() {
     std::vector<Moments> m;
-    const std::int32_t edges[] = {0, 1, -1, 2, 3, -3, 127, 128, 255, -256, 624750, -624750,
-                                  (1 << 20) - 1, -(1 << 20) + 1, -(1 << 20), 44632, -20000};
+    const std::int32_t edges[] = {
+        0,          1,     -1,    2, 3, -3, 127, 128, 255, -256, 624750, -624750, (1 << 20) - 1, -(1 << 20) + 1,
+        -(1 << 20), 44632, -20000};
     for (auto a : edges)
         for (auto b : edges) m.push_back({a, b});
     std::mt19937 rng(9);

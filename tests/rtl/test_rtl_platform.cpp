@@ -74,7 +74,8 @@ BOOST_AUTO_TEST_CASE(rtl_features_are_bit_identical_to_orbvp_extract) {
             const std::string rtl = slurp(out + name);
             BOOST_TEST(rtl.size() > 10000u);
             BOOST_TEST((rtl == slurp(csv)), key << "=rtl, frame " << i << ": differs from orbvp extract");
-            BOOST_TEST((rtl == slurp(runs().model + name)), key << "=rtl, frame " << i << ": differs from the model run");
+            BOOST_TEST((rtl == slurp(runs().model + name)),
+                       key << "=rtl, frame " << i << ": differs from the model run");
         }
     }
 }
@@ -105,8 +106,8 @@ BOOST_AUTO_TEST_CASE(rtl_takes_the_cycles_the_tlm_model_assumes) {
 
 BOOST_AUTO_TEST_CASE(a_word_length_without_verilated_rtl_is_refused_before_simulating) {
     const std::string out = tmp() / "out_refused";
-    const auto r = orbvp_cli("run " + scenario() + " -o " + out +
-                             " --set orientation.impl=rtl --set orientation.word_length=13");
+    const auto r =
+        orbvp_cli("run " + scenario() + " -o " + out + " --set orientation.impl=rtl --set orientation.word_length=13");
     BOOST_TEST(r.code == 2);
     BOOST_TEST(r.output().find("orientation.impl") != std::string::npos, r.output());
     BOOST_TEST(r.output().find("orientation.word_length = 13") != std::string::npos, r.output());

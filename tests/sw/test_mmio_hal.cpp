@@ -105,7 +105,8 @@ BOOST_AUTO_TEST_CASE(same_accesses_on_mapped_files_as_on_the_platform) {
                 r.write(reinterpret_cast<const char*>(&v), 4);
             }
         std::vector<std::uint8_t> records(b.result.features.size() * kFeatureRecordBytes);
-        for (std::size_t i = 0; i < b.result.features.size(); ++i) encode_record(b.result.features[i], &records[i * kFeatureRecordBytes]);
+        for (std::size_t i = 0; i < b.result.features.size(); ++i)
+            encode_record(b.result.features[i], &records[i * kFeatureRecordBytes]);
         std::fstream d(ddr, std::ios::binary | std::ios::in | std::ios::out);
         d.seekp(4096);  // the window starts one page into the file, as /dev/mem's would
         d.write(reinterpret_cast<const char*>(records.data()), std::streamsize(records.size()));
@@ -144,8 +145,10 @@ BOOST_AUTO_TEST_CASE(same_accesses_on_mapped_files_as_on_the_platform) {
     const auto& hw = rec.accesses();
     BOOST_TEST(hw.size() == b.accesses.size());
     for (std::size_t i = 0; i < std::min(hw.size(), b.accesses.size()); ++i)
-        BOOST_TEST((hw[i] == b.accesses[i]), "access " << i << ": mmio " << hw[i].to_string() << ", platform " << b.accesses[i].to_string());
-    BOOST_TEST(b.accesses.size() > 20u);  // ID, 6 command words, 10 job registers, the interrupt, 8 counters, records, ack
+        BOOST_TEST((hw[i] == b.accesses[i]),
+                   "access " << i << ": mmio " << hw[i].to_string() << ", platform " << b.accesses[i].to_string());
+    BOOST_TEST(b.accesses.size() >
+               20u);  // ID, 6 command words, 10 job registers, the interrupt, 8 counters, records, ack
 
     // The writes reached the register map's offsets of the files, the records came back whole.
     BOOST_TEST(word_at(regs, reg::FRAME_ADDR) == std::uint32_t(b.job.frame_addr));
@@ -180,12 +183,17 @@ BOOST_AUTO_TEST_CASE(misuse_is_refused_with_the_reason) {
         return std::string("no error");
     };
     BOOST_TEST(message([&] { mmio.read32(SocConfig::kOrbRegsBase + 2); }).find("unaligned") != std::string::npos);
-    BOOST_TEST(message([&] { mmio.write32(SocConfig::kOrbRegsBase + 4096, 0); }).find("0x40001000") != std::string::npos);
-    BOOST_TEST(message([&] { mmio.wait_for_interrupt(sw::IRQ_ORB, sw::BusIo::kForever); }).find("no interrupt device") != std::string::npos);
-    BOOST_TEST(message([] { sw::LinuxMmioBus({{0x40000000, 4096, "/nonexistent/uio9", 0}}, {}); }).find("/nonexistent/uio9") !=
+    BOOST_TEST(message([&] { mmio.write32(SocConfig::kOrbRegsBase + 4096, 0); }).find("0x40001000") !=
                std::string::npos);
-    BOOST_TEST(message([] { sw::LinuxMmioBus({}, {{sw::IRQ_ORB, "/nonexistent/uio9"}}); }).find("/nonexistent/uio9") !=
-               std::string::npos);
+    BOOST_TEST(message([&] {
+                   mmio.wait_for_interrupt(sw::IRQ_ORB, sw::BusIo::kForever);
+               }).find("no interrupt device") != std::string::npos);
+    BOOST_TEST(message([] {
+                   sw::LinuxMmioBus({{0x40000000, 4096, "/nonexistent/uio9", 0}}, {});
+               }).find("/nonexistent/uio9") != std::string::npos);
+    BOOST_TEST(message([] {
+                   sw::LinuxMmioBus({}, {{sw::IRQ_ORB, "/nonexistent/uio9"}});
+               }).find("/nonexistent/uio9") != std::string::npos);
 }
 
 // The driver's bounded wait on the real chip: UIO's blocking read under poll(2). A FIFO stands

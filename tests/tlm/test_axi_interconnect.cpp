@@ -150,7 +150,7 @@ BOOST_AUTO_TEST_CASE(decode_miss_forwards_nothing) {
     const auto ram_calls = b.ram.calls, regs_calls = b.regs.calls;
     Txn hole(tlm::TLM_READ_COMMAND, 0x30000000, 4);
     BOOST_TEST(hole.send(b.cpu0) == tlm::TLM_ADDRESS_ERROR_RESPONSE);
-    BOOST_TEST(hole.delay == sc_time(5, SC_NS));  // one address cycle
+    BOOST_TEST(hole.delay == sc_time(5, SC_NS));         // one address cycle
     Txn straddle(tlm::TLM_READ_COMMAND, 0x400000FC, 8);  // runs past the end of "regs"
     BOOST_TEST(straddle.send(b.cpu0) == tlm::TLM_ADDRESS_ERROR_RESPONSE);
     BOOST_TEST(b.ram.calls == ram_calls);
@@ -186,7 +186,7 @@ BOOST_AUTO_TEST_CASE(dmi_range_translated_and_clipped) {
     BOOST_TEST(dmi.get_start_address() == 0x10000000u);
     BOOST_TEST(dmi.get_end_address() == 0x10000FFFu);  // the target offered 0x1FFF: clipped to the window
     BOOST_TEST(dmi.get_dmi_ptr() == b.ram.mem.data());
-    BOOST_TEST(dmi.get_read_latency() == sc_time(1625, SC_PS));   // 1 ns + 5 ns / 8 bytes
+    BOOST_TEST(dmi.get_read_latency() == sc_time(1625, SC_PS));  // 1 ns + 5 ns / 8 bytes
     BOOST_TEST(dmi.get_write_latency() == sc_time(2625, SC_PS));
 
     tlm::tlm_dmi alias;
@@ -297,7 +297,8 @@ BOOST_AUTO_TEST_CASE(at_round_robin_grants_in_turn) {
     const sc_time ask[3] = {sc_core::SC_ZERO_TIME, sc_time(2, SC_NS), sc_time(1, SC_NS)};
     for (int k = 0; k < 3; ++k)
         orbvp::testing::spawn("m", [&, k] {
-            Txn t[3] = {{tlm::TLM_WRITE_COMMAND, 0x10u * k, 4}, {tlm::TLM_WRITE_COMMAND, 0x10u * k, 4},
+            Txn t[3] = {{tlm::TLM_WRITE_COMMAND, 0x10u * k, 4},
+                        {tlm::TLM_WRITE_COMMAND, 0x10u * k, 4},
                         {tlm::TLM_WRITE_COMMAND, 0x10u * k, 4}};
             for (int n = 0; n < 3; ++n) {
                 ms[k]->begin(t[n].gp, t0 + ask[k]);  // returns at END_REQ

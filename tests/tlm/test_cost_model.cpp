@@ -66,9 +66,11 @@ BOOST_AUTO_TEST_CASE(bad_technology_files_name_file_line_and_key) {
     const std::string clock = "  max_clock_hz:";
     expect_error(with_line(clock, "  max_clock_hz: {value: 600e6}"), "device.max_clock_hz': missing source",
                  line_of(bundled_text(), clock));
-    expect_error(with_line(clock, "  max_clock_hz: {value: -1, source: x}"), "cannot be negative", line_of(bundled_text(), clock));
+    expect_error(with_line(clock, "  max_clock_hz: {value: -1, source: x}"), "cannot be negative",
+                 line_of(bundled_text(), clock));
     expect_error(with_line(clock, "  max_clock_hz: {value: 600e6, source: x, assumption: y}"), "not both");
-    expect_error(with_line(clock, "  max_clock_hz: {value: 600e6, sorce: x}"), "device.max_clock_hz.sorce': unknown field");
+    expect_error(with_line(clock, "  max_clock_hz: {value: 600e6, sorce: x}"),
+                 "device.max_clock_hz.sorce': unknown field");
     expect_error(with_line(clock, "  max_clock_hz: {value: 600e6, source: x}\n  max_clok_hz: {value: 1, source: x}"),
                  "device.max_clok_hz': unknown key", line_of(bundled_text(), clock) + 1);
     expect_error(with_line(clock, ""), "device.max_clock_hz': missing");
@@ -85,7 +87,7 @@ BOOST_AUTO_TEST_CASE(m20k_mapping_picks_the_fewest_blocks_over_the_width_modes) 
     BOOST_TEST(lb1.blocks == 13);
     BOOST_TEST(lb1.width_mode == 20);
     BOOST_TEST(lb1.per_access == 13);
-    BOOST_TEST(m.m20k({"imem", 32, 256}).blocks == 1);  // 512x40
+    BOOST_TEST(m.m20k({"imem", 32, 256}).blocks == 1);   // 512x40
     BOOST_TEST(m.m20k({"deep", 1, 40000}).blocks == 3);  // 16Kx1 (parity bits only in the x5..x40 modes)
     const Resources r = m.resources(MemoryPart{"ram", 64, 4096});
     BOOST_TEST(r.bram_bytes == 32768.0);
@@ -110,10 +112,12 @@ BOOST_AUTO_TEST_CASE(logic_resources_and_event_energy_follow_the_declared_struct
     BOOST_TEST(r.dsps == 3);
     c.memories.push_back({"mem", 40, 512});
     c.events["op"] = {{{"p", 2}}, {{"mem", 3}}, {{"ddr.pj_per_byte", 1}}};
-    const double part_pj = t("logic.toggle_rate") * (r.aluts * t("logic.alut_toggle_pj") + 40 * t("logic.register_toggle_pj")) +
+    const double part_pj = t("logic.toggle_rate") * (r.aluts * t("logic.alut_toggle_pj") + 40 * t("logic.register_"
+                                                                                                  "toggle_pj")) +
                            3 * t("dsp.multiply_pj");
     const double mem_pj = t("m20k.access_pj") + 40 * t("m20k.bit_pj");
-    BOOST_TEST(m.event_pj(c, "op") == 2 * part_pj + 3 * mem_pj + t("ddr.pj_per_byte"), boost::test_tools::tolerance(1e-12));
+    BOOST_TEST(m.event_pj(c, "op") == 2 * part_pj + 3 * mem_pj + t("ddr.pj_per_byte"),
+               boost::test_tools::tolerance(1e-12));
     BOOST_CHECK_THROW(m.event_pj(c, "undeclared"), std::runtime_error);  // an event without a cost is an error
     BOOST_TEST(m.clocked_pj_per_cycle(c) ==
                    40 * t("clock.register_pj") + 1 * t("clock.m20k_pj") + 3 * t("clock.dsp_pj"),

@@ -66,7 +66,8 @@ sc_time stream(BusMaster& m, unsigned bursts, unsigned len, unsigned outstanding
                 BOOST_TEST(g.is_response_ok());
             }
             if (i >= bursts) continue;
-            prepare_payload(g, cmd, kBase + std::uint64_t(i) * len, buf.data() + std::size_t(i % outstanding) * len, len);
+            prepare_payload(g, cmd, kBase + std::uint64_t(i) * len, buf.data() + std::size_t(i % outstanding) * len,
+                            len);
             m.begin(g, issue);
         }
         elapsed = last - t0;

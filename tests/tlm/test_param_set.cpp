@@ -123,12 +123,13 @@ struct Knobs {
     std::string name;
     Knobs() { params().set_defaults(*this); }
     static const ParamTable<Knobs>& params() {
-        static const auto table = ParamTable<Knobs>()
-            .integer("k.count", &Knobs::count, 3, 0, 8, "items", "how many")
-            .real("k.rate", &Knobs::rate, 0.5, 0, 1, "", "how often")
-            .choice("k.mode", &Knobs::mode, {{"fast", Mode::Fast}, {"exact", Mode::Exact}}, "which way")
-            .choice("k.check", &Knobs::check, {{"off", false}, {"on", true}}, "whether")
-            .file("k.name", &Knobs::name, "", "which file");
+        static const auto table =
+            ParamTable<Knobs>()
+                .integer("k.count", &Knobs::count, 3, 0, 8, "items", "how many")
+                .real("k.rate", &Knobs::rate, 0.5, 0, 1, "", "how often")
+                .choice("k.mode", &Knobs::mode, {{"fast", Mode::Fast}, {"exact", Mode::Exact}}, "which way")
+                .choice("k.check", &Knobs::check, {{"off", false}, {"on", true}}, "whether")
+                .file("k.name", &Knobs::name, "", "which file");
         return table;
     }
 };

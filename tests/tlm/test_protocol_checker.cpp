@@ -30,8 +30,17 @@ struct Initiator : sc_core::sc_module {
 // A target that breaks one rule at a time, chosen by `mode`; Mode::Good behaves.
 struct BrokenTarget : sc_core::sc_module {
     enum class Mode {
-        Good, LeaveIncomplete, ChangeAddress, ChangeLength, ChangeDataPtr, ChangeCommand, RewindDelay,
-        DmiOutsideRange, DmiNullPtr, DmiReadOnlyForWrite, DbgTooMany
+        Good,
+        LeaveIncomplete,
+        ChangeAddress,
+        ChangeLength,
+        ChangeDataPtr,
+        ChangeCommand,
+        RewindDelay,
+        DmiOutsideRange,
+        DmiNullPtr,
+        DmiReadOnlyForWrite,
+        DbgTooMany
     };
     tlm_utils::simple_target_socket<BrokenTarget> socket{"socket"};
     Mode mode = Mode::Good;
@@ -45,13 +54,13 @@ struct BrokenTarget : sc_core::sc_module {
     void b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) {
         delay += sc_time(10, SC_NS);
         switch (mode) {
-            case Mode::LeaveIncomplete: return;
-            case Mode::ChangeAddress: gp.set_address(gp.get_address() + 0x100); break;
-            case Mode::ChangeLength: gp.set_data_length(1); break;
-            case Mode::ChangeDataPtr: gp.set_data_ptr(other); break;
-            case Mode::ChangeCommand: gp.set_command(tlm::TLM_IGNORE_COMMAND); break;
-            case Mode::RewindDelay: delay = sc_core::SC_ZERO_TIME; break;
-            default: break;
+        case Mode::LeaveIncomplete: return;
+        case Mode::ChangeAddress: gp.set_address(gp.get_address() + 0x100); break;
+        case Mode::ChangeLength: gp.set_data_length(1); break;
+        case Mode::ChangeDataPtr: gp.set_data_ptr(other); break;
+        case Mode::ChangeCommand: gp.set_command(tlm::TLM_IGNORE_COMMAND); break;
+        case Mode::RewindDelay: delay = sc_core::SC_ZERO_TIME; break;
+        default: break;
         }
         gp.set_response_status(tlm::TLM_OK_RESPONSE);
     }
@@ -63,9 +72,7 @@ struct BrokenTarget : sc_core::sc_module {
         else d.allow_read_write();
         return true;
     }
-    unsigned dbg(tlm::tlm_generic_payload& gp) {
-        return gp.get_data_length() + (mode == Mode::DbgTooMany ? 4 : 0);
-    }
+    unsigned dbg(tlm::tlm_generic_payload& gp) { return gp.get_data_length() + (mode == Mode::DbgTooMany ? 4 : 0); }
 };
 
 // Non-blocking peers driven by the test: the initiator answers BEGIN_RESP with `reply`, the
@@ -120,9 +127,7 @@ struct Txn {
     tlm::tlm_generic_payload gp;
     unsigned char buf[16] = {};
     sc_time delay = sc_core::SC_ZERO_TIME;
-    Txn(tlm::tlm_command cmd, std::uint64_t addr, unsigned len) {
-        orbvp::prepare_payload(gp, cmd, addr, buf, len);
-    }
+    Txn(tlm::tlm_command cmd, std::uint64_t addr, unsigned len) { orbvp::prepare_payload(gp, cmd, addr, buf, len); }
 };
 
 // Runs one call and returns the violations it added, for exact-count assertions.
@@ -295,9 +300,7 @@ struct Nb {
         return b.nb_target.socket->nb_transport_bw(x.gp, ph, t);
     }
     // The single violation the last calls added, or "" when there were none or several.
-    std::string only() const {
-        return b.nb_chk.violations().size() == 1 ? b.nb_chk.violations().front() : "";
-    }
+    std::string only() const { return b.nb_chk.violations().size() == 1 ? b.nb_chk.violations().front() : ""; }
 };
 
 bool has(const std::string& msg, const std::string& part) { return msg.find(part) != std::string::npos; }
@@ -339,7 +342,8 @@ BOOST_AUTO_TEST_CASE(nb_responses_only_for_transactions_in_flight) {
     Txn a(tlm::TLM_READ_COMMAND, 0, 4), stray(tlm::TLM_READ_COMMAND, 8, 4);
     n.fw(a, tlm::BEGIN_REQ);
     n.bw(stray, tlm::BEGIN_RESP);
-    BOOST_TEST(has(n.only(), "nb_transport_bw: BEGIN_RESP for a transaction not in flight (responses per ID)"), n.only());
+    BOOST_TEST(has(n.only(), "nb_transport_bw: BEGIN_RESP for a transaction not in flight (responses per ID)"),
+               n.only());
     n.b.nb_chk.clear();
     n.bw(stray, tlm::END_REQ);
     BOOST_TEST(has(n.only(), "END_REQ for a transaction not in flight"), n.only());

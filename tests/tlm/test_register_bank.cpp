@@ -180,7 +180,10 @@ BOOST_AUTO_TEST_CASE(find_listing_and_map) {
 BOOST_AUTO_TEST_CASE(debug_access_bypasses_policy_and_callbacks) {
     Bank b;
     int reads = 0;
-    b.cmd.on_read([&](std::uint32_t v) { ++reads; return v; });
+    b.cmd.on_read([&](std::uint32_t v) {
+        ++reads;
+        return v;
+    });
     b.cmd.set(0x55);
     tlm::tlm_generic_payload gp;
     unsigned char buf[4] = {};

@@ -10,7 +10,8 @@ namespace orbvp {
 namespace {
 
 std::string located(const std::string& file, int line, const std::string& key, const std::string& problem) {
-    return file + (line > 0 ? ":" + std::to_string(line) : "") + (key.empty() ? "" : ": '" + printable(key) + "'") + ": " + problem;
+    return file + (line > 0 ? ":" + std::to_string(line) : "") + (key.empty() ? "" : ": '" + printable(key) + "'") +
+           ": " + problem;
 }
 
 // What a file that is not a regular one is, for the message.
@@ -33,9 +34,7 @@ std::string system_reason(int err, const std::string& what) {
     return err == ENOENT ? "no such " + what : std::string("cannot read (") + std::strerror(err) + ")";
 }
 
-std::string mode_problem(mode_t mode) {
-    return S_ISREG(mode) ? "" : std::string("is ") + kind_of(mode);
-}
+std::string mode_problem(mode_t mode) { return S_ISREG(mode) ? "" : std::string("is ") + kind_of(mode); }
 
 template <class Bytes>
 Bytes read_file(const std::string& path, const std::string& what, std::uintmax_t max_bytes) {
@@ -83,7 +82,8 @@ std::string read_input_file(const std::string& path, const std::string& what, st
     return read_file<std::string>(path, what, max_bytes);
 }
 
-std::vector<unsigned char> read_input_bytes(const std::string& path, const std::string& what, std::uintmax_t max_bytes) {
+std::vector<unsigned char> read_input_bytes(const std::string& path, const std::string& what,
+                                            std::uintmax_t max_bytes) {
     return read_file<std::vector<unsigned char>>(path, what, max_bytes);
 }
 

@@ -32,7 +32,8 @@ bool parse_real(const std::string& text, double& out) {
 
 ParamError error(const std::string& origin, const std::string& key, const std::string& value,
                  const std::string& expected) {
-    return ParamError(origin + ": parameter '" + printable(key) + "' = '" + printable(value) + "': expected " + expected);
+    return ParamError(origin + ": parameter '" + printable(key) + "' = '" + printable(value) + "': expected " +
+                      expected);
 }
 
 std::string join(const std::vector<std::string>& v, const char* sep) {
@@ -122,17 +123,14 @@ void ParamSet::set(const std::string& key, const std::string& value, const std::
         s->value = value;
         break;
     }
-    case Kind::Text:
-        s->value = value;
-        break;
+    case Kind::Text: s->value = value; break;
     }
     s->origin = origin;
 }
 
 void ParamSet::set_assignment(const std::string& assignment, const std::string& origin) {
     auto eq = assignment.find('=');
-    if (eq == std::string::npos || eq == 0)
-        throw ParamError(origin + ": '" + assignment + "': expected key=value");
+    if (eq == std::string::npos || eq == 0) throw ParamError(origin + ": '" + assignment + "': expected key=value");
     set(assignment.substr(0, eq), assignment.substr(eq + 1), origin);
 }
 

@@ -37,13 +37,13 @@ public:
     struct Spec {
         std::string key;
         Kind kind;
-        std::string doc;        // why this default: the reasoning an architect needs
-        double min = 0, max = 0;               // Int, Real
-        std::vector<std::string> choices;      // Choice
-        std::string value;                     // current value, canonical text
-        std::string origin = "default";        // where the value came from
-        std::string unit;                      // of an Int or Real; empty for a count
-        bool names_file = false;               // Text: a path, relative to the file that sets it
+        std::string doc;                   // why this default: the reasoning an architect needs
+        double min = 0, max = 0;           // Int, Real
+        std::vector<std::string> choices;  // Choice
+        std::string value;                 // current value, canonical text
+        std::string origin = "default";    // where the value came from
+        std::string unit;                  // of an Int or Real; empty for a count
+        bool names_file = false;           // Text: a path, relative to the file that sets it
     };
 
     // Declares a key with its value as the default (ParamTable declares a struct's keys).

@@ -51,9 +51,8 @@ public:
     template <class S>
     ParamTable& nest(S T::*member, const ParamTable<S>& table) {
         for (const auto& l : table.lines_)
-            lines_.push_back({l.spec, l.member, [member, assign = l.assign](T& t, const std::string& v) {
-                                  assign(t.*member, v);
-                              }});
+            lines_.push_back(
+                {l.spec, l.member, [member, assign = l.assign](T& t, const std::string& v) { assign(t.*member, v); }});
         return *this;
     }
 
@@ -78,8 +77,8 @@ private:
     template <class>
     friend class ParamTable;
     struct Line {
-        ParamSet::Spec spec;  // with the default as its value
-        std::any member;      // M T::*, for key()
+        ParamSet::Spec spec;                                 // with the default as its value
+        std::any member;                                     // M T::*, for key()
         std::function<void(T&, const std::string&)> assign;  // from the canonical text
     };
     static ParamSet::Spec spec(const char* key, ParamSet::Kind kind, std::string def, double min, double max,

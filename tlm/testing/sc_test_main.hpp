@@ -68,19 +68,17 @@ inline sc_core::sc_time run(const sc_core::sc_time& limit = sc_core::sc_time(1, 
 // Defines `Type& accessor()` returning the executable's single bench (built on first use and
 // deliberately leaked: SystemC tears its objects down itself) and a global fixture that builds
 // it and elaborates before any test case runs.
-#define ORBVP_TEST_BENCH(Type, accessor)                    \
-    Type& accessor() {                                      \
-        static Type* bench_instance = new Type;             \
-        return *bench_instance;                             \
-    }                                                       \
-    struct accessor##_elaboration_fixture {                 \
-        accessor##_elaboration_fixture() {                  \
-            accessor();                                     \
-            ::orbvp::testing::elaborate();                  \
-        }                                                   \
-    };                                                      \
+#define ORBVP_TEST_BENCH(Type, accessor)        \
+    Type& accessor() {                          \
+        static Type* bench_instance = new Type; \
+        return *bench_instance;                 \
+    }                                           \
+    struct accessor##_elaboration_fixture {     \
+        accessor##_elaboration_fixture() {      \
+            accessor();                         \
+            ::orbvp::testing::elaborate();      \
+        }                                       \
+    };                                          \
     BOOST_TEST_GLOBAL_FIXTURE(accessor##_elaboration_fixture);
 
-int sc_main(int argc, char** argv) {
-    return boost::unit_test::unit_test_main(&init_unit_test, argc, argv);
-}
+int sc_main(int argc, char** argv) { return boost::unit_test::unit_test_main(&init_unit_test, argc, argv); }

@@ -25,7 +25,8 @@ SynthFit::SynthFit(const std::vector<SynthResult>& rows, Basis basis) : basis_(s
         const std::vector<double> b = basis_(rows[i].parameters);
         for (Eigen::Index j = 0; j < terms; ++j) a(Eigen::Index(i), j) = b[std::size_t(j)];
     }
-    if (a.colPivHouseholderQr().rank() < terms) throw std::logic_error("synthesis fit: the table's points do not determine the basis");
+    if (a.colPivHouseholderQr().rank() < terms)
+        throw std::logic_error("synthesis fit: the table's points do not determine the basis");
     // Relative residuals: each row weighted by 1 / its value, so that a small point (T = 1 of
     // a 32-lane table) counts as much as a large one.
     for (std::size_t k = 0; k < 4; ++k) {

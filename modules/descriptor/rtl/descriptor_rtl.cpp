@@ -23,8 +23,9 @@ std::string built_points_text() {
 
 void DescriptorRtl::require(int tests_per_cycle, int frac_bits, int half) {
     if (descriptor_rtl_points().empty())
-        throw ParamError("descriptor.impl = rtl: this build has no Verilated RTL; install Debian's package "
-                         "'verilator' and configure with -DORBVP_RTL=ON, or use descriptor.impl = model");
+        throw ParamError(
+            "descriptor.impl = rtl: this build has no Verilated RTL; install Debian's package "
+            "'verilator' and configure with -DORBVP_RTL=ON, or use descriptor.impl = model");
     for (const auto& p : descriptor_rtl_points()) {
         if (p.tests_per_cycle != tests_per_cycle || p.frac_bits != frac_bits) continue;
         if (half > p.half)
@@ -70,7 +71,8 @@ Descriptor DescriptorRtl::describe(const std::uint8_t* centre, int stride, const
         else pins_->drive(false, sc, nullptr, 0);
         tick();
         ++cycle;
-        if (cycle > std::uint64_t(groups + kMaxDrain)) throw std::logic_error("descriptor RTL: no result after a feature");
+        if (cycle > std::uint64_t(groups + kMaxDrain))
+            throw std::logic_error("descriptor RTL: no result after a feature");
         if (!pins_->out_valid()) continue;
         if (out == 0) timing.latency_cycles = cycle;
         else timing.initiation_interval = std::max(timing.initiation_interval, cycle - last_out);

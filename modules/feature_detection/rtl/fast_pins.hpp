@@ -24,8 +24,8 @@ class FastPins {
 public:
     virtual ~FastPins() = default;
     virtual void configure(int width, int threshold, int border) = 0;  // the level's static ports
-    virtual void drive(const FastInputs& in) = 0;  // sampled at the next rising edge
-    virtual void clock() = 0;                      // one full period: rising, then falling edge
+    virtual void drive(const FastInputs& in) = 0;                      // sampled at the next rising edge
+    virtual void clock() = 0;                                          // one full period: rising, then falling edge
     virtual void set_reset(bool asserted) = 0;
     virtual FastOutputs outputs() const = 0;
 };

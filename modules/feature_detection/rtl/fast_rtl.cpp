@@ -20,8 +20,9 @@ constexpr int kLookahead = 4;
 
 void FastRtl::require() {
     if (!make_fast_pins())
-        throw ParamError("fast.impl = rtl: this build has no Verilated RTL; install Debian's package 'verilator' "
-                         "and configure with -DORBVP_RTL=ON, or use fast.impl = model");
+        throw ParamError(
+            "fast.impl = rtl: this build has no Verilated RTL; install Debian's package 'verilator' "
+            "and configure with -DORBVP_RTL=ON, or use fast.impl = model");
 }
 
 FastRtl::FastRtl() : pins_(make_fast_pins()) {
@@ -55,7 +56,8 @@ FastInputs FastRtl::column(const std::uint8_t* window, int x, bool score, bool n
     in.score_en = score;
     in.nms_en = nms;
     if (window)
-        for (int r = 0; r < kWindowLines; ++r) in.column |= std::uint64_t(window[std::size_t(r) * width_ + x]) << (8 * r);
+        for (int r = 0; r < kWindowLines; ++r)
+            in.column |= std::uint64_t(window[std::size_t(r) * width_ + x]) << (8 * r);
     return in;
 }
 

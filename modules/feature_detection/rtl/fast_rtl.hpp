@@ -16,8 +16,8 @@ namespace orbvp {
 
 // What streaming a whole level back to back measured on the RTL.
 struct FastRtlTiming {
-    std::uint64_t total_cycles = 0;  // first column in to the pipeline empty
-    std::uint64_t columns = 0;       // columns presented, one a clock
+    std::uint64_t total_cycles = 0;    // first column in to the pipeline empty
+    std::uint64_t columns = 0;         // columns presented, one a clock
     int depth_min = 0, depth_max = 0;  // clocks from the column completing a decision to its output
 };
 

@@ -34,8 +34,12 @@ public:
     void clock() override { clock_period(model_); }
     void set_reset(bool asserted) override { model_.rst = asserted; }
     FastOutputs outputs() const override {
-        return {bool(model_.out_valid), bool(model_.idle), int(model_.out_x), int(model_.out_score),
-                std::uint32_t(model_.full_tests), std::uint32_t(model_.corners)};
+        return {bool(model_.out_valid),
+                bool(model_.idle),
+                int(model_.out_x),
+                int(model_.out_score),
+                std::uint32_t(model_.full_tests),
+                std::uint32_t(model_.corners)};
     }
 
 private:

@@ -23,14 +23,15 @@ std::string built_points_text() {
 
 void OrientationRtl::require(int word_length, int frac_bits) {
     if (orientation_rtl_points().empty())
-        throw ParamError("orientation.impl = rtl: this build has no Verilated RTL; install Debian's package "
-                         "'verilator' and configure with -DORBVP_RTL=ON, or use orientation.impl = model");
+        throw ParamError(
+            "orientation.impl = rtl: this build has no Verilated RTL; install Debian's package "
+            "'verilator' and configure with -DORBVP_RTL=ON, or use orientation.impl = model");
     for (const auto& p : orientation_rtl_points())
         if (p.word_length == word_length && p.frac_bits == frac_bits) return;
-    throw ParamError("orientation.impl = rtl: no Verilated unit for orientation.word_length = " +
-                     std::to_string(word_length) + ", orientation.frac_bits = " + std::to_string(frac_bits) +
-                     " (this build has word_length/frac_bits " + built_points_text() +
-                     "; add the point to -DORBVP_RTL_ORIENTATION_WORD_LENGTHS)");
+    throw ParamError(
+        "orientation.impl = rtl: no Verilated unit for orientation.word_length = " + std::to_string(word_length) +
+        ", orientation.frac_bits = " + std::to_string(frac_bits) + " (this build has word_length/frac_bits " +
+        built_points_text() + "; add the point to -DORBVP_RTL_ORIENTATION_WORD_LENGTHS)");
 }
 
 OrientationRtl::OrientationRtl(int word_length, int frac_bits) {

@@ -16,9 +16,9 @@ namespace orbvp {
 
 // What a stream of back-to-back features measured on the RTL.
 struct OrientationRtlTiming {
-    std::uint64_t latency_cycles = 0;        // first input edge to its valid output
-    std::uint64_t initiation_interval = 0;   // largest gap, in clocks, between consecutive results (0: one feature)
-    std::uint64_t total_cycles = 0;          // first input to last output
+    std::uint64_t latency_cycles = 0;       // first input edge to its valid output
+    std::uint64_t initiation_interval = 0;  // largest gap, in clocks, between consecutive results (0: one feature)
+    std::uint64_t total_cycles = 0;         // first input to last output
 };
 
 class OrientationRtl {
