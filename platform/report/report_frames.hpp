@@ -1,7 +1,7 @@
 // report.json's frames[] (docs/file-formats.md): one entry per frame the ARM task reported,
 // written to a temporary file as the frames arrive, so that a long run does not hold them all
-// as JSON until its end (they were most of what it held there); write_report() puts them where
-// nlohmann's dump(2) of the whole document puts them, byte for byte.
+// as JSON until its end; write_report() puts them where nlohmann's dump(2) of the whole document
+// puts them, byte for byte.
 #pragma once
 #include <cstddef>
 #include <fstream>

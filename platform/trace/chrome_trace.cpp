@@ -41,11 +41,9 @@ struct Value {
 };
 using Args = std::initializer_list<std::pair<const char*, Value>>;
 
-// The trace-event array, written to the file as it is built: an nlohmann::json document of tens
-// of thousands of events cost a third of a default run to build, print and free, and a long
-// run's text held in memory grew with every frame. Events are put together in a buffer written
-// out every 64 KB: a stream insertion per field was most of a run's trace writing, now on the
-// simulation's thread. flush() before anything else writes to the stream.
+// The trace-event array, written to the file as it is built (a long run's events never all sit
+// in memory), through a buffer written out every 64 KB rather than a stream insertion per field.
+// flush() before anything else writes to the stream.
 class Events {
 public:
     // The file's head opens the array; a section of it continues one.
