@@ -188,7 +188,7 @@ BOOST_AUTO_TEST_CASE(add_subdirectory_works) {
                                              "add_executable(parent main.cpp)\n"
                                              "target_link_libraries(parent PRIVATE orbvp::model)\n";
     std::ofstream(src / "main.cpp") << "#include \"modules/feature_extractor/orb_extractor.hpp\"\n"
-                                       "int main() { return orbvp::OrbExtractor(orbvp::OrbConfig{}).config().levels > "
+                                       "int main() { return orbvp::OrbExtractor(orbvp::OrbConfig{}).config().pyramid_levels > "
                                        "0 ? 0 : 1; }\n";
     const fs::path build = scratch().dir / "parent_build";
     cmake("-S " + q(src) + " -B " + q(build) + " " ORBVP_CONFIGURE_ARGS);
