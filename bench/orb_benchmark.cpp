@@ -19,6 +19,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <set>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "bench/opencv_orb.hpp"
@@ -28,6 +29,29 @@
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// The share of the machine's CPU time other processes used over one second (from /proc/stat);
+// negative when it cannot be read. Timings taken while builds load the machine slow the two
+// sides unequally, so their ratios mean nothing.
+double busy_share() {
+    const auto sample = [](double& busy, double& total) {
+        std::ifstream in("/proc/stat");
+        std::string cpu;
+        double user, nice, system, idle, iowait, irq, softirq;
+        if (!(in >> cpu >> user >> nice >> system >> idle >> iowait >> irq >> softirq) || cpu != "cpu") return false;
+        busy = user + nice + system + irq + softirq;
+        total = busy + idle + iowait;
+        return true;
+    };
+    double b0, t0, b1, t1;
+    if (!sample(b0, t0)) return -1;
+    std::this_thread::sleep_for(std::chrono::seconds(1));
+    if (!sample(b1, t1) || t1 <= t0) return -1;
+    return (b1 - b0) / (t1 - t0);
+}
+
+// The most of the machine other processes may use for the ratios to be quoted.
+constexpr double kIdleShare = 0.10;
 
 // The median of v (the upper one of an even count).
 double median(std::vector<double> v) {
@@ -128,6 +152,13 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "orbvp_bench: %s: no .png frames (run from the repository root)\n", dir.c_str());
         return 2;
     }
+    const double busy = busy_share();
+    const bool idle = busy >= 0 && busy <= kIdleShare;
+    if (!idle)
+        std::printf(
+            "orbvp_bench: NOT IDLE: other processes used %.0f%% of the CPUs in the second before the "
+            "run (at most %.0f%% for ratios to quote): a loaded machine slows the two sides unequally\n",
+            busy * 100, kIdleShare * 100);
     const orbvp::OrbExtractor extractor(default_config());
 
     // The contenders, one timed section each; every section fills one column.
@@ -278,5 +309,6 @@ int main(int argc, char** argv) {
         else std::printf("orbvp run with %s=rtl: refused (this build has no Verilator)\n", key);
     }
     std::filesystem::remove_all(tmp);  // the folder mkdtemp made for this run
+    if (!idle) std::printf("orbvp_bench: NOT IDLE (see the first line): do not quote these ratios\n");
     return 0;
 }
