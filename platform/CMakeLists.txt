@@ -7,7 +7,7 @@ function(orbvp_room name)
   add_library(orbvp_platform_${name} STATIC ${R_UNPARSED_ARGUMENTS})
   target_link_libraries(orbvp_platform_${name} PUBLIC ${R_LINKS})
 endfunction()
-orbvp_room(host host/input_error.cpp host/child_process.cpp host/bundled_data.cpp host/gnuplot.cpp host/interrupt_cleanup.cpp host/verbosity.cpp
+orbvp_room(host host/input_error.cpp host/version.cpp host/child_process.cpp host/bundled_data.cpp host/gnuplot.cpp host/interrupt_cleanup.cpp host/verbosity.cpp
   LINKS orbvp_modules orbvp_sw yaml-cpp Threads::Threads)
 orbvp_room(output output/atomic_files.cpp output/atomic_output.cpp output/output_lock.cpp output/output_paths.cpp
   LINKS orbvp_platform_host)
@@ -32,6 +32,26 @@ orbvp_room(calibrate calibrate/calibrate_command.cpp calibrate/calibration_fit.c
 orbvp_room(cli cli/extract_command.cpp cli/info_commands.cpp cli/wordlength_command.cpp
   LINKS orbvp_platform_calibrate)
 
+# orbvp's version (platform/host/version.hpp): project()'s, with `git describe` of the source
+# tree when it is a git checkout of its own (not a folder inside another project's repository).
+set(ORBVP_VERSION_STRING ${orbvp_VERSION})
+find_package(Git QUIET)
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --show-toplevel WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                  OUTPUT_VARIABLE git_top OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE git_failed)
+  if(NOT git_failed)
+    file(REAL_PATH "${git_top}" git_top)
+    file(REAL_PATH "${PROJECT_SOURCE_DIR}" source_top)
+  endif()
+  if(NOT git_failed AND git_top STREQUAL source_top)
+    execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                    OUTPUT_VARIABLE git_describe OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE git_failed)
+    if(NOT git_failed AND git_describe)
+      string(APPEND ORBVP_VERSION_STRING "+${git_describe}")
+    endif()
+  endif()
+endif()
+set_source_files_properties(host/version.cpp PROPERTIES COMPILE_DEFINITIONS ORBVP_VERSION="${ORBVP_VERSION_STRING}")
 # The build tree's fallback for the bundled data (platform/host/bundled_data.hpp).
 set_source_files_properties(host/bundled_data.cpp PROPERTIES COMPILE_DEFINITIONS ORBVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # No OpenCV here: frames are decoded with libspng and libjpeg-turbo (platform/frames/image_io.cpp).
@@ -75,9 +95,9 @@ foreach(lib ${ORBVP_MODEL_LIBRARIES} ${ORBVP_PLATFORM_LIBRARIES})
 endforeach()
 
 # `cmake --install`: the program, the libraries, their headers, the scenarios (with the bundled
-# frames and the technology file) as share/orbvp/scenarios, and the package orbvp with the
-# components model (orbvp::model, and orbvp::sw: the driver and the real-chip HAL; no SystemC)
-# and platform (orbvp::platform).
+# frames and the technology file) as share/orbvp/scenarios, report.json's schema, and the package
+# orbvp with the components model (orbvp::model, and orbvp::sw: the driver and the real-chip
+# HAL; no SystemC) and platform (orbvp::platform).
 install(TARGETS orbvp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS ${ORBVP_MODEL_LIBRARIES} EXPORT orbvpModelTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS ${ORBVP_PLATFORM_LIBRARIES} EXPORT orbvpPlatformTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
@@ -86,6 +106,8 @@ foreach(dir modules platform sw tlm)
           FILES_MATCHING PATTERN "*.hpp")
 endforeach()
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/orbvp)
+# report.json's JSON Schema, for tools that read the reports.
+install(FILES ${PROJECT_SOURCE_DIR}/docs/report.schema.json DESTINATION ${CMAKE_INSTALL_DATADIR}/orbvp)
 
 set(ORBVP_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/orbvp)
 foreach(component Model Platform)

@@ -8,6 +8,7 @@
 #include "platform/calibrate/calibrate_command.hpp"
 #include "platform/cli/commands.hpp"
 #include "platform/host/input_error.hpp"
+#include "platform/host/version.hpp"
 #include "platform/host/verbosity.hpp"
 #include "platform/run/explain_command.hpp"
 #include "platform/run/run_command.hpp"
@@ -21,6 +22,7 @@ static const int kQuietSystemC = ::setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "
 int sc_main(int argc, char** argv) {
     CLI::App app{"orbvp - virtual platform of the FPGA ORB feature extractor (Fang et al. 2017)"};
     app.require_subcommand(1);
+    app.set_version_flag("--version", std::string("orbvp ") + orbvp::orbvp_version(), "print the version and exit");
 
     // An empty -o would otherwise read as "not given" (run's default out/NAME)
     const auto not_empty = [](const std::string& s) {
@@ -105,6 +107,8 @@ int sc_main(int argc, char** argv) {
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
         app.exit(e);

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "platform/host/version.hpp"
 #include "platform/power/power_model.hpp"
 #include "platform/report/buffering_report.hpp"
 
@@ -169,7 +170,9 @@ nlohmann::json run_report(const RunFacts& f) {
     // The ARM's L2 (output.path=l2: the records arrive through the ACP, the core reads them there).
     nlohmann::json l2 = {{"lines_held", soc.l2.lines_held()}, {"cpu_read_bytes", soc.cpu0.l2_bytes()}};
     for (const auto& e : soc.l2.activity().entries()) l2[e.event] = e.count;
-    return {{"scenario", f.scenario.path},
+    return {{"schema_version", kReportSchemaVersion},
+            {"orbvp_version", orbvp_version()},
+            {"scenario", f.scenario.path},
             {"summary", summary},
             {"modules", modules},
             {"bus", bus},

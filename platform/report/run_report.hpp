@@ -14,6 +14,10 @@
 
 namespace orbvp {
 
+// report.json's schema_version (docs/report.schema.json): raised when a key is removed or
+// renamed or changes its type, unit or meaning; added keys keep it.
+inline constexpr int kReportSchemaVersion = 1;
+
 struct RunFacts {
     const Scenario& scenario;
     const SocConfig& cfg;

@@ -72,3 +72,7 @@ orbvp_add_test(test_hostile_names SOURCES test_hostile_names.cpp LIBS orbvp_plat
 
 # docs/: the generated references against the program, the links against the files.
 orbvp_add_test(test_docs SOURCES test_docs.cpp)
+
+# report.json of every bundled scenario against docs/report.schema.json (its keyword subset is
+# checked by tests/cli/schema_subset.hpp).
+orbvp_add_test(test_report_schema SOURCES test_report_schema.cpp LIBS nlohmann_json::nlohmann_json)

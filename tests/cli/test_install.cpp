@@ -62,10 +62,10 @@ void install_once() {
 
 BOOST_AUTO_TEST_CASE(install_tree) {
     install_once();
-    for (const char* f :
-         {"bin/orbvp", "include/orbvp/platform/run/scenario_run.hpp", "include/orbvp/sw/hal/bus_io.hpp",
-          "include/orbvp/modules/feature_extractor/orb_extractor.hpp", "share/orbvp/scenarios/default.yaml",
-          "share/orbvp/scenarios/tech/stratix_v.yaml", "share/orbvp/scenarios/frames/PROVENANCE.md"})
+    for (const char* f : {"bin/orbvp", "include/orbvp/platform/run/scenario_run.hpp", "include/orbvp/sw/hal/bus_io.hpp",
+                          "include/orbvp/modules/feature_extractor/orb_extractor.hpp",
+                          "share/orbvp/scenarios/default.yaml", "share/orbvp/scenarios/tech/stratix_v.yaml",
+                          "share/orbvp/scenarios/frames/PROVENANCE.md", "share/orbvp/report.schema.json"})
         BOOST_TEST(fs::is_regular_file(prefix() / f), f);
     BOOST_TEST(fs::is_directory(prefix() / "share/orbvp/scenarios/frames/tum_fr3_office"));
     bool config = false, version = false, model = false;
