@@ -81,6 +81,7 @@ int sc_main(int argc, char** argv) {
     orbvp::ExplainOptions explain_opts;
     auto* explain = app.add_subcommand("explain", "the latency budget of a run: cycles per command, what bound it");
     explain->add_option("OUTDIR", explain_opts.outdir, "output folder of `orbvp run`")->required();
+    explain->add_flag("--json", explain_opts.json, "the same tables as JSON");
 
     auto* params = app.add_subcommand("params", "print every parameter: key, default, range, reasoning (Markdown)");
     auto* regmap = app.add_subcommand("regmap", "print the accelerator's register map (Markdown)");

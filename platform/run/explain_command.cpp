@@ -1,6 +1,7 @@
 // `orbvp explain OUTDIR`: the latency budget of a run, from its report.json: per command of the
 // command list its mean cycles, milliseconds, share of the frame and what bound it; then where
-// the blocks stalled, by cause. Markdown tables, so they paste into a design note.
+// the blocks stalled, by cause. Markdown tables, so they paste into a design note, or with
+// --json the same rows (ReportTable: one set of keys for both).
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -8,23 +9,14 @@
 #include <string>
 #include <vector>
 
+#include "modules/accelerator/accel_config.hpp"
 #include "platform/host/input_error.hpp"
 #include "platform/run/explain_command.hpp"
-#include "modules/accelerator/accel_config.hpp"
-#include "platform/run/point_runner.hpp"
-#include "tlm/config/input_file.hpp"
+#include "platform/run/report_table.hpp"
+#include "platform/run/run_folder_report.hpp"
 
 namespace orbvp {
 namespace {
-
-struct InputFault : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
-
-const nlohmann::json& field(const nlohmann::json& j, const std::string& key, const std::string& where) {
-    if (!j.is_object() || !j.contains(key)) throw InputFault(where + "." + key + ": missing");
-    return j[key];
-}
 
 struct Row {
     std::string command;
@@ -36,12 +28,35 @@ struct Row {
 // A report's pyramid level, refused unless it is one (a float beyond int's range cannot be cast).
 int pyramid_level(const nlohmann::json& j, const std::string& where) {
     if (!j.is_number_integer() || j.get<long long>() < 0 || j.get<long long>() > 255)
-        throw InputFault(where + ": expected a pyramid level, an integer in [0, 255]");
+        throw InputError(where + ": expected a pyramid level, an integer in [0, 255]");
     return int(j.get<long long>());
 }
 
-std::string with_level(const Row& r) {
-    return r.command == "LOAD_FRAME" || r.command == "SIGNAL" ? r.command : r.command + " " + std::to_string(r.level);
+bool has_level(const std::string& command) { return command != "LOAD_FRAME" && command != "SIGNAL"; }
+
+std::string with_level(const std::string& command, int level) {
+    return has_level(command) ? command + " " + std::to_string(level) : command;
+}
+
+// The budget's rows: the commands (and the frame as their total), the stalls by cause.
+ReportTable command_table() {
+    return ReportTable({{"command", "command", "",
+                         [](const nlohmann::json& r) {
+                             return r["level"].is_null()
+                                        ? r["command"].get<std::string>()
+                                        : with_level(r["command"].get<std::string>(), r["level"].get<int>());
+                         }},
+                        {"start_cycle", "start cycle", "%.0f"},
+                        {"cycles", "cycles", "%.0f"},
+                        {"ms", "ms", "%.3f"},
+                        {"share_pct", "share", "%.1f %%"},
+                        {"bound_by", "bound by", ""}});
+}
+ReportTable stall_table() {
+    return ReportTable({{"block", "block", ""},
+                        {"cause", "stall cause", ""},
+                        {"cycles_per_frame", "cycles per frame", "%.0f"},
+                        {"ms_per_frame", "ms per frame", "%.3f"}});
 }
 
 }  // namespace
@@ -49,22 +64,11 @@ std::string with_level(const Row& r) {
 int run_explain(const ExplainOptions& o) {
     const std::string path = o.outdir + "/report.json";
     try {
-        std::string text;
-        try {
-            text = read_input_file(path, "file", kMaxReportBytes);
-        } catch (const FileError& e) {
-            throw InputFault(std::string(e.what()) + " (is " + o.outdir + " the output folder of `orbvp run`?)");
-        }
-        nlohmann::json report;
-        try {
-            report = nlohmann::json::parse(text);
-        } catch (const nlohmann::json::parse_error& e) {
-            throw InputFault(path + ": not JSON: " + e.what());
-        }
-        const nlohmann::json& frames = field(report, "frames", path);
-        if (!frames.is_array() || frames.empty()) throw InputFault(path + ": frames: expected a non-empty list");
+        const nlohmann::json report = load_run_report(o.outdir);
+        const nlohmann::json& frames = report_field(report, "frames", path);
+        if (!frames.is_array() || frames.empty()) throw InputError(path + ": frames: expected a non-empty list");
         const double clock_hz =
-            field(field(report, "parameters", path), key_of(&AccelConfig::clock_hz), path + ".parameters")
+            report_field(report_field(report, "parameters", path), key_of(&AccelConfig::clock_hz), path + ".parameters")
                 .get<double>();
         std::vector<Row> rows;
         double frame_cycles = 0, latency_ms = 0;
@@ -73,41 +77,39 @@ int run_explain(const ExplainOptions& o) {
             if (frames[i].contains("status") && frames[i]["status"] != "ok") continue;
             const std::string where = path + ": frames[" + std::to_string(i) + "]";
             const bool first = good++ == 0;
-            const nlohmann::json& cmds = field(frames[i], "commands", where);
-            frame_cycles += field(frames[i], "accelerator_cycles", where).get<double>();
-            latency_ms += field(frames[i], "latency_ms", where).get<double>();
+            const nlohmann::json& cmds = report_field(frames[i], "commands", where);
+            frame_cycles += report_field(frames[i], "accelerator_cycles", where).get<double>();
+            latency_ms += report_field(frames[i], "latency_ms", where).get<double>();
             if (first) rows.resize(cmds.size());
             if (cmds.size() != rows.size())
-                throw InputFault(where + ".commands: " + std::to_string(cmds.size()) +
+                throw InputError(where + ".commands: " + std::to_string(cmds.size()) +
                                  " commands, the first good frame has " + std::to_string(rows.size()));
             double covered = 0;  // the frame up to here: a command only adds what lies beyond it
             for (std::size_t k = 0; k < cmds.size(); ++k) {
                 const std::string cw = where + ".commands[" + std::to_string(k) + "]";
                 Row& r = rows[k];
-                const std::string name = field(cmds[k], "command", cw).get<std::string>();
-                const int level = pyramid_level(field(cmds[k], "level", cw), cw + ".level");
+                const std::string name = report_field(cmds[k], "command", cw).get<std::string>();
+                const int level = pyramid_level(report_field(cmds[k], "level", cw), cw + ".level");
                 if (first) r.command = name, r.level = level;
                 else if (name != r.command || level != r.level)
-                    throw InputFault(cw + ": " + name + " differs from the first good frame's " + with_level(r));
-                const double s = field(cmds[k], "start_cycle", cw).get<double>();
-                const double e = field(cmds[k], "end_cycle", cw).get<double>();
+                    throw InputError(cw + ": " + name + " differs from the first good frame's " +
+                                     with_level(r.command, r.level));
+                const double s = report_field(cmds[k], "start_cycle", cw).get<double>();
+                const double e = report_field(cmds[k], "end_cycle", cw).get<double>();
                 r.start += s;
                 r.cycles += e - s;
                 r.exposed += std::max(0.0, e - std::max(s, covered));
                 covered = std::max(covered, e);
-                ++r.bound_by[field(cmds[k], "bound_by", cw).get<std::string>()];
+                ++r.bound_by[report_field(cmds[k], "bound_by", cw).get<std::string>()];
             }
         }
-        if (good == 0) throw InputFault(path + ": frames: no frame with status ok to explain");
+        if (good == 0) throw InputError(path + ": frames: no frame with status ok to explain");
         const double n = double(good);
         frame_cycles /= n;
         latency_ms /= n;
         const double ms_per_cycle = 1e3 / clock_hz;
-        std::printf(
-            "Latency budget of %s: %zu frames, clock %.0f MHz, %.0f cycles = %.3f ms per frame on the "
-            "accelerator, %.3f ms from START to the interrupt\n\n",
-            o.outdir.c_str(), good, clock_hz / 1e6, frame_cycles, frame_cycles * ms_per_cycle, latency_ms);
-        std::printf("| command | start cycle | cycles | ms | share | bound by |\n|---|---:|---:|---:|---:|---|\n");
+
+        ReportTable commands = command_table();
         double exposed_sum = 0;
         for (const Row& r : rows) {
             std::string bound;
@@ -115,27 +117,59 @@ int run_explain(const ExplainOptions& o) {
             for (const auto& [b, v] : r.bound_by)
                 if (v > votes) bound = b, votes = v;
             exposed_sum += r.exposed / n;
-            std::printf("| %s | %.0f | %.0f | %.3f | %.1f %% | %s |\n", with_level(r).c_str(), r.start / n,
-                        r.cycles / n, r.cycles / n * ms_per_cycle,
-                        frame_cycles > 0 ? 100.0 * r.exposed / n / frame_cycles : 0.0, bound.c_str());
+            commands.add({{"command", r.command},
+                          {"level", has_level(r.command) ? nlohmann::json(r.level) : nlohmann::json()},
+                          {"start_cycle", r.start / n},
+                          {"cycles", r.cycles / n},
+                          {"ms", r.cycles / n * ms_per_cycle},
+                          {"share_pct", frame_cycles > 0 ? 100.0 * r.exposed / n / frame_cycles : 0.0},
+                          {"bound_by", bound}});
         }
-        std::printf("| frame | 0 | %.0f | %.3f | 100.0 %% | |\n", frame_cycles, frame_cycles * ms_per_cycle);
+        const nlohmann::json frame = {{"command", "frame"},
+                                      {"level", nullptr},
+                                      {"start_cycle", 0},
+                                      {"cycles", frame_cycles},
+                                      {"ms", frame_cycles * ms_per_cycle},
+                                      {"share_pct", 100.0},
+                                      {"bound_by", nullptr}};
+        ReportTable stalls = stall_table();
+        for (const auto& [name, m] : report_field(report, "modules", path).items()) {
+            if (!m.contains("stall_cycles_by_cause")) continue;
+            for (const auto& [cause, v] : m["stall_cycles_by_cause"].items())
+                stalls.add({{"block", name},
+                            {"cause", cause},
+                            {"cycles_per_frame", v.get<double>() / n},
+                            {"ms_per_frame", v.get<double>() / n * ms_per_cycle}});
+        }
+        const double between = frame_cycles - exposed_sum;  // command fetch
+
+        if (o.json) {
+            const nlohmann::json out = {{"outdir", o.outdir},
+                                        {"frames", good},
+                                        {"clock_hz", clock_hz},
+                                        {"frame_cycles", frame_cycles},
+                                        {"frame_ms", frame_cycles * ms_per_cycle},
+                                        {"latency_ms", latency_ms},
+                                        {"commands", commands.rows()},
+                                        {"frame", frame},
+                                        {"between_commands_cycles", between},
+                                        {"stalls", stalls.rows()}};
+            std::cout << out.dump(2) << "\n";
+            return 0;
+        }
+        std::printf(
+            "Latency budget of %s: %zu frames, clock %.0f MHz, %.0f cycles = %.3f ms per frame on the "
+            "accelerator, %.3f ms from START to the interrupt\n\n",
+            o.outdir.c_str(), good, clock_hz / 1e6, frame_cycles, frame_cycles * ms_per_cycle, latency_ms);
+        std::printf("%s%s", commands.markdown().c_str(), commands.markdown_row(frame).c_str());
         if (exposed_sum + 0.5 < frame_cycles)
-            std::printf("\n%.0f cycles per frame lie between commands (command fetch).\n", frame_cycles - exposed_sum);
+            std::printf("\n%.0f cycles per frame lie between commands (command fetch).\n", between);
         std::printf(
             "\nshare = the cycles a command adds to the frame beyond the commands before it (overlapped "
             "commands add only what sticks out).\n\n");
-
-        std::printf("| block | stall cause | cycles per frame | ms per frame |\n|---|---|---:|---:|\n");
-        const nlohmann::json& modules = field(report, "modules", path);
-        for (const auto& [name, m] : modules.items()) {
-            if (!m.contains("stall_cycles_by_cause")) continue;
-            for (const auto& [cause, v] : m["stall_cycles_by_cause"].items())
-                std::printf("| %s | %s | %.0f | %.3f |\n", name.c_str(), cause.c_str(), v.get<double>() / n,
-                            v.get<double>() / n * ms_per_cycle);
-        }
+        std::printf("%s", stalls.markdown().c_str());
         return 0;
-    } catch (const InputFault& e) {
+    } catch (const InputError& e) {
         std::cerr << "orbvp explain: " << e.what() << "\n";
         return kExitBadInput;
     } catch (const nlohmann::json::exception& e) {

@@ -205,6 +205,44 @@ BOOST_AUTO_TEST_CASE(explain_prints_the_latency_budget) {
     BOOST_TEST(share == 100.0, boost::test_tools::tolerance(0.5));
 }
 
+// --json: the rows of the Markdown tables, under the same keys, with the frame as their total.
+BOOST_AUTO_TEST_CASE(explain_json_has_the_markdown_rows) {
+    const Run& r = run_with("");
+    const auto md = orbvp_cli("explain " + r.dir);
+    const auto js = orbvp_cli("explain " + r.dir + " --json");
+    BOOST_TEST_REQUIRE(js.code == 0, js.output());
+    const nlohmann::json e = nlohmann::json::parse(js.out);
+    BOOST_TEST(e["frames"] == 2);
+    BOOST_TEST(e["clock_hz"].get<double>() == 203e6);
+    BOOST_TEST_REQUIRE(e["commands"].size() == 5u);
+    double share = 0, cycles = 0;
+    for (const auto& c : e["commands"]) {
+        share += c["share_pct"].get<double>();
+        const std::string name = c["level"].is_null() ? c["command"].get<std::string>()
+                                                      : c["command"].get<std::string>() + " " + c["level"].dump();
+        char line[160];
+        std::snprintf(line, sizeof line, "| %s | %.0f | %.0f | %.3f | %.1f %% | %s |", name.c_str(),
+                      c["start_cycle"].get<double>(), c["cycles"].get<double>(), c["ms"].get<double>(),
+                      c["share_pct"].get<double>(), c["bound_by"].get<std::string>().c_str());
+        BOOST_TEST(md.out.find(line) != std::string::npos, line);
+        cycles = std::max(cycles, c["start_cycle"].get<double>() + c["cycles"].get<double>());
+    }
+    BOOST_TEST(share == 100.0, boost::test_tools::tolerance(0.5));
+    BOOST_TEST(e["frame"]["cycles"].get<double>() == e["frame_cycles"].get<double>());
+    BOOST_TEST(e["frame_cycles"].get<double>() >= cycles - 0.5);
+    BOOST_TEST(e["frame_ms"].get<double>() == e["frame_cycles"].get<double>() * 1e3 / 203e6,
+               boost::test_tools::tolerance(1e-9));
+    bool dma_ddr = false;
+    for (const auto& s : e["stalls"]) {
+        dma_ddr |= s["block"] == "dma" && s["cause"] == "ddr";
+        BOOST_TEST(s["cycles_per_frame"].get<double>() ==
+                       stall(r, s["block"].get<std::string>(), s["cause"].get<std::string>()) / 2.0,
+                   boost::test_tools::tolerance(1e-9));
+    }
+    BOOST_TEST(dma_ddr);
+    BOOST_TEST(orbvp_cli("explain " + tmp() / "no_such_run --json").code == 2);
+}
+
 BOOST_AUTO_TEST_CASE(explain_refuses_what_is_not_a_run) {
     const auto missing = orbvp_cli("explain " + tmp() / "no_such_run");
     BOOST_TEST(missing.code == 2);
