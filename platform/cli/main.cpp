@@ -10,6 +10,7 @@
 #include "platform/host/input_error.hpp"
 #include "platform/host/version.hpp"
 #include "platform/host/verbosity.hpp"
+#include "platform/run/diff_command.hpp"
 #include "platform/run/explain_command.hpp"
 #include "platform/run/run_command.hpp"
 #include "platform/sweep/sweep_command.hpp"
@@ -82,6 +83,12 @@ int sc_main(int argc, char** argv) {
     auto* explain = app.add_subcommand("explain", "the latency budget of a run: cycles per command, what bound it");
     explain->add_option("OUTDIR", explain_opts.outdir, "output folder of `orbvp run`")->required();
     explain->add_flag("--json", explain_opts.json, "the same tables as JSON");
+    orbvp::DiffOptions diff_opts;
+    auto* diff =
+        app.add_subcommand("diff", "compare two runs: the parameters that differ, the figures with their change");
+    diff->add_option("OUT_A", diff_opts.a, "output folder of `orbvp run` (the reference)")->required();
+    diff->add_option("OUT_B", diff_opts.b, "output folder of `orbvp run` (the alternative)")->required();
+    diff->add_flag("--json", diff_opts.json, "JSON instead of Markdown");
 
     auto* params = app.add_subcommand("params", "print every parameter: key, default, range, reasoning (Markdown)");
     auto* regmap = app.add_subcommand("regmap", "print the accelerator's register map (Markdown)");
@@ -121,6 +128,7 @@ int sc_main(int argc, char** argv) {
     if (*sweep_task) return orbvp::run_sweep_task(task_batch);
     if (*calibrate) return orbvp::run_calibrate(cal);
     if (*explain) return orbvp::run_explain(explain_opts);
+    if (*diff) return orbvp::run_diff(diff_opts);
     if (*params) return orbvp::print_params();
     if (*regmap) return orbvp::print_regmap();
     if (*extract) return orbvp::run_extract(ex);

@@ -76,3 +76,5 @@ orbvp_add_test(test_docs SOURCES test_docs.cpp)
 # report.json of every bundled scenario against docs/report.schema.json (its keyword subset is
 # checked by tests/cli/schema_subset.hpp).
 orbvp_add_test(test_report_schema SOURCES test_report_schema.cpp LIBS nlohmann_json::nlohmann_json)
+# orbvp diff of two real runs (the buffering alternative) and what it refuses.
+orbvp_add_test(test_diff_cli SOURCES test_diff_cli.cpp LIBS nlohmann_json::nlohmann_json)
