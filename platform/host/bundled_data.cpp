@@ -1,5 +1,6 @@
 #include "platform/host/bundled_data.hpp"
 
+#include <cstdlib>
 #include <filesystem>
 #include <vector>
 
@@ -13,7 +14,14 @@ namespace orbvp::data_paths {
 namespace fs = std::filesystem;
 namespace {
 
+// ORBVP_DATA_DIR when set, else "".
+std::string data_dir_override() {
+    const char* dir = std::getenv("ORBVP_DATA_DIR");
+    return dir ? dir : "";
+}
+
 std::vector<fs::path> candidates() {
+    if (!data_dir_override().empty()) return {fs::path(data_dir_override()) / "scenarios"};
     std::vector<fs::path> c;
     std::error_code ec;
     const fs::path exe = fs::read_symlink("/proc/self/exe", ec);  // Linux: the running program
@@ -31,6 +39,10 @@ std::string scenarios_dir() {
         if (fs::is_directory(d, ec)) return d.string();
         tried += (tried.empty() ? "" : ", ") + d.string();
     }
+    if (!data_dir_override().empty())
+        throw InputError("orbvp's bundled data is missing: ORBVP_DATA_DIR is " + data_dir_override() + ", and " +
+                         tried +
+                         " does not exist (set it to the folder holding scenarios/, share/orbvp of an install)");
     throw InputError("orbvp's bundled data is missing: none of " + tried + " exists (reinstall orbvp)");
 }
 

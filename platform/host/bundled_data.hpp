@@ -1,8 +1,12 @@
 // Where orbvp finds the data it ships (the technology file, the bundled scenarios and their
-// frames), so that it runs from any folder. One place decides, in this order:
-//   1. <folder of the executable>/../share/orbvp/scenarios/  (an installed orbvp: the install
-//      tree mirrors the repository's scenarios/ folder there)
-//   2. the source tree's scenarios/ folder                    (a build tree)
+// frames), so that it runs from any folder. One place decides:
+//   - $ORBVP_DATA_DIR/scenarios/ alone when the environment variable is set and not empty (a
+//     program of one's own linked with orbvp, or data kept apart: share/orbvp of an install or
+//     a source tree);
+//   - otherwise the first that exists of
+//     1. <folder of the executable>/../share/orbvp/scenarios/  (an installed orbvp: the
+//        install tree mirrors the repository's scenarios/ folder there, wherever it was moved)
+//     2. the source tree's scenarios/ folder                    (a build tree)
 #pragma once
 #include <string>
 

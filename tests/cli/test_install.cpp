@@ -188,10 +188,43 @@ BOOST_AUTO_TEST_CASE(add_subdirectory_works) {
                                              "add_executable(parent main.cpp)\n"
                                              "target_link_libraries(parent PRIVATE orbvp::model)\n";
     std::ofstream(src / "main.cpp") << "#include \"modules/feature_extractor/orb_extractor.hpp\"\n"
-                                       "int main() { return orbvp::OrbExtractor(orbvp::OrbConfig{}).config().pyramid_levels > "
+                                       "int main() { return "
+                                       "orbvp::OrbExtractor(orbvp::OrbConfig{}).config().pyramid_levels > "
                                        "0 ? 0 : 1; }\n";
     const fs::path build = scratch().dir / "parent_build";
     cmake("-S " + q(src) + " -B " + q(build) + " " ORBVP_CONFIGURE_ARGS);
     cmake("--build " + q(build) + " -j2 --target parent");
     BOOST_TEST(run_program((build / "parent").string(), "", scratch()).code == 0);
+}
+
+// Relocatable: the installed prefix moved elsewhere still finds its data beside its program (not
+// in this source tree, which the build tree's programs fall back to), and ORBVP_DATA_DIR, when
+// set, is the only place looked at. Last: the prefix is moved back only at the end.
+BOOST_AUTO_TEST_CASE(a_moved_install_finds_its_data) {
+    install_once();
+    const fs::path moved = scratch().dir / "moved_prefix", out = scratch().dir / "moved_out",
+                   cwd = scratch().dir / "cwd";
+    fs::create_directories(cwd);
+    fs::rename(prefix(), moved);
+    const auto tech_file = [&](const std::string& wrapper, const fs::path& program) {
+        fs::remove_all(out);
+        const CliRun r =
+            run_program(program.string(), "run " + q(moved / "share/orbvp/scenarios/default.yaml") + " -q -o " + q(out),
+                        scratch(), cwd.string(), wrapper);
+        BOOST_TEST_REQUIRE(r.code == 0, r.output());
+        return nlohmann::json::parse(slurp(out / "report.json"))["technology"]["file"].get<std::string>();
+    };
+    const std::string share = (moved / "share/orbvp/").string();
+    BOOST_TEST(tech_file("", moved / "bin/orbvp").rfind(share, 0) == 0);
+    // The build tree's program, pointed at the moved install's data.
+    const std::string build_orbvp = (fs::path(ORBVP_BUILD_DIR) / "platform/orbvp").string();
+    BOOST_TEST(tech_file("env ORBVP_DATA_DIR=" + q(moved / "share/orbvp") + " ", build_orbvp).rfind(share, 0) == 0);
+    // Nothing where ORBVP_DATA_DIR points: refused, naming it, rather than found elsewhere.
+    const fs::path nowhere = scratch().dir / "no_data";
+    const CliRun r = run_program((moved / "bin/orbvp").string(),
+                                 "run " + q(moved / "share/orbvp/scenarios/default.yaml") + " -q -o " + q(out),
+                                 scratch(), cwd.string(), "env ORBVP_DATA_DIR=" + q(nowhere) + " ");
+    BOOST_TEST(r.code == 2, r.output());
+    BOOST_TEST(r.err.find("ORBVP_DATA_DIR is " + nowhere.string()) != std::string::npos, r.err);
+    fs::rename(moved, prefix());
 }
