@@ -1,16 +1,20 @@
 // `orbvp diff OUT_A OUT_B`: the two reports' parameters and figures compared. The figures are
-// the summary's latency, throughput, energy and power, the resources' totals, and per block its
+// the summary's latency, throughput, energy and power, the resources' totals, each command's
+// mean cycles over the good frames (as `orbvp explain` counts them), and per block its
 // busy and stall cycles per frame (the report's totals over the run over summary.frames); a
 // block only one design has shows on its side only.
 #include "platform/run/diff_command.hpp"
 
 #include <cmath>
 #include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "platform/host/input_error.hpp"
+#include "platform/run/command_budget.hpp"
 #include "platform/run/report_table.hpp"
 #include "platform/run/run_folder_report.hpp"
 
@@ -53,9 +57,9 @@ ReportTable parameter_table() {
 }
 ReportTable figure_table() {
     return ReportTable({{"figure", "figure", ""},
-                        {"a", "A", "%.6g"},
-                        {"b", "B", "%.6g"},
-                        {"change", "change", "%+.6g"},
+                        {"a", "A", "%.7g"},
+                        {"b", "B", "%.7g"},
+                        {"change", "change", "%+.7g"},
                         {"change_pct", "change %", "%+.1f %%"}});
 }
 
@@ -102,6 +106,16 @@ ReportTable figures(const Run& a, const Run& b) {
     for (const char* k : kResourceFigures)
         t.add(figure(std::string("resources.total.") + k, report_number(ra, k, a.where("resources.total")),
                      report_number(rb, k, b.where("resources.total"))));
+    // Each command's mean cycles over the good frames, by its name ("EXTRACT 0").
+    std::map<std::string, std::pair<nlohmann::json, nlohmann::json>> commands;
+    std::vector<std::string> order;
+    for (const auto& [run, side] : {std::pair<const Run*, int>{&a, 0}, {&b, 1}})
+        for (const CommandBudget::Command& c : CommandBudget::of(run->report, run->path).commands) {
+            if (!commands.count(c.name())) order.push_back(c.name());
+            (side == 0 ? commands[c.name()].first : commands[c.name()].second) = c.cycles;
+        }
+    for (const std::string& name : order)
+        t.add(figure("commands." + name + ".cycles_per_frame", commands[name].first, commands[name].second));
     const nlohmann::json &ma = a.section("modules"), &mb = b.section("modules");
     std::set<std::string> blocks;
     for (const auto& [k, v] : ma.items()) blocks.insert(k);

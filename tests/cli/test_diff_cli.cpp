@@ -71,6 +71,11 @@ BOOST_AUTO_TEST_CASE(json_names_the_parameter_and_the_changed_figures) {
     const json* bram = row(d["figures"], "figure", "resources.total.bram_bytes");
     BOOST_TEST_REQUIRE(bram);
     BOOST_TEST((*bram)["change"].get<double>() > 0);
+    // Each command's cycles as orbvp explain counts them: whole-image EXTRACTs wait for the level.
+    const json* extract = row(d["figures"], "figure", "commands.EXTRACT 0.cycles_per_frame");
+    BOOST_TEST_REQUIRE(extract);
+    BOOST_TEST((*extract)["b"].get<double>() > (*extract)["a"].get<double>());
+    BOOST_TEST(row(d["figures"], "figure", "commands.LOAD_FRAME.cycles_per_frame"));
     // The descriptor's stalls per frame: the report's total over its one frame.
     const json a = json::parse(orbvp::test::slurp(tmp() / "a/report.json"));
     const json* stalls = row(d["figures"], "figure", "modules.descriptor.stall_cycles_per_frame");
