@@ -1,7 +1,7 @@
 # The SoC assembly and the orbvp program, in rooms by job, bottom to top: host services, output
-# safety, configuration, frames, the SoC, traces, power, reports, then run, sweep, calibrate and
-# the command line. Each room is a library linking only the room below it (and so the rooms below
-# that); tests/platform/test_layering fails when a file includes a room above its own.
+# safety, configuration, frames, the SoC, traces, power, reports, then run, sweep, uncertainty,
+# calibrate and the command line. Each room is a library linking only the room below it (and so the
+# rooms below that); tests/platform/test_layering fails when a file includes a room above its own.
 function(orbvp_room name)
   cmake_parse_arguments(R "" "" "LINKS" ${ARGN})
   add_library(orbvp_platform_${name} STATIC ${R_UNPARSED_ARGUMENTS})
@@ -27,8 +27,10 @@ orbvp_room(run run/command_budget.cpp run/diff_command.cpp run/explain_command.c
   LINKS orbvp_platform_report)
 orbvp_room(sweep sweep/require_expr.cpp sweep/slurm_backend.cpp sweep/sweep_backend.cpp sweep/sweep_command.cpp sweep/sweep_find.cpp sweep/sweep_outdir.cpp sweep/sweep_plots.cpp sweep/sweep_progress.cpp sweep/sweep_results.cpp sweep/sweep_spec.cpp sweep/sweep_spec_reader.cpp sweep/spec_values.cpp
   LINKS orbvp_platform_run)
-orbvp_room(calibrate calibrate/calibrate_command.cpp calibrate/calibration_fit.cpp calibrate/calibration_spec.cpp
+orbvp_room(uncertainty uncertainty/latin_hypercube.cpp uncertainty/sensitivity.cpp uncertainty/tornado_plot.cpp uncertainty/uncertainty_command.cpp uncertainty/uncertainty_plan.cpp uncertainty/uncertainty_report.cpp
   LINKS orbvp_platform_sweep)
+orbvp_room(calibrate calibrate/calibrate_command.cpp calibrate/calibration_fit.cpp calibrate/calibration_spec.cpp
+  LINKS orbvp_platform_uncertainty)
 orbvp_room(cli cli/extract_command.cpp cli/info_commands.cpp cli/wordlength_command.cpp
   LINKS orbvp_platform_calibrate)
 
@@ -55,9 +57,10 @@ set_source_files_properties(host/version.cpp PROPERTIES COMPILE_DEFINITIONS ORBV
 # The build tree's fallback for the bundled data (platform/host/bundled_data.hpp).
 set_source_files_properties(host/bundled_data.cpp PROPERTIES COMPILE_DEFINITIONS ORBVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # No OpenCV here: frames are decoded with libspng and libjpeg-turbo (platform/frames/image_io.cpp).
-# Eigen (header-only) for orbvp calibrate's least squares; include path only, so the exported
-# targets do not depend on Eigen's CMake package.
+# Eigen (header-only) for the least squares of orbvp calibrate and orbvp uncertainty; include path
+# only, so the exported targets do not depend on Eigen's CMake package.
 target_include_directories(orbvp_platform_calibrate PRIVATE ${EIGEN3_INCLUDE_DIRS})
+target_include_directories(orbvp_platform_uncertainty PRIVATE ${EIGEN3_INCLUDE_DIRS})
 # Every room, for the tests and for a consumer's orbvp::platform.
 add_library(orbvp_platform INTERFACE)
 target_link_libraries(orbvp_platform INTERFACE orbvp_platform_cli)
@@ -69,7 +72,7 @@ target_link_libraries(orbvp PRIVATE orbvp_platform CLI11::CLI11)
 # in the build tree and, installed, below include/orbvp.
 include(GNUInstallDirs)
 set(ORBVP_MODEL_LIBRARIES orbvp_config orbvp_model orbvp_sw)
-set(ORBVP_PLATFORM_LIBRARIES orbvp_tlm orbvp_orientation_rtl orbvp_fast_rtl orbvp_descriptor_rtl orbvp_modules orbvp_platform_host orbvp_platform_output orbvp_platform_config orbvp_platform_frames orbvp_platform_soc orbvp_platform_trace orbvp_platform_power orbvp_platform_report orbvp_platform_run orbvp_platform_sweep orbvp_platform_calibrate orbvp_platform_cli orbvp_platform)
+set(ORBVP_PLATFORM_LIBRARIES orbvp_tlm orbvp_orientation_rtl orbvp_fast_rtl orbvp_descriptor_rtl orbvp_modules orbvp_platform_host orbvp_platform_output orbvp_platform_config orbvp_platform_frames orbvp_platform_soc orbvp_platform_trace orbvp_platform_power orbvp_platform_report orbvp_platform_run orbvp_platform_sweep orbvp_platform_uncertainty orbvp_platform_calibrate orbvp_platform_cli orbvp_platform)
 foreach(verilated orbvp_orientation_verilated orbvp_fast_verilated orbvp_descriptor_verilated)
   if(TARGET ${verilated})
     # Verilator's generated headers serve only the build of the RTL models: installed, the library

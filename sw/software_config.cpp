@@ -23,6 +23,7 @@ const ParamTable<SoftwareConfig>& SoftwareConfig::params() {
                   "how long the driver waits for the completion interrupt before it reads STATUS and resets: 5x the "
                   "slowest bundled frame (fang2017, 10.5 ms) so a good frame never times out, under 2 camera periods "
                   "at 30 FPS so a lost interrupt costs one frame (assumption)")
+            .range(30, 66, "assumption: 3x the slowest frame to 2 camera periods at 30 FPS")
             .choice("cpu.core", &SoftwareConfig::cpu_core, {{"krait", "krait"}, {"core_i5", "core_i5"}},
                     "processor whose active/idle power (technology file cpu.*) the ARM-side software runs on");
     return table;

@@ -31,7 +31,8 @@ const ParamTable<DdrTimingParams>& DdrTimingParams::params() {
             .integer("ddr.row_bytes", &DdrTimingParams::row_bytes, 4096, 64, 1 << 20, "bytes",
                      "bytes of one row across the rank (2 KB page per x16 chip x 2 chips); a power of two")
             .real("ddr.controller_ns", &DdrTimingParams::controller_ns, 20, 0, 1000, "ns",
-                  "memory controller + PHY latency added to every access (assumption: a few controller clocks)");
+                  "memory controller + PHY latency added to every access (assumption: a few controller clocks)")
+            .range(10, 50, "assumption: 4 to 20 clocks of a 400 MHz controller");
     return table;
 }
 

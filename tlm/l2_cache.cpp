@@ -17,10 +17,12 @@ const ParamTable<L2Params>& L2Params::params() {
                                         "ACP write request to its lines written in L2, through the snoop control unit "
                                         "(assumption: about "
                                         "40 cycles of a 667 MHz Cortex-A9 SCU/L2 pipeline; UG585 gives no figure)")
+                                  .range(30, 120, "assumption: half to twice the 40-cycle estimate")
                                   .real("l2.read_ns_per_line", &L2Params::read_ns_per_line, 12, 0, 10000, "ns",
                                         "time per 32-byte line the core streams from L2 on a hit (assumption: about 8 "
                                         "cycles of a 667 MHz "
-                                        "Cortex-A9 with the L2's line-fill pipelining, some 2.7 GB/s)");
+                                        "Cortex-A9 with the L2's line-fill pipelining, some 2.7 GB/s)")
+                                  .range(6, 24, "assumption: half to twice the 8-cycle estimate");
     return table;
 }
 

@@ -22,9 +22,12 @@ const ParamTable<AccelConfig>& AccelConfig::params() {
                      "tallest frame RAM1 is sized for (paper: VGA)")
             .integer("bus.width_bytes", &AccelConfig::bus_width_bytes, 8, 4, 64, "bytes",
                      "AXI data width in bytes (paper silent; 64-bit is the Zynq/Stratix HPS norm)")
+            .range(8, 8,
+                   "not sampled: a width is a design choice (dma.burst_bytes is a multiple of it), not a tolerance")
             .real("bus.clock_hz", &AccelConfig::bus_clock_hz, 200e6, 1e6, 2e9, "Hz",
                   "AXI interconnect clock, independent of clock.hz (assumption: 200 MHz, a common FPGA-to-HPS / "
                   "Zynq HP port fabric clock)")
+            .range(100e6, 250e6, "assumption: the FPGA fabric clocks HPS / HP port bridges are run at")
             .nest(&AccelConfig::dma, DmaParams::params())
             .real("pipeline.pixels_per_clock", &AccelConfig::pipeline_pixels_per_clock, 1, 0.01, 16, "px/cycle",
                   "pixels per cycle the streaming blocks (resize, FAST, Gaussian) consume: one, as a line-buffer "
@@ -32,6 +35,7 @@ const ParamTable<AccelConfig>& AccelConfig::params() {
                   "does; below 1 for a multi-cycle pipeline")
             .integer("pipeline.row_overhead_cycles", &AccelConfig::pipeline_row_overhead_cycles, 4, 0, 1000, "cycles",
                      "cycles per line to fill and drain a streaming pipeline")
+            .range(2, 16, "assumption: the fill and drain of a 2- to 16-stage line pipeline")
             .nest(&AccelConfig::feature_detection, FeatureDetectionParams::params())
             .nest(&AccelConfig::orientation, OrientationParams::params())
             .nest(&AccelConfig::descriptor, DescriptorParams::params())

@@ -11,6 +11,7 @@ const ParamTable<DescriptorParams>& DescriptorParams::params() {
                      "BRIEF intensity tests per cycle of one descriptor engine (paper silent; 8, each reading 2 of "
                      "RB3's "
                      "read ports)")
+            .range(1, 16, "assumption: 1 (a serial unit) to 16 (32 of RB3's read ports)")
             .integer("descriptor.latency_cycles", &DescriptorParams::latency_cycles, 2, 0, 1024, "cycles",
                      "clocks a feature takes beyond one per group of tests: the 3 register stages of "
                      "modules/descriptor/rtl/descriptor_engine.v (products, rounded offsets, RB3 reads + compares) "

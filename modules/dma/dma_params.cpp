@@ -9,7 +9,8 @@ const ParamTable<DmaParams>& DmaParams::params() {
                                   .integer("dma.outstanding", &DmaParams::outstanding, 4, 1, 64, "bursts",
                                            "DMA bursts in flight (assumption; 1 serialises every burst's bus and DDR "
                                            "latency); at "
-                                           "most bus.max_outstanding");
+                                           "most bus.max_outstanding")
+                                  .range(2, 8, "assumption: at most bus.max_outstanding's low end, 8");
     return table;
 }
 

@@ -18,6 +18,7 @@ const ParamTable<OrbConfig>& OrbConfig::params() {
                     "Q16 step of pyramid.scale with truncated Q8 weights")
             .integer("fast.threshold", &OrbConfig::fast_threshold, 20, 0, 255, "gray levels",
                      "FAST-9/16 intensity threshold (paper silent; 20 is OpenCV's and ORB-SLAM2's default)")
+            .range(7, 30, "ORB-SLAM2's minThFAST 7 to iniThFAST 20, and above it to 30 (assumption)")
             .integer("features.border", &OrbConfig::features_border, 31, 15, 64, "px",
                      "keypoints lie this far inside the level: keeps the 31x31 patch and the rotated pattern in "
                      "the level; 31 is OpenCV's edgeThreshold, so keypoints compare one to one")

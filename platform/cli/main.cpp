@@ -14,6 +14,7 @@
 #include "platform/run/explain_command.hpp"
 #include "platform/run/run_command.hpp"
 #include "platform/sweep/sweep_command.hpp"
+#include "platform/uncertainty/uncertainty_command.hpp"
 #include "tlm/config/param_set.hpp"
 
 // SystemC prints a banner before sc_main runs unless told not to, before main.
@@ -79,6 +80,21 @@ int sc_main(int argc, char** argv) {
     auto* sweep_task = app.add_subcommand("sweep-task", "")->group("");  // the Slurm job script's interpreter
     sweep_task->add_option("SCRIPT", task_script)->required();
     sweep_task->add_option("BATCH", task_batch)->required();
+    orbvp::UncertaintyOptions unc;
+    auto* uncertainty =
+        app.add_subcommand("uncertainty", "intervals of every figure the assumptions' ranges imply, and their drivers");
+    uncertainty->add_option("SCENARIO", unc.scenario, "scenario file (YAML); its ranged parameters are sampled")
+        ->required();
+    uncertainty
+        ->add_option("-o,--output", unc.outdir,
+                     "output folder (runs/, uncertainty.json, uncertainty.md, tornado_*.png)")
+        ->required()
+        ->check(not_empty);
+    uncertainty->add_option("-n,--samples", unc.samples, "Latin hypercube samples (default 64)")
+        ->check(CLI::Range(2, 100000));
+    uncertainty->add_option("-j,--jobs", unc.jobs, "runs at once (default: the machine's cores)")
+        ->check(CLI::Range(1, 1024));
+    uncertainty->add_option("--seed", unc.seed, "seed of the samples (default 1): the same seed, the same files");
     orbvp::ExplainOptions explain_opts;
     auto* explain = app.add_subcommand("explain", "the latency budget of a run: cycles per command, what bound it");
     explain->add_option("OUTDIR", explain_opts.outdir, "output folder of `orbvp run`")->required();
@@ -127,6 +143,7 @@ int sc_main(int argc, char** argv) {
     if (*sweep) return orbvp::run_sweep(sw);
     if (*sweep_task) return orbvp::run_sweep_task(task_batch);
     if (*calibrate) return orbvp::run_calibrate(cal);
+    if (*uncertainty) return orbvp::run_uncertainty(unc);
     if (*explain) return orbvp::run_explain(explain_opts);
     if (*diff) return orbvp::run_diff(diff_opts);
     if (*params) return orbvp::print_params();

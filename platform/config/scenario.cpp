@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <set>
 #include <yaml-cpp/yaml.h>
@@ -74,6 +76,46 @@ long decimal(const std::string& text) {
 }
 
 long decimal(const YAML::Node& n) { return n.IsScalar() ? decimal(n.Scalar()) : 0; }
+
+bool parse_number(const std::string& text, double& out) {
+    char* end = nullptr;
+    out = std::strtod(text.c_str(), &end);
+    return !text.empty() && *end == '\0' && std::isfinite(out);
+}
+
+// One `key: value` of a file's parameters, or `key: {value: V, range: {low: L, high: H}}` (either
+// field may be left out): the range narrows or widens the key's plausible one.
+void set_parameter(ParamSet& params, const std::string& path, const YAML::Node& key, const YAML::Node& value) {
+    const std::string k = key.as<std::string>();
+    const std::string at = where(path, key);
+    const fs::path dir = fs::path(path).parent_path();
+    const char* expected = "expected a single value or {value: V, range: {low: L, high: H}}";
+    if (value.IsScalar()) return params.set(k, parameter_value(params, dir, k, value.as<std::string>()), at);
+    if (!value.IsMap()) throw ParamError(at + ": parameter '" + k + "': " + expected);
+    for (const auto& f : value) {
+        const std::string fk = f.first.as<std::string>();
+        const std::string fat = where(path, f.first);
+        if (fk == "value" && f.second.IsScalar()) {
+            params.set(k, parameter_value(params, dir, k, f.second.as<std::string>()), fat);
+        } else if (fk == "range") {
+            double ends[2] = {NAN, NAN};
+            int given = 0;
+            for (const auto& e : f.second.IsMap() ? f.second : YAML::Node()) {
+                const std::string ek = e.first.as<std::string>();
+                const int i = ek == "low" ? 0 : ek == "high" ? 1 : -1;
+                if (i < 0 || !e.second.IsScalar() || !std::isnan(ends[i]) ||
+                    !parse_number(e.second.as<std::string>(), ends[i]))
+                    throw ParamError(where(path, e.first) + ": parameter '" + k + "' range." + ek +
+                                     ": expected low: NUMBER and high: NUMBER");
+                ++given;
+            }
+            if (given != 2) throw ParamError(fat + ": parameter '" + k + "' range: expected {low: L, high: H}");
+            params.set_range(k, ends[0], ends[1], fat);
+        } else {
+            throw ParamError(fat + ": parameter '" + k + "." + fk + "': " + expected);
+        }
+    }
+}
 
 }  // namespace
 
@@ -158,13 +200,7 @@ Scenario load_scenario(const std::string& given, const std::vector<std::string>&
             have_frames = true;
         } else if (key == "parameters") {
             if (!v.IsMap()) throw ParamError(at + ": 'parameters': expected a mapping of key: value");
-            for (const auto& p : v) {
-                if (!p.second.IsScalar())
-                    throw ParamError(where(path, p.first) + ": parameter '" + p.first.as<std::string>() +
-                                     "': expected a single value");
-                const std::string k = p.first.as<std::string>();
-                s.params.set(k, parameter_value(s.params, dir, k, p.second.as<std::string>()), where(path, p.first));
-            }
+            for (const auto& p : v) set_parameter(s.params, path, p.first, p.second);
         } else {
             throw ParamError(at + ": unknown key '" + key + "' (expected name, description, frames, parameters)");
         }
@@ -186,14 +222,7 @@ void apply_overlay(ParamSet& params, const std::string& path) {
                              "' (a parameter file holds 'parameters' only)");
         if (!kv.second.IsMap())
             throw ParamError(where(path, kv.first) + ": 'parameters': expected a mapping of key: value");
-        for (const auto& p : kv.second) {
-            if (!p.second.IsScalar())
-                throw ParamError(where(path, p.first) + ": parameter '" + p.first.as<std::string>() +
-                                 "': expected a single value");
-            const std::string k = p.first.as<std::string>();
-            params.set(k, parameter_value(params, fs::path(path).parent_path(), k, p.second.as<std::string>()),
-                       where(path, p.first));
-        }
+        for (const auto& p : kv.second) set_parameter(params, path, p.first, p.second);
     }
 }
 

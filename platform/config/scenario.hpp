@@ -10,6 +10,7 @@
 //   parameters:                         # any parameter key (orbvp params lists them)
 //     camera.fps: 30
 //     fast.threshold: 20
+//     ddr.controller_ns: {value: 20, range: {low: 10, high: 40}}   # its plausible range too
 // Errors name the file, the line and the key.
 #pragma once
 #include <string>

@@ -95,6 +95,7 @@ const ParamTable<SocConfig>& SocConfig::params() {
             .integer("bus.max_outstanding", &SocConfig::bus_max_outstanding, 8, 1, 256, "transactions",
                      "transactions one initiator may have in flight through the interconnect (assumption; AXI "
                      "interconnects are configured with 2-32)")
+            .range(8, 32, "assumption: 2-32 as configured, from 8 so that dma.outstanding's range fits")
             .nest(&SocConfig::ddr, DdrTimingParams::params())
             .nest(&SocConfig::traffic, TrafficConfig::params())
             .choice("debug.protocol_check", &SocConfig::debug_protocol_check, {{"off", false}, {"on", true}},
@@ -112,6 +113,7 @@ const ParamTable<SocConfig>& SocConfig::params() {
                      "camera.fps x "
                      "(height + this) a second (assumption: 45, the CEA-861 / VESA 640x480 timing's 525 lines per "
                      "frame)")
+            .range(10, 100, "assumption: sensors' blanking differs from VESA's 45 either way")
             .nest(&SocConfig::l2, L2Params::params())
             .choice("timing.style", &SocConfig::timing_style,
                     {{"lt", TimingStyle::LooselyTimed}, {"at", TimingStyle::ApproximatelyTimed}},

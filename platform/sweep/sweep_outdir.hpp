@@ -6,6 +6,7 @@
 // folder) is refused before anything runs, and the sweep reuses its own earlier points.
 #pragma once
 #include <memory>
+#include <set>
 #include <string>
 
 #include "platform/sweep/sweep_spec.hpp"
@@ -19,5 +20,13 @@ class OutputLock;
 // writes the marker with the names this sweep may write (so a sweep killed half-way leaves a
 // folder its next run accepts). `--collect` checks without writing (and returns no lock).
 std::unique_ptr<OutputLock> claim_sweep_outdir(const std::string& outdir, const SweepSpec& spec, bool write);
+
+// The same for another command whose points run under OUTDIR/runs (`orbvp uncertainty`): the
+// marker's written_by, the file only that command writes, and the top-level names it may write.
+struct PointsOutdir {
+    std::string written_by, signature;
+    std::set<std::string> names;
+};
+std::unique_ptr<OutputLock> claim_points_outdir(const std::string& outdir, const PointsOutdir& kind, bool write);
 
 }  // namespace orbvp

@@ -16,6 +16,9 @@ endforeach()
 # orbvp sweep's pieces (the command on real frames is tests/cli/test_sweep_cli).
 orbvp_add_test(test_sweep SOURCES test_sweep.cpp LIBS orbvp_platform)
 
+# orbvp uncertainty's pieces: the Latin hypercube, the ranking, ranges (the command is tests/cli).
+orbvp_add_test(test_uncertainty SOURCES test_uncertainty.cpp LIBS orbvp_platform)
+
 # The camera: frame delivery into the two DDR buffers, its registers, injected overruns.
 orbvp_add_test(test_camera SOURCES test_camera.cpp LIBS orbvp_platform)
 

@@ -163,8 +163,8 @@ BOOST_AUTO_TEST_CASE(a_table_line_gives_the_default_the_declaration_and_the_valu
     BOOST_TEST(k.name == "x.yaml");
     BOOST_TEST(key_of(&Knobs::rate) == "k.rate");
     BOOST_TEST(key_of(&Knobs::check) == "k.check");
-    BOOST_TEST(contains(p.to_markdown(), "| `k.count` | `7` | 0 .. 8 | items | how many |"));
-    BOOST_TEST(contains(p.to_markdown(), "| `k.mode` | `exact` | fast \\| exact |  | which way |"));
+    BOOST_TEST(contains(p.to_markdown(), "| `k.count` | `7` | 0 .. 8 |  | items | how many |"));
+    BOOST_TEST(contains(p.to_markdown(), "| `k.mode` | `exact` | fast \\| exact |  |  | which way |"));
 }
 
 BOOST_AUTO_TEST_CASE(declaration_errors_are_logic_errors) {

@@ -128,6 +128,26 @@ void ParamSet::set(const std::string& key, const std::string& value, const std::
     s->origin = origin;
 }
 
+void ParamSet::set_range(const std::string& key, double low, double high, const std::string& origin) {
+    Spec* s = const_cast<Spec*>(lookup(key));
+    if (!s) {
+        set(key, "", origin);  // throws, listing the known keys
+        return;
+    }
+    const std::string given = "{" + format_real(low) + ", " + format_real(high) + "}";
+    auto bad = [&](const std::string& expected) {
+        return ParamError(origin + ": parameter '" + printable(key) + "' range = " + given + ": expected " + expected);
+    };
+    if (s->kind != Kind::Int && s->kind != Kind::Real) throw bad("no range (only a number has one)");
+    if (!std::isfinite(low) || !std::isfinite(high) || low > high || low < s->min || high > s->max)
+        throw bad("low <= high, both in [" + format_real(s->min) + ", " + format_real(s->max) + "]");
+    if (s->kind == Kind::Int && (low != std::floor(low) || high != std::floor(high))) throw bad("integer ends");
+    s->ranged = true;
+    s->low = low;
+    s->high = high;
+    s->range_origin = origin;
+}
+
 void ParamSet::set_assignment(const std::string& assignment, const std::string& origin) {
     auto eq = assignment.find('=');
     if (eq == std::string::npos || eq == 0) throw ParamError(origin + ": '" + assignment + "': expected key=value");
@@ -162,14 +182,17 @@ nlohmann::json ParamSet::to_json() const {
 
 std::string ParamSet::to_markdown() const {
     std::ostringstream os;
-    os << "| key | default | range | unit | what and why |\n|---|---|---|---|---|\n";
+    os << "| key | default | range | plausible | unit | what and why |\n|---|---|---|---|---|---|\n";
     for (const auto& s : specs_) {
         std::string range;
         if (s.kind == Kind::Int) range = std::to_string((long long)s.min) + " .. " + std::to_string((long long)s.max);
         if (s.kind == Kind::Real) range = format_real(s.min) + " .. " + format_real(s.max);
         if (s.kind == Kind::Choice) range = join(s.choices, " \\| ");
         if (s.kind == Kind::Text) range = "text";
-        os << "| `" << s.key << "` | `" << s.value << "` | " << range << " | " << s.unit << " | " << s.doc << " |\n";
+        const std::string plausible =
+            s.ranged ? format_real(s.low) + " .. " + format_real(s.high) + ": " + s.range_why : "";
+        os << "| `" << s.key << "` | `" << s.value << "` | " << range << " | " << plausible << " | " << s.unit << " | "
+           << s.doc << " |\n";
     }
     return os.str();
 }

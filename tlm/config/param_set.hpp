@@ -44,6 +44,12 @@ public:
         std::string origin = "default";    // where the value came from
         std::string unit;                  // of an Int or Real; empty for a count
         bool names_file = false;           // Text: a path, relative to the file that sets it
+        // Int, Real whose value is an assumption: where it plausibly lies (within min..max) and
+        // why; what `orbvp uncertainty` samples. A scenario may narrow or widen it.
+        bool ranged = false;
+        double low = 0, high = 0;
+        std::string range_why;
+        std::string range_origin = "default";
     };
 
     // Declares a key with its value as the default (ParamTable declares a struct's keys).
@@ -51,6 +57,9 @@ public:
 
     // Sets a declared key from text; throws ParamError naming the key, the origin and what was expected.
     void set(const std::string& key, const std::string& value, const std::string& origin);
+    // Sets a declared number's plausible range; throws ParamError naming the key, the origin and
+    // what was expected (low <= high, both within the key's limits).
+    void set_range(const std::string& key, double low, double high, const std::string& origin);
     // Parses "key=value" as given on the command line.
     void set_assignment(const std::string& assignment, const std::string& origin = "--set");
 
@@ -68,7 +77,8 @@ public:
 
     // {"key": value, ...} with numbers as numbers: what the report records.
     nlohmann::json to_json() const;
-    // Markdown table of every parameter (key, default, range, doc) for docs/parameters.md.
+    // Markdown table of every parameter (key, default, limits, plausible range, unit, doc) for
+    // docs/parameters.md.
     std::string to_markdown() const;
 
 private:

@@ -47,6 +47,20 @@ public:
         lines_.back().spec.names_file = true;
         return *this;
     }
+    // The plausible range of the line before (an assumed value's): low .. high and why, its
+    // source or "assumption: ...". Checked against the line's limits and default.
+    ParamTable& range(double low, double high, const char* why) {
+        ParamSet::Spec& s = lines_.back().spec;
+        const double v = std::stod(s.value);
+        if ((s.kind != ParamSet::Kind::Int && s.kind != ParamSet::Kind::Real) || !(s.min <= low && low <= v) ||
+            !(v <= high && high <= s.max))
+            throw std::logic_error("a range outside its parameter's limits or default: " + s.key);
+        s.ranged = true;
+        s.low = low;
+        s.high = high;
+        s.range_why = why;
+        return *this;
+    }
     // The lines of a member struct's own table, in place.
     template <class S>
     ParamTable& nest(S T::*member, const ParamTable<S>& table) {

@@ -1,0 +1,39 @@
+// The runs of an uncertainty study of a scenario: its ranged parameters (the assumptions), a
+// Latin hypercube of samples over their ranges, the nominal point and, per assumption, a point at
+// each end of its range with the rest at their values (the tornado). Every point is checked
+// against the scenario's parameters before anything runs.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "platform/sweep/sweep_spec.hpp"
+
+namespace orbvp {
+
+struct Assumption {
+    std::string key, unit, why, origin;  // origin: where the range came from
+    double low = 0, high = 0;
+    std::string nominal;  // the scenario's value, canonical text
+    bool integer = false;
+};
+
+struct UncertaintyPlan {
+    std::string scenario;  // resolved path
+    std::uint64_t seed = 0;
+    std::vector<Assumption> sampled;  // low < high
+    std::vector<Assumption> fixed;    // a zero-width range: not sampled
+    SweepSpec spec;                   // the scenario, nothing fixed: makes the points
+    SweepPoint nominal;
+    std::vector<SweepPoint> samples;
+    std::vector<std::vector<double>> values;  // [sample][sampled assumption], as run
+    std::vector<SweepPoint> at_low, at_high;  // [sampled assumption]
+
+    // Every point once (the tornado's ends may repeat the nominal), for the runners.
+    std::vector<SweepPoint> distinct_points() const;
+};
+
+// Throws ParamError (file:line, key, what was expected) for a scenario or range it refuses.
+UncertaintyPlan plan_uncertainty(const std::string& scenario, std::size_t samples, std::uint64_t seed);
+
+}  // namespace orbvp

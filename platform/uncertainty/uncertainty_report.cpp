@@ -1,0 +1,158 @@
+#include "platform/uncertainty/uncertainty_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+
+#include "platform/uncertainty/sensitivity.hpp"
+
+namespace orbvp {
+
+const std::vector<std::string>& uncertainty_figures() {
+    static const std::vector<std::string> f{
+        "latency_ms",  "throughput_fps", "sustained_fps", "energy_per_frame_mj", "energy_per_frame_camera_rate_mj",
+        "avg_power_w", "aluts",          "registers",     "bram_bytes",          "dsps"};
+    return f;
+}
+
+namespace {
+
+std::optional<double> figure_of(const ReportsByHash& reports, const SweepPoint& p, const std::string& f) {
+    const auto it = reports.find(p.hash);
+    if (it == reports.end()) return std::nullopt;
+    const nlohmann::json& s = it->second.at("summary");
+    const nlohmann::json& t = it->second.at("resources").at("total");
+    return s.contains(f) ? s.at(f).get<double>() : t.at(f).get<double>();
+}
+
+nlohmann::json or_null(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(); }
+
+std::string number(double v) {
+    char b[40];
+    std::snprintf(b, sizeof b, "%.4g", v);
+    return b;
+}
+
+}  // namespace
+
+nlohmann::json uncertainty_json(const UncertaintyPlan& plan, const ReportsByHash& reports) {
+    nlohmann::json assumptions = nlohmann::json::array(), fixed = nlohmann::json::array();
+    for (const auto& a : plan.sampled)
+        assumptions.push_back({{"key", a.key},
+                               {"nominal", a.nominal},
+                               {"low", a.low},
+                               {"high", a.high},
+                               {"unit", a.unit},
+                               {"why", a.why},
+                               {"range_from", a.origin}});
+    for (const auto& a : plan.fixed) fixed.push_back({{"key", a.key}, {"value", a.nominal}, {"why", a.why}});
+    // The samples whose runs gave a report; the others are counted as failed.
+    std::vector<std::size_t> ok;
+    for (std::size_t i = 0; i < plan.samples.size(); ++i)
+        if (reports.count(plan.samples[i].hash)) ok.push_back(i);
+    std::vector<std::vector<double>> x;
+    for (std::size_t i : ok) x.push_back(plan.values[i]);
+    const auto nominal_report = reports.find(plan.nominal.hash);
+    const nlohmann::json paper =
+        nominal_report == reports.end()
+            ? nlohmann::json::object()
+            : nominal_report->second.at("summary").value("paper_targets", nlohmann::json::object());
+    nlohmann::json figures = nlohmann::json::object();
+    for (const auto& f : uncertainty_figures()) {
+        nlohmann::json j = {{"nominal", or_null(figure_of(reports, plan.nominal, f))}};
+        if (!ok.empty()) {
+            std::vector<double> y;
+            for (std::size_t i : ok) y.push_back(*figure_of(reports, plan.samples[i], f));
+            const double p5 = quantile(y, 0.05), p50 = quantile(y, 0.5), p95 = quantile(y, 0.95);
+            j.update({{"p5", p5}, {"p50", p50}, {"p95", p95}, {"min", quantile(y, 0)}, {"max", quantile(y, 1)}});
+            const Regression r = standardized_regression(x, y);
+            j["zero_width"] = !r.y_varies;
+            if (!r.y_varies) j["note"] = "no assumption moves it: the interval has zero width";
+            j["linear_r2"] = r.r2;
+            std::vector<std::size_t> order(plan.sampled.size());
+            for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+            std::stable_sort(order.begin(), order.end(),
+                             [&](std::size_t a, std::size_t b) { return std::abs(r.src[a]) > std::abs(r.src[b]); });
+            nlohmann::json ranked = nlohmann::json::array();
+            for (std::size_t k : order) {
+                if (!r.y_varies) break;
+                ranked.push_back({{"key", plan.sampled[k].key},
+                                  {"src", r.src[k]},
+                                  {"variance_share", r.src[k] * r.src[k]},
+                                  {"at_low", or_null(figure_of(reports, plan.at_low[k], f))},
+                                  {"at_high", or_null(figure_of(reports, plan.at_high[k], f))}});
+            }
+            j["ranked"] = ranked;
+            if (paper.contains(f)) {
+                const double v = paper.at(f).get<double>();
+                j["paper"] = {{"value", v},
+                              {"position", v < p5    ? "below the 5 % point"
+                                           : v > p95 ? "above the 95 % point"
+                                                     : "inside"}};
+            }
+        }
+        figures[f] = j;
+    }
+    return {{"scenario", plan.scenario},
+            {"seed", plan.seed},
+            {"samples", plan.samples.size()},
+            {"samples_failed", plan.samples.size() - ok.size()},
+            {"method",
+             "Latin hypercube over each assumption's range (uniform); intervals are the samples' 5/50/95 % points; "
+             "ranking by standardized regression coefficients, SRC^2 the share of variance when linear_r2 is near 1"},
+            {"assumptions", assumptions},
+            {"fixed", fixed},
+            {"figures", figures}};
+}
+
+std::string uncertainty_markdown(const nlohmann::json& study) {
+    std::string md = "# Uncertainty of " + study.at("scenario").get<std::string>() + "\n\n" +
+                     std::to_string(study.at("samples").get<std::size_t>()) + " Latin hypercube samples (seed " +
+                     std::to_string(study.at("seed").get<std::uint64_t>()) + ", " +
+                     std::to_string(study.at("samples_failed").get<std::size_t>()) +
+                     " failed) over the assumptions' ranges below. Ranking: standardized regression coefficients; "
+                     "SRC² is the share of the figure's variance an assumption explains when the fit's r² is near "
+                     "1.\n\n"
+                     "| figure | nominal | 5 % | median | 95 % | paper | r² | largest drivers (share of variance) |\n"
+                     "|---|---|---|---|---|---|---|---|\n";
+    const auto shown = [](const nlohmann::json& v) {
+        return v.is_number() ? number(v.get<double>()) : std::string("-");
+    };
+    for (const auto& f : uncertainty_figures()) {
+        const nlohmann::json& j = study.at("figures").at(f);
+        std::string drivers;
+        if (j.value("zero_width", false)) drivers = "none: no assumption moves it";
+        int n = 0;
+        for (const auto& r : j.value("ranked", nlohmann::json::array())) {
+            if (n++ == 3 || r.at("variance_share").get<double>() < 0.01) break;
+            drivers += (drivers.empty() ? "" : ", ") + r.at("key").get<std::string>() + " (" +
+                       std::to_string(int(std::lround(100 * r.at("variance_share").get<double>()))) + " %)";
+        }
+        const std::string paper = j.contains("paper") ? number(j["paper"]["value"].get<double>()) + ", " +
+                                                            j["paper"]["position"].get<std::string>()
+                                                      : "-";
+        md += "| " + f + " | " + shown(j.at("nominal")) + " | " + shown(j.value("p5", nlohmann::json())) + " | " +
+              shown(j.value("p50", nlohmann::json())) + " | " + shown(j.value("p95", nlohmann::json())) + " | " +
+              paper + " | " + shown(j.value("linear_r2", nlohmann::json())) + " | " + drivers + " |\n";
+    }
+    md += "\n## Which measurement to make next\n\n";
+    for (const char* f : {"latency_ms", "energy_per_frame_mj"}) {
+        const auto& ranked = study.at("figures").at(f).value("ranked", nlohmann::json::array());
+        std::string keys;
+        for (std::size_t i = 0; i < ranked.size() && i < 2; ++i)
+            keys += (i ? " and " : "") + std::string("`") + ranked[i].at("key").get<std::string>() + "`";
+        md += std::string("- ") + f + ": " + (keys.empty() ? "nothing: no assumption moves it" : keys) + "\n";
+    }
+    md += "\n## The assumptions\n\n| key | nominal | low | high | why | range from |\n|---|---|---|---|---|---|\n";
+    for (const auto& a : study.at("assumptions"))
+        md += "| `" + a.at("key").get<std::string>() + "` | " + a.at("nominal").get<std::string>() + " | " +
+              number(a.at("low").get<double>()) + " | " + number(a.at("high").get<double>()) + " | " +
+              a.at("why").get<std::string>() + " | " + a.at("range_from").get<std::string>() + " |\n";
+    for (const auto& a : study.at("fixed"))
+        md += "| `" + a.at("key").get<std::string>() + "` | " + a.at("value").get<std::string>() +
+              " | (not sampled) | | " + a.at("why").get<std::string>() + " | |\n";
+    return md;
+}
+
+}  // namespace orbvp

@@ -1,0 +1,25 @@
+// What an uncertainty study found, from its runs' reports: per figure the nominal value, the
+// 5 %, 50 % and 95 % points of the samples, where the paper's value lies, and the assumptions
+// ranked by the share of the figure's variance they explain (sensitivity.hpp), each with the
+// figure at its range's two ends. uncertainty.json and uncertainty.md; no wall time in either, so
+// the same seed gives the same files.
+#pragma once
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "platform/uncertainty/uncertainty_plan.hpp"
+
+namespace orbvp {
+
+// The figures a study reports, in order, read from a run's summary or resources.total.
+const std::vector<std::string>& uncertainty_figures();
+
+// The runs' reports by point hash (a failed run has none).
+using ReportsByHash = std::map<std::string, nlohmann::json>;
+
+nlohmann::json uncertainty_json(const UncertaintyPlan& plan, const ReportsByHash& reports);
+std::string uncertainty_markdown(const nlohmann::json& study);
+
+}  // namespace orbvp
