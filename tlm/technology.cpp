@@ -119,12 +119,23 @@ Technology::Coefficient entry(const YAML::Node& n, const std::string& file, cons
             c.assumption = f == "assumption";
             if (c.provenance.empty())
                 throw TechnologyFileError(file, yaml_line(kv.second), key + "." + f, "expected a non-empty text");
+        } else if (f == "range" && !s.list) {
+            const YAML::Node& r = kv.second;
+            const char* expected = "expected {low: L, high: H}, numbers of the key's range with low <= high";
+            if (!r.IsMap() || r.size() != 2 || !r["low"] || !r["high"])
+                throw TechnologyFileError(file, yaml_line(kv.second), key + ".range", expected);
+            c.low = number(r["low"], file, s);
+            c.high = number(r["high"], file, s);
+            if (c.low > c.high) throw TechnologyFileError(file, yaml_line(kv.second), key + ".range", expected);
+            c.ranged = true;
         } else {
             throw TechnologyFileError(file, yaml_line(kv.first), key + "." + f,
-                                      "unknown field (expected value, source, assumption)");
+                                      "unknown field (expected value, source, assumption, range)");
         }
     }
     if (!has_value) throw TechnologyFileError(file, yaml_line(n), key, "missing value");
+    if (c.ranged && (c.values[0] < c.low || c.values[0] > c.high))
+        throw TechnologyFileError(file, yaml_line(n), key + ".range", "expected low <= value <= high");
     if (c.provenance.empty())
         throw TechnologyFileError(file, yaml_line(n), key,
                                   "missing source (say where the value comes from, or mark it `assumption:` with the "

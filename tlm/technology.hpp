@@ -11,7 +11,8 @@
 //
 // Keys are "group.name". Each entry has a `value` (a number in the key's range, or a list of
 // them where the schema says so) and exactly one of `source` (where it comes from) or
-// `assumption` (why it is what it is). Every key of the schema (technology.cpp) must be present and no other: a
+// `assumption` (why it is what it is); an assumed scalar also gives its plausible range,
+// `range: {low: L, high: H}`, around its value. Every key of the schema (technology.cpp) must be present and no other: a
 // malformed file throws TechnologyFileError naming the file, the line and the key.
 #pragma once
 #include <map>
@@ -33,6 +34,9 @@ public:
         std::vector<double> values;  // one for a scalar
         std::string provenance;      // the source, or the assumption's reasoning
         bool assumption = false;
+        // An assumed scalar's plausible range (`range: {low: L, high: H}` beside its value).
+        bool ranged = false;
+        double low = 0, high = 0;
         int line = 0;  // of the file, for messages
     };
 
@@ -43,6 +47,7 @@ public:
     const std::vector<double>& list(const std::string& key) const;  // a list coefficient
     const std::string& name() const { return name_; }
     const std::string& file() const { return file_; }
+    const std::map<std::string, Coefficient>& coefficients() const { return coefficients_; }
     // {key: {value, source | assumption}} for the report.
     nlohmann::json to_json() const;
 

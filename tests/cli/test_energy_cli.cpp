@@ -107,11 +107,11 @@ BOOST_AUTO_TEST_CASE(clock_above_the_device_maximum_is_refused_before_simulating
 BOOST_AUTO_TEST_CASE(bad_technology_file_is_refused_with_file_line_key) {
     std::ifstream in("scenarios/tech/stratix_v.yaml");
     std::string text((std::istreambuf_iterator<char>(in)), {});
-    const std::string needle = "  static_w: {value: 1.5, assumption:";
+    const std::string needle = "  static_w: {value: 1.5, range: {low: 1, high: 2}, assumption:";
     const std::size_t at = text.find(needle);
     BOOST_REQUIRE(at != std::string::npos);
     const int line = 1 + int(std::count(text.begin(), text.begin() + std::ptrdiff_t(at), '\n'));
-    text.replace(at, needle.size(), "  static_w: {value: -1.5, assumption:");
+    text.replace(at, needle.size(), "  static_w: {value: -1.5, range: {low: 1, high: 2}, assumption:");
     const std::string tech = tmp() / "bad_tech.yaml", out = tmp() / "bad_tech_out";
     std::ofstream(tech) << text;
     const auto r = orbvp::test::run_program(

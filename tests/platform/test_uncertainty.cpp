@@ -1,7 +1,7 @@
 // orbvp uncertainty's pieces without running the platform: the Latin hypercube's strata and
 // reproducibility, percentiles and the regression ranking against a figure linear in two
 // assumptions (closed form), the plausible ranges of the parameter table and of scenario files
-// (with their errors), and the plan of points a study runs.
+// (with their errors), the technology file's ranges, and the plan of points a study runs.
 #define BOOST_TEST_MODULE test_uncertainty
 #include "tlm/testing/sc_test_main.hpp"
 
@@ -17,6 +17,7 @@
 #include "platform/uncertainty/uncertainty_plan.hpp"
 #include "tests/cli/cli_support.hpp"
 #include "tlm/config/param_table.hpp"
+#include "tlm/technology.hpp"
 
 using namespace orbvp;
 
@@ -189,4 +190,30 @@ BOOST_AUTO_TEST_CASE(the_plan_samples_every_ranged_parameter_reproducibly) {
     }
     BOOST_TEST(a.at_low.size() == a.sampled.size());
     BOOST_TEST(a.distinct_points().size() <= 1 + 8 + 2 * a.sampled.size());
+}
+
+// The technology file: every assumed coefficient of the bundled one gives its plausible range,
+// around its value; a range that is not {low, high} around the value is refused naming the key.
+BOOST_AUTO_TEST_CASE(every_technology_assumption_has_a_range) {
+    const Technology t = Technology::load("scenarios/tech/stratix_v.yaml");
+    int assumed = 0;
+    for (const auto& [key, c] : t.coefficients()) {
+        if (!c.assumption) continue;
+        ++assumed;
+        BOOST_TEST(c.ranged, key << " is an assumption without a range");
+        BOOST_TEST((c.low <= c.values.at(0) && c.values.at(0) <= c.high), key);
+    }
+    BOOST_TEST(assumed >= 20);
+    const auto refused = [](const std::string& range) -> std::string {
+        const std::string f = test::technology_variant(tmp(), "tech.yaml", R"(range: \{low: 1, high: 2\})", range);
+        try {
+            Technology::load(f);
+        } catch (const TechnologyFileError& e) {
+            return e.what();
+        }
+        return "";
+    };
+    BOOST_TEST(refused("range: {low: 2, high: 1}").find("device.static_w.range") != std::string::npos);
+    BOOST_TEST(refused("range: {low: 1.6, high: 2}").find("expected low <= value <= high") != std::string::npos);
+    BOOST_TEST(refused("range: [1, 2]").find("expected {low: L, high: H}") != std::string::npos);
 }
