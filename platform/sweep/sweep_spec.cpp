@@ -26,9 +26,6 @@ bool figure_is_maximized(const std::string& f) {
     return f == "throughput_fps" || f == "sustained_fps" || f == "features_per_frame";
 }
 
-namespace {
-
-// FNV-1a, 64 bits: a stable key for a point's folder (std::hash may differ between builds).
 std::string fnv1a(const std::string& s) {
     std::uint64_t h = 1469598103934665603ull;
     for (unsigned char c : s) {
@@ -39,6 +36,8 @@ std::string fnv1a(const std::string& s) {
     std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
     return b;
 }
+
+namespace {
 
 // A value as results.csv shows it and --set passes it: the parameter's canonical text, with
 // reals as format_number writes them.

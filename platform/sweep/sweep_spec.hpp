@@ -28,6 +28,10 @@ namespace orbvp {
 // before a point is made (each is a simulation).
 constexpr long kMaxSweepPoints = 100000;
 
+// FNV-1a, 64 bits, as 16 hex digits: a stable name for a text (a point's folder, a file named by
+// its contents; std::hash may differ between builds).
+std::string fnv1a(const std::string& text);
+
 // The figures a point yields (results.csv columns, `require` names, objectives).
 const std::vector<std::string>& sweep_figures();
 bool figure_is_maximized(const std::string& figure);  // throughput, sustained rate, features

@@ -19,11 +19,19 @@ namespace fs = std::filesystem;
 int run_uncertainty(const UncertaintyOptions& o) {
     try {
         if (o.samples < 2) throw InputError("-n: expected at least 2 samples, not " + std::to_string(o.samples));
-        const UncertaintyPlan plan = plan_uncertainty(o.scenario, std::size_t(o.samples), o.seed);  // errors first
+        const UncertaintyPlan plan =
+            plan_uncertainty(o.scenario, std::size_t(o.samples), o.seed, o.outdir);  // errors first
         if (plan.sampled.empty()) throw InputError(plan.scenario + ": no parameter has a range to sample");
-        PointsOutdir kind{"orbvp uncertainty", "uncertainty.json", {"runs", "uncertainty.json", "uncertainty.md"}};
+        PointsOutdir kind{
+            "orbvp uncertainty", "uncertainty.json", {"runs", "tech", "uncertainty.json", "uncertainty.md"}};
         for (const auto& f : tornado_figures()) kind.names.insert(tornado_file(f));
         const std::unique_ptr<OutputLock> lock = claim_points_outdir(o.outdir, kind, true);
+        fs::create_directories(fs::path(o.outdir) / "tech");
+        for (const auto& [file, text] : plan.technology_files) {
+            AtomicFiles f({{file, rewritten_by_sweep}}, {});
+            write_text_file(f.staging(0), text);
+            f.commit();
+        }
         const unsigned jobs = o.jobs > 0 ? unsigned(o.jobs) : std::max(1u, std::thread::hardware_concurrency());
         LocalBackend backend(plan.scenario, o.outdir, jobs);
         ReportsByHash reports;

@@ -6,7 +6,14 @@
 #include <cstdlib>
 #include <set>
 
+#include <filesystem>
+#include <regex>
+#include <sstream>
+
 #include "platform/config/scenario.hpp"
+#include "platform/host/bundled_data.hpp"
+#include "tlm/config/input_file.hpp"
+#include "tlm/technology.hpp"
 #include "platform/soc/soc_config.hpp"
 #include "platform/uncertainty/latin_hypercube.hpp"
 
@@ -25,11 +32,50 @@ std::string value_at(const Assumption& a, double u) {
     return b;
 }
 
+std::string end_value_text(double v) {
+    char b[40];
+    std::snprintf(b, sizeof b, "%.12g", v);
+    return b;
+}
+
 std::string end_value(const Assumption& a, double v) {
     char b[40];
     std::snprintf(b, sizeof b, a.integer ? "%.0f" : "%.12g", v);
     return b;
 }
+
+// The scenario's technology file with some coefficients replaced on their lines: the entry's
+// `value: V` is the first on its line, as the bundled file's flow form has it.
+class TechnologyVariants {
+public:
+    TechnologyVariants(std::string path, std::string outdir) : path_(std::move(path)), outdir_(std::move(outdir)) {
+        std::istringstream in(read_input_file(path_, "technology file", 1 << 20));
+        for (std::string l; std::getline(in, l);) lines_.push_back(l);
+    }
+    // The path of the variant with `values`, its text added to `files`.
+    std::string variant(const std::vector<std::pair<const Assumption*, std::string>>& values,
+                        std::map<std::string, std::string>& files) const {
+        std::vector<std::string> lines = lines_;
+        static const std::regex value(R"(value:\s*[^,}\s]+)");
+        for (const auto& [a, v] : values) {
+            std::string& l = lines.at(std::size_t(a->line - 1));
+            if (!std::regex_search(l, value))
+                throw ParamError(path_ + ":" + std::to_string(a->line) + ": " + a->key +
+                                 ": expected {value: V, ...} on one line (orbvp uncertainty replaces V)");
+            l = std::regex_replace(l, value, "value: " + v, std::regex_constants::format_first_only);
+        }
+        std::string text;
+        for (const auto& l : lines) text += l + "\n";
+        const std::string file =
+            (std::filesystem::absolute(outdir_) / "tech" / (fnv1a(text) + ".yaml")).lexically_normal().string();
+        files.emplace(file, text);
+        return file;
+    }
+
+private:
+    std::string path_, outdir_;
+    std::vector<std::string> lines_;
+};
 
 }  // namespace
 
@@ -45,32 +91,63 @@ std::vector<SweepPoint> UncertaintyPlan::distinct_points() const {
     return out;
 }
 
-UncertaintyPlan plan_uncertainty(const std::string& scenario, std::size_t samples, std::uint64_t seed) {
+UncertaintyPlan plan_uncertainty(const std::string& scenario, std::size_t samples, std::uint64_t seed,
+                                 const std::string& outdir) {
     const Scenario sc = load_scenario(scenario, {}, &SocConfig::declare);
     UncertaintyPlan plan;
     plan.scenario = sc.path;
     plan.seed = seed;
     for (const auto& s : sc.params.specs()) {
         if (!s.ranged) continue;
-        Assumption a{s.key, s.unit, s.range_why, s.range_origin, s.low, s.high, s.value, s.kind == ParamSet::Kind::Int};
+        Assumption a{s.key, s.unit, s.range_why, s.range_origin, false,
+                     0,     s.low,  s.high,      s.value,        s.kind == ParamSet::Kind::Int};
         (a.low < a.high ? plan.sampled : plan.fixed).push_back(std::move(a));
     }
+    // The technology file's ranged coefficients after the parameters.
+    const std::string tech_key = "power.technology";
+    const std::string tech_file =
+        sc.params.get_text(tech_key).empty() ? data_paths::default_technology_file() : sc.params.get_text(tech_key);
+    try {
+        const Technology technology = Technology::load(tech_file);
+        for (const auto& [key, c] : technology.coefficients()) {
+            if (!c.ranged) continue;
+            const std::string origin = "technology file " + std::filesystem::path(tech_file).filename().string();
+            Assumption a{key,  "", c.provenance, origin, true, c.line, c.low, c.high, end_value_text(c.values.at(0)),
+                         false};
+            (a.low < a.high ? plan.sampled : plan.fixed).push_back(std::move(a));
+        }
+    } catch (const TechnologyFileError& e) {
+        throw ParamError(sc.params.spec(tech_key).origin + ": " + tech_key + ": " + e.what());
+    }
+    const TechnologyVariants variants(tech_file, outdir);
+    // The point for a value of each assumption given (the rest at their values).
+    const auto point = [&](const std::vector<std::pair<std::size_t, std::string>>& given) {
+        std::vector<std::pair<std::string, std::string>> params;
+        std::vector<std::pair<const Assumption*, std::string>> tech;
+        for (const auto& [j, v] : given) {
+            if (plan.sampled[j].technology) tech.emplace_back(&plan.sampled[j], v);
+            else params.emplace_back(plan.sampled[j].key, v);
+        }
+        if (!tech.empty()) params.emplace_back(tech_key, variants.variant(tech, plan.technology_files));
+        return plan.spec.point(params);
+    };
     plan.spec.path = sc.path;
     plan.spec.scenario = sc.path;
     plan.nominal = plan.spec.point({});
     const auto unit = latin_hypercube(samples, plan.sampled.size(), seed);
     for (const auto& u : unit) {
-        std::vector<std::pair<std::string, std::string>> v;
-        for (std::size_t j = 0; j < plan.sampled.size(); ++j)
-            v.emplace_back(plan.sampled[j].key, value_at(plan.sampled[j], u[j]));
-        plan.samples.push_back(plan.spec.point(v));
+        std::vector<std::pair<std::size_t, std::string>> v;
         std::vector<double> x;
-        for (const auto& [k, text] : plan.samples.back().values) x.push_back(std::strtod(text.c_str(), nullptr));
+        for (std::size_t j = 0; j < plan.sampled.size(); ++j) {
+            v.emplace_back(j, value_at(plan.sampled[j], u[j]));
+            x.push_back(std::strtod(v.back().second.c_str(), nullptr));
+        }
+        plan.samples.push_back(point(v));
         plan.values.push_back(std::move(x));
     }
-    for (const auto& a : plan.sampled) {
-        plan.at_low.push_back(plan.spec.point({{a.key, end_value(a, a.low)}}));
-        plan.at_high.push_back(plan.spec.point({{a.key, end_value(a, a.high)}}));
+    for (std::size_t j = 0; j < plan.sampled.size(); ++j) {
+        plan.at_low.push_back(point({{j, end_value(plan.sampled[j], plan.sampled[j].low)}}));
+        plan.at_high.push_back(point({{j, end_value(plan.sampled[j], plan.sampled[j].high)}}));
     }
     return plan;
 }

@@ -4,6 +4,7 @@
 // against the scenario's parameters before anything runs.
 #pragma once
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,8 @@ namespace orbvp {
 
 struct Assumption {
     std::string key, unit, why, origin;  // origin: where the range came from
+    bool technology = false;             // a technology file's coefficient, not a parameter
+    int line = 0;                        // technology: its line in the file
     double low = 0, high = 0;
     std::string nominal;  // the scenario's value, canonical text
     bool integer = false;
@@ -28,12 +31,17 @@ struct UncertaintyPlan {
     std::vector<SweepPoint> samples;
     std::vector<std::vector<double>> values;  // [sample][sampled assumption], as run
     std::vector<SweepPoint> at_low, at_high;  // [sampled assumption]
+    // The technology file variants the points name (power.technology), path -> text: written
+    // into OUTDIR/tech/ before anything runs, each named by its contents' hash.
+    std::map<std::string, std::string> technology_files;
 
     // Every point once (the tornado's ends may repeat the nominal), for the runners.
     std::vector<SweepPoint> distinct_points() const;
 };
 
 // Throws ParamError (file:line, key, what was expected) for a scenario or range it refuses.
-UncertaintyPlan plan_uncertainty(const std::string& scenario, std::size_t samples, std::uint64_t seed);
+// `outdir` is where the technology variants will lie (their paths are in the points).
+UncertaintyPlan plan_uncertainty(const std::string& scenario, std::size_t samples, std::uint64_t seed,
+                                 const std::string& outdir);
 
 }  // namespace orbvp

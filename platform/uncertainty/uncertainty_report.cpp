@@ -45,7 +45,8 @@ nlohmann::json uncertainty_json(const UncertaintyPlan& plan, const ReportsByHash
                                {"high", a.high},
                                {"unit", a.unit},
                                {"why", a.why},
-                               {"range_from", a.origin}});
+                               {"range_from", a.origin},
+                               {"technology", a.technology}});
     for (const auto& a : plan.fixed) fixed.push_back({{"key", a.key}, {"value", a.nominal}, {"why", a.why}});
     // The samples whose runs gave a report; the others are counted as failed.
     std::vector<std::size_t> ok;
@@ -69,19 +70,31 @@ nlohmann::json uncertainty_json(const UncertaintyPlan& plan, const ReportsByHash
             const Regression r = standardized_regression(x, y);
             j["zero_width"] = !r.y_varies;
             if (!r.y_varies) j["note"] = "no assumption moves it: the interval has zero width";
-            j["linear_r2"] = r.r2;
+            // A fit of k slopes needs well over k samples (at k + 1 it passes through every
+            // one, r2 = 1 whatever the response); with fewer than 2 (k + 1) the ranking is the
+            // tornado's one-at-a-time swing instead, and no share is given.
+            const bool regressed = ok.size() >= 2 * (plan.sampled.size() + 1);
+            j["linear_r2"] = regressed ? nlohmann::json(r.r2) : nlohmann::json();
+            j["ranking"] = regressed ? "standardized regression coefficients"
+                                     : "swing between the range's ends (fewer than 2 x (assumptions + 1) samples)";
+            std::vector<double> weight(plan.sampled.size());
+            for (std::size_t k = 0; k < weight.size(); ++k) {
+                const auto lo = figure_of(reports, plan.at_low[k], f), hi = figure_of(reports, plan.at_high[k], f);
+                weight[k] = regressed ? std::abs(r.src[k]) : lo && hi ? std::abs(*hi - *lo) : 0.0;
+            }
             std::vector<std::size_t> order(plan.sampled.size());
             for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
             std::stable_sort(order.begin(), order.end(),
-                             [&](std::size_t a, std::size_t b) { return std::abs(r.src[a]) > std::abs(r.src[b]); });
+                             [&](std::size_t a, std::size_t b) { return weight[a] > weight[b]; });
             nlohmann::json ranked = nlohmann::json::array();
             for (std::size_t k : order) {
                 if (!r.y_varies) break;
-                ranked.push_back({{"key", plan.sampled[k].key},
-                                  {"src", r.src[k]},
-                                  {"variance_share", r.src[k] * r.src[k]},
-                                  {"at_low", or_null(figure_of(reports, plan.at_low[k], f))},
-                                  {"at_high", or_null(figure_of(reports, plan.at_high[k], f))}});
+                ranked.push_back(
+                    {{"key", plan.sampled[k].key},
+                     {"src", regressed ? nlohmann::json(r.src[k]) : nlohmann::json()},
+                     {"variance_share", regressed ? nlohmann::json(r.src[k] * r.src[k]) : nlohmann::json()},
+                     {"at_low", or_null(figure_of(reports, plan.at_low[k], f))},
+                     {"at_high", or_null(figure_of(reports, plan.at_high[k], f))}});
             }
             j["ranked"] = ranked;
             if (paper.contains(f)) {
@@ -114,7 +127,8 @@ std::string uncertainty_markdown(const nlohmann::json& study) {
                      " failed) over the assumptions' ranges below. Ranking: standardized regression coefficients; "
                      "SRC² is the share of the figure's variance an assumption explains when the fit's r² is near "
                      "1.\n\n"
-                     "| figure | nominal | 5 % | median | 95 % | paper | r² | largest drivers (share of variance) |\n"
+                     "| figure | nominal | 5 % | median | 95 % | paper | r² | largest drivers (share of variance, or "
+                     "the figure at the range's ends) |\n"
                      "|---|---|---|---|---|---|---|---|\n";
     const auto shown = [](const nlohmann::json& v) {
         return v.is_number() ? number(v.get<double>()) : std::string("-");
@@ -125,9 +139,12 @@ std::string uncertainty_markdown(const nlohmann::json& study) {
         if (j.value("zero_width", false)) drivers = "none: no assumption moves it";
         int n = 0;
         for (const auto& r : j.value("ranked", nlohmann::json::array())) {
-            if (n++ == 3 || r.at("variance_share").get<double>() < 0.01) break;
-            drivers += (drivers.empty() ? "" : ", ") + r.at("key").get<std::string>() + " (" +
-                       std::to_string(int(std::lround(100 * r.at("variance_share").get<double>()))) + " %)";
+            const nlohmann::json& share = r.at("variance_share");
+            if (n++ == 3 || (share.is_number() && share.get<double>() < 0.01)) break;
+            const std::string how = share.is_number()
+                                        ? std::to_string(int(std::lround(100 * share.get<double>()))) + " %"
+                                        : shown(r.at("at_low")) + " .. " + shown(r.at("at_high"));
+            drivers += (drivers.empty() ? "" : ", ") + r.at("key").get<std::string>() + " (" + how + ")";
         }
         const std::string paper = j.contains("paper") ? number(j["paper"]["value"].get<double>()) + ", " +
                                                             j["paper"]["position"].get<std::string>()

@@ -25,10 +25,21 @@ orbvp::test::CliRun uncertainty(const std::string& args) {
 
 }  // namespace
 
+// The bundled technology file without its ranges (test_uncertainty checks that they are sampled),
+// so that the study is the parameters' 12 assumptions: 1 + 6 + 24 short runs.
+std::string unranged_technology() {
+    const std::string p = tmp() / "unranged.yaml";
+    std::ofstream(p) << std::regex_replace(slurp("scenarios/tech/stratix_v.yaml"), std::regex(R"(range: \{[^}]*\}, )"),
+                                           "");
+    return p;
+}
+
 BOOST_AUTO_TEST_CASE(study_of_one_frame) {
     const std::string sc = orbvp::test::tum_scenario(tmp(), "one.yaml", "one", 1,
                                                      "parameters:\n  ddr.controller_ns: {value: 20, range: {low: 10, "
-                                                     "high: 200}}\n");
+                                                     "high: 200}}\n"
+                                                     "  power.technology: " +
+                                                         unranged_technology() + "\n");
     const std::string out = tmp() / "study";
     const auto r = uncertainty(sc + " -o " + out + " -n 6 -j 2 --seed 5");
     BOOST_TEST_REQUIRE(r.code == 0, r.output());

@@ -176,7 +176,8 @@ BOOST_AUTO_TEST_CASE(bad_ranges_name_the_file_line_and_key) {
 
 BOOST_AUTO_TEST_CASE(the_plan_samples_every_ranged_parameter_reproducibly) {
     const std::string f = one_frame("plan.yaml", "  bus.clock_hz: {range: {low: 150e6, high: 150e6}}\n");
-    const UncertaintyPlan a = plan_uncertainty(f, 8, 3), b = plan_uncertainty(f, 8, 3);
+    const UncertaintyPlan a = plan_uncertainty(f, 8, 3, tmp() / "study"),
+                          b = plan_uncertainty(f, 8, 3, tmp() / "study");
     BOOST_TEST_REQUIRE(a.samples.size() == 8u);
     BOOST_TEST_REQUIRE(!a.sampled.empty());
     for (const auto& s : a.sampled) BOOST_TEST(s.key != "bus.clock_hz");  // zero width: fixed
@@ -189,6 +190,15 @@ BOOST_AUTO_TEST_CASE(the_plan_samples_every_ranged_parameter_reproducibly) {
             BOOST_TEST((a.values[i][j] >= a.sampled[j].low && a.values[i][j] <= a.sampled[j].high), a.sampled[j].key);
     }
     BOOST_TEST(a.at_low.size() == a.sampled.size());
+    // the technology file's ranged coefficients are sampled through variants of the file, each
+    // named by its contents, with the sampled value on the coefficient's line
+    bool static_w = false;
+    for (const auto& s : a.sampled) static_w = static_w || (s.technology && s.key == "device.static_w");
+    BOOST_TEST(static_w);
+    BOOST_TEST(a.technology_files.size() >= 8u);
+    BOOST_TEST((a.technology_files == b.technology_files));
+    for (const auto& [file, text] : a.technology_files)
+        BOOST_TEST(text.find("static_w: {value: ") != std::string::npos);
     BOOST_TEST(a.distinct_points().size() <= 1 + 8 + 2 * a.sampled.size());
 }
 
