@@ -104,7 +104,7 @@ UncertaintyPlan plan_uncertainty(const std::string& scenario, std::size_t sample
         (a.low < a.high ? plan.sampled : plan.fixed).push_back(std::move(a));
     }
     // The technology file's ranged coefficients after the parameters.
-    const std::string tech_key = "power.technology";
+    const std::string& tech_key = key_of(&SocConfig::power_technology);
     const std::string tech_file =
         sc.params.get_text(tech_key).empty() ? data_paths::default_technology_file() : sc.params.get_text(tech_key);
     try {
