@@ -29,9 +29,11 @@ std::vector<BlockActivity> activity_diff(const std::vector<BlockActivity>& later
     return out;
 }
 
-std::string technology_path(const SocConfig& c) {
-    return c.power_technology.empty() ? data_paths::default_technology_file() : c.power_technology;
+std::string technology_path(const std::string& power_technology) {
+    return power_technology.empty() ? data_paths::default_technology_file() : power_technology;
 }
+
+std::string technology_path(const SocConfig& c) { return technology_path(c.power_technology); }
 
 Technology load_technology(const SocConfig& c) {
     const std::string path = technology_path(c);

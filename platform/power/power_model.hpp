@@ -26,7 +26,9 @@ std::vector<BlockActivity> capture_activity(const Soc& soc);
 std::vector<BlockActivity> activity_diff(const std::vector<BlockActivity>& later,
                                          const std::vector<BlockActivity>& earlier);
 
-// The technology file a configuration uses (power.technology, or the bundled one).
+// The technology file a value of power.technology names (empty: the bundled one).
+std::string technology_path(const std::string& power_technology);
+// The technology file a configuration uses.
 std::string technology_path(const SocConfig& c);
 // Loads it and checks the configuration against the device (clock.hz <= device.max_clock_hz):
 // a ParamError before any simulation.

@@ -10,6 +10,10 @@ namespace orbvp {
 // 1.1000000000000001).
 std::string format_number(double v);
 
+// The value at `u` (0..1) of the range [low, high] as a point passes it: an integer range takes
+// each whole value with equal odds; a real one is written by format_number.
+std::string value_in_range(double low, double high, bool integer, double u);
+
 // Every parameter a point may set, at its default.
 ParamSet declared_parameters();
 

@@ -101,13 +101,7 @@ std::vector<SweepPoint> SweepSpec::points() const {
             std::vector<std::pair<std::string, std::string>> s;
             for (const auto& [k, r] : ranges) {
                 const double u = double(rng() >> 11) * 0x1.0p-53;
-                if (p.spec(k).kind == ParamSet::Kind::Int) {
-                    const long long lo = std::llround(r.first), hi = std::llround(r.second);
-                    s.emplace_back(
-                        k, std::to_string(lo + std::min<long long>(hi - lo, (long long)(u * double(hi - lo + 1)))));
-                } else {
-                    s.emplace_back(k, format_number(r.first + u * (r.second - r.first)));
-                }
+                s.emplace_back(k, value_in_range(r.first, r.second, p.spec(k).kind == ParamSet::Kind::Int, u));
             }
             draws.push_back(std::move(s));
         }

@@ -11,37 +11,19 @@
 #include <sstream>
 
 #include "platform/config/scenario.hpp"
-#include "platform/host/bundled_data.hpp"
+#include "platform/power/power_model.hpp"
 #include "tlm/config/input_file.hpp"
 #include "tlm/technology.hpp"
 #include "platform/soc/soc_config.hpp"
+#include "platform/sweep/spec_values.hpp"
 #include "platform/uncertainty/latin_hypercube.hpp"
 
 namespace orbvp {
 namespace {
 
-// A value at `u` (0..1) of the assumption's range: integers take each whole value of the range
-// with equal odds; reals at 12 significant digits, as a sweep passes them.
-std::string value_at(const Assumption& a, double u) {
-    if (a.integer) {
-        const long long lo = std::llround(a.low), hi = std::llround(a.high);
-        return std::to_string(lo + std::min<long long>(hi - lo, (long long)(u * double(hi - lo + 1))));
-    }
-    char b[40];
-    std::snprintf(b, sizeof b, "%.12g", a.low + u * (a.high - a.low));
-    return b;
-}
-
-std::string end_value_text(double v) {
-    char b[40];
-    std::snprintf(b, sizeof b, "%.12g", v);
-    return b;
-}
-
+// An end of the assumption's range as a point passes it.
 std::string end_value(const Assumption& a, double v) {
-    char b[40];
-    std::snprintf(b, sizeof b, a.integer ? "%.0f" : "%.12g", v);
-    return b;
+    return a.integer ? std::to_string(std::llround(v)) : format_number(v);
 }
 
 // The scenario's technology file with some coefficients replaced on their lines: the entry's
@@ -105,14 +87,13 @@ UncertaintyPlan plan_uncertainty(const std::string& scenario, std::size_t sample
     }
     // The technology file's ranged coefficients after the parameters.
     const std::string& tech_key = key_of(&SocConfig::power_technology);
-    const std::string tech_file =
-        sc.params.get_text(tech_key).empty() ? data_paths::default_technology_file() : sc.params.get_text(tech_key);
+    const std::string tech_file = technology_path(sc.params.get_text(tech_key));
     try {
         const Technology technology = Technology::load(tech_file);
         for (const auto& [key, c] : technology.coefficients()) {
             if (!c.ranged) continue;
             const std::string origin = "technology file " + std::filesystem::path(tech_file).filename().string();
-            Assumption a{key,  "", c.provenance, origin, true, c.line, c.low, c.high, end_value_text(c.values.at(0)),
+            Assumption a{key,  "", c.provenance, origin, true, c.line, c.low, c.high, format_number(c.values.at(0)),
                          false};
             (a.low < a.high ? plan.sampled : plan.fixed).push_back(std::move(a));
         }
@@ -139,7 +120,7 @@ UncertaintyPlan plan_uncertainty(const std::string& scenario, std::size_t sample
         std::vector<std::pair<std::size_t, std::string>> v;
         std::vector<double> x;
         for (std::size_t j = 0; j < plan.sampled.size(); ++j) {
-            v.emplace_back(j, value_at(plan.sampled[j], u[j]));
+            v.emplace_back(j, value_in_range(plan.sampled[j].low, plan.sampled[j].high, plan.sampled[j].integer, u[j]));
             x.push_back(std::strtod(v.back().second.c_str(), nullptr));
         }
         plan.samples.push_back(point(v));
