@@ -56,21 +56,25 @@ void AccelConfig::declare(ParamSet& p) { params().declare(p); }
 AccelConfig AccelConfig::from(const ParamSet& p) {
     AccelConfig c;
     params().read(p, c);
-    c.orb = OrbConfig::from(p);
-    if (c.orb.pyramid_levels > reg::kMaxLevelRegisters)  // FEATURES_Lk / DROPPED_Lk exist for 8 levels
+    c.complete(p);
+    return c;
+}
+
+void AccelConfig::complete(const ParamSet& p) {
+    orb.complete();
+    if (orb.pyramid_levels > reg::kMaxLevelRegisters)  // FEATURES_Lk / DROPPED_Lk exist for 8 levels
         throw p.invalid(key_of(&OrbConfig::pyramid_levels), "at most " + std::to_string(reg::kMaxLevelRegisters) +
                                                                 " on the platform (the accelerator's per-level "
                                                                 "registers)");
-    c.orientation.resolve(c.orb.orientation.word_length, c.orb.orientation.frac_bits);
-    c.descriptor.resolve(p, c.frame_max_width, c.frame_max_height);
-    if (c.orientation.rtl()) OrientationRtl::require(c.orb.orientation.word_length, c.orb.orientation.frac_bits);
-    if (c.feature_detection.fast_rtl()) FastRtl::require();
+    orientation.resolve(orb.orientation.word_length, orb.orientation.frac_bits);
+    descriptor.resolve(p, frame_max_width, frame_max_height);
+    if (orientation.rtl()) OrientationRtl::require(orb.orientation.word_length, orb.orientation.frac_bits);
+    if (feature_detection.fast_rtl()) FastRtl::require();
     // A loaded pattern that reaches beyond the 15-pixel disc needs a taller LB3/RB3.
-    c.lb3_half = std::max(15, int(std::ceil(pattern_radius(c.orb.pattern))));
-    if (c.descriptor.rtl())
-        DescriptorRtl::require(c.descriptor.tests_per_cycle, c.orb.orientation.frac_bits, c.lb3_half);
-    for (int k = 0; k <= c.orb.pyramid_levels; ++k) c.ram1_offsets.push_back(c.ram1_offset(k));
-    return c;
+    lb3_half = std::max(15, int(std::ceil(pattern_radius(orb.pattern))));
+    if (descriptor.rtl()) DescriptorRtl::require(descriptor.tests_per_cycle, orb.orientation.frac_bits, lb3_half);
+    ram1_offsets.clear();  // ram1_offset() computes them while it is empty
+    for (int k = 0; k <= orb.pyramid_levels; ++k) ram1_offsets.push_back(ram1_offset(k));
 }
 
 std::uint64_t AccelConfig::ram1_offset(int level) const {

@@ -45,6 +45,9 @@ struct AccelConfig {
     static const ParamTable<AccelConfig>& params();
     static void declare(ParamSet& p);  // also declares the OrbConfig keys
     static AccelConfig from(const ParamSet& p);
+    // What from() does after reading the keys (also when SocConfig read them): the model's
+    // pattern, the checks against the hardware, the values derived from others.
+    void complete(const ParamSet& p);
 
     double clock_period_s() const { return 1.0 / clock_hz; }
     // Internal memory layout. RAM1: every level, level k at ram1_offset(k). RAM3: one record per

@@ -56,20 +56,23 @@ void OrbConfig::declare(ParamSet& p) { params().declare(p); }
 OrbConfig OrbConfig::from(const ParamSet& p) {
     OrbConfig c;
     params().read(p, c);
+    c.complete();
+    return c;
+}
+
+void OrbConfig::complete() {
     try {
-        c.pattern = c.descriptor_pattern == "gaussian"
-                        ? gaussian_pattern(kDefaultPatternSeed, c.descriptor_pattern_region)
-                        : load_pattern(c.descriptor_pattern);
+        pattern = descriptor_pattern == "gaussian" ? gaussian_pattern(kDefaultPatternSeed, descriptor_pattern_region)
+                                                   : load_pattern(descriptor_pattern);
     } catch (const std::runtime_error& e) {
         throw ParamError(key_of(&OrbConfig::descriptor_pattern) + ": " + e.what());
     }
     // Rounded rotated points reach at most ceil(radius); the moments disc needs 15.
-    const int needed = std::max(15, int(std::ceil(pattern_radius(c.pattern))));
-    if (c.features_border < needed)
-        throw ParamError(key_of(&OrbConfig::features_border) + " = " + std::to_string(c.features_border) +
+    const int needed = std::max(15, int(std::ceil(pattern_radius(pattern))));
+    if (features_border < needed)
+        throw ParamError(key_of(&OrbConfig::features_border) + " = " + std::to_string(features_border) +
                          ": the pattern's rotated points reach " + std::to_string(needed) +
                          " pixels from the keypoint; expected at least " + std::to_string(needed));
-    return c;
 }
 
 }  // namespace orbvp

@@ -38,6 +38,8 @@ struct OrbConfig {
     // Reads the keys back; loads the pattern; checks the cross-parameter rules (border vs pattern).
     // Throws ParamError naming the key.
     static OrbConfig from(const ParamSet& params);
+    // What from() does after reading the keys (also when a containing configuration read them).
+    void complete();
 };
 
 }  // namespace orbvp

@@ -143,7 +143,7 @@ void SocConfig::declare(ParamSet& p) { params().declare(p); }
 SocConfig SocConfig::from(const ParamSet& p) {
     SocConfig c;
     params().read(p, c);
-    c.accel = AccelConfig::from(p);
+    c.accel.complete(p);
     check_memory_system(p, c);
     c.accel.dmi = c.debug_dmi && c.timing_style == TimingStyle::LooselyTimed;
     c.technology_origin = p.spec(key_of(&SocConfig::power_technology)).origin;
