@@ -58,4 +58,43 @@ Regression standardized_regression(const std::vector<std::vector<double>>& x, co
     return r;
 }
 
+namespace {
+
+std::size_t bins_for(std::size_t n) { return std::max<std::size_t>(2, std::size_t(std::sqrt(double(n)))); }
+
+// Per sample, the mean of y over the samples in its bin of column j (bins of equal count along x_j).
+std::vector<double> bin_means(const std::vector<std::vector<double>>& x, const std::vector<double>& y, std::size_t j) {
+    const std::size_t n = y.size(), bins = bins_for(n);
+    std::vector<std::size_t> order(n);
+    for (std::size_t i = 0; i < n; ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return x[a][j] < x[b][j]; });
+    std::vector<double> m(n);
+    for (std::size_t b = 0; b < bins; ++b) {
+        const std::size_t from = b * n / bins, to = (b + 1) * n / bins;
+        double sum = 0;
+        for (std::size_t i = from; i < to; ++i) sum += y[order[i]];
+        for (std::size_t i = from; i < to; ++i) m[order[i]] = sum / double(to - from);
+    }
+    return m;
+}
+
+}  // namespace
+
+std::vector<double> first_order_indices(const std::vector<std::vector<double>>& x, const std::vector<double>& y) {
+    const std::size_t n = y.size(), k = x.empty() ? 0 : x.front().size();
+    std::vector<double> s(k, 0.0);
+    if (n < 4) return s;
+    double mean = 0, var = 0;
+    for (double v : y) mean += v / double(n);
+    for (double v : y) var += (v - mean) * (v - mean);
+    if (var <= 1e-24 * std::max(1.0, mean * mean) * double(n)) return s;
+    const double noise = double(bins_for(n) - 1) / double(n - 1);
+    for (std::size_t j = 0; j < k; ++j) {
+        double between = 0;
+        for (double m : bin_means(x, y, j)) between += (m - mean) * (m - mean);
+        s[j] = std::clamp((between / var - noise) / (1 - noise), 0.0, 1.0);
+    }
+    return s;
+}
+
 }  // namespace orbvp

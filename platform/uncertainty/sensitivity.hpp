@@ -22,4 +22,13 @@ struct Regression {
 };
 Regression standardized_regression(const std::vector<std::vector<double>>& x, const std::vector<double>& y);
 
+// First-order (main-effect) variance indices of y on each column of x, from the same samples:
+// Var(E[y | x_j]) / Var(y), E[y | x_j] estimated as the mean of y in each of sqrt(n) bins of
+// equal count along x_j (the "given data" estimator; a Latin hypercube fills each bin evenly).
+// Unlike SRC^2 they hold for a response that is not linear (a 1/t, a threshold), which is why the
+// ranking falls back on them when the linear fit's r2 is low. Noise alone gives each column about
+// (bins - 1) / (n - 1); that bias is subtracted, so an assumption that does not matter reads near
+// 0 (clamped to [0, 1]). All 0 when y does not vary.
+std::vector<double> first_order_indices(const std::vector<std::vector<double>>& x, const std::vector<double>& y);
+
 }  // namespace orbvp

@@ -115,7 +115,9 @@ UncertaintyPlan plan_uncertainty(const std::string& scenario, std::size_t sample
     plan.spec.path = sc.path;
     plan.spec.scenario = sc.path;
     plan.nominal = plan.spec.point({});
-    const auto unit = latin_hypercube(samples, plan.sampled.size(), seed);
+    std::vector<std::string> names;
+    for (const auto& a : plan.sampled) names.push_back(a.key);
+    const auto unit = latin_hypercube(samples, names, seed);
     for (const auto& u : unit) {
         std::vector<std::pair<std::size_t, std::string>> v;
         std::vector<double> x;

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <optional>
 
+#include "platform/uncertainty/latin_hypercube.hpp"
 #include "platform/uncertainty/sensitivity.hpp"
 
 namespace orbvp {
@@ -28,10 +29,23 @@ std::optional<double> figure_of(const ReportsByHash& reports, const SweepPoint& 
 
 nlohmann::json or_null(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(); }
 
+// The linear fit's r2 from which SRC^2 is taken as the share of variance.
+constexpr double kLinearEnough = 0.7;
+constexpr int kDummies = 8;
+
 std::string number(double v) {
     char b[40];
     std::snprintf(b, sizeof b, "%.4g", v);
     return b;
+}
+
+// uncertainty.md's short name of a figure's ranking method.
+std::string ranked_by(const nlohmann::json& fig) {
+    const std::string how = fig.value("ranking", "");
+    return how.rfind("standardized", 0) == 0  ? "SRC²"
+           : how.rfind("first-order", 0) == 0 ? "first-order"
+           : how.rfind("swing", 0) == 0       ? "swing"
+                                              : "-";
 }
 
 }  // namespace
@@ -52,8 +66,17 @@ nlohmann::json uncertainty_json(const UncertaintyPlan& plan, const ReportsByHash
     std::vector<std::size_t> ok;
     for (std::size_t i = 0; i < plan.samples.size(); ++i)
         if (reports.count(plan.samples[i].hash)) ok.push_back(i);
+    // Beside the assumptions, kDummies columns that no run saw: the largest share the ranking
+    // gives one of them is the noise floor, below which an assumption's share means nothing.
+    std::vector<std::string> dummy_names;
+    for (int d = 1; d <= kDummies; ++d) dummy_names.push_back("(dummy " + std::to_string(d) + ")");
+    const auto dummies = latin_hypercube(plan.samples.size(), dummy_names, plan.seed);
     std::vector<std::vector<double>> x;
-    for (std::size_t i : ok) x.push_back(plan.values[i]);
+    for (std::size_t i : ok) {
+        x.push_back(plan.values[i]);
+        x.back().insert(x.back().end(), dummies[i].begin(), dummies[i].end());
+    }
+    const std::size_t columns = plan.sampled.size() + dummy_names.size();
     const auto nominal_report = reports.find(plan.nominal.hash);
     const nlohmann::json paper =
         nominal_report == reports.end()
@@ -72,15 +95,37 @@ nlohmann::json uncertainty_json(const UncertaintyPlan& plan, const ReportsByHash
             if (!r.y_varies) j["note"] = "no assumption moves it: the interval has zero width";
             // A fit of k slopes needs well over k samples (at k + 1 it passes through every
             // one, r2 = 1 whatever the response); with fewer than 2 (k + 1) the ranking is the
-            // tornado's one-at-a-time swing instead, and no share is given.
-            const bool regressed = ok.size() >= 2 * (plan.sampled.size() + 1);
+            // tornado's one-at-a-time swing instead, and no share is given. Where the fit
+            // explains less than kLinearEnough of the variance, SRC^2 misstates the shares (a
+            // 1/t response), and the ranking is by first-order indices of the same samples.
+            const bool regressed = ok.size() >= 2 * (columns + 1);
+            const bool linear = regressed && r.r2 >= kLinearEnough;
+            const std::vector<double> first = regressed ? first_order_indices(x, y) : std::vector<double>();
             j["linear_r2"] = regressed ? nlohmann::json(r.r2) : nlohmann::json();
-            j["ranking"] = regressed ? "standardized regression coefficients"
-                                     : "swing between the range's ends (fewer than 2 x (assumptions + 1) samples)";
-            std::vector<double> weight(plan.sampled.size());
+            j["ranking"] = !r.y_varies  ? "none: nothing moves the figure"
+                           : !regressed ? "swing between the range's ends (fewer than 2 x (assumptions + 1) samples)"
+                           : linear     ? "standardized regression coefficients (linear_r2 >= 0.7): share = SRC^2"
+                                        : "first-order indices (linear_r2 < 0.7, the response is not linear): share = "
+                                          "Var(E[figure | assumption]) / Var(figure)";
+            std::vector<double> weight(columns);
             for (std::size_t k = 0; k < weight.size(); ++k) {
+                const auto lo = k < plan.sampled.size() ? figure_of(reports, plan.at_low[k], f) : std::nullopt,
+                           hi = k < plan.sampled.size() ? figure_of(reports, plan.at_high[k], f) : std::nullopt;
+                weight[k] = linear ? r.src[k] * r.src[k] : regressed ? first[k] : lo && hi ? std::abs(*hi - *lo) : 0.0;
+            }
+            if (regressed && r.y_varies)
+                j["noise_floor"] =
+                    *std::max_element(weight.begin() + std::ptrdiff_t(plan.sampled.size()), weight.end());
+            weight.resize(plan.sampled.size());
+            // An assumption whose range's ends, the rest at their values, leave the figure as it
+            // is cannot move it alone: a share the samples give it comes from its chance
+            // correlation with a driver (a Latin hypercube does not decorrelate the columns), and
+            // uncertainty.md marks it.
+            std::vector<bool> moves(plan.sampled.size());
+            for (std::size_t k = 0; k < moves.size(); ++k) {
                 const auto lo = figure_of(reports, plan.at_low[k], f), hi = figure_of(reports, plan.at_high[k], f);
-                weight[k] = regressed ? std::abs(r.src[k]) : lo && hi ? std::abs(*hi - *lo) : 0.0;
+                const auto nom = figure_of(reports, plan.nominal, f);
+                moves[k] = !(lo && hi && nom && *lo == *nom && *hi == *nom);
             }
             std::vector<std::size_t> order(plan.sampled.size());
             for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
@@ -89,12 +134,13 @@ nlohmann::json uncertainty_json(const UncertaintyPlan& plan, const ReportsByHash
             nlohmann::json ranked = nlohmann::json::array();
             for (std::size_t k : order) {
                 if (!r.y_varies) break;
-                ranked.push_back(
-                    {{"key", plan.sampled[k].key},
-                     {"src", regressed ? nlohmann::json(r.src[k]) : nlohmann::json()},
-                     {"variance_share", regressed ? nlohmann::json(r.src[k] * r.src[k]) : nlohmann::json()},
-                     {"at_low", or_null(figure_of(reports, plan.at_low[k], f))},
-                     {"at_high", or_null(figure_of(reports, plan.at_high[k], f))}});
+                ranked.push_back({{"key", plan.sampled[k].key},
+                                  {"src", regressed ? nlohmann::json(r.src[k]) : nlohmann::json()},
+                                  {"first_order", regressed ? nlohmann::json(first[k]) : nlohmann::json()},
+                                  {"variance_share", regressed ? nlohmann::json(weight[k]) : nlohmann::json()},
+                                  {"moves_it_alone", bool(moves[k])},
+                                  {"at_low", or_null(figure_of(reports, plan.at_low[k], f))},
+                                  {"at_high", or_null(figure_of(reports, plan.at_high[k], f))}});
             }
             j["ranked"] = ranked;
             if (paper.contains(f)) {
@@ -113,7 +159,8 @@ nlohmann::json uncertainty_json(const UncertaintyPlan& plan, const ReportsByHash
             {"samples_failed", plan.samples.size() - ok.size()},
             {"method",
              "Latin hypercube over each assumption's range (uniform); intervals are the samples' 5/50/95 % points; "
-             "ranking by standardized regression coefficients, SRC^2 the share of variance when linear_r2 is near 1"},
+             "ranking by standardized regression coefficients where the linear fit explains at least 0.7 of the "
+             "variance (linear_r2), else by first-order variance indices of the same samples (binned, bias-corrected)"},
             {"assumptions", assumptions},
             {"fixed", fixed},
             {"figures", figures}};
@@ -124,12 +171,16 @@ std::string uncertainty_markdown(const nlohmann::json& study) {
                      std::to_string(study.at("samples").get<std::size_t>()) + " Latin hypercube samples (seed " +
                      std::to_string(study.at("seed").get<std::uint64_t>()) + ", " +
                      std::to_string(study.at("samples_failed").get<std::size_t>()) +
-                     " failed) over the assumptions' ranges below. Ranking: standardized regression coefficients; "
-                     "SRC² is the share of the figure's variance an assumption explains when the fit's r² is near "
-                     "1.\n\n"
-                     "| figure | nominal | 5 % | median | 95 % | paper | r² | largest drivers (share of variance, or "
-                     "the figure at the range's ends) |\n"
-                     "|---|---|---|---|---|---|---|---|\n";
+                     " failed) over the assumptions' ranges below. The share of a figure's variance an assumption "
+                     "explains is SRC² (standardized regression coefficient) where the linear fit's r² is at least "
+                     "0.7, else its first-order index Var(E[figure | assumption]) / Var(figure): `ranked by` says "
+                     "which, and the noise floor: the largest share given to one of 8 dummy columns no run saw. Shares "
+                     "at or below it (or below 1 %) are left out, and so are assumptions whose range's ends, the rest "
+                     "at "
+                     "their values, leave the figure as it is.\n\n"
+                     "| figure | nominal | 5 % | median | 95 % | paper | r² | ranked by | largest drivers (share of "
+                     "variance, or the figure at the range's ends) |\n"
+                     "|---|---|---|---|---|---|---|---|---|\n";
     const auto shown = [](const nlohmann::json& v) {
         return v.is_number() ? number(v.get<double>()) : std::string("-");
     };
@@ -138,28 +189,47 @@ std::string uncertainty_markdown(const nlohmann::json& study) {
         std::string drivers;
         if (j.value("zero_width", false)) drivers = "none: no assumption moves it";
         int n = 0;
+        const double floor = std::max(0.01, j.value("noise_floor", 0.0));
         for (const auto& r : j.value("ranked", nlohmann::json::array())) {
             const nlohmann::json& share = r.at("variance_share");
-            if (n++ == 3 || (share.is_number() && share.get<double>() < 0.01)) break;
+            if (n++ == 3 || (share.is_number() && share.get<double>() <= floor)) break;
             const std::string how = share.is_number()
                                         ? std::to_string(int(std::lround(100 * share.get<double>()))) + " %"
                                         : shown(r.at("at_low")) + " .. " + shown(r.at("at_high"));
-            drivers += (drivers.empty() ? "" : ", ") + r.at("key").get<std::string>() + " (" + how + ")";
+            drivers += (drivers.empty() ? "" : ", ") + r.at("key").get<std::string>() + " (" + how + ")" +
+                       (r.at("moves_it_alone").get<bool>() ? "" : " †");
         }
         const std::string paper = j.contains("paper") ? number(j["paper"]["value"].get<double>()) + ", " +
                                                             j["paper"]["position"].get<std::string>()
                                                       : "-";
         md += "| " + f + " | " + shown(j.at("nominal")) + " | " + shown(j.value("p5", nlohmann::json())) + " | " +
               shown(j.value("p50", nlohmann::json())) + " | " + shown(j.value("p95", nlohmann::json())) + " | " +
-              paper + " | " + shown(j.value("linear_r2", nlohmann::json())) + " | " + drivers + " |\n";
+              paper + " | " + shown(j.value("linear_r2", nlohmann::json())) + " | " + ranked_by(j) +
+              (j.contains("noise_floor")
+                   ? " (noise " + std::to_string(int(std::lround(100 * j["noise_floor"].get<double>()))) + " %)"
+                   : "") +
+              " | " + drivers + " |\n";
     }
     md += "\n## Which measurement to make next\n\n";
+    md +=
+        "The two assumptions with the largest shares of each figure's variance, of those whose range's ends "
+        "move it: measuring them (and fixing them at the measured value: `orbvp calibrate`) narrows its "
+        "interval most.\n\n";
     for (const char* f : {"latency_ms", "energy_per_frame_mj"}) {
-        const auto& ranked = study.at("figures").at(f).value("ranked", nlohmann::json::array());
+        const nlohmann::json& fig = study.at("figures").at(f);
+        std::vector<nlohmann::json> ranked;
+        for (const auto& r : fig.value("ranked", nlohmann::json::array()))
+            if (r.at("moves_it_alone").get<bool>()) ranked.push_back(r);
         std::string keys;
         for (std::size_t i = 0; i < ranked.size() && i < 2; ++i)
-            keys += (i ? " and " : "") + std::string("`") + ranked[i].at("key").get<std::string>() + "`";
-        md += std::string("- ") + f + ": " + (keys.empty() ? "nothing: no assumption moves it" : keys) + "\n";
+            keys +=
+                (i ? " and " : "") + std::string("`") + ranked[i].at("key").get<std::string>() + "`" +
+                (ranked[i].at("variance_share").is_number()
+                     ? " (" + std::to_string(int(std::lround(100 * ranked[i]["variance_share"].get<double>()))) + " %)"
+                     : "");
+        md += std::string("- ") + f + ", 5-95 % width " +
+              (fig.contains("p5") ? number(fig["p95"].get<double>() - fig["p5"].get<double>()) : "-") + ": " +
+              (keys.empty() ? "nothing: no assumption moves it" : keys) + "\n";
     }
     md += "\n## The assumptions\n\n| key | nominal | low | high | why | range from |\n|---|---|---|---|---|---|\n";
     for (const auto& a : study.at("assumptions"))

@@ -71,6 +71,13 @@ BOOST_AUTO_TEST_CASE(study_of_one_frame) {
     const auto again = uncertainty(sc + " -o " + out + " -n 6 -j 2 --seed 5");
     BOOST_TEST_REQUIRE(again.code == 0, again.output());
     BOOST_TEST(slurp(fs::path(out) / "uncertainty.json") == first);
+    // and from scratch in another folder: every run again, the same file to the byte
+    const std::string fresh = tmp() / "fresh";
+    const auto scratch = uncertainty(sc + " -o " + fresh + " -n 6 -j 2 --seed 5");
+    BOOST_TEST_REQUIRE(scratch.code == 0, scratch.output());
+    BOOST_TEST(slurp(fs::path(fresh) / "uncertainty.json") == first);
+    // 6 samples cannot fit 12 slopes: the ranking says it is the tornado's swing
+    BOOST_TEST(lat["ranking"].get<std::string>().rfind("swing", 0) == 0);
 }
 
 BOOST_AUTO_TEST_CASE(bad_input_is_refused_before_anything_runs) {

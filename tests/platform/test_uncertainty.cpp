@@ -36,7 +36,8 @@ std::string one_frame(const std::string& file, const std::string& parameters) {
 
 BOOST_AUTO_TEST_CASE(latin_hypercube_holds_one_sample_per_stratum) {
     const std::size_t n = 50, dims = 4;
-    const auto lhs = latin_hypercube(n, dims, 7);
+    const std::vector<std::string> names{"a", "b", "c", "d"};
+    const auto lhs = latin_hypercube(n, names, 7);
     BOOST_TEST_REQUIRE(lhs.size() == n);
     for (std::size_t d = 0; d < dims; ++d) {
         std::set<std::size_t> strata;
@@ -46,8 +47,12 @@ BOOST_AUTO_TEST_CASE(latin_hypercube_holds_one_sample_per_stratum) {
         }
         BOOST_TEST(strata.size() == n);  // every stratum exactly once
     }
-    BOOST_TEST((latin_hypercube(n, dims, 7) == lhs));  // to the bit
-    BOOST_TEST((latin_hypercube(n, dims, 8) != lhs));
+    BOOST_TEST((latin_hypercube(n, names, 7) == lhs));  // to the bit
+    BOOST_TEST((latin_hypercube(n, names, 8) != lhs));
+    BOOST_TEST((lhs[0][0] != lhs[0][1]));  // each name a stream of its own
+    // a name's column is the same whatever else is sampled: two studies pair their shared ones
+    const auto other = latin_hypercube(n, {"x", "c"}, 7);
+    for (std::size_t i = 0; i < n; ++i) BOOST_TEST(other[i][1] == lhs[i][2]);
 }
 
 BOOST_AUTO_TEST_CASE(quantiles_interpolate_between_order_statistics) {
@@ -63,7 +68,7 @@ BOOST_AUTO_TEST_CASE(quantiles_interpolate_between_order_statistics) {
 // is off by about 1.6 % of sqrt 0.6 at n = 20000 (one standard error); the tolerances are 3 of them.
 BOOST_AUTO_TEST_CASE(linear_figure_matches_the_closed_form) {
     const std::size_t n = 20000;
-    const auto u = latin_hypercube(n, 3, 1);
+    const auto u = latin_hypercube(n, {"a", "b", "c"}, 1);
     std::vector<std::vector<double>> x;
     std::vector<double> y;
     for (const auto& p : u) {
@@ -226,4 +231,22 @@ BOOST_AUTO_TEST_CASE(every_technology_assumption_has_a_range) {
     BOOST_TEST(refused("range: {low: 2, high: 1}").find("device.static_w.range") != std::string::npos);
     BOOST_TEST(refused("range: {low: 1.6, high: 2}").find("expected low <= value <= high") != std::string::npos);
     BOOST_TEST(refused("range: [1, 2]").find("expected {low: L, high: H}") != std::string::npos);
+}
+
+// y = (a - 1/2)^2 + b / 10 with a, b uniform on [0, 1]: symmetric in a, so a's slope and SRC are
+// near 0 and the linear fit explains only b's part; the first-order indices are the closed form
+// Var((a - 1/2)^2) = 1/180 and Var(b / 10) = 1/1200 over their sum (1200/1380 and 180/1380), and
+// an assumption that does not matter reads near 0.
+BOOST_AUTO_TEST_CASE(first_order_indices_hold_where_the_response_is_not_linear) {
+    const std::size_t n = 4096;
+    const auto u = latin_hypercube(n, {"a", "b", "c"}, 3);
+    std::vector<double> y;
+    for (const auto& p : u) y.push_back((p[0] - 0.5) * (p[0] - 0.5) + p[1] / 10);
+    const Regression r = standardized_regression(u, y);
+    BOOST_TEST(r.r2 < 0.2);  // SRC^2 would credit b with everything it explains
+    const std::vector<double> s = first_order_indices(u, y);
+    BOOST_TEST(s[0] == 1200.0 / 1380, boost::test_tools::tolerance(0.03));
+    BOOST_TEST(s[1] == 180.0 / 1380, boost::test_tools::tolerance(0.1));
+    BOOST_TEST(s[2] < 0.01);
+    BOOST_TEST((first_order_indices(u, std::vector<double>(n, 4.0)) == std::vector<double>(3, 0.0)));
 }
