@@ -95,6 +95,14 @@ int sc_main(int argc, char** argv) {
     uncertainty->add_option("-j,--jobs", unc.jobs, "runs at once (default: the machine's cores)")
         ->check(CLI::Range(1, 1024));
     uncertainty->add_option("--seed", unc.seed, "seed of the samples (default 1): the same seed, the same files");
+    uncertainty->add_option("--backend", unc.backend, "local (this machine) or slurm (one sbatch job array)")
+        ->check(CLI::IsMember({"local", "slurm"}));
+    uncertainty->add_option("--chunk", unc.chunk, "slurm: runs per array task (default 1)")
+        ->check(CLI::Range(1, 1000000));
+    uncertainty->add_option("--set", unc.sets, "fix a parameter: key=value (repeatable; a measured or fitted value)");
+    uncertainty->add_option("--against", unc.against,
+                            "a second scenario (e.g. a CPU baseline) studied with the same draws: P(this < it) per "
+                            "figure");
     orbvp::ExplainOptions explain_opts;
     auto* explain = app.add_subcommand("explain", "the latency budget of a run: cycles per command, what bound it");
     explain->add_option("OUTDIR", explain_opts.outdir, "output folder of `orbvp run`")->required();

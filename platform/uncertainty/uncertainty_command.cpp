@@ -1,6 +1,7 @@
 #include "platform/uncertainty/uncertainty_command.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <thread>
 
 #include "platform/host/input_error.hpp"
@@ -8,6 +9,7 @@
 #include "platform/output/atomic_files.hpp"
 #include "platform/output/atomic_output.hpp"
 #include "platform/output/output_lock.hpp"
+#include "platform/sweep/slurm_backend.hpp"
 #include "platform/sweep/sweep_backend.hpp"
 #include "platform/sweep/sweep_outdir.hpp"
 #include "platform/uncertainty/tornado_plot.hpp"
@@ -16,38 +18,78 @@
 namespace orbvp {
 namespace fs = std::filesystem;
 
+namespace {
+
+// The names a study writes at the top of its OUTDIR.
+PointsOutdir study_outdir() {
+    PointsOutdir kind{"orbvp uncertainty",
+                      "uncertainty.json",
+                      {"runs", "tech", "slurm", "uncertainty.json", "uncertainty.md", against_folder()}};
+    for (const auto& f : tornado_figures()) kind.names.insert(tornado_file(f));
+    return kind;
+}
+
+struct StudyRuns {
+    ReportsByHash reports;
+    std::size_t failed = 0;
+};
+
+// Runs the plan's points not yet done under outdir (claimed by the caller).
+StudyRuns run_study(const UncertaintyPlan& plan, const std::string& outdir, const UncertaintyOptions& o) {
+    fs::create_directories(fs::path(outdir) / "tech");
+    for (const auto& [file, text] : plan.technology_files) {
+        AtomicFiles f({{file, rewritten_by_sweep}}, {});
+        write_text_file(f.staging(0), text);
+        f.commit();
+    }
+    const unsigned jobs = o.jobs > 0 ? unsigned(o.jobs) : std::max(1u, std::thread::hardware_concurrency());
+    LocalBackend local(plan.scenario, outdir, jobs);
+    SlurmBackend slurm(plan.scenario, outdir, o.chunk, true);
+    SweepBackend& backend = o.backend == "slurm" ? static_cast<SweepBackend&>(slurm) : local;
+    StudyRuns runs;
+    for (auto& r : backend.evaluate(plan.distinct_points())) {
+        if (r.completed()) runs.reports.emplace(r.point.hash, std::move(r.result.report));
+        else ++runs.failed;
+    }
+    return runs;
+}
+
+void write_study(const std::string& outdir, const nlohmann::json& study, bool plots) {
+    for (const auto& [name, text] : {std::pair<std::string, std::string>{"uncertainty.json", study.dump(2) + "\n"},
+                                     {"uncertainty.md", uncertainty_markdown(study)}}) {
+        AtomicFiles f({{(fs::path(outdir) / name).string(), rewritten_by_sweep}}, {});
+        write_text_file(f.staging(0), text);
+        f.commit();
+    }
+    if (plots) plot_tornados(outdir, study);
+}
+
+}  // namespace
+
 int run_uncertainty(const UncertaintyOptions& o) {
     try {
+        if (o.backend != "local" && o.backend != "slurm")
+            throw InputError("--backend: expected local or slurm, not '" + o.backend + "'");
         if (o.samples < 2) throw InputError("-n: expected at least 2 samples, not " + std::to_string(o.samples));
+        const std::string other_dir = (fs::path(o.outdir) / against_folder()).string();
         const UncertaintyPlan plan =
-            plan_uncertainty(o.scenario, std::size_t(o.samples), o.seed, o.outdir);  // errors first
+            plan_uncertainty(o.scenario, std::size_t(o.samples), o.seed, o.outdir, o.sets);  // errors first
         if (plan.sampled.empty()) throw InputError(plan.scenario + ": no parameter has a range to sample");
-        PointsOutdir kind{
-            "orbvp uncertainty", "uncertainty.json", {"runs", "tech", "uncertainty.json", "uncertainty.md"}};
-        for (const auto& f : tornado_figures()) kind.names.insert(tornado_file(f));
-        const std::unique_ptr<OutputLock> lock = claim_points_outdir(o.outdir, kind, true);
-        fs::create_directories(fs::path(o.outdir) / "tech");
-        for (const auto& [file, text] : plan.technology_files) {
-            AtomicFiles f({{file, rewritten_by_sweep}}, {});
-            write_text_file(f.staging(0), text);
-            f.commit();
+        std::optional<UncertaintyPlan> other;
+        if (!o.against.empty()) other = plan_uncertainty(o.against, std::size_t(o.samples), o.seed, other_dir, o.sets);
+        const std::unique_ptr<OutputLock> lock = claim_points_outdir(o.outdir, study_outdir(), true);
+        const std::unique_ptr<OutputLock> other_lock =
+            other ? claim_points_outdir(other_dir, study_outdir(), true) : nullptr;
+        const StudyRuns runs = run_study(plan, o.outdir, o);
+        nlohmann::json study = uncertainty_json(plan, runs.reports);
+        std::size_t failed = runs.failed;
+        if (other) {
+            const StudyRuns other_runs = run_study(*other, other_dir, o);
+            failed += other_runs.failed;
+            write_study(other_dir, uncertainty_json(*other, other_runs.reports), !other_runs.reports.empty());
+            study["against"] = comparison_json(plan, runs.reports, *other, other_runs.reports);
         }
-        const unsigned jobs = o.jobs > 0 ? unsigned(o.jobs) : std::max(1u, std::thread::hardware_concurrency());
-        LocalBackend backend(plan.scenario, o.outdir, jobs);
-        ReportsByHash reports;
-        std::size_t failed = 0;
-        for (auto& r : backend.evaluate(plan.distinct_points())) {
-            if (r.completed()) reports.emplace(r.point.hash, std::move(r.result.report));
-            else ++failed;
-        }
-        const nlohmann::json study = uncertainty_json(plan, reports);
-        for (const auto& [name, text] : {std::pair<std::string, std::string>{"uncertainty.json", study.dump(2) + "\n"},
-                                         {"uncertainty.md", uncertainty_markdown(study)}}) {
-            AtomicFiles f({{(fs::path(o.outdir) / name).string(), rewritten_by_sweep}}, {});
-            write_text_file(f.staging(0), text);
-            f.commit();
-        }
-        if (!reports.empty()) plot_tornados(o.outdir, study);
+        write_study(o.outdir, study, !runs.reports.empty());
         const nlohmann::json& lat = study.at("figures").at("latency_ms");
         if (lat.contains("p5"))
             Verbosity::say(0,

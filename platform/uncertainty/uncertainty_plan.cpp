@@ -74,8 +74,8 @@ std::vector<SweepPoint> UncertaintyPlan::distinct_points() const {
 }
 
 UncertaintyPlan plan_uncertainty(const std::string& scenario, std::size_t samples, std::uint64_t seed,
-                                 const std::string& outdir) {
-    const Scenario sc = load_scenario(scenario, {}, &SocConfig::declare);
+                                 const std::string& outdir, const std::vector<std::string>& sets) {
+    const Scenario sc = load_scenario(scenario, sets, &SocConfig::declare);
     UncertaintyPlan plan;
     plan.scenario = sc.path;
     plan.seed = seed;
@@ -83,7 +83,10 @@ UncertaintyPlan plan_uncertainty(const std::string& scenario, std::size_t sample
         if (!s.ranged) continue;
         Assumption a{s.key, s.unit, s.range_why, s.range_origin, false,
                      0,     s.low,  s.high,      s.value,        s.kind == ParamSet::Kind::Int};
-        (a.low < a.high ? plan.sampled : plan.fixed).push_back(std::move(a));
+        // a value given with --set is known (measured, fitted): it is not sampled
+        const bool set = s.origin.rfind("--set", 0) == 0;
+        if (set) a.why = "fixed by " + s.origin + " (its range: " + a.why + ")";
+        (a.low < a.high && !set ? plan.sampled : plan.fixed).push_back(std::move(a));
     }
     // The technology file's ranged coefficients after the parameters.
     const std::string& tech_key = key_of(&SocConfig::power_technology);
@@ -114,6 +117,10 @@ UncertaintyPlan plan_uncertainty(const std::string& scenario, std::size_t sample
     };
     plan.spec.path = sc.path;
     plan.spec.scenario = sc.path;
+    for (const auto& set : sets) {
+        const auto eq = set.find('=');
+        plan.spec.fixed.emplace_back(set.substr(0, eq), set.substr(eq + 1));  // load_scenario checked the form
+    }
     plan.nominal = plan.spec.point({});
     std::vector<std::string> names;
     for (const auto& a : plan.sampled) names.push_back(a.key);

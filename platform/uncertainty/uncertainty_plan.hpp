@@ -40,8 +40,10 @@ struct UncertaintyPlan {
 };
 
 // Throws ParamError (file:line, key, what was expected) for a scenario or range it refuses.
-// `outdir` is where the technology variants will lie (their paths are in the points).
+// `outdir` is where the technology variants will lie (their paths are in the points). `sets`
+// ("key=value", as --set) hold in every point, and a ranged key among them is fixed, not sampled
+// (a measured or calibrated value).
 UncertaintyPlan plan_uncertainty(const std::string& scenario, std::size_t samples, std::uint64_t seed,
-                                 const std::string& outdir);
+                                 const std::string& outdir, const std::vector<std::string>& sets = {});
 
 }  // namespace orbvp

@@ -166,6 +166,42 @@ nlohmann::json uncertainty_json(const UncertaintyPlan& plan, const ReportsByHash
             {"figures", figures}};
 }
 
+const std::string& against_folder() {
+    static const std::string f = "against";
+    return f;
+}
+
+nlohmann::json comparison_json(const UncertaintyPlan& a, const ReportsByHash& a_reports, const UncertaintyPlan& b,
+                               const ReportsByHash& b_reports) {
+    nlohmann::json shared = nlohmann::json::array();
+    for (const auto& x : a.sampled)
+        for (const auto& y : b.sampled)
+            if (x.key == y.key) shared.push_back({{"key", x.key}, {"same_range", x.low == y.low && x.high == y.high}});
+    nlohmann::json figures = nlohmann::json::object();
+    std::size_t pairs = 0;
+    for (const auto& f : uncertainty_figures()) {
+        std::vector<double> ratio;
+        std::size_t below = 0;
+        for (std::size_t i = 0; i < a.samples.size() && i < b.samples.size(); ++i) {
+            const auto x = figure_of(a_reports, a.samples[i], f), y = figure_of(b_reports, b.samples[i], f);
+            if (!x || !y) continue;
+            below += *x < *y ? 1 : 0;
+            if (*y != 0) ratio.push_back(*x / *y);
+        }
+        pairs = std::max(pairs, ratio.size());
+        nlohmann::json j = {{"nominal_ratio", nlohmann::json()}};
+        const auto nx = figure_of(a_reports, a.nominal, f), ny = figure_of(b_reports, b.nominal, f);
+        if (nx && ny && *ny != 0) j["nominal_ratio"] = *nx / *ny;
+        if (!ratio.empty())
+            j.update({{"p_below", double(below) / double(ratio.size())},
+                      {"ratio_p5", quantile(ratio, 0.05)},
+                      {"ratio_p50", quantile(ratio, 0.5)},
+                      {"ratio_p95", quantile(ratio, 0.95)}});
+        figures[f] = j;
+    }
+    return {{"scenario", b.scenario}, {"pairs", pairs}, {"shared", shared}, {"figures", figures}};
+}
+
 std::string uncertainty_markdown(const nlohmann::json& study) {
     std::string md = "# Uncertainty of " + study.at("scenario").get<std::string>() + "\n\n" +
                      std::to_string(study.at("samples").get<std::size_t>()) + " Latin hypercube samples (seed " +
@@ -230,6 +266,26 @@ std::string uncertainty_markdown(const nlohmann::json& study) {
         md += std::string("- ") + f + ", 5-95 % width " +
               (fig.contains("p5") ? number(fig["p95"].get<double>() - fig["p5"].get<double>()) : "-") + ": " +
               (keys.empty() ? "nothing: no assumption moves it" : keys) + "\n";
+    }
+    if (study.contains("against")) {
+        const nlohmann::json& c = study["against"];
+        std::string shared;
+        for (const auto& k : c.at("shared"))
+            shared += (shared.empty() ? "" : ", ") + std::string("`") + k.at("key").get<std::string>() + "`" +
+                      (k.at("same_range").get<bool>() ? "" : " (its draws, on different ranges)");
+        md += "\n## Against " + c.at("scenario").get<std::string>() + "\n\n" +
+              std::to_string(c.at("pairs").get<std::size_t>()) +
+              " pairs of samples, one of each study with the same draws of the assumptions both sample (" +
+              (shared.empty() ? std::string("none") : shared) + "); the other study is under `" + against_folder() +
+              "/`.\n\n| figure | nominal ratio | P(this < other) | ratio 5 % | median | 95 % |\n"
+              "|---|---|---|---|---|---|\n";
+        for (const auto& f : uncertainty_figures()) {
+            const nlohmann::json& j = c.at("figures").at(f);
+            md += "| " + f + " | " + shown(j.at("nominal_ratio")) + " | " +
+                  shown(j.value("p_below", nlohmann::json())) + " | " + shown(j.value("ratio_p5", nlohmann::json())) +
+                  " | " + shown(j.value("ratio_p50", nlohmann::json())) + " | " +
+                  shown(j.value("ratio_p95", nlohmann::json())) + " |\n";
+        }
     }
     md += "\n## The assumptions\n\n| key | nominal | low | high | why | range from |\n|---|---|---|---|---|---|\n";
     for (const auto& a : study.at("assumptions"))

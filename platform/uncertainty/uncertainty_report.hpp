@@ -20,6 +20,16 @@ const std::vector<std::string>& uncertainty_figures();
 using ReportsByHash = std::map<std::string, nlohmann::json>;
 
 nlohmann::json uncertainty_json(const UncertaintyPlan& plan, const ReportsByHash& reports);
+
+// The folder under OUTDIR where --against's study lies.
+const std::string& against_folder();
+
+// `against` of uncertainty.json: a's samples against b's, pair by pair (the same seed and size,
+// so each assumption both sample took the same draw in both): per figure the probability that a's
+// is below b's, and the 5/50/95 % points of the ratio a / b; the assumptions they share, and
+// whether each pair's ranges agree (then its values are the same in both, not only its draws).
+nlohmann::json comparison_json(const UncertaintyPlan& a, const ReportsByHash& a_reports, const UncertaintyPlan& b,
+                               const ReportsByHash& b_reports);
 std::string uncertainty_markdown(const nlohmann::json& study);
 
 }  // namespace orbvp

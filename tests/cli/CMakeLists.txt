@@ -28,6 +28,7 @@ add_custom_target(update_golden
 orbvp_add_test(test_sweep_cli SOURCES test_sweep_cli.cpp LIBS orbvp_platform)
 orbvp_add_test(test_uncertainty_cli SOURCES test_uncertainty_cli.cpp LIBS orbvp_platform)
 orbvp_add_test(test_sweep_slurm SOURCES test_sweep_slurm.cpp LIBS orbvp_platform LABELS slow)
+orbvp_add_test(test_uncertainty_slurm SOURCES test_uncertainty_slurm.cpp LIBS orbvp_platform LABELS slow)
 
 # Install this build into a scratch prefix, build examples/custom_task and a model-only consumer
 # against it out of tree (with this build's compiler and flags), run them.

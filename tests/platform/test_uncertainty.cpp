@@ -15,6 +15,7 @@
 #include "platform/uncertainty/latin_hypercube.hpp"
 #include "platform/uncertainty/sensitivity.hpp"
 #include "platform/uncertainty/uncertainty_plan.hpp"
+#include "platform/uncertainty/uncertainty_report.hpp"
 #include "tests/cli/cli_support.hpp"
 #include "tlm/config/param_table.hpp"
 #include "tlm/technology.hpp"
@@ -249,4 +250,54 @@ BOOST_AUTO_TEST_CASE(first_order_indices_hold_where_the_response_is_not_linear) 
     BOOST_TEST(s[1] == 180.0 / 1380, boost::test_tools::tolerance(0.1));
     BOOST_TEST(s[2] < 0.01);
     BOOST_TEST((first_order_indices(u, std::vector<double>(n, 4.0)) == std::vector<double>(3, 0.0)));
+}
+
+// --set fixes a ranged key (a measured or fitted value): it is in every point and not sampled.
+BOOST_AUTO_TEST_CASE(a_set_value_is_fixed_not_sampled) {
+    const std::string f = one_frame("fixed.yaml", "  ddr.controller_ns: 20\n");
+    const UncertaintyPlan p = plan_uncertainty(f, 4, 1, tmp() / "fixed", {"ddr.controller_ns=33"});
+    for (const auto& s : p.sampled) BOOST_TEST(s.key != "ddr.controller_ns");
+    bool fixed = false;
+    for (const auto& s : p.fixed) fixed = fixed || (s.key == "ddr.controller_ns" && s.nominal == "33");
+    BOOST_TEST(fixed);
+    for (const auto& s : p.samples[0].sets()) BOOST_TEST(s != "ddr.controller_ns=20");
+    BOOST_TEST(p.nominal.fixed == std::vector<std::string>{"ddr.controller_ns=33"});
+}
+
+namespace {
+
+// A report whose every figure is v.
+nlohmann::json report_of(double v) {
+    nlohmann::json r = {{"summary", nlohmann::json::object()}, {"resources", {{"total", nlohmann::json::object()}}}};
+    for (const auto& f : uncertainty_figures()) r["summary"][f] = v;
+    return r;
+}
+
+}  // namespace
+
+// Two studies of the same seed and size pair their samples: a figure equal to a shared
+// assumption in both is equal pair by pair (ratio 1 everywhere, never below), and one that
+// adds 1 to it in the other is always above. Unpaired draws would give P near 1/2 and a spread.
+BOOST_AUTO_TEST_CASE(two_studies_pair_on_their_shared_assumptions) {
+    const std::string fa = one_frame("a.yaml", "  camera.fps: 30\n"), fb = one_frame("b.yaml", "  camera.fps: 25\n");
+    const UncertaintyPlan a = plan_uncertainty(fa, 16, 4, tmp() / "a"), b = plan_uncertainty(fb, 16, 4, tmp() / "b");
+    std::size_t k = 0;
+    while (a.sampled.at(k).key != "ddr.controller_ns") ++k;
+    ReportsByHash ra, rb, rb_plus;
+    for (std::size_t i = 0; i < a.samples.size(); ++i) {
+        BOOST_TEST_REQUIRE(b.sampled.at(k).key == a.sampled[k].key);
+        ra.emplace(a.samples[i].hash, report_of(a.values[i][k]));
+        rb.emplace(b.samples[i].hash, report_of(b.values[i][k]));
+        rb_plus.emplace(b.samples[i].hash, report_of(b.values[i][k] + 1));
+    }
+    const nlohmann::json same = comparison_json(a, ra, b, rb), above = comparison_json(a, ra, b, rb_plus);
+    BOOST_TEST(same["pairs"] == 16);
+    BOOST_TEST(same["figures"]["latency_ms"]["p_below"] == 0.0);
+    BOOST_TEST(same["figures"]["latency_ms"]["ratio_p5"] == 1.0);
+    BOOST_TEST(same["figures"]["latency_ms"]["ratio_p95"] == 1.0);
+    BOOST_TEST(above["figures"]["energy_per_frame_mj"]["p_below"] == 1.0);
+    bool shared = false;
+    for (const auto& s : same["shared"])
+        shared = shared || (s["key"] == "ddr.controller_ns" && s["same_range"] == true);
+    BOOST_TEST(shared);
 }
