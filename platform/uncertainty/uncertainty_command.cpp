@@ -12,6 +12,7 @@
 #include "platform/sweep/slurm_backend.hpp"
 #include "platform/sweep/sweep_backend.hpp"
 #include "platform/sweep/sweep_outdir.hpp"
+#include "platform/uncertainty/histogram_plot.hpp"
 #include "platform/uncertainty/tornado_plot.hpp"
 #include "platform/uncertainty/uncertainty_report.hpp"
 
@@ -26,6 +27,7 @@ PointsOutdir study_outdir() {
                       "uncertainty.json",
                       {"runs", "tech", "slurm", "uncertainty.json", "uncertainty.md", against_folder()}};
     for (const auto& f : tornado_figures()) kind.names.insert(tornado_file(f));
+    for (const auto& f : histogram_figures()) kind.names.insert(histogram_file(f));
     return kind;
 }
 
@@ -54,14 +56,17 @@ StudyRuns run_study(const UncertaintyPlan& plan, const std::string& outdir, cons
     return runs;
 }
 
-void write_study(const std::string& outdir, const nlohmann::json& study, bool plots) {
+void write_study(const std::string& outdir, const nlohmann::json& study,
+                 const std::map<std::string, std::vector<double>>& samples) {
     for (const auto& [name, text] : {std::pair<std::string, std::string>{"uncertainty.json", study.dump(2) + "\n"},
                                      {"uncertainty.md", uncertainty_markdown(study)}}) {
         AtomicFiles f({{(fs::path(outdir) / name).string(), rewritten_by_sweep}}, {});
         write_text_file(f.staging(0), text);
         f.commit();
     }
-    if (plots) plot_tornados(outdir, study);
+    if (samples.empty()) return;
+    plot_tornados(outdir, study);
+    plot_histograms(outdir, study, samples);
 }
 
 }  // namespace
@@ -86,10 +91,11 @@ int run_uncertainty(const UncertaintyOptions& o) {
         if (other) {
             const StudyRuns other_runs = run_study(*other, other_dir, o);
             failed += other_runs.failed;
-            write_study(other_dir, uncertainty_json(*other, other_runs.reports), !other_runs.reports.empty());
+            write_study(other_dir, uncertainty_json(*other, other_runs.reports),
+                        figure_samples(*other, other_runs.reports));
             study["against"] = comparison_json(plan, runs.reports, *other, other_runs.reports);
         }
-        write_study(o.outdir, study, !runs.reports.empty());
+        write_study(o.outdir, study, figure_samples(plan, runs.reports));
         const nlohmann::json& lat = study.at("figures").at("latency_ms");
         if (lat.contains("p5"))
             Verbosity::say(0,

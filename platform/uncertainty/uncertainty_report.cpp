@@ -166,6 +166,14 @@ nlohmann::json uncertainty_json(const UncertaintyPlan& plan, const ReportsByHash
             {"figures", figures}};
 }
 
+std::map<std::string, std::vector<double>> figure_samples(const UncertaintyPlan& plan, const ReportsByHash& reports) {
+    std::map<std::string, std::vector<double>> out;
+    for (const auto& f : uncertainty_figures())
+        for (const auto& p : plan.samples)
+            if (const auto v = figure_of(reports, p, f)) out[f].push_back(*v);
+    return out;
+}
+
 const std::string& against_folder() {
     static const std::string f = "against";
     return f;

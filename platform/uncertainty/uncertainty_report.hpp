@@ -21,6 +21,9 @@ using ReportsByHash = std::map<std::string, nlohmann::json>;
 
 nlohmann::json uncertainty_json(const UncertaintyPlan& plan, const ReportsByHash& reports);
 
+// Per figure, the values of the samples whose runs gave a report, in sample order.
+std::map<std::string, std::vector<double>> figure_samples(const UncertaintyPlan& plan, const ReportsByHash& reports);
+
 // The folder under OUTDIR where --against's study lies.
 const std::string& against_folder();
 

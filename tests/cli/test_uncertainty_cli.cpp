@@ -44,7 +44,8 @@ BOOST_AUTO_TEST_CASE(study_of_one_frame) {
     const auto r = uncertainty(sc + " -o " + out + " -n 6 -j 2 --seed 5");
     BOOST_TEST_REQUIRE(r.code == 0, r.output());
     for (const char* f :
-         {"uncertainty.json", "uncertainty.md", "tornado_latency_ms.png", "tornado_energy_per_frame_mj.png"})
+         {"uncertainty.json", "uncertainty.md", "tornado_latency_ms.png", "tornado_energy_per_frame_mj.png",
+          "histogram_latency_ms.png", "histogram_energy_per_frame_mj.png"})
         BOOST_TEST(fs::is_regular_file(fs::path(out) / f), f);
     BOOST_TEST(slurp(fs::path(out) / ".orbvp-output").find("\"written_by\": \"orbvp uncertainty\"") !=
                std::string::npos);
