@@ -104,9 +104,16 @@ CalibrationSpec load_calibration_spec(const std::string& path) {
         if (ps.kind != ParamSet::Kind::Int && ps.kind != ParamSet::Kind::Real)
             throw ParamError(where + ": only numeric parameters can be fitted");
         f.integer = ps.kind == ParamSet::Kind::Int;
-        if (!kv.second.IsMap()) throw ParamError(where + ": expected {min: ..., max: ..., start: ...}");
-        bool has_min = false, has_max = false, has_start = false;
-        for (const auto& b : kv.second) {
+        // `key: range`: the bounds are the plausible range the scenario declares for it, the
+        // one `orbvp uncertainty` samples (its uncertainty.json lists it under assumptions).
+        const bool ranged = kv.second.IsScalar() && kv.second.as<std::string>() == "range";
+        if (ranged && (!ps.ranged || ps.low >= ps.high))
+            throw ParamError(where + ": range: no plausible range of nonzero width (give {min, max})");
+        if (!ranged && !kv.second.IsMap())
+            throw ParamError(where + ": expected {min: ..., max: ..., start: ...} or range");
+        bool has_min = ranged, has_max = ranged, has_start = false;
+        if (ranged) f.min = ps.low, f.max = ps.high;
+        for (const auto& b : ranged ? YAML::Node(YAML::NodeType::Map) : kv.second) {
             const std::string bk = b.first.as<std::string>();
             const double v = yaml_number(path, b.second, "fit." + f.key + "." + bk);
             if (bk == "min") f.min = v, has_min = true;

@@ -3,6 +3,7 @@
 //   fit:                                       # parameters to fit: bounds, optional start
 //     pipeline.pixels_per_clock: {min: 0.05, max: 4}
 //     ddr.read_latency_cycles: {min: 0, max: 1000, start: 20}
+//     fast.threshold: range                    # its plausible range (what orbvp uncertainty samples)
 //   measurements:                              # each: overrides + any measured figures
 //     - name: t10-150MHz
 //       set: {fast.threshold: 10, clock.hz: 150e6}

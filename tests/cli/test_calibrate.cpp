@@ -73,6 +73,20 @@ BOOST_AUTO_TEST_CASE(ill_posed_problems_are_reported_not_fitted) {
     BOOST_TEST(sum.parameters[0] + sum.parameters[1] == 4.0, boost::test_tools::tolerance(1e-6));
 }
 
+// `key: range` takes the scenario's plausible range as the bounds: the one orbvp uncertainty
+// samples (the table's 7 .. 30 for fast.threshold, a scenario's own where it gives one).
+BOOST_AUTO_TEST_CASE(a_plausible_range_bounds_the_fit) {
+    const std::string sc = fs::absolute("tests/cli/data/calibration/one_frame.yaml").string();
+    const std::string spec = tmp() / "ranged.yaml";
+    std::ofstream(spec) << "scenario: " << sc
+                        << "\nfit:\n  fast.threshold: range\nmeasurements:\n  - name: a\n    latency_ms: 10\n";
+    const orbvp::CalibrationSpec s = orbvp::load_calibration_spec(spec);
+    BOOST_TEST_REQUIRE(s.fit.size() == 1u);
+    BOOST_TEST(s.fit[0].min == 7.0);
+    BOOST_TEST(s.fit[0].max == 30.0);
+    BOOST_TEST(s.fit[0].integer);
+}
+
 BOOST_AUTO_TEST_CASE(bad_specs_are_refused_with_file_line_and_key) {
     const std::string sc = fs::absolute("tests/cli/data/calibration/one_frame.yaml").string();
     const std::string good_fit = "fit:\n  pipeline.pixels_per_clock: {min: 0.1, max: 2}\n";
@@ -108,6 +122,8 @@ BOOST_AUTO_TEST_CASE(bad_specs_are_refused_with_file_line_and_key) {
          "expected a number", 6},
         {"no_scenario_file", "scenario: nowhere.yaml\n" + good_fit + good_meas, "nowhere.yaml", 0},
         {"no_measurements", "scenario: " + sc + "\n" + good_fit, "no 'measurements'", 0},
+        {"unranged", "scenario: " + sc + "\nfit:\n  pipeline.pixels_per_clock: range\n" + good_meas,
+         "no plausible range", 3},
     };
     for (const Case& c : cases) {
         BOOST_TEST_CONTEXT(c.name) {
