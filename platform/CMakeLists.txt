@@ -7,13 +7,13 @@ function(orbvp_room name)
   add_library(orbvp_platform_${name} STATIC ${R_UNPARSED_ARGUMENTS})
   target_link_libraries(orbvp_platform_${name} PUBLIC ${R_LINKS})
 endfunction()
-orbvp_room(host host/input_error.cpp host/version.cpp host/child_process.cpp host/bundled_data.cpp host/gnuplot.cpp host/interrupt_cleanup.cpp host/verbosity.cpp
+orbvp_room(host host/input_error.cpp host/fnv1a.cpp host/version.cpp host/child_process.cpp host/bundled_data.cpp host/gnuplot.cpp host/interrupt_cleanup.cpp host/verbosity.cpp
   LINKS orbvp_modules orbvp_sw yaml-cpp Threads::Threads)
 orbvp_room(output output/atomic_files.cpp output/atomic_output.cpp output/output_lock.cpp output/output_paths.cpp
   LINKS orbvp_platform_host)
 orbvp_room(config config/model_params.cpp config/scenario.cpp config/yaml_file.cpp
   LINKS orbvp_platform_output)
-orbvp_room(frames frames/frame_decoder.cpp frames/frame_sequence.cpp frames/image_io.cpp
+orbvp_room(frames frames/frame_cache.cpp frames/frame_decoder.cpp frames/frame_sequence.cpp frames/image_io.cpp
   LINKS orbvp_platform_config PRIVATE PkgConfig::SPNG JPEG::JPEG ZLIB::ZLIB)
 orbvp_room(soc soc/arm_core.cpp soc/fault_injector.cpp soc/frame_source.cpp soc/soc.cpp soc/soc_config.cpp soc/traffic_generator.cpp
   LINKS orbvp_platform_frames)
@@ -23,7 +23,7 @@ orbvp_room(power power/power_model.cpp power/power_trace.cpp
   LINKS orbvp_platform_trace)
 orbvp_room(report report/buffering_report.cpp report/command_report.cpp report/feature_csv.cpp report/report_frames.cpp report/run_report.cpp
   LINKS orbvp_platform_power)
-orbvp_room(run run/command_budget.cpp run/diff_command.cpp run/explain_command.cpp run/report_table.cpp run/run_folder_report.cpp run/point_runner.cpp run/run_command.cpp run/run_outputs.cpp run/scenario_run.cpp
+orbvp_room(run run/command_budget.cpp run/diff_command.cpp run/explain_command.cpp run/report_table.cpp run/run_folder_report.cpp run/point_runner.cpp run/run_command.cpp run/run_outputs.cpp run/output_set.cpp run/scenario_run.cpp
   LINKS orbvp_platform_report)
 orbvp_room(sweep sweep/require_expr.cpp sweep/slurm_backend.cpp sweep/sweep_backend.cpp sweep/sweep_command.cpp sweep/sweep_find.cpp sweep/sweep_outdir.cpp sweep/sweep_plots.cpp sweep/sweep_progress.cpp sweep/sweep_results.cpp sweep/sweep_spec.cpp sweep/sweep_spec_reader.cpp sweep/spec_values.cpp
   LINKS orbvp_platform_run)

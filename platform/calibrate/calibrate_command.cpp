@@ -82,7 +82,8 @@ public:
         auto worker = [&] {
             for (std::size_t i; (i = next++) < todo.size();) {
                 const std::string dir = runs_ + "/run" + std::to_string(counter_++);
-                PointResult r = run_point({spec_.scenario, todo[i].sets, dir, ""});
+                PointResult r = run_point({spec_.scenario, todo[i].sets, dir, "",
+                                           point_run_args(OutputSet::report_only(), runs_ + "/frame-cache")});
                 std::error_code ec;
                 fs::remove_all(dir, ec);  // our own scratch run: only its report matters
                 fs::remove(dir + ".log", ec);

@@ -48,6 +48,15 @@ int sc_main(int argc, char** argv) {
                        "parameter file (parameters: {key: value}), e.g. a calibrated.yaml; "
                        "repeatable, applied after the scenario and before --set");
     runcmd->add_option("--set", run.sets, "override a parameter: key=value (repeatable)");
+    runcmd->add_option("--outputs", run.outputs,
+                       "what to write besides report.json and trace.csv: features, traces (trace.json, "
+                       "trace.vcd, power.csv), plots (timeline.png, power.png), all (default) or report alone; "
+                       "a comma list");
+    runcmd
+        ->add_option("--frame-cache", run.frame_cache,
+                     "keep the decoded frames in this folder and read them back from it on later runs "
+                     "(orbvp sweep, uncertainty and calibrate give their points OUTDIR/frame-cache)")
+        ->check(not_empty);
 
     orbvp::WordlengthOptions wl;
     auto* wordlength = app.add_subcommand("wordlength", "orientation word-length study (paper Fig. 5): CSV + PNG");

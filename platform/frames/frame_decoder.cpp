@@ -19,8 +19,8 @@ double thread_cpu_s() {
 
 }  // namespace
 
-FrameDecoder::FrameDecoder(std::vector<std::string> files, int width, int height, bool resize)
-    : files_(std::move(files)), width_(width), height_(height), resize_(resize) {}
+FrameDecoder::FrameDecoder(std::vector<std::string> files, int width, int height, bool resize, FrameCache cache)
+    : files_(std::move(files)), width_(width), height_(height), resize_(resize), cache_(std::move(cache)) {}
 
 FrameDecoder::~FrameDecoder() {
     {
@@ -68,10 +68,18 @@ void FrameDecoder::run() {
             lock.unlock();
             const double t0 = thread_cpu_s();
             try {
-                GrayImage g = load_gray_image(files_[std::size_t(i)]);
-                if (resize_ && (g.width != width_ || g.height != height_))
-                    g = BilinearResizer(g.width, g.height, width_, height_, ResizeRule::LinearExact, 1.0).resize(g);
-                item.image = std::make_shared<const GrayImage>(std::move(g));
+                const std::string& file = files_[std::size_t(i)];
+                const int w = resize_ ? width_ : 0, h = resize_ ? height_ : 0;
+                std::optional<GrayImage> cached = cache_.load(file, w, h);
+                if (!cached) {
+                    cached = load_gray_image(file);
+                    if (resize_ && (cached->width != width_ || cached->height != height_))
+                        cached = BilinearResizer(cached->width, cached->height, width_, height_,
+                                                 ResizeRule::LinearExact, 1.0)
+                                     .resize(*cached);
+                    cache_.store(file, w, h, *cached);
+                }
+                item.image = std::make_shared<const GrayImage>(std::move(*cached));
             } catch (...) {
                 item.error = std::current_exception();
             }

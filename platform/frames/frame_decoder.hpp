@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "modules/common/gray_image.hpp"
+#include "platform/frames/frame_cache.hpp"
 
 namespace orbvp {
 
@@ -24,8 +25,9 @@ public:
     static constexpr std::size_t kAhead = 2;
 
     // `files[i]` is frame i; each is resized to width x height when `resize` (bilinear, the
-    // reference model's rule). Nothing is decoded before start() or take().
-    FrameDecoder(std::vector<std::string> files, int width, int height, bool resize);
+    // reference model's rule), and read from `cache` when it holds it (stored there otherwise).
+    // Nothing is decoded before start() or take().
+    FrameDecoder(std::vector<std::string> files, int width, int height, bool resize, FrameCache cache = FrameCache(""));
     ~FrameDecoder();  // stops the thread (it finishes the frame in hand) and joins it
     FrameDecoder(const FrameDecoder&) = delete;
     FrameDecoder& operator=(const FrameDecoder&) = delete;
@@ -56,6 +58,7 @@ private:
     const std::vector<std::string> files_;
     const int width_, height_;
     const bool resize_;
+    const FrameCache cache_;
     mutable std::mutex m_;
     std::condition_variable changed_;
     std::deque<Item> ready_;

@@ -6,7 +6,8 @@
 
 namespace orbvp {
 
-FrameSequence::FrameSequence(std::vector<std::string> files, int resize_width, int resize_height)
+FrameSequence::FrameSequence(std::vector<std::string> files, int resize_width, int resize_height,
+                             const std::string& cache_folder)
     : files_(std::move(files)), count_(int(files_.size())) {
     const bool resize = resize_width > 0 && resize_height > 0;
     if (resize) {
@@ -28,7 +29,7 @@ FrameSequence::FrameSequence(std::vector<std::string> files, int resize_width, i
         width_ = first.width;
         height_ = first.height;
     }
-    decoder_ = std::make_shared<FrameDecoder>(files_, width_, height_, resize);
+    decoder_ = std::make_shared<FrameDecoder>(files_, width_, height_, resize, FrameCache(cache_folder));
 }
 
 FrameSequence::FrameSequence(std::vector<GrayImage> images) : images_(std::move(images)), count_(int(images_.size())) {

@@ -18,8 +18,9 @@ class FrameSequence {
 public:
     // Files: every file's header is read now (size, trailer), so a bad frame is refused before
     // the simulation; all must have one size unless `resize_width` x `resize_height` (> 0) is
-    // given. Throws InputError naming the file.
-    FrameSequence(std::vector<std::string> files, int resize_width = 0, int resize_height = 0);
+    // given. Throws InputError naming the file. `cache_folder`: a FrameCache's ("" none).
+    FrameSequence(std::vector<std::string> files, int resize_width = 0, int resize_height = 0,
+                  const std::string& cache_folder = "");
     // In-memory frames (implicit: the test benches pass their vectors as they are).
     FrameSequence(std::vector<GrayImage> images);  // NOLINT(google-explicit-constructor)
 

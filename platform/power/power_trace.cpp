@@ -137,16 +137,18 @@ PowerTrace::Written PowerTrace::finish(const std::vector<RecordedFrame>& frames,
     settled_.close();
     if (!settled_) throw std::runtime_error(scratch_ + ": cannot write");
     std::ifstream settled(scratch_, std::ios::binary);
-    std::ofstream csv(csv_path, std::ios::binary);
+    const bool write_csv = !csv_path.empty(), write_plot = !plot_path.empty();
+    std::ofstream csv;
+    if (write_csv) csv.open(csv_path, std::ios::binary);
     // The plot takes groups of `group` windows, each drawn at its first window's start with every
     // area's top the largest of the group: what a pixel column of the 1100-pixel-wide picture
     // showed when every window was drawn (the filled area reached the column's largest point),
     // while gnuplot, which holds every point of every area, stays bounded on a long run.
     const std::size_t group = (n + kPlotPoints - 1) / kPlotPoints, points = (n + group - 1) / group;
     // One stream per stacked area, each writing its own block of the file.
-    std::vector<std::ofstream> areas(stride);
-    areas[0].open(plot_path, std::ios::binary | std::ios::trunc);
-    for (std::size_t a = 1; a < stride; ++a) {
+    std::vector<std::ofstream> areas(write_plot ? stride : 0);
+    if (write_plot) areas[0].open(plot_path, std::ios::binary | std::ios::trunc);
+    for (std::size_t a = 1; a < areas.size(); ++a) {
         areas[a].open(plot_path, std::ios::binary | std::ios::in | std::ios::out);
         areas[a].seekp(std::streamoff(a * points * 2 * sizeof(double)));
     }
@@ -191,21 +193,23 @@ PowerTrace::Written PowerTrace::finish(const std::vector<RecordedFrame>& frames,
             sum += v;
         }
         const double start_ms = double(k) * window_s_ * 1e3;
-        text.append(cell, std::to_chars(cell, cell + sizeof cell, start_ms, std::chars_format::fixed, 6).ptr);
-        for (double v : row) {
+        if (write_csv) {
+            text.append(cell, std::to_chars(cell, cell + sizeof cell, start_ms, std::chars_format::fixed, 6).ptr);
+            for (double v : row) {
+                text += ',';
+                append_g6(text, v);
+            }
             text += ',';
-            append_g6(text, v);
-        }
-        text += ',';
-        append_g6(text, sum);
-        text += '\n';
-        if (text.size() > (1u << 16)) {  // written in pieces: the whole text of a long run is tens of MB
-            csv << text;
-            text.clear();
+            append_g6(text, sum);
+            text += '\n';
+            if (text.size() > (1u << 16)) {  // written in pieces: the whole text of a long run is tens of MB
+                csv << text;
+                text.clear();
+            }
         }
         if (k % group == 0) group_ms = start_ms;
         double top = 0;
-        for (std::size_t a = 0; a < stride; ++a) {
+        for (std::size_t a = 0; a < areas.size(); ++a) {
             top += row[a];
             tops[a] = k % group == 0 ? top : std::max(tops[a], top);
             if ((k + 1) % group && k + 1 != n) continue;
@@ -215,9 +219,11 @@ PowerTrace::Written PowerTrace::finish(const std::vector<RecordedFrame>& frames,
         total(start_ms, sum, k == 0 || k + 1 == n);
         out.peak_w = std::max(out.peak_w, sum);
     }
-    csv << text;
-    csv.close();
-    if (!csv) throw std::runtime_error(csv_path + ": cannot write");
+    if (write_csv) {
+        csv << text;
+        csv.close();
+        if (!csv) throw std::runtime_error(csv_path + ": cannot write");
+    }
     for (std::ofstream& a : areas) {
         a.close();
         if (!a) throw std::runtime_error(plot_path + ": cannot write");

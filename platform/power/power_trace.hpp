@@ -52,7 +52,8 @@ public:
     // start) and the plot data at plot_path: native doubles, per stacked area (whose top is the
     // running sum of the columns) a block of at most kPlotPoints (start in ms, top) records, so
     // gnuplot reads only its own block (parsing power.csv's text once per area cost more than the
-    // whole simulation). Throws std::runtime_error naming a file that cannot be written. `total`
+    // whole simulation). An empty path: that file is not written (its figures still come back).
+    // Throws std::runtime_error naming a file that cannot be written. `total`
     // gets each window's start (ms), total (W) and whether it is the first or the last window.
     Written finish(const std::vector<RecordedFrame>& frames, double end_s, const std::string& csv_path,
                    const std::string& plot_path, const std::function<void(double, double, bool)>& total);

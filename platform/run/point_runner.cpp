@@ -29,6 +29,10 @@ nlohmann::json read_run_report(const std::string& run_dir) {
     }
 }
 
+std::vector<std::string> point_run_args(const OutputSet& outputs, const std::string& frame_cache) {
+    return {"--outputs", outputs.text(), "--frame-cache", fs::absolute(frame_cache).string()};
+}
+
 PointResult run_point(const PointRequest& p) {
     std::vector<std::string> argv{p.executable.empty() ? self_executable() : p.executable, "run", p.scenario, "-o",
                                   p.run_dir};
@@ -36,6 +40,7 @@ PointResult run_point(const PointRequest& p) {
         argv.push_back("--set");
         argv.push_back(s);
     }
+    argv.insert(argv.end(), p.run_args.begin(), p.run_args.end());
     const std::string log = p.run_dir + ".log";
     std::error_code ec;
     const fs::path parent = fs::path(p.run_dir).parent_path();

@@ -7,14 +7,22 @@
 #include <string>
 #include <vector>
 
+#include "platform/run/output_set.hpp"
+
 namespace orbvp {
 
 struct PointRequest {
-    std::string scenario;           // scenario file
-    std::vector<std::string> sets;  // "key=value", passed as --set
-    std::string run_dir;            // the run's OUTDIR; its log goes to run_dir + ".log"
-    std::string executable;         // orbvp to start; empty = this program (/proc/self/exe)
+    std::string scenario;               // scenario file
+    std::vector<std::string> sets;      // "key=value", passed as --set
+    std::string run_dir;                // the run's OUTDIR; its log goes to run_dir + ".log"
+    std::string executable;             // orbvp to start; empty = this program (/proc/self/exe)
+    std::vector<std::string> run_args;  // more arguments of `orbvp run` (point_run_args)
 };
+
+// The arguments of a point's `orbvp run` beyond its scenario and sets: what it writes, and the
+// folder of decoded frames the points of one study share (FrameCache), so each frame file is
+// decoded once per study rather than once per point.
+std::vector<std::string> point_run_args(const OutputSet& outputs, const std::string& frame_cache);
 
 struct PointResult {
     bool ok = false;

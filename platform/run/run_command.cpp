@@ -57,6 +57,7 @@ int run_scenario(const RunOptions& o, const ArmTask& task, const std::string& pr
     try {
         Scenario sc = load_scenario(o.scenario, o.sets, &SocConfig::declare, o.params);
         const SocConfig cfg = SocConfig::from(sc.params);
+        const OutputSet wanted = o.outputs.empty() ? OutputSet{} : OutputSet::parse(o.outputs, "--outputs");
         const Technology tech = load_technology(cfg);  // bad file or a clock above the device's: before simulating
         cfg.fault.check(sc.params, int(sc.frames.size()));
         AtomicOutput out(o.outdir.empty() ? "out/" + sc.name : o.outdir, "orbvp run",
@@ -64,8 +65,8 @@ int run_scenario(const RunOptions& o, const ArmTask& task, const std::string& pr
         outdir = out.target();
         Verbosity::say(1, "%s: %zu frames, parameters checked, technology %s, output %s\n", sc.path.c_str(),
                        sc.frames.size(), tech.file().c_str(), outdir.c_str());
-        FrameSequence frames(sc.frames, sc.resize_width,
-                             sc.resize_height);  // headers checked now, pixels decoded when the camera needs them
+        FrameSequence frames(sc.frames, sc.resize_width, sc.resize_height,
+                             o.frame_cache);  // headers checked now, pixels decoded when the camera needs them
         const int width = frames.width(), height = frames.height();
         if (width < kMinImageSide || height < kMinImageSide || width > cfg.accel.frame_max_width ||
             height > cfg.accel.frame_max_height)
@@ -84,7 +85,7 @@ int run_scenario(const RunOptions& o, const ArmTask& task, const std::string& pr
         auto soc = std::make_unique<Soc>("soc", cfg, frames);
         const FaultInjector faults(*soc, cfg.fault);
         const PowerModel power(cfg, *soc, tech);
-        RunOutputs outputs(out.staging(), *soc, cfg, tech, power, sc.frames, scale);
+        RunOutputs outputs(out.staging(), *soc, cfg, tech, power, sc.frames, scale, wanted);
         soc->orb.control_unit.on_command(
             [&](const sc_core::sc_time& a, const sc_core::sc_time& b) { outputs.on_command(a, b); });
         int skipped = 0;

@@ -10,7 +10,9 @@ namespace orbvp {
 struct RunOptions {
     std::string scenario, outdir;
     std::vector<std::string> sets;
-    std::vector<std::string> params;  // parameter files, applied after the scenario and before sets
+    std::vector<std::string> params;   // parameter files, applied after the scenario and before sets
+    std::vector<std::string> outputs;  // --outputs words (OutputSet::parse); none: every output
+    std::string frame_cache;           // --frame-cache: a FrameCache's folder ("" none)
 };
 int run_platform(const RunOptions& o);
 

@@ -14,25 +14,29 @@ namespace orbvp {
 
 RunOutputs::RunOutputs(const std::string& staging, Soc& soc, const SocConfig& cfg, const Technology& tech,
                        const PowerModel& power, const std::vector<std::string>& frame_files,
-                       std::vector<double> level_scale)
+                       std::vector<double> level_scale, const OutputSet& wanted)
     : staging_(staging),
       soc_(soc),
       cfg_(cfg),
       tech_(tech),
       frame_files_(frame_files),
       scale_(std::move(level_scale)),
+      wanted_(wanted),
       power_(soc, power, cfg.power_window_us * 1e-6, staging + "/power.windows"),  // removed once summed
-      recorder_(soc),
-      chrome_(staging + "/trace.json", recorder_, cfg.camera_fps, int(frame_files.size())),
-      vcd_(staging + "/trace.vcd", recorder_),
       report_frames_(staging + "/report.frames"),
       last_(capture_activity(soc)) {
-    std::filesystem::create_directories(staging + "/features");
+    if (wanted.traces || wanted.plots) recorder_.emplace(soc);
+    if (wanted.plots) plots_.emplace();
+    if (wanted.traces) {
+        chrome_.emplace(staging + "/trace.json", *recorder_, cfg.camera_fps, int(frame_files.size()));
+        vcd_.emplace(staging + "/trace.vcd", *recorder_);
+    }
+    if (wanted.features) std::filesystem::create_directories(staging + "/features");
 }
 
 void RunOutputs::on_command(const sc_core::sc_time& a, const sc_core::sc_time& b) {
     power_.capture(a.to_seconds(), b.to_seconds());
-    recorder_.command(a.value(), b.value());
+    if (recorder_) recorder_->command(a.value(), b.value());
 }
 
 template <class Write>
@@ -55,13 +59,14 @@ const PowerModel& RunOutputs::report_power() {
 
 void RunOutputs::send_timeline() {
     timeline_sent_ = true;
-    if (auto gp = timeline_gnuplot_script(reports_, soc_.orb.control_unit.timelines(), recorder_, 0, "timeline.png"))
-        plots_.send(*gp + "reset session\n");
+    if (!plots_) return;
+    if (auto gp = timeline_gnuplot_script(reports_, soc_.orb.control_unit.timelines(), *recorder_, 0, "timeline.png"))
+        plots_->send(*gp + "reset session\n");
     else Verbosity::say(1, "no timeline.png: no frame ran on the accelerator\n");
 }
 
 void RunOutputs::on_frame(const sw::FrameReport& r) {
-    if (r.status == sw::FrameStatus::Ok)  // no features otherwise: report.json says what happened
+    if (wanted_.features && r.status == sw::FrameStatus::Ok)  // no features otherwise: report.json says what happened
         write_now([&] {
             char name[64];
             std::snprintf(name, sizeof name, "/features/frame_%04d.csv", r.index);
@@ -74,10 +79,12 @@ void RunOutputs::on_frame(const sw::FrameReport& r) {
     if (reports_.size() == 2) send_timeline();  // before frame 0's records are taken
     if (reports_.size() >= 2)
         write_now([&] {
-            const TraceBatch batch = recorder_.take(reported_tick_);
-            chrome_.add(batch, reports_, soc_.orb.control_unit.timelines());
-            vcd_.add(batch);
-            power_.settle(reports_, double(reported_tick_) * recorder_.tick_s());
+            if (recorder_) {  // taken even for timeline.png alone, which has drawn frame 0 already
+                const TraceBatch batch = recorder_->take(reported_tick_);
+                if (chrome_) chrome_->add(batch, reports_, soc_.orb.control_unit.timelines());
+                if (vcd_) vcd_->add(batch);
+            }
+            power_.settle(reports_, double(reported_tick_) * sc_core::sc_get_time_resolution().to_seconds());
             for (std::size_t i = report_frames_.size(); i + 1 < reports_.size(); ++i)
                 report_frames_.add(reports_[i], i, soc_.orb.control_unit.timelines(), cfg_, report_power(),
                                    frame_files_);
@@ -95,26 +102,32 @@ nlohmann::json RunOutputs::finish(const RunFacts& facts) {
     if (!timeline_sent_) send_timeline();
     const double end_s = sc_core::sc_time_stamp().to_seconds();
     const PowerTrace::Written power_windows =
-        power_.finish(reports_, end_s, staging_ + "/power.csv", plots_.file("power.bin"),
-                      [&](double start_ms, double total_w, bool edge) { chrome_.power(start_ms, total_w, edge); });
-    plots_.send(power_.gnuplot_script(power_windows.plot_points, "power.bin", "power.png"));
-    const TraceBatch rest = recorder_.take_all();
-    if (recorder_.late() || power_.late())
+        power_.finish(reports_, end_s, wanted_.traces ? staging_ + "/power.csv" : "",
+                      plots_ ? plots_->file("power.bin") : "", [&](double start_ms, double total_w, bool edge) {
+                          if (chrome_) chrome_->power(start_ms, total_w, edge);
+                      });
+    if (plots_) plots_->send(power_.gnuplot_script(power_windows.plot_points, "power.bin", "power.png"));
+    if ((recorder_ && recorder_->late()) || power_.late())
         throw std::runtime_error(
             "trace.json, trace.vcd, power.csv: a record arrived after its time was written (they are "
             "written up to the frame reported before the last: the ARM task reported frames out of "
             "step with its work)");
-    vcd_.finish(rest, sc_core::sc_time_stamp().value());
-    chrome_.finish(rest, reports_, soc_.orb.control_unit.timelines());
+    if (chrome_) {
+        const TraceBatch rest = recorder_->take_all();
+        vcd_->finish(rest, sc_core::sc_time_stamp().value());
+        chrome_->finish(rest, reports_, soc_.orb.control_unit.timelines());
+    }
     for (std::size_t i = report_frames_.size(); i < reports_.size(); ++i)
         report_frames_.add(reports_[i], i, soc_.orb.control_unit.timelines(), cfg_, report_power(), frame_files_);
     nlohmann::json report = run_report(facts);
     report["summary"]["peak_power_w"] = power_windows.peak_w;
     report_frames_.write_report(staging_ + "/report.json", report);
     write_text_file(staging_ + "/trace.csv", frame_trace_csv(facts));
-    plots_.finish();  // throws gnuplot's failure
-    plots_.take("timeline.png", staging_ + "/timeline.png");
-    plots_.take("power.png", staging_ + "/power.png");
+    if (plots_) {
+        plots_->finish();  // throws gnuplot's failure
+        plots_->take("timeline.png", staging_ + "/timeline.png");
+        plots_->take("power.png", staging_ + "/power.png");
+    }
     return report;
 }
 

@@ -1,7 +1,8 @@
 // What `orbvp run` writes into its staging folder, as the run goes and at its end: a feature CSV
 // per frame, trace.json and trace.vcd (streamed a frame behind: nothing still in flight started
 // before the frame reported last), power.csv, report.json's frames[] and, drawn by gnuplot on
-// another core, timeline.png and power.png; at the end report.json and trace.csv.
+// another core, timeline.png and power.png; at the end report.json and trace.csv. The parts an
+// OutputSet leaves out are not recorded at all (no recorder on the blocks, no gnuplot).
 #pragma once
 #include <optional>
 #include <string>
@@ -12,6 +13,7 @@
 #include "platform/power/power_trace.hpp"
 #include "platform/report/report_frames.hpp"
 #include "platform/report/run_report.hpp"
+#include "platform/run/output_set.hpp"
 #include "platform/trace/chrome_trace.hpp"
 #include "platform/trace/recorded_frame.hpp"
 #include "platform/trace/trace_recorder.hpp"
@@ -24,7 +26,8 @@ public:
     // Made before the simulation (gnuplot starts while the SoC elaborates). `frame_files` are
     // the scenario's frames, `level_scale` each level's scale, for the feature CSVs.
     RunOutputs(const std::string& staging, Soc& soc, const SocConfig& cfg, const Technology& tech,
-               const PowerModel& power, const std::vector<std::string>& frame_files, std::vector<double> level_scale);
+               const PowerModel& power, const std::vector<std::string>& frame_files, std::vector<double> level_scale,
+               const OutputSet& wanted = {});
     RunOutputs(const RunOutputs&) = delete;
     RunOutputs& operator=(const RunOutputs&) = delete;
 
@@ -55,11 +58,12 @@ private:
     const Technology& tech_;
     const std::vector<std::string>& frame_files_;
     std::vector<double> scale_;
-    PowerTrace power_;
-    TraceRecorder recorder_;
-    GnuplotSession plots_;
-    ChromeTrace chrome_;
-    Waveform vcd_;
+    OutputSet wanted_;
+    PowerTrace power_;                       // always: report.json's peak_power_w is its largest window
+    std::optional<TraceRecorder> recorder_;  // traces or plots
+    std::optional<GnuplotSession> plots_;
+    std::optional<ChromeTrace> chrome_;  // traces
+    std::optional<Waveform> vcd_;
     ReportFrames report_frames_;
     std::vector<RecordedFrame> reports_;
     std::vector<BlockActivity> last_;  // the blocks' activity when the last frame was reported

@@ -53,6 +53,7 @@ std::vector<PointRecord> SlurmBackend::evaluate(const std::vector<SweepPoint>& p
         nlohmann::json batch = {{"scenario", fs::absolute(scenario_).string()},
                                 {"outdir", fs::absolute(outdir_).string()},
                                 {"chunk", chunk_},
+                                {"run_args", run_args_},
                                 {"points", nlohmann::json::array()}};
         for (const auto& p : todo) batch["points"].push_back({{"hash", p.hash}, {"sets", p.sets()}});
         const std::string batch_file = (dir / (tag + ".json")).string();
@@ -96,8 +97,8 @@ int run_sweep_task(const std::string& batch_file) {
             const auto& p = points[i];
             const std::string run_dir =
                 (fs::path(batch.at("outdir").get<std::string>()) / "runs" / p.at("hash").get<std::string>()).string();
-            const PointResult r =
-                run_point({batch.at("scenario"), p.at("sets").get<std::vector<std::string>>(), run_dir, ""});
+            const PointResult r = run_point({batch.at("scenario"), p.at("sets").get<std::vector<std::string>>(),
+                                             run_dir, "", batch.value("run_args", std::vector<std::string>{})});
             std::printf("point %zu (%s): %s\n", i, p.at("hash").get<std::string>().c_str(),
                         r.ok ? "ok" : r.error.c_str());
             failed += r.ok ? 0 : 1;

@@ -11,8 +11,12 @@ namespace orbvp {
 
 class SlurmBackend : public SweepBackend {
 public:
-    SlurmBackend(std::string scenario, std::string outdir, int chunk, bool wait)
-        : scenario_(std::move(scenario)), outdir_(std::move(outdir)), chunk_(chunk), wait_(wait) {}
+    SlurmBackend(std::string scenario, std::string outdir, int chunk, bool wait, std::vector<std::string> run_args = {})
+        : scenario_(std::move(scenario)),
+          outdir_(std::move(outdir)),
+          chunk_(chunk),
+          wait_(wait),
+          run_args_(std::move(run_args)) {}
     // With wait: returns the records once the array has finished. Without: submits and returns
     // the records of the points already done (the others failed with "submitted").
     std::vector<PointRecord> evaluate(const std::vector<SweepPoint>& points) override;
@@ -22,6 +26,7 @@ private:
     std::string scenario_, outdir_;
     int chunk_;
     bool wait_;
+    std::vector<std::string> run_args_;  // as LocalBackend's
     int batches_ = 0;
     std::string job_id_;
 };

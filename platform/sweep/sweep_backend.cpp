@@ -33,7 +33,7 @@ std::vector<PointRecord> LocalBackend::evaluate(const std::vector<SweepPoint>& p
         for (std::size_t i; (i = next++) < points.size();) {
             PointRecord& r = records[i];
             if (!reuse_done_point(outdir_, points[i], r)) {
-                r.result = run_point({scenario_, points[i].sets(), point_run_dir(outdir_, points[i]), ""});
+                r.result = run_point({scenario_, points[i].sets(), point_run_dir(outdir_, points[i]), "", run_args_});
                 read_figures(r);
             }
             progress.done(r.run_dir + (r.result.ok ? "" : ": " + r.result.error), r.result.ok, r.reused);

@@ -19,13 +19,15 @@ public:
 
 class LocalBackend : public SweepBackend {
 public:
-    LocalBackend(std::string scenario, std::string outdir, unsigned jobs)
-        : scenario_(std::move(scenario)), outdir_(std::move(outdir)), jobs_(jobs) {}
+    // `run_args`: given to every point's `orbvp run` (PointRequest::run_args).
+    LocalBackend(std::string scenario, std::string outdir, unsigned jobs, std::vector<std::string> run_args = {})
+        : scenario_(std::move(scenario)), outdir_(std::move(outdir)), jobs_(jobs), run_args_(std::move(run_args)) {}
     std::vector<PointRecord> evaluate(const std::vector<SweepPoint>& points) override;
 
 private:
     std::string scenario_, outdir_;
     unsigned jobs_;
+    std::vector<std::string> run_args_;
 };
 
 // A record for a point that ran earlier (its report.json is there) or null when it did not.

@@ -66,8 +66,10 @@ int run_sweep(SweepOptions o) {
             plan.commit();
         }
         const unsigned jobs = o.jobs > 0 ? unsigned(o.jobs) : std::max(1u, std::thread::hardware_concurrency());
-        LocalBackend local(spec.scenario, o.outdir, jobs);
-        SlurmBackend slurm(spec.scenario, o.outdir, o.chunk, o.wait);
+        const std::vector<std::string> run_args =
+            point_run_args(spec.outputs, (fs::path(o.outdir) / "frame-cache").string());
+        LocalBackend local(spec.scenario, o.outdir, jobs, run_args);
+        SlurmBackend slurm(spec.scenario, o.outdir, o.chunk, o.wait, run_args);
         SweepBackend& backend = o.backend == "slurm" ? static_cast<SweepBackend&>(slurm) : local;
         if (!o.collect.empty()) {
             std::vector<PointRecord> records = collect_points(o.outdir, points);

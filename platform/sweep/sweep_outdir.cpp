@@ -35,8 +35,8 @@ void refuse(const fs::path& dir, const std::string& written_by, const std::vecto
 }  // namespace
 
 std::unique_ptr<OutputLock> claim_sweep_outdir(const std::string& outdir, const SweepSpec& spec, bool write) {
-    std::set<std::string> names{"sweep.json",  "runs",         "plots",       "slurm",
-                                "results.csv", "results.json", "answer.json", "pareto.png"};
+    std::set<std::string> names{"sweep.json",   "runs",        "plots",      "slurm",      "results.csv",
+                                "results.json", "answer.json", "pareto.png", "frame-cache"};
     for (const auto& k : spec.varied_keys()) names.insert(k + ".png");
     return claim_points_outdir(outdir, {"orbvp sweep", "results.csv", names}, write);
 }

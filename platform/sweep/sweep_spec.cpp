@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <random>
 
@@ -24,17 +23,6 @@ const std::vector<std::string>& sweep_figures() {
 
 bool figure_is_maximized(const std::string& f) {
     return f == "throughput_fps" || f == "sustained_fps" || f == "features_per_frame";
-}
-
-std::string fnv1a(const std::string& s) {
-    std::uint64_t h = 1469598103934665603ull;
-    for (unsigned char c : s) {
-        h ^= c;
-        h *= 1099511628211ull;
-    }
-    char b[20];
-    std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
-    return b;
 }
 
 namespace {

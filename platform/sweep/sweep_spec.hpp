@@ -7,6 +7,8 @@
 //   random: {samples: 50, seed: 1, ranges: {ddr.t_cl_ns: [10, 200]}}
 //                                           # each sample crossed with the grid
 //   objectives: [latency_ms, energy_per_frame_mj, aluts]   # Pareto front
+//   outputs: [report]                       # what each point writes (orbvp run --outputs);
+//                                           # default report: report.json and trace.csv only
 // or, instead of grid/random, a deadline question answered by bisection:
 //   find: {parameter: clock.hz, min: 50e6, max: 400e6, tolerance: 1e6,
 //          require: "skipped_frames == 0 and latency_ms <= 16.7"}
@@ -19,6 +21,8 @@
 #include <utility>
 #include <vector>
 
+#include "platform/host/fnv1a.hpp"
+#include "platform/run/output_set.hpp"
 #include "platform/sweep/require_expr.hpp"
 #include "tlm/config/param_set.hpp"
 
@@ -27,10 +31,6 @@ namespace orbvp {
 // The most points a sweep may name, grid and random samples crossed: checked on the spec,
 // before a point is made (each is a simulation).
 constexpr long kMaxSweepPoints = 100000;
-
-// FNV-1a, 64 bits, as 16 hex digits: a stable name for a text (a point's folder, a file named by
-// its contents; std::hash may differ between builds).
-std::string fnv1a(const std::string& text);
 
 // The figures a point yields (results.csv columns, `require` names, objectives).
 const std::vector<std::string>& sweep_figures();
@@ -59,6 +59,7 @@ struct SweepSpec {
     std::uint64_t seed = 0;
     std::vector<std::pair<std::string, std::pair<double, double>>> ranges;
     std::vector<std::string> objectives;
+    OutputSet outputs = OutputSet::report_only();  // each point's (OutputSet::parse of `outputs:`)
     std::optional<FindSpec> find;
 
     std::vector<std::string> varied_keys() const;  // results.csv's parameter columns, in order

@@ -44,6 +44,7 @@ private:
     void random_ranges(const YAML::Node& r, const std::string& rw);
     void objectives(const YAML::Node& v, const std::string& where);
     void find(const YAML::Node& v, const std::string& where);
+    void outputs(const YAML::Node& v, const std::string& where);
     // The points named so far, checked as each axis and the samples are read: the values kept
     // until a spec is refused stay under twice the cap.
     void check_points() const;
@@ -69,9 +70,10 @@ SweepSpec SpecReader::read() {
         else if (key == "random") random(kv.second, where);
         else if (key == "objectives") objectives(kv.second, where);
         else if (key == "find") find(kv.second, where);
+        else if (key == "outputs") outputs(kv.second, where);
         else
             throw ParamError(where + ": unknown key '" + key +
-                             "' (expected scenario, set, grid, random, objectives, find)");
+                             "' (expected scenario, set, grid, random, objectives, find, outputs)");
     }
     finish();
     return std::move(s_);
@@ -214,6 +216,14 @@ void SpecReader::objectives(const YAML::Node& v, const std::string& where) {
         if (!known) throw ParamError(at(path_, o) + ": objectives: unknown figure '" + f + "'");
         s_.objectives.push_back(f);
     }
+}
+
+void SpecReader::outputs(const YAML::Node& v, const std::string& where) {
+    std::vector<std::string> words;
+    if (v.IsSequence())
+        for (const auto& w : v) words.push_back(yaml_text(path_, w, "outputs"));
+    else words.push_back(yaml_text(path_, v, "outputs"));
+    s_.outputs = OutputSet::parse(words, where + ": outputs");
 }
 
 void SpecReader::find(const YAML::Node& v, const std::string& where) {

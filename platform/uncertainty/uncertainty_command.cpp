@@ -9,6 +9,7 @@
 #include "platform/output/atomic_files.hpp"
 #include "platform/output/atomic_output.hpp"
 #include "platform/output/output_lock.hpp"
+#include "platform/run/point_runner.hpp"
 #include "platform/sweep/slurm_backend.hpp"
 #include "platform/sweep/sweep_backend.hpp"
 #include "platform/sweep/sweep_outdir.hpp"
@@ -25,7 +26,7 @@ namespace {
 PointsOutdir study_outdir() {
     PointsOutdir kind{"orbvp uncertainty",
                       "uncertainty.json",
-                      {"runs", "tech", "slurm", "uncertainty.json", "uncertainty.md", against_folder()}};
+                      {"runs", "tech", "slurm", "frame-cache", "uncertainty.json", "uncertainty.md", against_folder()}};
     for (const auto& f : tornado_figures()) kind.names.insert(tornado_file(f));
     for (const auto& f : histogram_figures()) kind.names.insert(histogram_file(f));
     return kind;
@@ -45,8 +46,10 @@ StudyRuns run_study(const UncertaintyPlan& plan, const std::string& outdir, cons
         f.commit();
     }
     const unsigned jobs = o.jobs > 0 ? unsigned(o.jobs) : std::max(1u, std::thread::hardware_concurrency());
-    LocalBackend local(plan.scenario, outdir, jobs);
-    SlurmBackend slurm(plan.scenario, outdir, o.chunk, true);
+    const std::vector<std::string> run_args =
+        point_run_args(OutputSet::report_only(), (fs::path(outdir) / "frame-cache").string());
+    LocalBackend local(plan.scenario, outdir, jobs, run_args);
+    SlurmBackend slurm(plan.scenario, outdir, o.chunk, true, run_args);
     SweepBackend& backend = o.backend == "slurm" ? static_cast<SweepBackend&>(slurm) : local;
     StudyRuns runs;
     for (auto& r : backend.evaluate(plan.distinct_points())) {

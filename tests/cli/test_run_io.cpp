@@ -9,6 +9,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <tuple>
 
 #include "tests/cli/cli_support.hpp"
 
@@ -157,4 +158,56 @@ BOOST_AUTO_TEST_CASE(a_damaged_or_missing_frame_is_refused_before_the_simulation
         BOOST_TEST(r.output().find("simulat") == std::string::npos, "refused before the simulation: " << r.output());
         BOOST_TEST(!fs::exists(out));
     }
+}
+
+// --outputs report: report.json equal to a full run's (host timings aside) and trace.csv, no
+// other file, no gnuplot (none on PATH here); --outputs traces,plots: those files, byte for
+// byte a full run's. A word it does not know: exit 2, nothing written.
+BOOST_AUTO_TEST_CASE(outputs_write_what_is_asked_and_the_same_report) {
+    const fs::path full = tmp().dir / "outputs_full", report = tmp().dir / "outputs_report",
+                   some = tmp().dir / "outputs_some";
+    const fs::path no_gnuplot = tmp().dir / "no_gnuplot_bin";
+    fs::create_directories(no_gnuplot);
+    for (const auto& [out, args, path] : {std::tuple{full, std::string(), std::string()},
+                                          std::tuple{report, std::string(" --outputs report"), no_gnuplot.string()},
+                                          std::tuple{some, std::string(" --outputs traces,plots"), std::string()}}) {
+        const auto r = run("run scenarios/default.yaml -q -o " + out.string() + args, path);
+        BOOST_REQUIRE_MESSAGE(r.code == 0, r.output());
+    }
+    std::set<std::string> names;
+    for (const auto& [name, text] : files_of(report)) names.insert(name);
+    BOOST_TEST((names == std::set<std::string>{".orbvp-output", "report.json", "trace.csv"}));
+    auto without_wall_times = [](std::string text) {
+        auto j = nlohmann::json::parse(text);
+        for (const char* k : orbvp::test::host_timing_keys()) j["summary"].erase(k);
+        return j.dump();
+    };
+    BOOST_TEST(without_wall_times(slurp(report / "report.json")) == without_wall_times(slurp(full / "report.json")));
+    BOOST_TEST((slurp(report / "trace.csv") == slurp(full / "trace.csv")));
+    const auto fs_some = files_of(some);
+    for (const char* f : {"trace.json", "trace.vcd", "power.csv", "power.png", "timeline.png", "trace.csv"})
+        BOOST_TEST((fs_some.count(f) && fs_some.at(f) == slurp(full / f)), f);
+    BOOST_TEST(!fs::exists(some / "features"));
+    const fs::path bad = tmp().dir / "outputs_bad";
+    const auto r = run("run scenarios/default.yaml -o " + bad.string() + " --outputs report,trace");
+    BOOST_TEST(r.code == 2, r.output());
+    BOOST_TEST(r.err.find("--outputs: 'trace' is no output") != std::string::npos, r.err);
+    BOOST_TEST(!fs::exists(bad));
+}
+
+// --frame-cache: a second run reads every frame from the cache the first one filled, and its
+// outputs are the first run's.
+BOOST_AUTO_TEST_CASE(a_frame_cache_is_filled_once_and_changes_no_output) {
+    const fs::path cache = tmp().dir / "frame_cache";
+    const fs::path a = tmp().dir / "cached_a", b = tmp().dir / "cached_b";
+    for (const fs::path& out : {a, b}) {
+        const auto r = run("run scenarios/default.yaml -q -o " + out.string() + " --frame-cache " + cache.string());
+        BOOST_REQUIRE_MESSAGE(r.code == 0, r.output());
+    }
+    std::size_t entries = 0;
+    for (const auto& e : fs::directory_iterator(cache)) entries += e.path().extension() == ".gray";
+    BOOST_TEST(entries == 8u);  // the default scenario's eight frames, once each
+    const auto fa = files_of(a), fb = files_of(b);
+    for (const auto& [name, text] : fa)
+        if (name != "report.json" && name != ".orbvp-output") BOOST_TEST((fb.at(name) == text), name);
 }

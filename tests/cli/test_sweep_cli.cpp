@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include "tests/cli/cli_support.hpp"
@@ -99,7 +100,16 @@ BOOST_AUTO_TEST_CASE(grid_sweep_results_plots_and_reuse) {
         BOOST_TEST(std::stod(rows[i][column(header, "aluts")]) == rep["resources"]["total"]["aluts"].get<double>());
         BOOST_TEST(std::stod(rows[i][column(header, "sustained_fps")]) == rep["summary"]["sustained_fps"].get<double>(),
                    boost::test_tools::tolerance(1e-8));
+        // A point writes what a row needs (the spec names no outputs: report.json, trace.csv).
+        std::set<std::string> files;
+        for (const auto& e : fs::directory_iterator(out / rows[i][column(header, "run_dir")]))
+            files.insert(e.path().filename().string());
+        BOOST_TEST((files == std::set<std::string>{".orbvp-output", "report.json", "trace.csv"}));
     }
+    // The points decoded each frame file once between them, into the sweep's frame cache.
+    std::size_t cached = 0;
+    for (const auto& e : fs::directory_iterator(out / "frame-cache")) cached += e.path().extension() == ".gray";
+    BOOST_TEST(cached == 2u);
     // Higher threshold: fewer features, less latency; higher clock: less latency. The corner
     // (203 MHz, 30) dominates on latency and energy at equal ALUTs.
     BOOST_TEST(front == 1);

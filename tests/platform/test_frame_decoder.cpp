@@ -4,11 +4,13 @@
 #define BOOST_TEST_MODULE test_frame_decoder
 #include "tlm/testing/sc_test_main.hpp"
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <sys/resource.h>
 
 #include "modules/resize/resize_kernel.hpp"
+#include "platform/frames/frame_cache.hpp"
 #include "platform/frames/frame_decoder.hpp"
 #include "platform/frames/frame_sequence.hpp"
 #include "platform/frames/image_io.hpp"
@@ -96,4 +98,55 @@ BOOST_AUTO_TEST_CASE(a_file_that_no_longer_decodes_is_reported_by_name_and_the_o
         BOOST_TEST(std::string(e.what()).find(gone + ": no such file") == 0u, e.what());
     }
     BOOST_TEST((seq.frame(2).pixels == orbvp::load_gray_image(files[2]).pixels));
+}
+
+// A frame cache gives back what was decoded, resized or not; an entry that is damaged, short or
+// of another size, or whose file changed since, is not used (the frame is decoded again and the
+// entry rewritten), and a cache that cannot be written only costs the decoding.
+BOOST_AUTO_TEST_CASE(a_frame_cache_gives_back_the_decode_and_never_a_stale_or_damaged_entry) {
+    const orbvp::test::ScratchDir tmp("frame_cache");
+    const std::string file = tmp / "frame.png";
+    fs::copy_file(bundled(1)[0], file);
+    const orbvp::FrameCache cache(tmp / "cache");
+    BOOST_TEST(!cache.load(file, 0, 0));
+    {
+        FrameDecoder d({file, bundled(2)[1]}, 1280, 720, true, cache);
+        d.take(0);
+        d.take(1);
+    }
+    const auto entries = [&] {
+        std::vector<fs::path> e;
+        for (const auto& f : fs::directory_iterator(tmp / "cache")) e.push_back(f.path());
+        return e;
+    };
+    BOOST_REQUIRE(entries().size() == 2u);  // nothing else: no temporary left behind
+    const GrayImage up = orbvp::BilinearResizer(640, 480, 1280, 720, orbvp::ResizeRule::LinearExact, 1.0)
+                             .resize(orbvp::load_gray_image(file));
+    const auto hit = cache.load(file, 1280, 720);
+    BOOST_REQUIRE(hit.has_value());
+    BOOST_TEST((hit->pixels == up.pixels));
+    BOOST_TEST(!cache.load(file, 0, 0), "another size is another entry");
+    BOOST_TEST(cache.store(file, 0, 0, orbvp::load_gray_image(file)));
+    BOOST_TEST((cache.load(file, 0, 0)->pixels == orbvp::load_gray_image(file).pixels));
+    // Damaged: every entry cut short, then one with a byte too many.
+    for (const fs::path& e : entries()) fs::resize_file(e, fs::file_size(e) - 1);
+    BOOST_TEST(!cache.load(file, 1280, 720));
+    BOOST_TEST(!cache.load(file, 0, 0));
+    BOOST_TEST(cache.store(file, 0, 0, orbvp::load_gray_image(file)));
+    for (const fs::path& e : entries())
+        if (fs::file_size(e) == 640 * 480 + 16) std::ofstream(e, std::ios::binary | std::ios::app) << 'x';
+    BOOST_TEST(!cache.load(file, 0, 0));
+    // The file changed (another picture under the same name): its old entry is not used.
+    BOOST_TEST(cache.store(file, 0, 0, orbvp::load_gray_image(file)));
+    fs::copy_file(bundled(3)[2], file, fs::copy_options::overwrite_existing);
+    fs::last_write_time(file, fs::last_write_time(file) + std::chrono::seconds(5));
+    BOOST_TEST(!cache.load(file, 0, 0));
+    FrameDecoder again({file}, 640, 480, false, cache);
+    BOOST_TEST((again.take(0)->pixels == orbvp::load_gray_image(bundled(3)[2]).pixels));
+    BOOST_TEST((cache.load(file, 0, 0)->pixels == orbvp::load_gray_image(bundled(3)[2]).pixels));
+    // A folder that cannot be made: nothing kept, the frame still comes.
+    const orbvp::FrameCache nowhere(file + "/cache");
+    BOOST_TEST(!nowhere.store(file, 0, 0, orbvp::load_gray_image(file)));
+    FrameDecoder uncached({file}, 640, 480, false, nowhere);
+    BOOST_TEST((uncached.take(0)->pixels == orbvp::load_gray_image(file).pixels));
 }

@@ -96,6 +96,7 @@ BOOST_AUTO_TEST_CASE(bad_specs_name_file_line_and_key) {
         {"random: {samples: 3, seed: 1, ranges: {bus.max_outstanding: [200, 10]}}\n", "bounds reversed"},
         {"random: {samples: 0, ranges: {bus.max_outstanding: [1, 10]}}\n", "random.samples"},
         {"grid: {clock.hz: [1e8]}\nobjectives: [speed]\n", ":3: objectives: unknown figure 'speed'"},
+        {"grid: {clock.hz: [1e8]}\noutputs: [report, pictures]\n", ":3: outputs: 'pictures' is no output"},
         {"find: {parameter: clock.hz, min: 4e8, max: 5e7, tolerance: 1e6, require: \"latency_ms < 3\"}\n",
          ":2: find: bounds reversed"},
         {"find: {parameter: clock.hz, min: 5e7, max: 4e8, tolerance: 1e6, require: \"latency_ms <\"}\n",
