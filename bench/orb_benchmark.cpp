@@ -3,7 +3,8 @@
 // OpenCV's ORB configured alike (2 levels, scale 1.2, FAST score, as many features as the model
 // found, one thread), in the same process. Median over REPS repetitions per frame; prints a
 // table and the ratio orbvp / OpenCV. Then whole `orbvp run` processes on the same frames
-// against OpenCV's ORB as a whole process (orbvp_bench_opencv_process), timed the same way.
+// against OpenCV's ORB as a whole process (orbvp_bench_opencv_process), timed the same way, LT
+// and AT alternated with it; then a sweep point's whole process and the Verilated blocks.
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
@@ -128,8 +129,10 @@ struct PlatformRun {
     WholeProcess whole;
     double sim = 0, sim_without_decode = 0, decode = 0, wait = 0;
 };
-bool orbvp_run(const std::string& tmp, const std::vector<std::string>& extra, double frames, PlatformRun& r) {
-    std::vector<std::string> argv = {ORBVP_BIN, "run", tmp + "/bench.yaml", "-o", tmp + "/out", "-q"};
+bool orbvp_run(const std::string& tmp, const std::vector<std::string>& extra, double frames, PlatformRun& r,
+               const std::string& scenario = "") {
+    std::vector<std::string> argv = {ORBVP_BIN, "run",        scenario.empty() ? tmp + "/bench.yaml" : scenario,
+                                     "-o",      tmp + "/out", "-q"};
     argv.insert(argv.end(), extra.begin(), extra.end());
     if (!whole_process(argv, tmp + "/run.log", frames, r.whole)) return false;
     const auto summary = nlohmann::json::parse(std::ifstream(tmp + "/out/report.json"))["summary"];
@@ -228,17 +231,18 @@ int main(int argc, char** argv) {
         for (std::size_t i = 0; i < frames.size(); ++i)
             list << features[i] << " " << std::filesystem::absolute(frames[i].path).string() << "\n";
     }
-    std::vector<PlatformRun> runs;
+    std::vector<PlatformRun> runs, at_runs;
     std::vector<WholeProcess> cv_runs;
     double cv_decode = 0;  // ms per frame OpenCV's process spent in cv::imread
-    // Five of each, alternated so both meet the same machine; the first pays for cold caches.
+    // Five of each, alternated so all meet the same machine; the first pays for cold caches.
     for (int r = 0; r < 5; ++r) {
-        PlatformRun run;
-        if (!orbvp_run(tmp, {}, n, run)) {
+        PlatformRun run, at;
+        if (!orbvp_run(tmp, {}, n, run) || !orbvp_run(tmp, {"--set", "timing.style=at"}, n, at)) {
             std::fprintf(stderr, "orbvp_bench: orbvp run on %s failed (see %s/run.log)\n", dir.c_str(), tmp.c_str());
             return 1;
         }
         runs.push_back(run);
+        at_runs.push_back(at);
         WholeProcess cv;
         if (!whole_process({OPENCV_PROCESS_BIN, tmp + "/frames.txt", tmp + "/cv_out"}, tmp + "/cv.log", n, cv)) {
             std::fprintf(stderr, "orbvp_bench: %s failed (see %s/cv.log)\n", OPENCV_PROCESS_BIN, tmp.c_str());
@@ -274,6 +278,13 @@ int main(int argc, char** argv) {
         best.sim_without_decode, sim_nd_med, best.sim_without_decode / opencv_stream, sim_nd_med / opencv_stream);
     std::printf("orbvp run, whole process: %.2f ms wall per frame, best of 5; ratio to OpenCV ORB's stream %.2f\n",
                 best.whole.wall, best.whole.wall / opencv_stream);
+    double at_best = at_runs.front().sim_without_decode;
+    for (const PlatformRun& r : at_runs) at_best = std::min(at_best, r.sim_without_decode);
+    const double at_med = med([](const PlatformRun& r) { return r.sim_without_decode; }, at_runs);
+    std::printf(
+        "orbvp run, approximately timed (timing.style=at), simulation without decoding: %.2f ms per frame, best of "
+        "5 (median %.2f); ratio to OpenCV ORB's stream %.2f (median %.2f; target <= 3)\n",
+        at_best, at_med, at_best / opencv_stream, at_med / opencv_stream);
     // Like for like: both whole processes, medians of the five runs.
     const double wall = med([](const PlatformRun& r) { return r.whole.wall; }, runs);
     const double cpu = med([](const PlatformRun& r) { return r.whole.cpu; }, runs);
@@ -294,6 +305,25 @@ int main(int argc, char** argv) {
         wall / cv_wall, cpu / cv_cpu);
     std::printf("whole process vs OpenCV ORB in-process (its stream above): ratio %.2f wall (median of 5)\n",
                 wall / opencv_stream);
+    // A sweep point as orbvp sweep runs it: the default scenario, report.json and trace.csv only,
+    // the frames read from the frame cache the first run filled. Median of five after that one.
+    std::vector<double> point_wall, point_sim;
+    for (int r = 0; r < 6; ++r) {
+        PlatformRun p;
+        if (!orbvp_run(tmp, {"--outputs", "report", "--frame-cache", tmp + "/frame-cache"}, 1, p,
+                       "scenarios/default.yaml")) {
+            std::fprintf(stderr, "orbvp_bench: orbvp run scenarios/default.yaml failed (see %s/run.log)\n",
+                         tmp.c_str());
+            return 1;
+        }
+        if (r == 0) continue;
+        point_wall.push_back(p.whole.wall);
+        point_sim.push_back(p.sim);
+    }
+    std::printf(
+        "a sweep point (orbvp run scenarios/default.yaml --outputs report, frames cached): %.1f ms wall, of "
+        "which %.2f ms simulated per frame (median of 5; target <= 50 ms)\n",
+        median(point_wall), median(point_sim));
     // The same platform with each Verilated block clocked cycle by cycle in place of its model.
     for (const char* key : {"orientation.impl", "fast.impl", "descriptor.impl"}) {
         PlatformRun rtl, fastest;
