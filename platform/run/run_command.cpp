@@ -16,6 +16,7 @@
 #include "platform/report/run_report.hpp"
 #include "platform/run/run_command.hpp"
 #include "platform/run/run_outputs.hpp"
+#include "platform/run/uncertainty_sibling.hpp"
 #include "platform/soc/fault_injector.hpp"
 #include "platform/soc/soc.hpp"
 #include "tlm/process_guard.hpp"
@@ -130,15 +131,16 @@ int run_scenario(const RunOptions& o, const ArmTask& task, const std::string& pr
                        " frames dropped: the accelerator was still busy)")
                           .c_str()
                     : "");
-        Verbosity::say(0,
-                       "%s: %zu frames%s, %.1f features/frame, latency %.3f ms, %.1f FPS (1/latency), %s, %.2f "
-                       "mJ/frame, %.2f W; "
-                       "simulated in %.2f s (%.2f ms/frame) -> %s\n",
-                       sc.path.c_str(), reports.size(), fault_summary(summary["faults"]).c_str(),
-                       summary["features_per_frame"].get<double>(), summary["latency_ms"].get<double>(),
-                       summary["throughput_fps"].get<double>(), sustained, summary["energy_per_frame_mj"].get<double>(),
-                       summary["avg_power_w"].get<double>(), wall_s, 1000.0 * wall_s / double(reports.size()),
-                       outdir.c_str());
+        Verbosity::say(
+            0,
+            "%s: %zu frames%s, %.1f features/frame, latency %.3f ms, %.1f FPS (1/latency), %s, %.2f "
+            "mJ/frame, %.2f W; "
+            "simulated in %.2f s (%.2f ms/frame) -> %s%s\n",
+            sc.path.c_str(), reports.size(), fault_summary(summary["faults"]).c_str(),
+            summary["features_per_frame"].get<double>(), summary["latency_ms"].get<double>(),
+            summary["throughput_fps"].get<double>(), sustained, summary["energy_per_frame_mj"].get<double>(),
+            summary["avg_power_w"].get<double>(), wall_s, 1000.0 * wall_s / double(reports.size()), outdir.c_str(),
+            Verbosity::level() >= 0 ? uncertainty_sibling_note(outdir, o.scenario, o.sets, o.params).c_str() : "");
         return 0;
     } catch (...) {
         return command_failed(program);

@@ -16,6 +16,8 @@
 #include "platform/uncertainty/histogram_plot.hpp"
 #include "platform/uncertainty/tornado_plot.hpp"
 #include "platform/uncertainty/uncertainty_report.hpp"
+#include "tlm/config/input_file.hpp"
+#include "tlm/yaml_checks.hpp"
 
 namespace orbvp {
 namespace fs = std::filesystem;
@@ -26,7 +28,8 @@ namespace {
 PointsOutdir study_outdir() {
     PointsOutdir kind{"orbvp uncertainty",
                       "uncertainty.json",
-                      {"runs", "tech", "slurm", "frame-cache", "uncertainty.json", "uncertainty.md", against_folder()}};
+                      {"runs", "tech", "slurm", "frame-cache", "scenario.yaml", "uncertainty.json", "uncertainty.md",
+                       against_folder()}};
     for (const auto& f : tornado_figures()) kind.names.insert(tornado_file(f));
     for (const auto& f : histogram_figures()) kind.names.insert(histogram_file(f));
     return kind;
@@ -59,10 +62,14 @@ StudyRuns run_study(const UncertaintyPlan& plan, const std::string& outdir, cons
     return runs;
 }
 
-void write_study(const std::string& outdir, const nlohmann::json& study,
+// uncertainty.json, uncertainty.md, the plots and scenario.yaml: the text of the scenario the
+// study sampled, by which `orbvp run` of the same scenario finds it (platform/run/uncertainty_sibling).
+void write_study(const std::string& outdir, const UncertaintyPlan& plan, const nlohmann::json& study,
                  const std::map<std::string, std::vector<double>>& samples) {
-    for (const auto& [name, text] : {std::pair<std::string, std::string>{"uncertainty.json", study.dump(2) + "\n"},
-                                     {"uncertainty.md", uncertainty_markdown(study)}}) {
+    for (const auto& [name, text] :
+         {std::pair<std::string, std::string>{"uncertainty.json", study.dump(2) + "\n"},
+          {"uncertainty.md", uncertainty_markdown(study)},
+          {"scenario.yaml", read_input_file(plan.scenario, "scenario file", kMaxYamlBytes)}}) {
         AtomicFiles f({{(fs::path(outdir) / name).string(), rewritten_by_sweep}}, {});
         write_text_file(f.staging(0), text);
         f.commit();
@@ -94,11 +101,11 @@ int run_uncertainty(const UncertaintyOptions& o) {
         if (other) {
             const StudyRuns other_runs = run_study(*other, other_dir, o);
             failed += other_runs.failed;
-            write_study(other_dir, uncertainty_json(*other, other_runs.reports),
+            write_study(other_dir, *other, uncertainty_json(*other, other_runs.reports),
                         figure_samples(*other, other_runs.reports));
             study["against"] = comparison_json(plan, runs.reports, *other, other_runs.reports);
         }
-        write_study(o.outdir, study, figure_samples(plan, runs.reports));
+        write_study(o.outdir, plan, study, figure_samples(plan, runs.reports));
         const nlohmann::json& lat = study.at("figures").at("latency_ms");
         if (lat.contains("p5"))
             Verbosity::say(0,

@@ -79,6 +79,7 @@ UncertaintyPlan plan_uncertainty(const std::string& scenario, std::size_t sample
     UncertaintyPlan plan;
     plan.scenario = sc.path;
     plan.seed = seed;
+    plan.sets = sets;
     for (const auto& s : sc.params.specs()) {
         if (!s.ranged) continue;
         Assumption a{s.key, s.unit, s.range_why, s.range_origin, false,

@@ -24,6 +24,7 @@ struct Assumption {
 struct UncertaintyPlan {
     std::string scenario;  // resolved path
     std::uint64_t seed = 0;
+    std::vector<std::string> sets;    // --set, as given
     std::vector<Assumption> sampled;  // low < high
     std::vector<Assumption> fixed;    // a zero-width range: not sampled
     SweepSpec spec;                   // the scenario, nothing fixed: makes the points

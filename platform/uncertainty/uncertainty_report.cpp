@@ -155,6 +155,7 @@ nlohmann::json uncertainty_json(const UncertaintyPlan& plan, const ReportsByHash
     }
     return {{"scenario", plan.scenario},
             {"seed", plan.seed},
+            {"sets", plan.sets},
             {"samples", plan.samples.size()},
             {"samples_failed", plan.samples.size() - ok.size()},
             {"method",

@@ -77,6 +77,17 @@ BOOST_AUTO_TEST_CASE(study_of_one_frame) {
     const auto scratch = uncertainty(sc + " -o " + fresh + " -n 6 -j 2 --seed 5");
     BOOST_TEST_REQUIRE(scratch.code == 0, scratch.output());
     BOOST_TEST(slurp(fs::path(fresh) / "uncertainty.json") == first);
+    // a run of the same scenario beside the studies names the first, with its intervals; with
+    // another --set it is another configuration, and with the scenario edited another scenario
+    const auto run = orbvp::test::run_program(ORBVP_BIN, "run " + sc + " -o " + (tmp() / "run"), tmp());
+    BOOST_TEST_REQUIRE(run.code == 0, run.output());
+    BOOST_TEST(run.out.find("; uncertainty study of this scenario in " + fs::weakly_canonical(fresh).string() +
+                            ", latency ") != std::string::npos,
+               run.out);
+    BOOST_TEST(run.out.find("and 1 more") != std::string::npos, run.out);
+    const auto other = orbvp::test::run_program(
+        ORBVP_BIN, "run " + sc + " -o " + (tmp() / "run2") + " --set fast.threshold=21", tmp());
+    BOOST_TEST(other.out.find("uncertainty study") == std::string::npos, other.out);
     // 6 samples cannot fit 12 slopes: the ranking says it is the tornado's swing
     BOOST_TEST(lat["ranking"].get<std::string>().rfind("swing", 0) == 0);
 }
