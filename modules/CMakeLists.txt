@@ -5,6 +5,8 @@ add_library(orbvp_model STATIC
   resize/resize_kernel.cpp
   feature_detection/fast_kernel.cpp
   feature_detection/moments_kernel.cpp
+  feature_detection/feature_selection_params.cpp
+  feature_detection/feature_selection_kernel.cpp
   orientation/orientation_kernel.cpp
   gaussian/gaussian_kernel.cpp
   descriptor/brief_pattern.cpp
@@ -35,6 +37,7 @@ add_library(orbvp_modules STATIC
   dma/dma_module.cpp
   resize/resize_module.cpp
   feature_detection/feature_detection_module.cpp
+  feature_detection/feature_selection_module.cpp
   orientation/orientation_module.cpp
   gaussian/gaussian_module.cpp
   descriptor/descriptor_module.cpp
@@ -47,6 +50,7 @@ add_library(orbvp_modules STATIC
   dma/dma_cost.cpp
   resize/resize_cost.cpp
   feature_detection/feature_detection_cost.cpp
+  feature_detection/feature_selection_cost.cpp
   orientation/orientation_cost.cpp
   gaussian/gaussian_cost.cpp
   descriptor/descriptor_cost.cpp

@@ -68,6 +68,12 @@ void AccelConfig::complete(const ParamSet& p) {
                                                                 "registers)");
     orientation.resolve(orb.orientation.word_length, orb.orientation.frac_bits);
     descriptor.resolve(p, frame_max_width, frame_max_height);
+    // top_n and grid know their features only when detection has finished the level, after the
+    // synchronized descriptor described its rows.
+    if (!orb.selection.raster() && !descriptor.whole_image())
+        throw p.invalid(key_of(&SelectionConfig::selection),
+                        "raster with descriptor.buffering = synchronized (top_n and grid select after the level's "
+                        "detection: set descriptor.buffering = whole_image)");
     if (orientation.rtl()) OrientationRtl::require(orb.orientation.word_length, orb.orientation.frac_bits);
     if (feature_detection.fast_rtl()) FastRtl::require();
     // A loaded pattern that reaches beyond the 15-pixel disc needs a taller LB3/RB3.

@@ -77,6 +77,12 @@ OrbAccelerator::OrbAccelerator(sc_core::sc_module_name name, const AccelConfig& 
     descriptor.ram3.bind(ram3.ports);
     descriptor.ram2.bind(ram2.ports);
     descriptor.output_buffer.bind(output_buffer.ports);
+    if (!cfg.orb.selection.raster()) {
+        feature_selection = std::make_unique<FeatureSelectionModule>("feature_selection", cfg);
+        feature_selection->ram3.bind(ram3.ports);
+        feature_selection->ram2.bind(ram2.ports);
+        control_unit.feature_selection.bind(feature_selection->cmd);
+    }
     for (const BlockRegistration& r : registered_blocks()) {
         registered_.push_back(r.make(*this, cfg));
         control_unit.block_socket(r.opcode).bind(registered_.back()->cmd);
@@ -85,6 +91,7 @@ OrbAccelerator::OrbAccelerator(sc_core::sc_module_name name, const AccelConfig& 
 
 std::vector<AcceleratorBlock*> OrbAccelerator::blocks() {
     std::vector<AcceleratorBlock*> b = {&dma, &resize, &feature_detection, &orientation, &gaussian, &descriptor};
+    if (feature_selection) b.push_back(feature_selection.get());
     for (const auto& r : registered_) b.push_back(r.get());
     return b;
 }

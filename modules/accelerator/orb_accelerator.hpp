@@ -15,6 +15,7 @@
 #include "modules/control_unit/control_unit.hpp"
 #include "modules/descriptor/descriptor_module.hpp"
 #include "modules/feature_detection/feature_detection_module.hpp"
+#include "modules/feature_detection/feature_selection_module.hpp"
 #include "modules/gaussian/gaussian_module.hpp"
 #include "modules/line_buffer/line_buffer_module.hpp"
 #include "modules/orientation/orientation_module.hpp"
@@ -52,6 +53,7 @@ public:
     OrientationModule orientation;
     GaussianModule gaussian;
     DescriptorModule descriptor;
+    std::unique_ptr<FeatureSelectionModule> feature_selection;  // features.selection = top_n or grid
     ControlUnit control_unit;
 
     // The paper's blocks, then the registered ones (block_registry.hpp).

@@ -9,16 +9,17 @@
 namespace orbvp {
 
 enum class BlockOp : std::uint8_t {
-    LoadFrame,      // DMA: frame lines DDR -> Input Buffer -> RAM1 level 0
-    ResizeLevel,    // resize: RAM1 level k-1 -> RAM1 level k
-    BeginLevel,     // a block prepares for level k (clears its line buffers)
-    DetectRow,      // LB1 shifts one line in; FAST + NMS + moments of row `row` -> RAM3, orientation -> RAM2
-    Orient,         // orientation: RAM3 entry `index` -> sin/cos -> RAM2 entry `index`
-    ShiftRow,       // LB2 shifts a line in, the Gaussian filters it, LB3 shifts the result in
-    Describe,       // descriptor of feature `index` from LB3/RB3 -> Output Buffer
-    StoreFeatures,  // DMA: `count` records from the Output Buffer -> DDR
-    EndLevel,       // the level is done; carries the last holds (no work)
-    Run,            // a registered block's command: its work on level `level` (modules/accelerator/block_registry.hpp)
+    LoadFrame,       // DMA: frame lines DDR -> Input Buffer -> RAM1 level 0
+    ResizeLevel,     // resize: RAM1 level k-1 -> RAM1 level k
+    BeginLevel,      // a block prepares for level k (clears its line buffers)
+    DetectRow,       // LB1 shifts one line in; FAST + NMS + moments of row `row` -> RAM3, orientation -> RAM2
+    Orient,          // orientation: RAM3 entry `index` -> sin/cos -> RAM2 entry `index`
+    ShiftRow,        // LB2 shifts a line in, the Gaussian filters it, LB3 shifts the result in
+    Describe,        // descriptor of feature `index` from LB3/RB3 -> Output Buffer
+    StoreFeatures,   // DMA: `count` records from the Output Buffer -> DDR
+    EndLevel,        // the level is done; carries the last holds (no work)
+    Run,             // a registered block's command: its work on level `level` (modules/accelerator/block_registry.hpp)
+    SelectFeatures,  // feature selection: of RAM3's `count` entries keep the selected first (and their RAM2)
 };
 
 struct BlockCommand : tlm::tlm_extension<BlockCommand> {

@@ -25,6 +25,7 @@ ControlUnit::ControlUnit(sc_core::sc_module_name name, const AccelConfig& cfg, I
       feature_detection("feature_detection"),
       gaussian("gaussian"),
       descriptor("descriptor"),
+      feature_selection("feature_selection"),
       lb2("lb2"),
       lb3("lb3"),
       cfg_(cfg),

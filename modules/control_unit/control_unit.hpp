@@ -35,6 +35,8 @@ public:
     using Initiator = tlm_utils::simple_initiator_socket<ControlUnit>;
     tlm_utils::simple_target_socket<ControlUnit> regs;  // the bus side of the register bank
     Initiator imem, dma, resize, feature_detection, gaussian, descriptor;
+    // Bound only when features.selection is not raster.
+    tlm_utils::simple_initiator_socket_optional<ControlUnit> feature_selection;
     LineBufferPort lb2, lb3;  // the synchronized stages' HOLD (LB3 absent with descriptor.buffering = whole_image)
 
     // ddr_base/ddr_size: where frames and outputs may be (checked at START); blocks: the

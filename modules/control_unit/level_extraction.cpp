@@ -22,6 +22,7 @@ LevelExtraction::LevelExtraction(ControlUnit& cu, const ControlUnit::Job& job, i
       next_size_(pyramid_sizes(job.width, job.height, next_ + 1, cu.cfg_.orb.pyramid_scale)[std::size_t(next_)]),
       streaming_(level == 0 && cu.stream_.active),
       whole_image_(cu.cfg_.descriptor.whole_image()),
+      selecting_(!cu.cfg_.orb.selection.raster()),
       input_cause_(level == 0 ? "camera" : "resize"),
       orient_latency_(cu.period_ * double(cu.cfg_.orientation.latency_cycles)),
       row_first_(std::size_t(size_.height), 0),
@@ -31,7 +32,8 @@ LevelExtraction::LevelExtraction(ControlUnit& cu, const ControlUnit::Job& job, i
                                                   cu.cfg_.orb.pyramid_rule, cu.cfg_.orb.pyramid_scale);
 }
 
-BlockCommand LevelExtraction::send(Initiator& s, const BlockCommand& cmd, sc_core::sc_time& t) {
+template <class Socket>
+BlockCommand LevelExtraction::send(Socket& s, const BlockCommand& cmd, sc_core::sc_time& t) {
     sc_core::sc_time d = t > now() ? t - now() : sc_core::SC_ZERO_TIME;
     const BlockCommand r = send_command(s, cmd, d, cu_.command_payload_);
     t = now() + d;
@@ -48,6 +50,7 @@ void LevelExtraction::begin_level(sc_core::sc_time& local) {
     begin.capacity = job_.max_per_level;
     for (Initiator* s : {&cu_.feature_detection, &cu_.gaussian, &cu_.descriptor})
         send_command(*s, begin, local, cu_.command_payload_);
+    if (selecting_) send_command(cu_.feature_selection, begin, local, cu_.command_payload_);
 }
 
 bool LevelExtraction::run(sc_core::sc_time& local, CommandRecord& rec) {
@@ -57,6 +60,7 @@ bool LevelExtraction::run(sc_core::sc_time& local, CommandRecord& rec) {
     for (int y = 0; y < size_.height && ok_ && !cu_.abort_; ++y)
         if (!stream_line(y)) break;
     desc_start_ = t_sync_;
+    if (selecting_ && ok_ && !cu_.abort_) select();
     if (whole_image_ && ok_ && !cu_.abort_) describe_level();
     if (ok_ && buffered_) ok_ = drain(t_sync_);
     advance_resize(size_.height);
@@ -132,8 +136,11 @@ void LevelExtraction::hold(bool on, const sc_core::sc_time& hold_start) {
 }
 
 std::uint64_t LevelExtraction::describe_row(int r) {
+    return describe_range(row_first_[std::size_t(r)], row_first_[std::size_t(r)] + row_count_[std::size_t(r)]);
+}
+
+std::uint64_t LevelExtraction::describe_range(int first, int end) {
     std::uint64_t out_wait = 0;
-    const int first = row_first_[std::size_t(r)], end = first + row_count_[std::size_t(r)];
     for (int i = first; i < end && ok_;) {
         const int batch = std::min(cu_.cfg_.descriptor.engines, end - i);
         if (buffered_ + batch > cu_.cfg_.output_buffer_records && buffered_ > 0) {
@@ -173,12 +180,29 @@ std::uint64_t LevelExtraction::describe_row(int r) {
     return out_wait;
 }
 
+void LevelExtraction::select() {
+    t_sel_ = t_det_ + orient_latency_;
+    BlockCommand sel;
+    sel.op = BlockOp::SelectFeatures;
+    sel.count = next_index_;
+    const BlockCommand r = send(cu_.feature_selection, sel, t_sel_);
+    ok_ = !r.error;
+    selected_ = r.produced;
+    dropped_ += r.dropped;
+}
+
 void LevelExtraction::describe_level() {
     // The descriptors start once the whole level is smoothed into the RAM and the last sin/cos
-    // is in RAM2; the stream was never held.
-    desc_start_ = std::max(t_sync_, t_det_ + orient_latency_);
-    wait_det_ += cycles_of(desc_start_ - t_sync_);
+    // is in RAM2 (and selected); the stream was never held.
+    const sc_core::sc_time oriented = std::max(t_sync_, t_det_ + orient_latency_);
+    desc_start_ = selecting_ ? std::max(oriented, t_sel_) : oriented;
+    wait_det_ += cycles_of(oriented - t_sync_);
+    wait_sel_ += cycles_of(desc_start_ - oriented);
     t_sync_ = desc_start_;
+    if (selecting_) {
+        wait_out_ += describe_range(0, selected_);
+        return;
+    }
     for (int r = 0; r < size_.height && ok_; ++r)
         if (row_count_[std::size_t(r)]) wait_out_ += describe_row(r);
 }
@@ -264,7 +288,7 @@ const char* LevelExtraction::bound_by() const {
     if (sync_critical) {
         // whole_image: the stream, then the descriptor pass (its Output Buffer waits inside it).
         const std::uint64_t waits =
-            desc_phase + wait_input_ + (whole_image_ ? wait_det_ : hold_desc_ + wait_out_ + wait_det_);
+            desc_phase + wait_input_ + (whole_image_ ? wait_det_ + wait_sel_ : hold_desc_ + wait_out_ + wait_det_);
         parts.push_back(
             {span > waits ? span - waits : 0, 2 * gauss_memory_rows_ > size_.height ? "ram1_port" : "gaussian"});
         parts.push_back({wait_input_, input_cause_});
@@ -273,6 +297,7 @@ const char* LevelExtraction::bound_by() const {
         parts.push_back({hold_desc_, "descriptor_hold"});
         parts.push_back({wait_out_, "output_buffer"});
         parts.push_back({wait_det_, "detection"});
+        if (selecting_) parts.push_back({wait_sel_, "feature_selection"});
     } else {
         parts.push_back({span > det_wait_input_ ? span - det_wait_input_ : 0,
                          2 * det_memory_rows_ > size_.height ? "ram1_port" : "detection"});

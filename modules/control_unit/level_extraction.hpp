@@ -31,7 +31,8 @@ private:
     // The timelines are kept as absolute times: an approximately-timed bus may move SystemC
     // time on inside a DMA transfer, which would shift offsets taken before it.
     static sc_core::sc_time now() { return sc_core::sc_time_stamp(); }
-    BlockCommand send(Initiator& s, const BlockCommand& cmd, sc_core::sc_time& t);
+    template <class Socket>
+    BlockCommand send(Socket& s, const BlockCommand& cmd, sc_core::sc_time& t);
     std::uint64_t cycles_of(const sc_core::sc_time& t) const { return cu_.cycles_of(t); }
     void begin_level(sc_core::sc_time& local);
     // One line into LB1 and LB2 (and the row at LB3's centre described); false stops the level.
@@ -41,7 +42,11 @@ private:
     // The features of row `r`, `engines` at a time, from t_sync on (the Output Buffer drained
     // to DDR whenever full); returns the cycles waited for the Output Buffer.
     std::uint64_t describe_row(int r);
-    void describe_level();            // whole_image: every row once the level is smoothed
+    std::uint64_t describe_range(int first, int end);  // RAM3 entries [first, end)
+    // top_n, grid: once every sin/cos of the level is in RAM2, the selection keeps its features
+    // first in RAM3 and RAM2.
+    void select();
+    void describe_level();            // whole_image: every row (or the selected features) once the level is smoothed
     bool drain(sc_core::sc_time at);  // the Output Buffer to DDR
     // When `line` of this level is in RAM1 (the camera's or the overlapped resize's lines).
     sc_core::sc_time line_at(int line) const;
@@ -61,6 +66,7 @@ private:
     const LevelSize size_, next_size_;
     const bool streaming_;  // level 0's lines still on their way from the camera
     const bool whole_image_;
+    const bool selecting_;  // features.selection is top_n or grid
     const char* const input_cause_;
     const sc_core::sc_time orient_latency_;
     std::unique_ptr<BilinearResizer> taps_;  // overlapped only
@@ -68,7 +74,8 @@ private:
     bool ok_ = true;
     sc_core::sc_time t_det_, t_sync_, t_dma_, t_rsz_, level_start_, desc_start_;
     std::vector<int> row_first_, row_count_;  // each row's features in RAM3
-    int next_index_ = 0, level_records_ = 0, dropped_ = 0, buffered_ = 0;
+    int next_index_ = 0, level_records_ = 0, dropped_ = 0, buffered_ = 0, selected_ = 0;
+    sc_core::sc_time t_sel_;  // when the selection has finished
     // Commands bound by memory rather than by their block's work.
     int det_memory_rows_ = 0, gauss_memory_rows_ = 0, desc_memory_features_ = 0;
     const char* dma_bound_ = "ddr";
@@ -76,7 +83,7 @@ private:
     // (given to the Gaussian stage and the descriptor as their stalls).
     std::uint64_t hold_desc_ = 0, wait_det_ = 0, wait_out_ = 0;
     std::uint64_t shift_hold_ = 0, shift_det_ = 0, shift_out_ = 0, desc_det_ = 0, desc_out_ = 0;
-    std::uint64_t wait_input_ = 0, det_wait_input_ = 0;
+    std::uint64_t wait_input_ = 0, det_wait_input_ = 0, wait_sel_ = 0;
     int rz_row_ = 0, rz_ram1_rows_ = 0;
     std::uint64_t rz_work_ = 0;  // cycles the resize worked; the rest of its span it waited for lines
 };

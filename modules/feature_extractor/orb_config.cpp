@@ -25,6 +25,7 @@ const ParamTable<OrbConfig>& OrbConfig::params() {
             .integer("features.max_per_level", &OrbConfig::features_max_per_level, 4096, 1, 1 << 20, "features",
                      "RAM3 / Output Buffer capacity in features per level; beyond it features are dropped (raster "
                      "order) and counted in the overflow status")
+            .nest(&OrbConfig::selection, SelectionConfig::params())
             .nest(&OrbConfig::orientation, OrientationConfig::params())
             .choice("gaussian.kernel", &OrbConfig::gaussian_kernel,
                     {{"exact256", GaussianCoefficients::Exact256}, {"rounded257", GaussianCoefficients::Rounded257}},

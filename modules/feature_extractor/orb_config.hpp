@@ -4,6 +4,7 @@
 
 #include "modules/descriptor/brief_pattern.hpp"
 #include "modules/descriptor/descriptor_kernel.hpp"
+#include "modules/feature_detection/feature_selection_params.hpp"
 #include "modules/gaussian/gaussian_kernel.hpp"
 #include "modules/orientation/orientation_kernel.hpp"
 #include "modules/resize/resize_kernel.hpp"
@@ -24,6 +25,7 @@ struct OrbConfig {
     int fast_threshold;
     int features_border;
     int features_max_per_level;
+    SelectionConfig selection;
     OrientationConfig orientation;
     GaussianCoefficients gaussian_kernel;
     RotationSense descriptor_rotation;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "modules/feature_detection/feature_selection_kernel.hpp"
 #include "modules/feature_detection/moments_kernel.hpp"
 
 namespace orbvp {
@@ -54,10 +55,19 @@ LevelResult OrbExtractor::detect_level(int level, GrayImage image) const {
     lr.image = std::move(image);
     const auto corners = fast_.detect(lr.image, cfg_.features_border, &lr.fast_activity);
     lr.detected = int(corners.size());
-    const int kept = std::min(lr.detected, cfg_.features_max_per_level);
-    lr.dropped = lr.detected - kept;
-    lr.features.reserve(kept);
-    for (int i = 0; i < kept; ++i) {
+    // RAM3 takes the first features.max_per_level corners; the selection chooses among them.
+    const int stored = std::min(lr.detected, cfg_.features_max_per_level);
+    std::vector<int> kept;
+    if (cfg_.selection.raster()) {
+        for (int i = 0; i < stored; ++i) kept.push_back(i);
+    } else {
+        std::vector<SelectionCandidate> candidates;
+        for (int i = 0; i < stored; ++i) candidates.push_back({corners[i].x, corners[i].y, corners[i].score});
+        kept = select_features(candidates, cfg_.selection, lr.image.width);
+    }
+    lr.dropped = lr.detected - int(kept.size());
+    lr.features.reserve(kept.size());
+    for (const int i : kept) {
         Feature f;
         f.level = level;
         f.x = corners[i].x;

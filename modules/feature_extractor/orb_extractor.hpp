@@ -16,7 +16,7 @@ struct LevelResult {
     GrayImage smoothed;             // the Gaussian's output, streamed through LB3/RB3 in hardware
     std::vector<Feature> features;  // kept features, raster order
     int detected = 0;               // corners after NMS and the border rule
-    int dropped = 0;                // detected beyond features.max_per_level
+    int dropped = 0;                // detected, not kept: beyond features.max_per_level or not selected
     FastActivity fast_activity;
 };
 

@@ -147,6 +147,7 @@ std::string nested_name(const BlockRecord& r, int runs) {
     case BlockOp::Orient:
         return (runs > 1 ? std::to_string(runs) + " orients (" : "orient (") + std::to_string(r.items) + " features)";
     case BlockOp::StoreFeatures: return "store " + std::to_string(r.count) + " records";
+    case BlockOp::SelectFeatures: return "select features";
     default: return {};
     }
 }
