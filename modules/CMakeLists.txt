@@ -11,6 +11,7 @@ add_library(orbvp_model STATIC
   gaussian/gaussian_kernel.cpp
   descriptor/brief_pattern.cpp
   descriptor/descriptor_kernel.cpp
+  descriptor/rs_brief.cpp
   feature_extractor/orb_config.cpp
   feature_extractor/orb_extractor.cpp
 )

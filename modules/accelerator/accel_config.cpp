@@ -78,6 +78,9 @@ void AccelConfig::complete(const ParamSet& p) {
     if (feature_detection.fast_rtl()) FastRtl::require();
     // A loaded pattern that reaches beyond the 15-pixel disc needs a taller LB3/RB3.
     lb3_half = std::max(15, int(std::ceil(pattern_radius(orb.pattern))));
+    if (descriptor.rtl() && orb.descriptor_rotation == RotationSense::RsBrief)
+        throw p.invalid(key_of(&DescriptorParams::impl),
+                        "model with descriptor.rotation = rs_brief (the Verilog engine is steered BRIEF's)");
     if (descriptor.rtl()) DescriptorRtl::require(descriptor.tests_per_cycle, orb.orientation.frac_bits, lb3_half);
     ram1_offsets.clear();  // ram1_offset() computes them while it is empty
     for (int k = 0; k <= orb.pyramid_levels; ++k) ram1_offsets.push_back(ram1_offset(k));

@@ -3,11 +3,42 @@
 #include <vector>
 
 #include "modules/descriptor/brief_pattern.hpp"
+#include "modules/descriptor/rs_brief.hpp"
 
 namespace orbvp {
 namespace {
 constexpr std::size_t kWindowTerm = 3;  // the basis term of the read ports (below)
+
+// RS-BRIEF's engines from their parts (no Yosys run of them): a lane tests fixed pixels, so its
+// two read ports select among the 256/T pixels its pairs name (wires when T = 256), not the
+// whole window, and nothing is turned; the angle's bin and the bit rotation follow the tests.
+void rs_brief_parts(HardwareCost& c, const AccelConfig& cfg) {
+    const int engines = cfg.descriptor.engines, t = cfg.descriptor.tests_per_cycle, p = engines * t;
+    const int per_lane = (kDescriptorBits + t - 1) / t;
+    LogicPart& lanes = c.part("engines");
+    lanes.adder_bits = double(p) * 8;  // the comparison of two 8-bit pixels
+    if (per_lane > 1) {
+        lanes.mux_bits = double(p) * 2 * 8;
+        lanes.mux_inputs = per_lane;
+    }
+    LogicPart& bin = c.part("angle_bin");  // |sin|, |cos|, the octant swap, four compares against tan
+    const int w = cfg.orb.orientation.frac_bits + 2;
+    bin.adder_bits = 2.0 * w + 6;  // the two magnitudes, the bin's add or subtract
+    // |cos| tan as shift-adds (one adder a set bit after the first), then the compare.
+    for (const std::int64_t tq : kRsBriefTanQ16)
+        bin.adder_bits += __builtin_popcountll(std::uint64_t(tq)) * double(w + 17);
+    bin.mux_bits = 2.0 * w;
+    bin.register_bits = 5;
+    LogicPart& rot = c.part("bit_rotator");  // 8 groups of 32 bits, five 2:1 stages each, per engine
+    rot.mux_bits = double(engines) * kDescriptorBits * 5;
+    LogicPart& reg = c.part("descriptor_register");
+    reg.register_bits = double(kDescriptorBits) * engines;
+    reg.lut_functions = 24;
+    c.events["features"] = {{{"descriptor_register", 1}, {"angle_bin", 1}, {"bit_rotator", 1}}, {}, {}};
+    c.events["bit_tests"] = {{{"engines", 1.0 / p}}, {}, {}};
+    c.events["point_rotations"] = {{}, {}, {}};  // none: the tests are never turned
 }
+}  // namespace
 
 const SynthFit& descriptor_synth_fit() {
     // The engine's RTL (modules/descriptor/rtl: T identical lanes and what they share) as Yosys
@@ -36,6 +67,10 @@ HardwareCost descriptor_cost(const AccelConfig& cfg) {
         // RB3 belongs to the LB3 module).
         c.part("rb3").register_bits = double(side) * side * 8;
         c.events["patch_bytes"] = {{{"rb3", 1.0 / (double(side) * side)}}, {}, {}};
+    }
+    if (cfg.orb.descriptor_rotation == RotationSense::RsBrief) {
+        rs_brief_parts(c, cfg);
+        return c;
     }
     // The engines: each its rotation, two RB3 read ports and comparison per test, from Yosys.
     const SynthFit& fit = descriptor_synth_fit();

@@ -18,6 +18,8 @@ enum class RotationSense {
     Steer,
     // The paper's equation (4) taken literally: x' = x cos + y sin, y' = y cos - x sin (-theta).
     PaperLiteral,
+    // RS-BRIEF (rs_brief.hpp): the tests are not turned; the bits are rotated by the angle's bin.
+    RsBrief,
 };
 
 // What a test's bit means (parameter `descriptor.polarity`).

@@ -4,6 +4,7 @@
 #include "modules/common/feature_record.hpp"
 #include "modules/descriptor/descriptor_cost.hpp"
 #include "modules/descriptor/descriptor_kernel.hpp"
+#include "modules/descriptor/rs_brief.hpp"
 #include "modules/feature_detection/moments_kernel.hpp"
 
 namespace orbvp {
@@ -16,7 +17,9 @@ DescriptorModule::DescriptorModule(sc_core::sc_module_name name, const AccelConf
       image_ram("image_ram"),
       ram3("ram3"),
       ram2("ram2"),
-      output_buffer("output_buffer") {
+      output_buffer("output_buffer"),
+      rs_brief_(cfg.orb.descriptor_rotation == RotationSense::RsBrief) {
+    if (rs_brief_) points_ = fixed_points(cfg.orb.pattern);
     ev_features_ = activity_.declare("features");
     ev_tests_ = activity_.declare("bit_tests");
     ev_rotations_ = activity_.declare("point_rotations");
@@ -105,6 +108,9 @@ void DescriptorModule::describe_feature(BlockCommand& c) {
         DescriptorRtlTiming timing;
         f.descriptor = rtl_->describe(centre, stride, cfg_.orb.pattern, {f.sin_q, f.cos_q}, timing);
         compute = timing.cycles;
+    } else if (rs_brief_) {  // the fixed tests, then the angle bin's bit rotation
+        f.descriptor = steer_bits(describe(centre, stride, points_, cfg_.orb.descriptor_polarity, end),
+                                  angle_bin({f.sin_q, f.cos_q}));
     } else {
         rotate_pattern(cfg_.orb.pattern, {f.sin_q, f.cos_q}, cfg_.orb.orientation.frac_bits,
                        cfg_.orb.descriptor_rotation, points_);
@@ -118,7 +124,7 @@ void DescriptorModule::describe_feature(BlockCommand& c) {
            c, period_ * double(c.cycles));
     activity_.add(ev_features_);
     activity_.add(ev_tests_, std::uint64_t(kDescriptorBits));
-    activity_.add(ev_rotations_, 2 * std::uint64_t(kDescriptorBits));
+    if (!rs_brief_) activity_.add(ev_rotations_, 2 * std::uint64_t(kDescriptorBits));
     c.produced = 1;
 }
 

@@ -33,6 +33,7 @@ private:
                                   BlockCommand& c);
 
     RotatedPattern points_;               // the rotated pattern of the current feature
+    const bool rs_brief_;                 // descriptor.rotation = rs_brief: points_ never turn
     std::unique_ptr<DescriptorRtl> rtl_;  // descriptor.impl = rtl: the clocked Verilated engine
     std::vector<std::uint8_t> patch_;     // RB3 loaded from the whole-image RAM
     sc_core::sc_time image_ram_free_;     // when the whole-image RAM's read port is free again

@@ -32,9 +32,13 @@ const ParamTable<OrbConfig>& OrbConfig::params() {
                     "7x7 sigma-2 Q8 taps: exact256 = 18,34,48,56,48,34,18 (unity gain, OpenCV's bit-exact "
                     "GaussianBlur); rounded257 = 18,34,49,55,49,34,18 (per-tap rounding, sepFilter2D's fixed point)")
             .choice("descriptor.rotation", &OrbConfig::descriptor_rotation,
-                    {{"steer", RotationSense::Steer}, {"paper", RotationSense::PaperLiteral}},
+                    {{"steer", RotationSense::Steer},
+                     {"paper", RotationSense::PaperLiteral},
+                     {"rs_brief", RotationSense::RsBrief}},
                     "steer: x'=x cos-y sin, y'=x sin+y cos (rotation invariant, as OpenCV); paper: eq. (4) "
-                    "literally, which turns the pattern the wrong way")
+                    "literally, which turns the pattern the wrong way; rs_brief: a rotationally symmetric pattern "
+                    "(8 base pairs turned by 32 steps of 2 pi/32) whose unturned tests' bits are rotated by the "
+                    "angle's bin (descriptor.pattern must be gaussian: the base pairs come from its seed)")
             .choice("descriptor.polarity", &OrbConfig::descriptor_polarity,
                     {{"paper", BitPolarity::Paper}, {"opencv", BitPolarity::OpenCv}},
                     "bit = 1 when I(A) >= I(B) (paper eq. 3) or when I(A) < I(B) (OpenCV)")
@@ -62,12 +66,18 @@ OrbConfig OrbConfig::from(const ParamSet& p) {
 }
 
 void OrbConfig::complete() {
-    try {
-        pattern = descriptor_pattern == "gaussian" ? gaussian_pattern(kDefaultPatternSeed, descriptor_pattern_region)
-                                                   : load_pattern(descriptor_pattern);
-    } catch (const std::runtime_error& e) {
-        throw ParamError(key_of(&OrbConfig::descriptor_pattern) + ": " + e.what());
-    }
+    if (descriptor_rotation == RotationSense::RsBrief) {
+        if (descriptor_pattern != "gaussian")
+            throw ParamError(key_of(&OrbConfig::descriptor_pattern) + " = " + descriptor_pattern +
+                             ": descriptor.rotation = rs_brief makes its own symmetric pattern; expected gaussian");
+        pattern = rs_brief_pattern(kDefaultPatternSeed);
+    } else try {
+            pattern = descriptor_pattern == "gaussian"
+                          ? gaussian_pattern(kDefaultPatternSeed, descriptor_pattern_region)
+                          : load_pattern(descriptor_pattern);
+        } catch (const std::runtime_error& e) {
+            throw ParamError(key_of(&OrbConfig::descriptor_pattern) + ": " + e.what());
+        }
     // Rounded rotated points reach at most ceil(radius); the moments disc needs 15.
     const int needed = std::max(15, int(std::ceil(pattern_radius(pattern))));
     if (features_border < needed)

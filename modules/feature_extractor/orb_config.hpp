@@ -4,6 +4,7 @@
 
 #include "modules/descriptor/brief_pattern.hpp"
 #include "modules/descriptor/descriptor_kernel.hpp"
+#include "modules/descriptor/rs_brief.hpp"
 #include "modules/feature_detection/feature_selection_params.hpp"
 #include "modules/gaussian/gaussian_kernel.hpp"
 #include "modules/orientation/orientation_kernel.hpp"

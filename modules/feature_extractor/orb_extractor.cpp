@@ -21,7 +21,10 @@ int ExtractResult::total_dropped() const {
 }
 
 OrbExtractor::OrbExtractor(OrbConfig cfg)
-    : cfg_(std::move(cfg)), fast_(cfg_.fast_threshold), gaussian_(cfg_.gaussian_kernel) {}
+    : cfg_(std::move(cfg)),
+      fast_(cfg_.fast_threshold),
+      gaussian_(cfg_.gaussian_kernel),
+      fixed_(fixed_points(cfg_.pattern)) {}
 
 void check_frame_size(int width, int height, const OrbConfig& cfg) {
     auto side = [](int v) { return v >= kMinImageSide && v <= kMaxImageSide; };
@@ -85,6 +88,9 @@ LevelResult OrbExtractor::detect_level(int level, GrayImage image) const {
 }
 
 Descriptor OrbExtractor::describe_feature(const GrayImage& smoothed, const Feature& f) const {
+    if (cfg_.descriptor_rotation == RotationSense::RsBrief)
+        return steer_bits(describe(smoothed, f.x, f.y, fixed_, cfg_.descriptor_polarity),
+                          angle_bin({f.sin_q, f.cos_q}));
     thread_local RotatedPattern pts;  // reused: one allocation per thread, not per feature
     rotate_pattern(cfg_.pattern, {f.sin_q, f.cos_q}, cfg_.orientation.frac_bits, cfg_.descriptor_rotation, pts);
     return describe(smoothed, f.x, f.y, pts, cfg_.descriptor_polarity);

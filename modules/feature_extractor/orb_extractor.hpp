@@ -49,6 +49,7 @@ private:
     OrbConfig cfg_;
     FastDetector fast_;
     GaussianFilter gaussian_;
+    RotatedPattern fixed_;  // rs_brief: the pattern's points, never turned
 };
 
 // Checks a frame against the accepted size range; throws std::invalid_argument saying why.

@@ -2,7 +2,10 @@
 // the command-line timing tests compare reports and features between alternatives. Needs the
 // test's ORBVP_BIN (the program under test).
 #pragma once
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
+#include <functional>
 #include <map>
 #include <string>
 
@@ -40,6 +43,23 @@ inline std::string features(const ReportRun& r, int frame) {
     char name[32];
     std::snprintf(name, sizeof name, "/features/frame_%04d.csv", frame);
     return slurp(r.dir + name);
+}
+
+// `orbvp extract` of frame `index` (in name order) of the bundled TUM folder with `sets`: the
+// reference model's feature CSV, which tum_scenario's frame `index` must reproduce.
+inline std::string extract_features(const ScratchDir& scratch, int index, const std::string& sets) {
+    namespace fs = std::filesystem;
+    std::vector<fs::path> frames;
+    for (const auto& e : fs::directory_iterator("scenarios/frames/tum_fr3_office"))
+        if (e.path().extension() == ".png") frames.push_back(e.path());
+    std::sort(frames.begin(), frames.end());
+    const std::string out =
+        scratch / ("model_" + std::to_string(index) + "_" + std::to_string(std::hash<std::string>()(sets)) + ".csv");
+    const auto r = run_program(
+        ORBVP_BIN, "extract " + fs::absolute(frames[std::size_t(index)]).string() + " -q -o " + out + " " + sets,
+        scratch);
+    BOOST_TEST_REQUIRE(r.code == 0, r.output());
+    return slurp(out);
 }
 
 inline double stall(const ReportRun& r, const std::string& block, const std::string& cause) {

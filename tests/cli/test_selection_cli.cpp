@@ -32,19 +32,6 @@ const std::string& scenario() {
 const Run& run_with(const std::string& sets) { return orbvp::test::run_once(tmp(), scenario(), sets); }
 
 // `orbvp extract` of the scenario's frame `index` with `sets`: the reference model's CSV.
-std::string model_csv(int index, const std::string& sets) {
-    std::vector<fs::path> frames;
-    for (const auto& e : fs::directory_iterator("scenarios/frames/tum_fr3_office"))
-        if (e.path().extension() == ".png") frames.push_back(e.path());
-    std::sort(frames.begin(), frames.end());
-    const std::string out =
-        tmp() / ("model_" + std::to_string(index) + "_" + std::to_string(std::hash<std::string>()(sets)) + ".csv");
-    const auto r = orbvp::test::run_program(
-        ORBVP_BIN, "extract " + fs::absolute(frames[std::size_t(index)]).string() + " -q -o " + out + " " + sets,
-        tmp());
-    BOOST_TEST_REQUIRE(r.code == 0, r.output());
-    return orbvp::test::slurp(out);
-}
 
 const char* kWhole = " --set descriptor.buffering=whole_image";
 
@@ -57,7 +44,7 @@ BOOST_AUTO_TEST_CASE(platform_selects_what_the_model_selects) {
         for (const std::string style : {"", " --set timing.style=at"}) {
             const Run& r = run_with(sel + kWhole + style);
             for (int f = 0; f < 2; ++f) {
-                const std::string hw = features(r, f), model = model_csv(f, sel);
+                const std::string hw = features(r, f), model = orbvp::test::extract_features(tmp(), f, sel);
                 BOOST_TEST(hw.size() > 5000u);
                 BOOST_TEST(hw == model, sel << style << " frame " << f);
             }

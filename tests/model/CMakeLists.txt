@@ -1,7 +1,7 @@
 # Reference-model tests: one Boost.Test suite per block and the
 # validation against OpenCV's ORB on real frames (test_opencv_*). All run from the repository
 # root (test data paths are relative to it).
-set(ORBVP_MODEL_TESTS resize fast moments orientation gaussian descriptor extractor feature_selection)
+set(ORBVP_MODEL_TESTS resize fast moments orientation gaussian descriptor extractor feature_selection rs_brief)
 set(ORBVP_OPENCV_TESTS opencv_resize opencv_fast opencv_orientation opencv_gaussian opencv_descriptor
     opencv_rotation opencv_matching)
 

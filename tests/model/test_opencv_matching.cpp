@@ -6,6 +6,8 @@
 // 1.029, 0.962, 0.917; with pattern_region=disc: 0.940, 0.863, 0.878, 0.800. With a feature
 // selection, against OpenCV keeping as many: top_n (500 a level) 1.000, 1.048, 0.989, 0.967;
 // grid (2 per 32-pixel cell) 0.800, 0.830, 0.703, 0.533: it spends features on weak cells.
+// descriptor.rotation = rs_brief: 0.837, 0.702, 0.716, 0.570 (its 256 bits are 8 base pairs
+// turned 32 times, neighbours in a group nearly alike, and the angle is quantized to 11.25 deg).
 #define BOOST_TEST_MODULE opencv_matching
 #include <boost/test/unit_test.hpp>
 #include <Eigen/Dense>
@@ -41,7 +43,8 @@ Detections orbvp_detect(const cv::Mat& img, const std::vector<std::string>& sele
     sets.insert(sets.end(), selection.begin(), selection.end());
     const OrbExtractor ex(config_with(sets));
     const ExtractResult r = ex.extract(to_gray(img));
-    if (selection.empty()) BOOST_REQUIRE_EQUAL(r.total_dropped(), 0);
+    if (selection.empty() || selection == std::vector<std::string>{"descriptor.rotation=rs_brief"})
+        BOOST_REQUIRE_EQUAL(r.total_dropped(), 0);
     Detections d;
     d.desc.create(r.total_features(), 32, CV_8U);
     int row = 0;
@@ -161,6 +164,7 @@ BOOST_AUTO_TEST_CASE(boat_1_3) { check_pair("boat", 3); }
 // over its pyramid; orbvp by FAST score per level or per grid cell).
 const std::vector<std::string> kTopN = {"features.selection=top_n"};
 const std::vector<std::string> kGrid = {"features.selection=grid"};
+const std::vector<std::string> kRsBrief = {"descriptor.rotation=rs_brief"};
 BOOST_AUTO_TEST_CASE(top_n_graf_1_2) { check_pair("graf", 2, kTopN); }
 BOOST_AUTO_TEST_CASE(top_n_graf_1_3) { check_pair("graf", 3, kTopN); }
 BOOST_AUTO_TEST_CASE(top_n_boat_1_2) { check_pair("boat", 2, kTopN); }
@@ -169,3 +173,8 @@ BOOST_AUTO_TEST_CASE(grid_graf_1_2) { check_pair("graf", 2, kGrid, 0.5); }
 BOOST_AUTO_TEST_CASE(grid_graf_1_3) { check_pair("graf", 3, kGrid, 0.5); }
 BOOST_AUTO_TEST_CASE(grid_boat_1_2) { check_pair("boat", 2, kGrid, 0.5); }
 BOOST_AUTO_TEST_CASE(grid_boat_1_3) { check_pair("boat", 3, kGrid, 0.5); }
+// descriptor.rotation = rs_brief: every corner kept, as the steered rows above.
+BOOST_AUTO_TEST_CASE(rs_brief_graf_1_2) { check_pair("graf", 2, kRsBrief, 0.5); }
+BOOST_AUTO_TEST_CASE(rs_brief_graf_1_3) { check_pair("graf", 3, kRsBrief, 0.5); }
+BOOST_AUTO_TEST_CASE(rs_brief_boat_1_2) { check_pair("boat", 2, kRsBrief, 0.5); }
+BOOST_AUTO_TEST_CASE(rs_brief_boat_1_3) { check_pair("boat", 3, kRsBrief, 0.5); }

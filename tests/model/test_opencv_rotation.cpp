@@ -55,6 +55,16 @@ RotationResult rotated_distances(const std::string& rotation, const std::string&
 
 }  // namespace
 
+BOOST_AUTO_TEST_CASE(rs_brief_is_rotation_invariant) {
+    // A quarter turn is 8 of its 32 bins and exact on the pixel grid: the bits rotate by 8.
+    for (const auto& f : {tum_office_frames()[0], fr1_desk_frames()[1]}) {
+        const RotationResult rs = rotated_distances("rs_brief", f);
+        BOOST_TEST(rs.pairs > 500);
+        BOOST_TEST(rs.mean < 0.1);
+        BOOST_TEST(rs.invariant_fraction > 0.99);
+    }
+}
+
 BOOST_AUTO_TEST_CASE(steer_is_rotation_invariant_paper_is_not) {
     for (const auto& f : {tum_office_frames()[0], fr1_desk_frames()[1]}) {
         const RotationResult steer = rotated_distances("steer", f);
