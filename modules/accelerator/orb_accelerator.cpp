@@ -69,6 +69,13 @@ OrbAccelerator::OrbAccelerator(sc_core::sc_module_name name, const AccelConfig& 
         gaussian.image_ram.bind(image_ram->ports);
         descriptor.image_ram.bind(image_ram->ports);
     } else {
+        if (cfg.descriptor.decoupled()) {
+            const std::uint64_t side = 2 * std::uint64_t(cfg.lb3_half) + 1;
+            patch_buffer =
+                std::make_unique<OnChipRam>("patch_buffer", std::uint64_t(cfg.descriptor.queue_depth) * side * side,
+                                            unsigned(cfg.ram_port_bytes), period(cfg));
+            descriptor.patch_buffer.bind(patch_buffer->ports);
+        }
         lb3 = std::make_unique<LineBufferModule>("lb3", 2 * cfg.lb3_half + 1, cfg.frame_max_width, period(cfg));
         gaussian.lb3.socket.bind(lb3->port);
         descriptor.lb3.socket.bind(lb3->port);
@@ -104,6 +111,7 @@ std::vector<const AcceleratorBlock*> OrbAccelerator::blocks() const {
 std::vector<const OnChipRam*> OrbAccelerator::memories() const {
     std::vector<const OnChipRam*> m = {&imem, &input_buffer, &output_buffer, &ram1, &ram2, &ram3};
     if (image_ram) m.push_back(image_ram.get());
+    if (patch_buffer) m.push_back(patch_buffer.get());
     return m;
 }
 

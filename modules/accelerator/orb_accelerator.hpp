@@ -47,6 +47,7 @@ public:
     // LB3/RB3 (descriptor.buffering = synchronized) or the whole-image RAM (whole_image).
     std::unique_ptr<LineBufferModule> lb3;
     std::unique_ptr<OnChipRam> image_ram;
+    std::unique_ptr<OnChipRam> patch_buffer;  // descriptor.buffering = decoupled: the queue's patches
     DmaModule dma;
     ResizeModule resize;
     FeatureDetectionModule feature_detection;

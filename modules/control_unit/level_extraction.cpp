@@ -23,6 +23,7 @@ LevelExtraction::LevelExtraction(ControlUnit& cu, const ControlUnit::Job& job, i
       streaming_(level == 0 && cu.stream_.active),
       whole_image_(cu.cfg_.descriptor.whole_image()),
       selecting_(!cu.cfg_.orb.selection.raster()),
+      decoupled_(cu.cfg_.descriptor.decoupled()),
       input_cause_(level == 0 ? "camera" : "resize"),
       orient_latency_(cu.period_ * double(cu.cfg_.orientation.latency_cycles)),
       row_first_(std::size_t(size_.height), 0),
@@ -56,10 +57,12 @@ void LevelExtraction::begin_level(sc_core::sc_time& local) {
 bool LevelExtraction::run(sc_core::sc_time& local, CommandRecord& rec) {
     begin_level(local);
     t_det_ = t_sync_ = t_dma_ = t_rsz_ = level_start_ = now() + local;
+    if (decoupled_) t_eng_.assign(std::size_t(cu_.cfg_.descriptor.engines), t_sync_);
     if (resize_rec_) cu_.line_ready_[std::size_t(next_)].assign(std::size_t(next_size_.height), t_det_);
     for (int y = 0; y < size_.height && ok_ && !cu_.abort_; ++y)
         if (!stream_line(y)) break;
     desc_start_ = t_sync_;
+    if (decoupled_) finish_queue();
     if (selecting_ && ok_ && !cu_.abort_) select();
     if (whole_image_ && ok_ && !cu_.abort_) describe_level();
     if (ok_ && buffered_) ok_ = drain(t_sync_);
@@ -98,13 +101,17 @@ bool LevelExtraction::stream_line(int y) {
     }
     advance_resize(y + 1);
     row.op = BlockOp::ShiftRow;  // LB2 -> Gaussian -> LB3 (LB3's centre is now `described`) or the RAM
-    row.held = {{{"descriptor_hold", shift_hold_}, {"detection", shift_det_}, {"output_buffer", shift_out_}}};
+    row.held = {{{hold_cause(), shift_hold_}, {"detection", shift_det_}, {"output_buffer", shift_out_}}};
     shift_hold_ = shift_det_ = shift_out_ = 0;
     const BlockCommand g = send(cu_.gaussian, row, t_sync_);
     ok_ = !g.error;
     if (g.bound_by && std::string_view(g.bound_by) != "gaussian") ++gauss_memory_rows_;
     const int described = y - cu_.cfg_.lb3_half;  // detection finished this row already
     if (whole_image_ || described < 0 || row_count_[std::size_t(described)] == 0) return true;
+    if (decoupled_) {
+        enqueue_row(described);
+        return true;
+    }
     wait_for_orientation();
     const sc_core::sc_time hold_start = t_sync_;
     hold(true, hold_start);
@@ -178,6 +185,62 @@ std::uint64_t LevelExtraction::describe_range(int first, int end) {
         t_sync_ = batch_end;
     }
     return out_wait;
+}
+
+void LevelExtraction::enqueue_row(int r) {
+    const sc_core::sc_time oriented = t_det_ + orient_latency_;  // the row's sin/cos in RAM2
+    const int first = row_first_[std::size_t(r)], end = first + row_count_[std::size_t(r)];
+    const int depth = cu_.cfg_.descriptor.queue_depth;
+    for (int i = first; i < end && ok_; ++i) {
+        queued_.erase(queued_.begin(), queued_.upper_bound(t_sync_));  // slots the engines freed
+        if (int(queued_.size()) >= depth) {                            // full: the stream waits for the first slot
+            const sc_core::sc_time hold_start = t_sync_;
+            hold(true, hold_start);
+            t_sync_ = *queued_.begin();
+            hold(false, hold_start);
+            const std::uint64_t w = cycles_of(t_sync_ - hold_start);
+            queue_wait_ += w;
+            shift_hold_ += w;
+            cu_.hold_cycles_ += w;
+            queued_.erase(queued_.begin());
+        }
+        if (records_ >= job_.out_capacity) {
+            ++dropped_;
+            continue;
+        }
+        auto engine = std::min_element(t_eng_.begin(), t_eng_.end());
+        const sc_core::sc_time free = std::max(*engine, t_sync_);
+        sc_core::sc_time t = std::max(free, oriented);
+        desc_det_ += cycles_of(t - free);
+        if (buffered_ + 1 > cu_.cfg_.output_buffer_records) {
+            // The Output Buffer is full: once its records are written the DMA takes them.
+            const sc_core::sc_time ready = std::max({t, t_dma_, t_written_});
+            desc_out_ += cycles_of(ready - t);
+            t = ready;
+            ok_ = drain(t);
+        }
+        BlockCommand d;
+        d.op = BlockOp::Describe;
+        d.index = i;
+        d.count = buffered_;
+        d.held = {{{"detection", desc_det_}, {"output_buffer", desc_out_}, {}}};
+        desc_det_ = desc_out_ = 0;
+        const BlockCommand res = send(cu_.descriptor, d, t);
+        ok_ = ok_ && !res.error;
+        *engine = t;
+        t_written_ = std::max(t_written_, t);
+        queued_.insert(t);
+        ++buffered_;
+        ++records_;
+        ++level_records_;
+    }
+}
+
+void LevelExtraction::finish_queue() {
+    const sc_core::sc_time done = *std::max_element(t_eng_.begin(), t_eng_.end());
+    if (done <= t_sync_) return;
+    engine_tail_ = cycles_of(done - t_sync_);
+    t_sync_ = done;
 }
 
 void LevelExtraction::select() {
@@ -261,7 +324,7 @@ void LevelExtraction::record_resize() {
 void LevelExtraction::end_level(sc_core::sc_time& local) {
     BlockCommand done;
     done.op = BlockOp::EndLevel;
-    done.held = {{{"descriptor_hold", shift_hold_}, {"detection", shift_det_}, {"output_buffer", shift_out_}}};
+    done.held = {{{hold_cause(), shift_hold_}, {"detection", shift_det_}, {"output_buffer", shift_out_}}};
     send(cu_.gaussian, done, t_sync_);
     done.held = {{{"detection", desc_det_}, {"output_buffer", desc_out_}, {}}};
     send(cu_.descriptor, done, t_sync_);
@@ -287,8 +350,9 @@ const char* LevelExtraction::bound_by() const {
     const std::uint64_t span = cycles_of(stream_end - level_start_);
     if (sync_critical) {
         // whole_image: the stream, then the descriptor pass (its Output Buffer waits inside it).
-        const std::uint64_t waits =
-            desc_phase + wait_input_ + (whole_image_ ? wait_det_ + wait_sel_ : hold_desc_ + wait_out_ + wait_det_);
+        const std::uint64_t waits = desc_phase + wait_input_ +
+                                    (whole_image_ ? wait_det_ + wait_sel_ : hold_desc_ + wait_out_ + wait_det_) +
+                                    queue_wait_ + engine_tail_;
         parts.push_back(
             {span > waits ? span - waits : 0, 2 * gauss_memory_rows_ > size_.height ? "ram1_port" : "gaussian"});
         parts.push_back({wait_input_, input_cause_});
@@ -298,6 +362,10 @@ const char* LevelExtraction::bound_by() const {
         parts.push_back({wait_out_, "output_buffer"});
         parts.push_back({wait_det_, "detection"});
         if (selecting_) parts.push_back({wait_sel_, "feature_selection"});
+        if (decoupled_) {
+            parts.push_back({queue_wait_, "descriptor_queue"});
+            parts.push_back({engine_tail_, "descriptor"});
+        }
     } else {
         parts.push_back({span > det_wait_input_ ? span - det_wait_input_ : 0,
                          2 * det_memory_rows_ > size_.height ? "ram1_port" : "detection"});

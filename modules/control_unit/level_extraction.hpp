@@ -7,6 +7,7 @@
 #pragma once
 #include <cstdint>
 #include <memory>
+#include <set>
 #include <vector>
 #include <systemc>
 
@@ -46,6 +47,10 @@ private:
     // top_n, grid: once every sin/cos of the level is in RAM2, the selection keeps its features
     // first in RAM3 and RAM2.
     void select();
+    // decoupled: the features of row `r` into the queue, each to the first free engine; the
+    // stream waits only while the queue is full.
+    void enqueue_row(int r);
+    void finish_queue();              // decoupled: the level ends when the engines have emptied the queue
     void describe_level();            // whole_image: every row (or the selected features) once the level is smoothed
     bool drain(sc_core::sc_time at);  // the Output Buffer to DDR
     // When `line` of this level is in RAM1 (the camera's or the overlapped resize's lines).
@@ -55,6 +60,8 @@ private:
     void advance_resize(int progress_rows);
     void record_resize();
     void end_level(sc_core::sc_time& local);
+    // What the Gaussian stage's holds for the descriptor are called.
+    const char* hold_cause() const { return decoupled_ ? "descriptor_queue" : "descriptor_hold"; }
     // The largest contributor to the level's critical path.
     const char* bound_by() const;
 
@@ -67,6 +74,7 @@ private:
     const bool streaming_;  // level 0's lines still on their way from the camera
     const bool whole_image_;
     const bool selecting_;  // features.selection is top_n or grid
+    const bool decoupled_;  // descriptor.buffering = decoupled
     const char* const input_cause_;
     const sc_core::sc_time orient_latency_;
     std::unique_ptr<BilinearResizer> taps_;  // overlapped only
@@ -76,6 +84,12 @@ private:
     std::vector<int> row_first_, row_count_;  // each row's features in RAM3
     int next_index_ = 0, level_records_ = 0, dropped_ = 0, buffered_ = 0, selected_ = 0;
     sc_core::sc_time t_sel_;  // when the selection has finished
+    // decoupled: each engine's timeline, the queued features' ends, when the last record
+    // waiting in the Output Buffer is written
+    std::vector<sc_core::sc_time> t_eng_;
+    std::multiset<sc_core::sc_time> queued_;
+    sc_core::sc_time t_written_;
+    std::uint64_t queue_wait_ = 0, engine_tail_ = 0;
     // Commands bound by memory rather than by their block's work.
     int det_memory_rows_ = 0, gauss_memory_rows_ = 0, desc_memory_features_ = 0;
     const char* dma_bound_ = "ddr";

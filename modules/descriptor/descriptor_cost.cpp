@@ -1,5 +1,7 @@
 #include "modules/descriptor/descriptor_cost.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "modules/descriptor/brief_pattern.hpp"
@@ -59,6 +61,19 @@ const SynthFit& descriptor_synth_fit() {
 HardwareCost descriptor_cost(const AccelConfig& cfg) {
     HardwareCost c;
     c.block = "descriptor";
+    if (cfg.descriptor.decoupled()) {
+        // The feature queue: a RAM3 index per slot, read and write pointers and the full compare
+        // (the patches are in the patch buffer, a memory of the accelerator's own).
+        const int depth = cfg.descriptor.queue_depth;
+        const int index_bits = int(std::ceil(std::log2(double(cfg.orb.features_max_per_level) + 1)));
+        const int pointer_bits = std::max(1, int(std::ceil(std::log2(double(depth)))));
+        LogicPart& q = c.part("feature_queue");
+        q.register_bits = double(depth) * index_bits + 2.0 * (pointer_bits + 1);
+        q.adder_bits = 3.0 * (pointer_bits + 1);
+        q.lut_functions = 6;
+        c.events["patch_bytes"] = {
+            {{"feature_queue", 1.0 / (double(2 * cfg.lb3_half + 1) * (2 * cfg.lb3_half + 1))}}, {}, {}};
+    }
     const int side = 2 * cfg.lb3_half + 1, engines = cfg.descriptor.engines;
     const int t = cfg.descriptor.tests_per_cycle, p = engines * t;
     const int coord_bits = 6;

@@ -15,6 +15,7 @@ DescriptorModule::DescriptorModule(sc_core::sc_module_name name, const AccelConf
     : AcceleratorBlock(name, cfg),
       lb3("lb3"),
       image_ram("image_ram"),
+      patch_buffer("patch_buffer"),
       ram3("ram3"),
       ram2("ram2"),
       output_buffer("output_buffer"),
@@ -25,6 +26,11 @@ DescriptorModule::DescriptorModule(sc_core::sc_module_name name, const AccelConf
     ev_rotations_ = activity_.declare("point_rotations");
     // Waits the Control Unit imposes before a feature: its sin/cos, room in the Output Buffer.
     for (const char* cause : {"detection", "output_buffer"}) declare_stall(cause);
+    if (cfg.descriptor.decoupled()) {
+        const int side = 2 * cfg.lb3_half + 1;
+        patch_.resize(std::size_t(side) * side);
+        ev_patch_bytes_ = activity_.declare("patch_bytes");
+    }
     if (cfg.descriptor.whole_image()) {
         const int side = 2 * cfg.lb3_half + 1;
         patch_.resize(std::size_t(side) * side);
@@ -59,9 +65,22 @@ const std::uint8_t* DescriptorModule::window_at(int x, int y, int& stride, const
         const std::uint8_t* w = nullptr;
         if (!lb3.status(last, valid) || int(valid) != 2 * half + 1 || int(last) - half != y || !(w = lb3.window()))
             return nullptr;
-        stride = width_;
-        end = w + std::size_t(2 * half + 1) * width_;  // the window LB3's DMI grant covers
-        return w + std::size_t(half) * width_ + x;
+        if (!cfg_.descriptor.decoupled()) {
+            stride = width_;
+            end = w + std::size_t(2 * half + 1) * width_;  // the window LB3's DMI grant covers
+            return w + std::size_t(half) * width_ + x;
+        }
+        // Decoupled: the patch was captured into its queue slot as LB3 shifted (no cycles of the
+        // engine's); the tests read it there.
+        const int side = 2 * half + 1;
+        for (int r = 0; r < side; ++r)
+            std::copy_n(w + std::size_t(r) * width_ + std::size_t(x - half), side, &patch_[std::size_t(r) * side]);
+        const std::uint64_t slot = std::uint64_t(c.index % cfg_.descriptor.queue_depth);
+        access(patch_buffer, tlm::TLM_WRITE_COMMAND, slot * patch_.size(), patch_.data(), unsigned(patch_.size()), c);
+        activity_.add(ev_patch_bytes_, patch_.size());
+        stride = side;
+        end = patch_.data() + patch_.size();
+        return &patch_[std::size_t(half) * side + half];
     }
     // RB3 is loaded from the RAM one patch line per access on its single read port, after the
     // previous feature's load (engines share the port).

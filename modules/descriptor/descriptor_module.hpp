@@ -18,6 +18,7 @@ class DescriptorModule : public AcceleratorBlock {
 public:
     LineBufferPort lb3;
     OptionalMemorySocket image_ram;
+    OptionalMemorySocket patch_buffer;  // descriptor.buffering = decoupled: the queued features' patches
     MemorySocket ram3, ram2, output_buffer;
 
     DescriptorModule(sc_core::sc_module_name name, const AccelConfig& cfg);

@@ -21,14 +21,21 @@ const ParamTable<DescriptorParams>& DescriptorParams::params() {
             .integer("descriptor.rb3_read_ports", &DescriptorParams::rb3_read_ports, 0, 0, 1024, "",
                      "byte read ports of RB3 (each a window-to-byte multiplexer), shared by the engines, 2 per test: "
                      "2 x engines x tests_per_cycle must fit; 0 = as many as they need")
-            .choice(
-                "descriptor.buffering", &DescriptorParams::buffering,
-                {{"synchronized", DescriptorBuffering::Synchronized}, {"whole_image", DescriptorBuffering::WholeImage}},
-                "smoothed-image buffering (paper, section III.B): synchronized = LB3 shifts with LB2 and both hold "
-                "while the descriptor works; whole_image = the straightforward design: the whole smoothed level "
-                "in an on-chip RAM, descriptors after it")
+            .choice("descriptor.buffering", &DescriptorParams::buffering,
+                    {{"synchronized", DescriptorBuffering::Synchronized},
+                     {"whole_image", DescriptorBuffering::WholeImage},
+                     {"decoupled", DescriptorBuffering::Decoupled}},
+                    "smoothed-image buffering (paper, section III.B): synchronized = LB3 shifts with LB2 and both hold "
+                    "while the descriptor works; whole_image = the straightforward design: the whole smoothed level "
+                    "in an on-chip RAM, descriptors after it; decoupled = each feature and its patch (captured from "
+                    "LB3) wait in a queue of descriptor.queue_depth for the engines, the stream held only when the "
+                    "queue is full")
             .integer("descriptor.image_ram_bytes", &DescriptorParams::image_ram_bytes, 0, 0, 1LL << 30, "bytes",
                      "bytes of the whole_image RAM; 0 = frame.max_width x frame.max_height (the largest level)")
+            .integer("descriptor.queue_depth", &DescriptorParams::queue_depth, 8, 1, 256, "features",
+                     "features (each with its patch in the patch buffer) the decoupled descriptor's queue holds "
+                     "(assumption: 8, a few rows' worth of a textured scene's features at one engine)")
+            .range(8, 8, "not sampled: the depth is a design choice, not a tolerance")
             .choice("descriptor.impl", &DescriptorParams::impl, {{"model", BlockImpl::Model}, {"rtl", BlockImpl::Rtl}},
                     "descriptor engine: model = the C++ kernel; rtl = its Verilog (modules/descriptor/rtl) Verilated "
                     "and clocked descriptor.tests_per_cycle tests a cycle, bit-identical and slower");

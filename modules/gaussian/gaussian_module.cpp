@@ -17,6 +17,7 @@ GaussianModule::GaussianModule(sc_core::sc_module_name name, const AccelConfig& 
     stall_ram1_ = declare_stall("ram1_port");
     // The Control Unit's holds of the synchronized stages (see LevelExtraction).
     for (const char* cause : {"descriptor_hold", "detection", "output_buffer"}) declare_stall(cause);
+    if (cfg.descriptor.decoupled()) declare_stall("descriptor_queue");  // the decoupled descriptor's queue is full
 }
 
 void GaussianModule::execute(BlockCommand& c) {

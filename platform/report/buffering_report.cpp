@@ -5,8 +5,9 @@ namespace orbvp {
 nlohmann::json buffering_report(const SocConfig& c, const nlohmann::json& resources, const nlohmann::json& modules,
                                 double latency_ms, double frames) {
     const bool whole = c.accel.descriptor.whole_image();
-    const std::vector<std::string> buffers =
+    std::vector<std::string> buffers =
         whole ? std::vector<std::string>{"lb2", "image_ram"} : std::vector<std::string>{"lb2", "lb3"};
+    if (c.accel.descriptor.decoupled()) buffers.push_back("patch_buffer");
     const nlohmann::json& blocks = resources.at("blocks");
     double bram = 0, m20k = 0, m20k_bytes = 0, registers = 0;
     for (const auto& b : buffers) {
@@ -20,7 +21,8 @@ nlohmann::json buffering_report(const SocConfig& c, const nlohmann::json& resour
     double hold = 0;
     for (const char* lb : {"lb2", "lb3"})
         if (modules.contains(lb)) hold = std::max(hold, modules[lb]["activity"]["hold_cycles"].get<double>());
-    return {{key_of(&DescriptorParams::buffering), whole ? "whole_image" : "synchronized"},
+    const char* choice = whole ? "whole_image" : c.accel.descriptor.decoupled() ? "decoupled" : "synchronized";
+    return {{key_of(&DescriptorParams::buffering), choice},
             {"buffers", buffers},
             {"bram_bytes", bram},
             {"m20k_blocks", m20k},
