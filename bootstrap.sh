@@ -22,6 +22,10 @@ packages=(
   clang                                 # the sanitizer build and the fuzz targets (.ci/sanitize)
   libclang-rt-14-dev                    # clang's ASan, UBSan and libFuzzer runtimes
   clang-format                          # the code's formatting (.clang-format), checked by .ci/format-check
+  libunicorn-dev                        # Unicorn 2: the Cortex-A9 instruction-set simulator of cpu.model=iss
+  gcc-arm-none-eabi                     # the ARM cross compiler of the firmware (sw/firmware; optional: built when found)
+  libnewlib-arm-none-eabi               # the firmware's C library (newlib)
+  libstdc++-arm-none-eabi-newlib        # the firmware's C++ library: sw/'s driver and frame task as they are
 )
 missing=()
 for p in "${packages[@]}"; do

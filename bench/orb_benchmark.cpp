@@ -338,6 +338,25 @@ int main(int argc, char** argv) {
                 fastest.sim, fastest.sim / best.sim);
         else std::printf("orbvp run with %s=rtl: refused (this build has no Verilator)\n", key);
     }
+    // The firmware on the ISS (cpu.model=iss): the instructions per second of host time spent
+    // executing them, device callbacks excluded, as the run prints it. Best of 3.
+    double mips = 0;
+    for (int r = 0; r < 3; ++r) {
+        WholeProcess iss;
+        if (!whole_process({ORBVP_BIN, "run", tmp + "/bench.yaml", "-o", tmp + "/iss", "--set", "cpu.model=iss"},
+                           tmp + "/iss.log", n, iss))
+            break;
+        std::ifstream log(tmp + "/iss.log");
+        for (std::string line; std::getline(log, line);)
+            if (const auto at = line.find("the ISS ran them at "); at != std::string::npos)
+                mips = std::max(mips, std::atof(line.c_str() + at + 20));
+    }
+    if (mips > 0)
+        std::printf(
+            "orbvp run with cpu.model=iss (the bundled firmware on the Cortex-A9 ISS): %.1f M instructions/s "
+            "of host time, best of 3 (target >= 50)\n",
+            mips);
+    else std::printf("orbvp run with cpu.model=iss: refused (this build has no ARM firmware)\n");
     std::filesystem::remove_all(tmp);  // the folder mkdtemp made for this run
     if (!idle) std::printf("orbvp_bench: NOT IDLE (see the first line): do not quote these ratios\n");
     return 0;

@@ -16,7 +16,8 @@ orbvp_room(config config/model_params.cpp config/scenario.cpp config/yaml_file.c
 orbvp_room(frames frames/frame_cache.cpp frames/frame_decoder.cpp frames/frame_sequence.cpp frames/image_io.cpp
   LINKS orbvp_platform_config PRIVATE PkgConfig::SPNG JPEG::JPEG ZLIB::ZLIB)
 orbvp_room(soc soc/arm_core.cpp soc/fault_injector.cpp soc/frame_source.cpp soc/soc.cpp soc/soc_config.cpp soc/traffic_generator.cpp
-  LINKS orbvp_platform_frames)
+  soc/iss/arm_iss.cpp soc/iss/core_port.cpp soc/iss/elf_image.cpp
+  LINKS orbvp_platform_frames PRIVATE unicorn)
 orbvp_room(trace trace/chrome_trace.cpp trace/timeline_plot.cpp trace/trace_recorder.cpp trace/waveform.cpp
   LINKS orbvp_platform_soc)
 orbvp_room(power power/power_model.cpp power/power_trace.cpp
@@ -25,13 +26,14 @@ orbvp_room(report report/buffering_report.cpp report/command_report.cpp report/f
   LINKS orbvp_platform_power)
 orbvp_room(run run/command_budget.cpp run/diff_command.cpp run/explain_command.cpp run/report_table.cpp run/run_folder_report.cpp run/point_runner.cpp run/run_command.cpp run/run_outputs.cpp run/output_set.cpp run/scenario_run.cpp run/uncertainty_sibling.cpp
   LINKS orbvp_platform_report)
+target_sources(orbvp_platform_run PRIVATE run/firmware_task.cpp)  # cpu.model=iss
 orbvp_room(sweep sweep/require_expr.cpp sweep/slurm_backend.cpp sweep/sweep_backend.cpp sweep/sweep_command.cpp sweep/sweep_find.cpp sweep/sweep_outdir.cpp sweep/sweep_plots.cpp sweep/sweep_progress.cpp sweep/sweep_results.cpp sweep/sweep_spec.cpp sweep/sweep_spec_reader.cpp sweep/spec_values.cpp
   LINKS orbvp_platform_run)
 orbvp_room(uncertainty uncertainty/histogram_plot.cpp uncertainty/latin_hypercube.cpp uncertainty/sensitivity.cpp uncertainty/tornado_plot.cpp uncertainty/uncertainty_command.cpp uncertainty/uncertainty_plan.cpp uncertainty/uncertainty_report.cpp
   LINKS orbvp_platform_sweep)
 orbvp_room(calibrate calibrate/calibrate_command.cpp calibrate/calibration_fit.cpp calibrate/calibration_spec.cpp
   LINKS orbvp_platform_uncertainty)
-orbvp_room(cli cli/extract_command.cpp cli/info_commands.cpp cli/wordlength_command.cpp
+orbvp_room(cli cli/c_header_command.cpp cli/extract_command.cpp cli/info_commands.cpp cli/wordlength_command.cpp
   LINKS orbvp_platform_calibrate)
 
 # orbvp's version (platform/host/version.hpp): project()'s, with `git describe` of the source
@@ -56,6 +58,8 @@ endif()
 set_source_files_properties(host/version.cpp PROPERTIES COMPILE_DEFINITIONS ORBVP_VERSION="${ORBVP_VERSION_STRING}")
 # The build tree's fallback for the bundled data (platform/host/bundled_data.hpp).
 set_source_files_properties(host/bundled_data.cpp PROPERTIES COMPILE_DEFINITIONS ORBVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# cpu.model=iss's bundled firmware (sw/firmware), empty when the ARM cross compiler is missing.
+set_source_files_properties(run/firmware_task.cpp PROPERTIES COMPILE_DEFINITIONS ORBVP_FIRMWARE_ELF="${ORBVP_FIRMWARE_ELF}")
 # No OpenCV here: frames are decoded with libspng and libjpeg-turbo (platform/frames/image_io.cpp).
 # Eigen (header-only) for the least squares of orbvp calibrate and orbvp uncertainty; include path
 # only, so the exported targets do not depend on Eigen's CMake package.
@@ -67,6 +71,20 @@ target_link_libraries(orbvp_platform INTERFACE orbvp_platform_cli)
 
 add_executable(orbvp cli/main.cpp)
 target_link_libraries(orbvp PRIVATE orbvp_platform CLI11::CLI11)
+
+# C firmware's register header (examples/custom_firmware), from the program's own declarations,
+# before the firmware project builds. No leak check in the sanitizer build: SystemC keeps its
+# kernel objects until exit.
+if(TARGET orbvp_firmware)
+  set(regs_h "${ORBVP_FIRMWARE_DIR}/include/orbvp_regs.h")
+  add_custom_command(OUTPUT "${regs_h}"
+    COMMAND ${CMAKE_COMMAND} -E make_directory "${ORBVP_FIRMWARE_DIR}/include"
+    COMMAND sh -c "ASAN_OPTIONS=detect_leaks=0 '$<TARGET_FILE:orbvp>' regmap --c-header > '${regs_h}.tmp'"
+    COMMAND ${CMAKE_COMMAND} -E rename "${regs_h}.tmp" "${regs_h}"
+    DEPENDS orbvp VERBATIM)
+  add_custom_target(orbvp_firmware_regs DEPENDS "${regs_h}")
+  add_dependencies(orbvp_firmware orbvp_firmware_regs)
+endif()
 
 # Headers are included by their path from the repository root ("modules/resize/resize_kernel.hpp"),
 # in the build tree and, installed, below include/orbvp.

@@ -2,17 +2,6 @@
 
 namespace orbvp::sw {
 
-const ParamTable<FrontendCost>& FrontendCost::params() {
-    static const auto table =
-        ParamTable<FrontendCost>()
-            .real("cpu.cycles_per_feature", &FrontendCost::cycles_per_feature, 150, 0, 1e6, "cycles",
-                  "front-end CPU cycles per feature outside the matching: record decode, level-0 projection, "
-                  "grid insertion, cross-check (about 40 instructions at 0.3 IPC of cache misses)")
-            .real("cpu.cycles_per_distance", &FrontendCost::cycles_per_distance, 12, 0, 1e6, "cycles",
-                  "CPU cycles per 256-bit Hamming distance with NEON (4 x VCNT + pairwise adds, loads, compare)");
-    return table;
-}
-
 const char* status_name(FrameStatus s) {
     switch (s) {
     case FrameStatus::Ok: return "ok";

@@ -9,17 +9,21 @@
 #include "sw/camera_driver.hpp"
 #include "sw/orb_driver.hpp"
 #include "sw/slam_frontend.hpp"
-#include "tlm/config/param_table.hpp"
+
+namespace orbvp {
+template <class T>
+class ParamTable;
+}
 
 namespace orbvp::sw {
 
-// CPU cycles the front end costs (parameters cpu.*): per feature handled and per descriptor
-// distance computed.
-// The front end's CPU time (cpu.cycles_per_feature, cpu.cycles_per_distance).
+// The front end's CPU time (cpu.cycles_per_feature, cpu.cycles_per_distance): per feature
+// handled and per descriptor distance computed. Defined in frontend_cost.cpp, apart from the
+// frame task, so the firmware build (sw/firmware) compiles the task without the parameter code.
 struct FrontendCost {
     double cycles_per_feature, cycles_per_distance;
 
-    FrontendCost() { params().set_defaults(*this); }
+    FrontendCost();
     static const ParamTable<FrontendCost>& params();
 };
 
@@ -45,8 +49,9 @@ struct FrameReport {
     double latency_s() const { return result.interrupt_s - start_s; }  // START to interrupt
     OrbFrameResult result;
     TrackingResult tracking;
-    double tracked_s = 0;   // the front end finished with the frame
-    double software_s = 0;  // the ARM computing the features itself (ORB in software)
+    double tracked_s = 0;                // the front end finished with the frame
+    double software_s = 0;               // the ARM computing the features itself (ORB in software)
+    std::uint64_t cpu_instructions = 0;  // cpu.model=iss: instructions the core executed since the frame before
     // The ARM's own work on the frame: reading the records back and tracking them (and the
     // extraction when it runs ORB in software).
     double cpu_active_s() const { return tracked_s - result.interrupt_s + software_s; }

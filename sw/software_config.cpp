@@ -25,7 +25,22 @@ const ParamTable<SoftwareConfig>& SoftwareConfig::params() {
                   "at 30 FPS so a lost interrupt costs one frame (assumption)")
             .range(30, 66, "assumption: 3x the slowest frame to 2 camera periods at 30 FPS")
             .choice("cpu.core", &SoftwareConfig::cpu_core, {{"krait", "krait"}, {"core_i5", "core_i5"}},
-                    "processor whose active/idle power (technology file cpu.*) the ARM-side software runs on");
+                    "processor whose active/idle power (technology file cpu.*) the ARM-side software runs on")
+            .choice("cpu.model", &SoftwareConfig::cpu_iss, {{"task", false}, {"iss", true}},
+                    "task: cpu0 runs sw/ as host C++ with declared CPU cycles; iss: cpu0 runs the firmware "
+                    "(cpu.firmware) as ARM machine code on a Cortex-A9 instruction-set simulator, timed by the "
+                    "instructions it executes (docs/iss.md)")
+            .file("cpu.firmware", &SoftwareConfig::cpu_firmware, "",
+                  "ELF the instruction-set simulator loads with cpu.model=iss; empty = the bundled build of sw/ "
+                  "(sw/firmware)")
+            .real("cpu.cpi", &SoftwareConfig::cpu_cpi, 1.5, 0.5, 10, "cycles/instruction",
+                  "cycles per instruction of the firmware on the ISS, caches hit (bus accesses add their own "
+                  "latency); assumption: a dual-issue out-of-order Cortex-A9 runs integer code at 1-2 CPI")
+            .range(1, 2, "assumption: Cortex-A9 CPI on cache-resident integer code")
+            .real("cpu.runaway_instructions", &SoftwareConfig::cpu_runaway_instructions, 1e9, 1e3, 1e12, "instructions",
+                  "the ISS stops the run when the firmware executes this many instructions without touching a "
+                  "device, its port or a WFI that sleeps (a runaway loop); the bundled firmware's longest stretch, one "
+                  "frame's tracking, is under 2e7");
     return table;
 }
 

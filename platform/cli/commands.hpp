@@ -1,10 +1,14 @@
 // The orbvp program's own small commands (the model on images, the references); run, sweep,
 // calibrate and explain are declared in their rooms. Each returns the exit code: 0 done, 2 bad input.
 #pragma once
+#include <functional>
 #include <string>
 #include <vector>
 
 namespace orbvp {
+
+struct SocConfig;
+class RegisterBank;
 
 struct ExtractOptions {
     std::string image, output;
@@ -21,5 +25,8 @@ int run_wordlength(const WordlengthOptions& o);
 
 int print_params();
 int print_regmap();
+int print_c_header();  // orbvp regmap --c-header
+// Calls f with the default configuration and the Control Unit's register bank built from it.
+void with_register_bank(const std::function<void(const SocConfig&, const RegisterBank&)>& f);
 
 }  // namespace orbvp

@@ -16,16 +16,22 @@ int print_params() {
     return 0;
 }
 
-int print_regmap() {
+void with_register_bank(const std::function<void(const SocConfig&, const RegisterBank&)>& f) {
     ParamSet p;
     SocConfig::declare(p);
     const SocConfig cfg = SocConfig::from(p);
     IrqLine irq;
     ControlUnit cu("control_unit", cfg.accel, irq, cfg.ddr_base, cfg.ddr_bytes());
-    std::printf("| offset | register | access | reset | meaning |\n|---|---|---|---|---|\n");
-    for (const Register* r : cu.bank().registers())
-        std::printf("| 0x%03X | %s | %s | 0x%X | %s |\n", r->offset(), r->name().c_str(), to_string(r->access()),
-                    r->reset_value(), r->description().c_str());
+    f(cfg, cu.bank());
+}
+
+int print_regmap() {
+    with_register_bank([](const SocConfig&, const RegisterBank& bank) {
+        std::printf("| offset | register | access | reset | meaning |\n|---|---|---|---|---|\n");
+        for (const Register* r : bank.registers())
+            std::printf("| 0x%03X | %s | %s | 0x%X | %s |\n", r->offset(), r->name().c_str(), to_string(r->access()),
+                        r->reset_value(), r->description().c_str());
+    });
     return 0;
 }
 

@@ -125,6 +125,8 @@ int sc_main(int argc, char** argv) {
 
     auto* params = app.add_subcommand("params", "print every parameter: key, default, range, reasoning (Markdown)");
     auto* regmap = app.add_subcommand("regmap", "print the accelerator's register map (Markdown)");
+    bool c_header = false;
+    regmap->add_flag("--c-header", c_header, "a C header for firmware instead: registers, bits, windows (docs/iss.md)");
 
     int verbose = 0;
     bool quiet = false;
@@ -164,7 +166,7 @@ int sc_main(int argc, char** argv) {
     if (*explain) return orbvp::run_explain(explain_opts);
     if (*diff) return orbvp::run_diff(diff_opts);
     if (*params) return orbvp::print_params();
-    if (*regmap) return orbvp::print_regmap();
+    if (*regmap) return c_header ? orbvp::print_c_header() : orbvp::print_regmap();
     if (*extract) return orbvp::run_extract(ex);
     if (*wordlength) return orbvp::run_wordlength(wl);
     return orbvp::kExitBadInput;

@@ -14,6 +14,7 @@
 #include "platform/host/verbosity.hpp"
 #include "platform/output/atomic_output.hpp"
 #include "platform/report/run_report.hpp"
+#include "platform/run/firmware_task.hpp"
 #include "platform/run/run_command.hpp"
 #include "platform/run/run_outputs.hpp"
 #include "platform/run/uncertainty_sibling.hpp"
@@ -61,6 +62,7 @@ int run_scenario(const RunOptions& o, const ArmTask& task, const std::string& pr
         const OutputSet wanted = o.outputs.empty() ? OutputSet{} : OutputSet::parse(o.outputs, "--outputs");
         const Technology tech = load_technology(cfg);  // bad file or a clock above the device's: before simulating
         cfg.fault.check(sc.params, int(sc.frames.size()));
+        check_firmware_run(sc.params, cfg);
         AtomicOutput out(o.outdir.empty() ? "out/" + sc.name : o.outdir, "orbvp run",
                          "report.json");  // checked before any work
         outdir = out.target();
@@ -91,8 +93,13 @@ int run_scenario(const RunOptions& o, const ArmTask& task, const std::string& pr
             [&](const sc_core::sc_time& a, const sc_core::sc_time& b) { outputs.on_command(a, b); });
         int skipped = 0;
         soc->cpu0.set_task([&](sw::BusIo& io) {
-            TaskContext context{io, cfg, standard_task_config(cfg, frames.size(), width, height), scale,
-                                [&](const sw::FrameReport& r) { outputs.on_frame(r); }};
+            TaskContext context{io,
+                                cfg,
+                                standard_task_config(cfg, frames.size(), width, height),
+                                scale,
+                                [&](const sw::FrameReport& r) { outputs.on_frame(r); },
+                                0,
+                                cfg.sw.cpu_iss ? out.staging() + "/console.log" : ""};
             task(context);
             skipped = context.skipped_frames;
         });

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "platform/run/firmware_task.hpp"
+
 namespace orbvp {
 
 sw::OrbDriver TaskContext::driver() const {
@@ -13,6 +15,10 @@ sw::SlamFrontend TaskContext::frontend() const {
 }
 
 void standard_frame_task(TaskContext& t) {
+    if (t.config.sw.cpu_iss) {  // the same task as ARM machine code: sw/firmware
+        run_firmware(t);
+        return;
+    }
     sw::SlamFrontend frontend = t.frontend();
     if (t.config.software_orb()) {  // the Table II baselines: the core extracts ORB itself
         const OrbExtractor orb(t.config.accel.orb);

@@ -29,6 +29,7 @@ struct TaskContext {
     std::vector<double> level_scale;                     // scale of each pyramid level (1 for level 0)
     std::function<void(const sw::FrameReport&)> record;  // hands a processed frame to the run's outputs
     int skipped_frames = 0;                              // camera frames the task did not process (the task sets it)
+    std::string console_log;                             // where cpu.model=iss writes the firmware's console
 
     sw::OrbDriver driver() const;       // the accelerator at its SoC address
     sw::CameraDriver camera() const;    // the camera at its SoC address

@@ -136,6 +136,36 @@ void ArmCore::compute(std::uint64_t cpu_cycles) {
     if (qk_.need_sync()) qk_.sync();
 }
 
+bool ArmCore::direct_memory(std::uint64_t address, tlm::tlm_dmi& dmi) {
+    if (!use_dmi_) return false;
+    tlm::tlm_generic_payload gp;
+    prepare_payload(gp, tlm::TLM_READ_COMMAND, address, nullptr, 0);
+    dmi.init();
+    return bus->get_direct_mem_ptr(gp, dmi) && dmi.is_read_write_allowed();
+}
+
+bool ArmCore::irq_level(sw::InterruptLine line) const { return (line == sw::IRQ_ORB ? orb_irq_ : camera_irq_).level(); }
+
+void ArmCore::wait_for_any(std::uint32_t lines, double timeout_s) {
+    qk_.sync();
+    auto high = [&] {
+        return ((lines >> sw::IRQ_ORB) & 1 && orb_irq_.level()) ||
+               ((lines >> sw::IRQ_CAMERA) & 1 && camera_irq_.level());
+    };
+    if (high()) return;
+    sc_core::sc_event_or_list edges;
+    if ((lines >> sw::IRQ_ORB) & 1) edges |= orb_irq_.posedge_event();
+    if ((lines >> sw::IRQ_CAMERA) & 1) edges |= camera_irq_.posedge_event();
+    const bool timed = timeout_s != kForever;
+    const sc_core::sc_time until = sc_core::sc_time_stamp() + sc_core::sc_time(timed ? timeout_s : 0, sc_core::SC_SEC);
+    while (!high()) {
+        if (timed && sc_core::sc_time_stamp() >= until) return;
+        if (!timed) sc_core::wait(edges);
+        else if (edges.size() == 0) sc_core::wait(until - sc_core::sc_time_stamp());
+        else sc_core::wait(until - sc_core::sc_time_stamp(), edges);
+    }
+}
+
 double ArmCore::now_seconds() { return (sc_core::sc_time_stamp() + qk_.get_local_time()).to_seconds(); }
 
 }  // namespace orbvp

@@ -46,6 +46,13 @@ public:
     double now_seconds() override;
     void compute(std::uint64_t cpu_cycles) override;
 
+    // For an instruction-set simulator running on this core (platform/soc/iss): a DMI grant
+    // for `address` (false when refused or cpu.dmi=off), the interrupt lines' levels, and a
+    // sleep until one of `lines` (bits of sw::InterruptLine) is high or `timeout_s` passed.
+    bool direct_memory(std::uint64_t address, tlm::tlm_dmi& dmi);
+    bool irq_level(sw::InterruptLine line) const;
+    void wait_for_any(std::uint32_t lines, double timeout_s);
+
 private:
     void run();
     tlm::tlm_response_status transfer(tlm::tlm_command cmd, std::uint64_t address, void* data, unsigned length);

@@ -1,0 +1,149 @@
+#include "platform/run/firmware_task.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <memory>
+#include <stdexcept>
+
+#include "modules/common/feature_record.hpp"
+#include "modules/control_unit/register_map.hpp"
+#include "platform/host/verbosity.hpp"
+#include "platform/soc/arm_core.hpp"
+#include "platform/soc/iss/arm_iss.hpp"
+
+namespace orbvp {
+
+namespace {
+
+port::FirmwareJob firmware_job(const TaskContext& t) {
+    const sw::FrameTaskConfig& s = t.standard;
+    port::FirmwareJob j{};
+    j.frames = std::uint32_t(s.frames);
+    j.camera_base = std::uint32_t(s.camera_base);
+    j.orb_regs = std::uint32_t(SocConfig::kOrbRegsBase);
+    j.orb_imem = std::uint32_t(SocConfig::kOrbImemBase);
+    j.width = std::uint32_t(s.job.width);
+    j.height = std::uint32_t(s.job.height);
+    j.stride = std::uint32_t(s.job.stride);
+    j.out_addr = std::uint32_t(s.job.out_addr);
+    j.out_capacity = std::uint32_t(s.job.out_capacity);
+    j.threshold = std::uint32_t(s.job.threshold);
+    j.levels = std::uint32_t(s.job.levels);
+    j.max_per_level = std::uint32_t(s.job.max_per_level);
+    j.slam_max_distance = std::uint32_t(t.config.sw.slam_max_distance);
+    j.irq_timeout_s = s.job.irq_timeout_s;
+    j.slam_search_radius = t.config.sw.slam_search_radius;
+    for (std::size_t k = 0; k < t.level_scale.size() && k < std::size_t(port::kMaxLevels); ++k)
+        j.level_scale[k] = t.level_scale[k];
+    return j;
+}
+
+sw::FrameReport frame_report(const ArmIss& iss, std::uint32_t address) {
+    port::FirmwareFrame f;
+    iss.read_ram(address, &f, sizeof f);
+    if (f.levels > std::uint32_t(port::kMaxLevels) || f.status > std::uint32_t(sw::FrameStatus::Dropped))
+        throw IssFault("the firmware reported a malformed frame at local RAM " + std::to_string(address));
+    sw::FrameReport r;
+    r.index = int(f.index);
+    r.status = sw::FrameStatus(f.status);
+    r.start_s = f.start_s;
+    r.end_s = f.end_s;
+    r.tracked_s = f.tracked_s;
+    r.result.status = f.result_status;
+    r.result.error_code = f.error_code;
+    r.result.timed_out = f.timed_out != 0;
+    r.result.interrupt_s = f.interrupt_s;
+    r.result.cycles = f.cycles;
+    r.result.features_per_level.assign(f.features_per_level, f.features_per_level + f.levels);
+    r.result.dropped_per_level.assign(f.dropped_per_level, f.dropped_per_level + f.levels);
+    r.result.features.resize(f.feature_count);
+    if (f.feature_count) iss.read_ram(f.features, r.result.features.data(), f.feature_count * sizeof(Feature));
+    r.tracking.features = f.tracking_features;
+    r.tracking.matches = f.tracking_matches;
+    r.tracking.mean_distance = f.tracking_mean_distance;
+    r.tracking.distances = f.tracking_distances;
+    return r;
+}
+
+}  // namespace
+
+std::string firmware_path(const SocConfig& cfg) {
+    return cfg.sw.cpu_firmware.empty() ? std::string(ORBVP_FIRMWARE_ELF) : cfg.sw.cpu_firmware;
+}
+
+void check_firmware_run(const ParamSet& p, const SocConfig& cfg) {
+    if (!cfg.sw.cpu_iss) return;
+    const std::string& model = key_of(&sw::SoftwareConfig::cpu_iss);
+    if (cfg.software_orb())
+        throw p.invalid(model, "task with extractor.engine=arm (the ISS runs the driver's firmware, not ORB)");
+    const std::string& key = key_of(&sw::SoftwareConfig::cpu_firmware);
+    const std::string path = firmware_path(cfg);
+    if (path.empty())
+        throw p.invalid(key, "an ARM ELF: this build has no bundled firmware (arm-none-eabi-gcc was not found)");
+    try {
+        const ElfImage image(path);
+        if (image.entry() >= IssConfig().ram_bytes) throw std::runtime_error(path + ": entry outside local RAM");
+    } catch (const std::exception& e) {
+        throw p.invalid(key, std::string("a loadable firmware ELF: ") + e.what());
+    }
+}
+
+void run_firmware(TaskContext& t) {
+    auto* core = dynamic_cast<ArmCore*>(&t.io);
+    if (!core) throw std::logic_error("cpu.model=iss needs the SoC's cpu0");
+    const SocConfig& cfg = t.config;
+    std::unique_ptr<ArmIss> iss;
+    CorePort port(firmware_job(t), {[core] { return std::uint64_t(std::llround(core->now_seconds() * 1e12)); },
+                                    [&iss] { return iss ? iss->instructions() : 0; }});
+    IssConfig ic;
+    ic.cpi = cfg.sw.cpu_cpi;
+    ic.clock_hz = cfg.sw.cpu_clock_hz;
+    ic.runaway_instructions = std::uint64_t(cfg.sw.cpu_runaway_instructions);
+    iss = std::make_unique<ArmIss>(*core, port, ic);
+    iss->load(ElfImage(firmware_path(cfg)));
+    iss->map_device(SocConfig::kOrbRegsBase, SocConfig::kOrbRegsSize);
+    iss->map_device(SocConfig::kOrbImemBase, 0x1000);  // the Instruction Memory's page: its target refuses the rest
+    iss->map_device(SocConfig::kCameraRegsBase, 0x1000);
+    // With output.path=l2 the records are in the core's L2: the output buffer's pages are read
+    // through the core (its L2 first), the rest of DDR directly.
+    const std::uint64_t ddr_end = cfg.ddr_base + cfg.ddr_bytes();
+    std::uint64_t l2_from = ddr_end, l2_to = ddr_end;
+    if (cfg.accel.paths.output_l2()) {
+        constexpr std::uint64_t kPage = 0x1000;
+        l2_from = cfg.output_buffer() & ~(kPage - 1);
+        l2_to = std::min(
+            ddr_end, (cfg.output_buffer() + std::uint64_t(cfg.output_capacity()) * kFeatureRecordBytes + kPage - 1) &
+                         ~(kPage - 1));
+    }
+    iss->map_memory(cfg.ddr_base, l2_from - cfg.ddr_base);
+    iss->map_memory(l2_from, l2_to - l2_from, false);
+    iss->map_memory(l2_to, ddr_end - l2_to);
+    std::uint64_t before = 0;
+    auto write_console = [&] {
+        if (t.console_log.empty()) return;
+        std::ofstream(t.console_log, std::ios::binary) << port.console();
+    };
+    try {
+        iss->run([&](std::uint32_t address) {
+            sw::FrameReport r = frame_report(*iss, address);
+            r.cpu_instructions = iss->instructions() - before;
+            before = iss->instructions();
+            t.record(r);
+        });
+    } catch (...) {
+        write_console();
+        throw;
+    }
+    write_console();
+    Verbosity::say(0,
+                   "cpu0: the firmware executed %llu instructions; the ISS ran them at %.1f M instructions/s of host "
+                   "time\n",
+                   static_cast<unsigned long long>(iss->instructions()),
+                   iss->emulation_seconds() > 0 ? double(iss->instructions()) / iss->emulation_seconds() * 1e-6 : 0.0);
+    if (port.exit_code() == port::EXIT_FAILURE_CODE)
+        throw std::runtime_error("the firmware failed; the console's last lines:\n" + port.console_tail(5));
+    t.skipped_frames = int(port.exit_code());
+}
+
+}  // namespace orbvp
