@@ -7,6 +7,10 @@
 
 #include "modules/common/simd_clones.hpp"
 
+#if defined(__ARM_NEON)
+#include <arm_neon.h>
+#endif
+
 namespace orbvp::sw {
 
 namespace {
@@ -20,7 +24,18 @@ inline int bit_count(std::uint64_t v) {
 }
 
 inline int distance(const std::uint64_t* a, const std::uint64_t* b) {
+#if defined(__ARM_NEON)
+    // On the ARM (the firmware of cpu.model=iss, a Linux build on the chip): NEON's VCNT, a
+    // byte-wise bit count, summed by pairwise adds; 15 instructions for the 256 bits.
+    const auto* pa = reinterpret_cast<const std::uint8_t*>(a);
+    const auto* pb = reinterpret_cast<const std::uint8_t*>(b);
+    const uint8x16_t lo = vcntq_u8(veorq_u8(vld1q_u8(pa), vld1q_u8(pb)));
+    const uint8x16_t hi = vcntq_u8(veorq_u8(vld1q_u8(pa + 16), vld1q_u8(pb + 16)));
+    const uint64x2_t sum = vpaddlq_u32(vpaddlq_u16(vpaddlq_u8(vaddq_u8(lo, hi))));
+    return int(vgetq_lane_u64(sum, 0) + vgetq_lane_u64(sum, 1));
+#else
     return bit_count(a[0] ^ b[0]) + bit_count(a[1] ^ b[1]) + bit_count(a[2] ^ b[2]) + bit_count(a[3] ^ b[3]);
+#endif
 }
 }  // namespace
 
