@@ -22,12 +22,17 @@ orbvp_room(trace trace/chrome_trace.cpp trace/timeline_plot.cpp trace/trace_reco
   LINKS orbvp_platform_soc)
 orbvp_room(power power/power_model.cpp power/power_trace.cpp
   LINKS orbvp_platform_trace)
-orbvp_room(report report/buffering_report.cpp report/command_report.cpp report/feature_csv.cpp report/report_frames.cpp report/run_report.cpp
+# report.json's schema compiled in: sweep objectives and `require` terms are checked against it
+# (report/report_figures.hpp).
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/report.schema.json)
+file(READ ${PROJECT_SOURCE_DIR}/docs/report.schema.json ORBVP_REPORT_SCHEMA)
+configure_file(report/report_schema_text.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/report_schema_text.cpp @ONLY)
+orbvp_room(report report/buffering_report.cpp report/command_report.cpp report/feature_csv.cpp report/report_figures.cpp report/report_frames.cpp report/run_report.cpp ${CMAKE_CURRENT_BINARY_DIR}/report_schema_text.cpp
   LINKS orbvp_platform_power)
 orbvp_room(run run/command_budget.cpp run/diff_command.cpp run/explain_command.cpp run/report_table.cpp run/run_folder_report.cpp run/point_runner.cpp run/run_command.cpp run/run_outputs.cpp run/output_set.cpp run/scenario_run.cpp run/uncertainty_sibling.cpp
   LINKS orbvp_platform_report)
 target_sources(orbvp_platform_run PRIVATE run/firmware_task.cpp)  # cpu.model=iss
-orbvp_room(sweep sweep/require_expr.cpp sweep/slurm_backend.cpp sweep/sweep_backend.cpp sweep/sweep_command.cpp sweep/sweep_find.cpp sweep/sweep_outdir.cpp sweep/sweep_plots.cpp sweep/sweep_progress.cpp sweep/sweep_results.cpp sweep/sweep_spec.cpp sweep/sweep_spec_reader.cpp sweep/spec_values.cpp
+orbvp_room(sweep sweep/require_expr.cpp sweep/slurm_backend.cpp sweep/slurm_options.cpp sweep/sweep_backend.cpp sweep/sweep_command.cpp sweep/sweep_find.cpp sweep/sweep_outdir.cpp sweep/sweep_plots.cpp sweep/sweep_progress.cpp sweep/sweep_results.cpp sweep/sweep_spec.cpp sweep/sweep_spec_reader.cpp sweep/spec_values.cpp
   LINKS orbvp_platform_run)
 orbvp_room(uncertainty uncertainty/histogram_plot.cpp uncertainty/latin_hypercube.cpp uncertainty/sensitivity.cpp uncertainty/tornado_plot.cpp uncertainty/uncertainty_command.cpp uncertainty/uncertainty_plan.cpp uncertainty/uncertainty_report.cpp
   LINKS orbvp_platform_sweep)

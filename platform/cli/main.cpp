@@ -85,6 +85,18 @@ int sc_main(int argc, char** argv) {
     sweep->add_option("--chunk", sw.chunk, "slurm: points per array task (default 1)")->check(CLI::Range(1, 1000000));
     sweep->add_flag("!--no-wait", sw.wait, "slurm: submit and return; gather later with --collect OUTDIR");
     sweep->add_option("--collect", sw.collect, "gather the results of a submitted sweep in OUTDIR");
+    sweep->add_option("--partition", sw.slurm.partition, "slurm: the partition (over the spec's slurm.partition)");
+    sweep->add_option("--account", sw.slurm.account, "slurm: the account to charge (over slurm.account)");
+    sweep->add_option("--time", sw.slurm.time,
+                      "slurm: each array task's time limit, as sbatch --time (over slurm.time)");
+    sweep
+        ->add_option("--cpus-per-task", sw.slurm.cpus_per_task,
+                     "slurm: CPUs per array task, each running a point (over slurm.cpus_per_task)")
+        ->check(CLI::Range(1, 1024));
+    sweep
+        ->add_option("--sbatch-arg", sw.slurm.sbatch_args,
+                     "slurm: one more sbatch option, as --sbatch-arg=--qos=low (repeatable; after slurm.sbatch_args)")
+        ->allow_extra_args(false);
     std::string task_script, task_batch;
     auto* sweep_task = app.add_subcommand("sweep-task", "")->group("");  // the Slurm job script's interpreter
     sweep_task->add_option("SCRIPT", task_script)->required();

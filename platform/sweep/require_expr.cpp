@@ -42,8 +42,8 @@ using N = RequireExpr::Node;
 
 class Parser {
 public:
-    Parser(const std::string& t, const std::set<std::string>& figures, std::set<std::string>& names)
-        : t_(t), figures_(figures), names_(names) {}
+    Parser(const std::string& t, const RequireExpr::FigureCheck& check, std::set<std::string>& names)
+        : t_(t), check_(check), names_(names) {}
 
     NodeP parse() {
         NodeP n = disjunction();
@@ -163,13 +163,11 @@ private:
         }
         if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
             const std::size_t at = i_;
-            while (i_ < t_.size() && (std::isalnum(static_cast<unsigned char>(t_[i_])) || t_[i_] == '_')) ++i_;
+            while (i_ < t_.size() &&
+                   (std::isalnum(static_cast<unsigned char>(t_[i_])) || t_[i_] == '_' || t_[i_] == '.'))
+                ++i_;
             const std::string name = t_.substr(at, i_ - at);
-            if (!figures_.count(name)) {
-                std::string known;
-                for (const auto& f : figures_) known += (known.empty() ? "" : ", ") + f;
-                fail_at(at, "unknown figure '" + name + "' (known: " + known + ")");
-            }
+            if (const std::string why = check_(name); !why.empty()) fail_at(at, why);
             names_.insert(name);
             auto n = make(N::Name, nullptr);
             n->name = name;
@@ -179,15 +177,15 @@ private:
     }
 
     const std::string& t_;
-    const std::set<std::string>& figures_;
+    const RequireExpr::FigureCheck& check_;
     std::set<std::string>& names_;
     std::size_t i_ = 0;
 };
 
 }  // namespace
 
-RequireExpr::RequireExpr(const std::string& text, const std::set<std::string>& figures) : text_(text) {
-    root_ = Parser(text_, figures, names_).parse();
+RequireExpr::RequireExpr(const std::string& text, const FigureCheck& check) : text_(text) {
+    root_ = Parser(text_, check, names_).parse();
 }
 RequireExpr::~RequireExpr() = default;
 RequireExpr::RequireExpr(RequireExpr&&) noexcept = default;

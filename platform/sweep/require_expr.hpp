@@ -1,9 +1,10 @@
 // The `require` condition of a `find:` spec: "skipped_frames == 0 and latency_ms <= 16.7".
-// Figures by name, numbers, + - * /, comparisons (== != < <= > >=), and / or / not (also && || !),
-// parentheses. Hand-written (about a hundred lines) because Debian's expression libraries
+// Figures by name (dotted paths too: modules.dma.stall_cycles), numbers, + - * /, comparisons
+// (== != < <= > >=), and / or / not (also && || !), parentheses. Hand-written (about a hundred lines) because Debian's expression libraries
 // (muparser) have no word operators and name an unknown variable only when evaluating, while a
 // spec must be refused, with the column, before any point runs.
 #pragma once
+#include <functional>
 #include <map>
 #include <memory>
 #include <set>
@@ -15,9 +16,11 @@ namespace orbvp {
 class RequireExpr {
 public:
     struct Node;
+    // What is wrong with a figure's name, "" when it is known.
+    using FigureCheck = std::function<std::string(const std::string&)>;
     // Throws std::invalid_argument saying where and what when `text` does not parse, is not a
-    // condition, or names a figure outside `figures`.
-    RequireExpr(const std::string& text, const std::set<std::string>& figures);
+    // condition, or names a figure `check` refuses.
+    RequireExpr(const std::string& text, const FigureCheck& check);
     ~RequireExpr();
     RequireExpr(RequireExpr&&) noexcept;
     RequireExpr& operator=(RequireExpr&&) noexcept;

@@ -1,11 +1,15 @@
 #include "platform/sweep/slurm_backend.hpp"
 
+#include <algorithm>
+#include <atomic>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <mutex>
 #include <stdexcept>
+#include <thread>
 
 #include "platform/host/child_process.hpp"
 #include "platform/output/atomic_output.hpp"
@@ -24,11 +28,12 @@ void write_file(const std::string& path, const std::string& text) {
 
 }  // namespace
 
-std::vector<PointRecord> collect_points(const std::string& outdir, const std::vector<SweepPoint>& points) {
+std::vector<PointRecord> collect_points(const std::string& outdir, const std::vector<SweepPoint>& points,
+                                        const std::vector<std::string>& figures) {
     std::vector<PointRecord> records(points.size());
     for (std::size_t i = 0; i < points.size(); ++i) {
         PointRecord& r = records[i];
-        if (reuse_done_point(outdir, points[i], r)) {
+        if (reuse_done_point(outdir, points[i], r, figures)) {
             r.reused = false;
             continue;
         }
@@ -44,7 +49,7 @@ std::vector<PointRecord> SlurmBackend::evaluate(const std::vector<SweepPoint>& p
     std::vector<SweepPoint> todo;
     for (const auto& p : points) {
         PointRecord r;
-        if (!reuse_done_point(outdir_, p, r)) todo.push_back(p);
+        if (!reuse_done_point(outdir_, p, r, figures)) todo.push_back(p);
     }
     if (!todo.empty()) {
         const fs::path dir = fs::absolute(fs::path(outdir_) / "slurm");
@@ -67,6 +72,8 @@ std::vector<PointRecord> SlurmBackend::evaluate(const std::vector<SweepPoint>& p
                                       "--output=" + (dir / (tag + "_%a.log")).string(),
                                       "--chdir=" + fs::current_path().string()};
         if (wait_) argv.push_back("--wait");
+        const std::vector<std::string> asked = options_.sbatch_arguments();
+        argv.insert(argv.end(), asked.begin(), asked.end());
         argv.push_back(script);
         argv.push_back(batch_file);
         const std::string out = (dir / (tag + ".submit")).string();
@@ -81,7 +88,7 @@ std::vector<PointRecord> SlurmBackend::evaluate(const std::vector<SweepPoint>& p
         std::cerr << "sweep: Slurm job " << job_id_
                   << (wait_ ? " finished" : " submitted; collect with: orbvp sweep --collect " + outdir_) << "\n";
     }
-    return collect_points(outdir_, points);
+    return collect_points(outdir_, points, figures);
 }
 
 int run_sweep_task(const std::string& batch_file) {
@@ -92,17 +99,29 @@ int run_sweep_task(const std::string& batch_file) {
         if (!id) throw std::runtime_error("SLURM_ARRAY_TASK_ID is not set: sweep-task runs inside a Slurm job array");
         const std::size_t task = std::stoul(id), chunk = batch.at("chunk").get<std::size_t>();
         const auto& points = batch.at("points");
-        int failed = 0;
-        for (std::size_t i = task * chunk; i < std::min(points.size(), (task + 1) * chunk); ++i) {
-            const auto& p = points[i];
-            const std::string run_dir =
-                (fs::path(batch.at("outdir").get<std::string>()) / "runs" / p.at("hash").get<std::string>()).string();
-            const PointResult r = run_point({batch.at("scenario"), p.at("sets").get<std::vector<std::string>>(),
-                                             run_dir, "", batch.value("run_args", std::vector<std::string>{})});
-            std::printf("point %zu (%s): %s\n", i, p.at("hash").get<std::string>().c_str(),
-                        r.ok ? "ok" : r.error.c_str());
-            failed += r.ok ? 0 : 1;
-        }
+        const std::string outdir = batch.at("outdir").get<std::string>(), scenario = batch.at("scenario");
+        const std::vector<std::string> run_args = batch.value("run_args", std::vector<std::string>{});
+        const char* cpus = std::getenv("SLURM_CPUS_PER_TASK");  // set when the job asked for --cpus-per-task
+        const unsigned jobs = std::clamp(cpus ? unsigned(std::strtoul(cpus, nullptr, 10)) : 1u, 1u, 1024u);
+        std::atomic<std::size_t> next{task * chunk};
+        const std::size_t end = std::min(points.size(), (task + 1) * chunk);
+        std::atomic<int> failed{0};
+        std::mutex log;
+        auto worker = [&] {
+            for (std::size_t i; (i = next++) < end;) {
+                const auto& p = points[i];
+                const std::string hash = p.at("hash").get<std::string>();
+                const PointResult r = run_point({scenario, p.at("sets").get<std::vector<std::string>>(),
+                                                 (fs::path(outdir) / "runs" / hash).string(), "", run_args});
+                const std::lock_guard<std::mutex> hold(log);
+                std::printf("point %zu (%s): %s\n", i, hash.c_str(), r.ok ? "ok" : r.error.c_str());
+                std::fflush(stdout);
+                failed += r.ok ? 0 : 1;
+            }
+        };
+        std::vector<std::thread> pool;
+        for (unsigned j = 0; j < jobs; ++j) pool.emplace_back(worker);
+        for (auto& t : pool) t.join();
         return failed ? 1 : 0;
     } catch (const std::exception& e) {
         std::cerr << "orbvp sweep-task: " << batch_file << ": " << e.what() << "\n";

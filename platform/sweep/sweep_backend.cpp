@@ -10,7 +10,8 @@
 namespace orbvp {
 namespace fs = std::filesystem;
 
-bool reuse_done_point(const std::string& outdir, const SweepPoint& p, PointRecord& r) {
+bool reuse_done_point(const std::string& outdir, const SweepPoint& p, PointRecord& r,
+                      const std::vector<std::string>& figures) {
     r.point = p;
     r.run_dir = (fs::path("runs") / p.hash).string();
     r.result.report = read_run_report(point_run_dir(outdir, p));
@@ -18,7 +19,7 @@ bool reuse_done_point(const std::string& outdir, const SweepPoint& p, PointRecor
     r.result.ok = true;
     r.result.exit_code = 0;
     r.reused = true;
-    read_figures(r);
+    read_figures(r, figures);
     if (r.result.ok) return true;
     r.result = PointResult();  // a report without today's figures: run the point again
     r.reused = false;
@@ -32,11 +33,11 @@ std::vector<PointRecord> LocalBackend::evaluate(const std::vector<SweepPoint>& p
     auto worker = [&] {
         for (std::size_t i; (i = next++) < points.size();) {
             PointRecord& r = records[i];
-            if (!reuse_done_point(outdir_, points[i], r)) {
+            if (!reuse_done_point(outdir_, points[i], r, figures)) {
                 r.result = run_point({scenario_, points[i].sets(), point_run_dir(outdir_, points[i]), "", run_args_});
-                read_figures(r);
+                read_figures(r, figures);
             }
-            progress.done(r.run_dir + (r.result.ok ? "" : ": " + r.result.error), r.result.ok, r.reused);
+            progress.done(r.run_dir + (r.completed() ? "" : ": " + r.error()), r.completed(), r.reused);
         }
     };
     std::vector<std::thread> pool;

@@ -15,6 +15,7 @@ public:
     // Runs the points not yet done (their run folders under outdir) and returns one record per
     // point, in order. Returns only once all have finished.
     virtual std::vector<PointRecord> evaluate(const std::vector<SweepPoint>& points) = 0;
+    std::vector<std::string> figures = sweep_figures();  // read from each report (SweepSpec::figures())
 };
 
 class LocalBackend : public SweepBackend {
@@ -30,7 +31,9 @@ private:
     std::vector<std::string> run_args_;
 };
 
-// A record for a point that ran earlier (its report.json is there) or null when it did not.
-bool reuse_done_point(const std::string& outdir, const SweepPoint& p, PointRecord& r);
+// A record for a point that ran earlier (its report.json is there, with `figures`) or false when
+// it did not.
+bool reuse_done_point(const std::string& outdir, const SweepPoint& p, PointRecord& r,
+                      const std::vector<std::string>& figures = sweep_figures());
 
 }  // namespace orbvp

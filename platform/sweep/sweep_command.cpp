@@ -51,6 +51,10 @@ int run_sweep(SweepOptions o) {
         if (o.spec.empty() || o.outdir.empty()) throw InputError("expected SPEC and -o OUTDIR, or --collect OUTDIR");
         if (o.backend != "local" && o.backend != "slurm")
             throw InputError("--backend: expected local or slurm, not '" + o.backend + "'");
+        const SlurmOptions given = o.slurm;
+        if (o.backend != "slurm" && !given.empty())
+            throw InputError("--partition, --account, --time, --cpus-per-task and --sbatch-arg need --backend slurm");
+        if (const std::string why = given.problem(); !why.empty()) throw InputError("--" + why);
         const SweepSpec spec = load_sweep_spec(o.spec);  // every error before anything runs
         if (spec.find && (!o.wait || !o.collect.empty()))
             throw InputError(o.spec +
@@ -69,14 +73,15 @@ int run_sweep(SweepOptions o) {
         const std::vector<std::string> run_args =
             point_run_args(spec.outputs, (fs::path(o.outdir) / "frame-cache").string());
         LocalBackend local(spec.scenario, o.outdir, jobs, run_args);
-        SlurmBackend slurm(spec.scenario, o.outdir, o.chunk, o.wait, run_args);
+        SlurmBackend slurm(spec.scenario, o.outdir, o.chunk, o.wait, run_args, spec.slurm.overridden_by(given));
         SweepBackend& backend = o.backend == "slurm" ? static_cast<SweepBackend&>(slurm) : local;
+        local.figures = slurm.figures = spec.figures();
         if (!o.collect.empty()) {
-            std::vector<PointRecord> records = collect_points(o.outdir, points);
+            std::vector<PointRecord> records = collect_points(o.outdir, points, spec.figures());
             mark_pareto(records, spec.objectives);
             write_results(o.outdir, spec, records);
             std::size_t failed = 0;
-            for (const auto& r : records) failed += r.result.ok ? 0 : 1;
+            for (const auto& r : records) failed += r.completed() ? 0 : 1;
             plot_sweep(o.outdir, spec, records);
             std::printf("sweep: collected %zu points, %zu failed or not done -> %s/results.csv\n", records.size(),
                         failed, o.outdir.c_str());
@@ -109,12 +114,17 @@ int run_sweep(SweepOptions o) {
         }
         mark_pareto(records, spec.objectives);
         write_results(o.outdir, spec, records);
-        std::size_t failed = 0;
-        for (const auto& r : records) failed += r.result.ok ? 0 : 1;
+        // A find: meets points that complete no frame below its answer; a grid point that does is a
+        // failure to report.
+        std::size_t failed = 0, run_failed = 0;
+        for (const auto& r : records) {
+            failed += r.completed() ? 0 : 1;
+            run_failed += r.result.ok ? 0 : 1;
+        }
         plot_sweep(o.outdir, spec, records);
         Verbosity::say(0, "sweep: %zu points, %zu failed -> %s/results.csv\n", records.size(), failed,
                        o.outdir.c_str());
-        return failed > 0 ? 1 : code;
+        return (spec.find ? run_failed : failed) > 0 ? 1 : code;
     } catch (...) {
         return command_failed("orbvp sweep");
     }

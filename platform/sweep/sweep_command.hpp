@@ -3,6 +3,8 @@
 #include <string>
 #include <vector>
 
+#include "platform/sweep/slurm_options.hpp"
+
 namespace orbvp {
 
 struct SweepOptions {
@@ -12,6 +14,7 @@ struct SweepOptions {
     int chunk = 1;                  // slurm: points per array task
     bool wait = true;               // slurm: false = submit, then `--collect`
     std::string collect;            // OUTDIR of a submitted sweep to gather
+    SlurmOptions slurm;             // slurm: over the spec's slurm: section
 };
 int run_sweep(SweepOptions o);
 int run_sweep_task(const std::string& batch_file);  // inside a Slurm array task

@@ -51,7 +51,7 @@ void pareto_plot(PlotFiles& files, const SweepSpec& spec, const std::vector<Poin
     int i = 0;
     for (const auto& r : rs) {
         ++i;
-        if (!r.result.ok) continue;
+        if (!r.completed()) continue;
         const double xv = r.figures.at(x), yv = y.empty() ? double(i) : r.figures.at(y);
         all += std::to_string(xv) + " " + std::to_string(yv) + "\n";
         if (r.pareto) f.emplace_back(xv, yv);
@@ -78,7 +78,7 @@ void parameter_plot(PlotFiles& files, const std::string& name, const std::string
     std::map<std::string, int> ordinal;  // a choice parameter: its values in order of appearance
     std::string data;
     for (const auto& r : rs) {
-        if (!r.result.ok) continue;
+        if (!r.completed()) continue;
         const std::string& v = r.point.values[column].second;
         if (!ordinal.count(v)) ordinal.emplace(v, int(ordinal.size()));
         data += all_numeric ? v : std::to_string(ordinal[v]);
@@ -105,7 +105,7 @@ void parameter_plot(PlotFiles& files, const std::string& name, const std::string
 
 void plot_sweep(const std::string& outdir, const SweepSpec& spec, const std::vector<PointRecord>& records) {
     bool any = false;
-    for (const auto& r : records) any = any || r.result.ok;
+    for (const auto& r : records) any = any || r.completed();
     if (!any) return;  // nothing to draw; results.csv says why
     const fs::path dir = fs::path(outdir) / "plots";
     fs::create_directories(dir);

@@ -5,6 +5,7 @@
 
 #include "platform/output/atomic_files.hpp"
 #include "platform/output/atomic_output.hpp"
+#include "platform/report/report_figures.hpp"
 
 namespace orbvp {
 namespace fs = std::filesystem;
@@ -13,17 +14,38 @@ std::string point_run_dir(const std::string& outdir, const SweepPoint& p) {
     return (fs::path(outdir) / "runs" / p.hash).string();
 }
 
-void read_figures(PointRecord& r) {
+namespace {
+
+// "84 timeout" for the frames of a run that completed none, and the camera's skipped frames.
+std::string no_frame_reason(const nlohmann::json& rep) {
+    std::map<std::string, int> by_status;
+    for (const auto& f : rep.at("frames")) ++by_status[f.value("status", "ok")];
+    std::string counts;
+    for (const auto& [status, n] : by_status) counts += (counts.empty() ? "" : ", ") + std::to_string(n) + " " + status;
+    const double skipped = rep.at("summary").value("skipped_frames", 0.0);
+    if (skipped > 0)
+        counts +=
+            (counts.empty() ? "" : ", ") + std::to_string(static_cast<long long>(skipped)) + " skipped by the camera";
+    return "no frame completed (" + (counts.empty() ? std::string("the run reported none") : counts) +
+           "): no per-frame figures";
+}
+
+}  // namespace
+
+void read_figures(PointRecord& r, const std::vector<std::string>& names) {
     if (!r.result.ok) return;
     const nlohmann::json& rep = r.result.report;
+    r.figures.clear();
+    r.no_frame.clear();
     try {
-        const nlohmann::json& s = rep.at("summary");
-        const nlohmann::json& t = rep.at("resources").at("total");
-        for (const auto& f : sweep_figures())
-            r.figures[f] = s.contains(f) ? s.at(f).get<double>() : t.at(f).get<double>();
         r.completed_frames = 0;
         for (const auto& f : rep.at("frames")) r.completed_frames += f.value("status", "ok") == "ok" ? 1 : 0;
-    } catch (const nlohmann::json::exception& e) {
+        if (r.completed_frames == 0) {
+            r.no_frame = no_frame_reason(rep);
+            return;
+        }
+        for (const auto& f : names) r.figures[f] = report_figure(rep, f);
+    } catch (const std::exception& e) {  // nlohmann's and report_figure's
         r.result.ok = false;
         r.result.error = "report.json lacks a figure (" + std::string(e.what()) + ")";
         r.figures.clear();
@@ -74,13 +96,13 @@ std::string number(double v) {
 std::string results_csv(const SweepSpec& spec, const std::vector<PointRecord>& records) {
     std::string out;
     for (const auto& k : spec.varied_keys()) out += csv_field(k) + ",";
-    for (const auto& f : sweep_figures()) out += f + ",";
+    const std::vector<std::string> figures = spec.figures();
+    for (const auto& f : figures) out += csv_field(f) + ",";
     out += "pareto,status,run_dir\n";
     for (const auto& r : records) {
         for (const auto& [k, v] : r.point.values) out += csv_field(v) + ",";
-        for (const auto& f : sweep_figures()) out += (r.result.ok ? number(r.figures.at(f)) : "") + ",";
-        out += std::string(r.pareto ? "1" : "0") + "," + (r.result.ok ? "ok" : "failed") + "," + csv_field(r.run_dir) +
-               "\n";
+        for (const auto& f : figures) out += (r.completed() ? number(r.figures.at(f)) : "") + ",";
+        out += std::string(r.pareto ? "1" : "0") + "," + r.status() + "," + csv_field(r.run_dir) + "\n";
     }
     return out;
 }
@@ -91,14 +113,11 @@ nlohmann::json results_json(const SweepSpec& spec, const std::vector<PointRecord
         nlohmann::json params = nlohmann::json::object(), figures = nlohmann::json::object();
         for (const auto& [k, v] : r.point.values) params[k] = v;
         for (const auto& [k, v] : r.figures) figures[k] = v;
-        nlohmann::json p = {{"parameters", params}, {"figures", figures},
-                            {"pareto", r.pareto},   {"status", r.result.ok ? "ok" : "failed"},
-                            {"run_dir", r.run_dir}, {"hash", r.point.hash},
+        nlohmann::json p = {{"parameters", params}, {"figures", figures},       {"pareto", r.pareto},
+                            {"status", r.status()}, {"run_dir", r.run_dir},     {"hash", r.point.hash},
                             {"reused", r.reused},   {"wall_s", r.result.wall_s}};
-        if (!r.result.ok) {
-            p["error"] = r.result.error;
-            p["exit_code"] = r.result.exit_code;
-        }
+        if (!r.completed()) p["error"] = r.error();
+        if (!r.result.ok) p["exit_code"] = r.result.exit_code;
         points.push_back(p);
     }
     nlohmann::json fixed = nlohmann::json::object();

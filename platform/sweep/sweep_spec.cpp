@@ -21,7 +21,8 @@ const std::vector<std::string>& sweep_figures() {
     return f;
 }
 
-bool figure_is_maximized(const std::string& f) {
+bool figure_is_maximized(const std::string& figure) {
+    const std::string f = figure.substr(figure.rfind('.') + 1);  // summary.throughput_fps too
     return f == "throughput_fps" || f == "sustained_fps" || f == "features_per_frame";
 }
 
@@ -47,6 +48,17 @@ std::vector<std::string> SweepSpec::varied_keys() const {
     for (const auto& g : grid) k.push_back(g.first);
     for (const auto& r : ranges) k.push_back(r.first);
     return k;
+}
+
+std::vector<std::string> SweepSpec::figures() const {
+    std::vector<std::string> f = sweep_figures();
+    auto add = [&](const std::string& name) {
+        if (std::find(f.begin(), f.end(), name) == f.end()) f.push_back(name);
+    };
+    for (const auto& o : objectives) add(o);
+    if (find)
+        for (const auto& n : find->require.names()) add(n);
+    return f;
 }
 
 SweepPoint SweepSpec::point(std::vector<std::pair<std::string, std::string>> values) const {

@@ -9,6 +9,7 @@
 //   objectives: [latency_ms, energy_per_frame_mj, aluts]   # Pareto front
 //   outputs: [report]                       # what each point writes (orbvp run --outputs);
 //                                           # default report: report.json and trace.csv only
+//   slurm: {partition: batch, time: "0:30:00"}   # optional: --backend slurm's requests
 // or, instead of grid/random, a deadline question answered by bisection:
 //   find: {parameter: clock.hz, min: 50e6, max: 400e6, tolerance: 1e6,
 //          require: "skipped_frames == 0 and latency_ms <= 16.7"}
@@ -24,6 +25,7 @@
 #include "platform/host/fnv1a.hpp"
 #include "platform/run/output_set.hpp"
 #include "platform/sweep/require_expr.hpp"
+#include "platform/sweep/slurm_options.hpp"
 #include "tlm/config/param_set.hpp"
 
 namespace orbvp {
@@ -32,7 +34,8 @@ namespace orbvp {
 // before a point is made (each is a simulation).
 constexpr long kMaxSweepPoints = 100000;
 
-// The figures a point yields (results.csv columns, `require` names, objectives).
+// The figures every point yields (results.csv's columns); objectives and `require` may name any
+// other number of report.json too (platform/report/report_figures.hpp).
 const std::vector<std::string>& sweep_figures();
 bool figure_is_maximized(const std::string& figure);  // throughput, sustained rate, features
 
@@ -61,9 +64,13 @@ struct SweepSpec {
     std::vector<std::string> objectives;
     OutputSet outputs = OutputSet::report_only();  // each point's (OutputSet::parse of `outputs:`)
     std::optional<FindSpec> find;
+    SlurmOptions slurm;
 
     std::vector<std::string> varied_keys() const;  // results.csv's parameter columns, in order
-    std::vector<SweepPoint> points() const;        // grid x random, in a fixed order
+    // results.csv's figure columns: sweep_figures(), then the other figures the objectives and
+    // `require` name.
+    std::vector<std::string> figures() const;
+    std::vector<SweepPoint> points() const;  // grid x random, in a fixed order
     // The point for `values` (checked against the scenario's parameters; ParamError if refused).
     SweepPoint point(std::vector<std::pair<std::string, std::string>> values) const;
 };

@@ -1,12 +1,13 @@
 #include <cmath>
 #include <filesystem>
-#include <set>
 #include <utility>
 #include <yaml-cpp/yaml.h>
 
 #include "platform/config/yaml_file.hpp"
+#include "platform/report/report_figures.hpp"
 #include "platform/sweep/spec_values.hpp"
 #include "platform/sweep/sweep_spec.hpp"
+#include "tlm/config/closest_names.hpp"
 #include "tlm/config/input_file.hpp"
 
 namespace orbvp {
@@ -45,6 +46,7 @@ private:
     void objectives(const YAML::Node& v, const std::string& where);
     void find(const YAML::Node& v, const std::string& where);
     void outputs(const YAML::Node& v, const std::string& where);
+    void slurm(const YAML::Node& v, const std::string& where);
     // The points named so far, checked as each axis and the samples are read: the values kept
     // until a spec is refused stay under twice the cap.
     void check_points() const;
@@ -71,9 +73,12 @@ SweepSpec SpecReader::read() {
         else if (key == "objectives") objectives(kv.second, where);
         else if (key == "find") find(kv.second, where);
         else if (key == "outputs") outputs(kv.second, where);
+        else if (key == "slurm") slurm(kv.second, where);
         else
-            throw ParamError(where + ": unknown key '" + key +
-                             "' (expected scenario, set, grid, random, objectives, find, outputs)");
+            throw ParamError(where + ": unknown key '" + key + "'" +
+                             did_you_mean(key, {"scenario", "set", "grid", "random", "objectives", "find", "outputs",
+                                                "slurm"}) +
+                             " (expected scenario, set, grid, random, objectives, find, outputs, slurm)");
     }
     finish();
     return std::move(s_);
@@ -211,9 +216,8 @@ void SpecReader::objectives(const YAML::Node& v, const std::string& where) {
     if (!v.IsSequence() || v.size() == 0) throw ParamError(where + ": objectives: expected a list of figures");
     for (const auto& o : v) {
         const std::string f = yaml_text(path_, o, "objectives");
-        bool known = false;
-        for (const auto& k : sweep_figures()) known = known || k == f;
-        if (!known) throw ParamError(at(path_, o) + ": objectives: unknown figure '" + f + "'");
+        if (const std::string why = report_figure_problem(f); !why.empty())
+            throw ParamError(at(path_, o) + ": objectives: " + why);
         s_.objectives.push_back(f);
     }
 }
@@ -255,14 +259,48 @@ void SpecReader::find(const YAML::Node& v, const std::string& where) {
         throw ParamError(where + ": find: bounds reversed (min " + format_number(lo) + " >= max " + format_number(hi) +
                          ")");
     if (tol <= 0) throw ParamError(where + ": find.tolerance: expected a positive number");
-    const std::set<std::string> figures(sweep_figures().begin(), sweep_figures().end());
     try {
-        s_.find = FindSpec{
-            parameter, lo, hi, tol, params_.spec(parameter).kind == ParamSet::Kind::Int, RequireExpr(require, figures)};
+        s_.find = FindSpec{parameter,
+                           lo,
+                           hi,
+                           tol,
+                           params_.spec(parameter).kind == ParamSet::Kind::Int,
+                           RequireExpr(require, report_figure_problem)};
     } catch (const std::invalid_argument& e) {
         throw ParamError(at(path_, require_node) + ": find." + e.what());
     }
     if (s_.find->integer) s_.find->tolerance = std::max(1.0, std::round(tol));
+}
+
+void SpecReader::slurm(const YAML::Node& v, const std::string& where) {
+    if (!v.IsMap())
+        throw ParamError(where + ": slurm: expected {partition, account, time, cpus_per_task, sbatch_args}");
+    SlurmOptions& o = s_.slurm;
+    for (const auto& f : v) {
+        const std::string fk = f.first.as<std::string>();
+        const std::string fw = at(path_, f.second);
+        std::string why;
+        if (fk == "partition" || fk == "account" || fk == "time") {
+            const std::string value = yaml_text(path_, f.second, "slurm." + fk);
+            why = slurm_option_problem(fk, value);
+            (fk == "partition" ? o.partition : fk == "account" ? o.account : o.time) = value;
+        } else if (fk == "cpus_per_task") {
+            const double n = yaml_number(path_, f.second, "slurm.cpus_per_task");
+            if (n < 1 || n > 1024 || n != std::floor(n)) why = "cpus_per_task: expected an integer from 1 to 1024";
+            else o.cpus_per_task = int(n);
+        } else if (fk == "sbatch_args") {
+            if (!f.second.IsSequence()) why = "sbatch_args: expected a list of sbatch options";
+            for (std::size_t i = 0; why.empty() && f.second.IsSequence() && i < f.second.size(); ++i) {
+                o.sbatch_args.push_back(yaml_text(path_, f.second[i], "slurm.sbatch_args"));
+                why = slurm_option_problem("sbatch_args", o.sbatch_args.back());
+            }
+        } else {
+            throw ParamError(at(path_, f.first) + ": unknown key 'slurm." + fk + "'" +
+                             did_you_mean(fk, {"partition", "account", "time", "cpus_per_task", "sbatch_args"}) +
+                             " (expected partition, account, time, cpus_per_task, sbatch_args)");
+        }
+        if (!why.empty()) throw ParamError(fw + ": slurm." + why);
+    }
 }
 
 void SpecReader::check_points() const {

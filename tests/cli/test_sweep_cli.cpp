@@ -155,6 +155,80 @@ BOOST_AUTO_TEST_CASE(failing_point_is_recorded_and_the_sweep_goes_on) {
     BOOST_TEST(json["points"][0]["exit_code"] == 2);
 }
 
+BOOST_AUTO_TEST_CASE(a_point_with_no_completed_frame_is_failed_and_any_figure_is_an_objective) {
+    two_frames();
+    // A 2 ms interrupt timeout ends both frames (each takes 4.3 ms; the platform refuses a timeout
+    // below its 1.5 ms bound): no frame completes.
+    const std::string spec = write_spec("noframe.yaml",
+                                        "grid:\n  driver.irq_timeout_ms: [2, 50]\n"
+                                        "objectives: [latency_ms, peak_power_w, m20k_blocks, "
+                                        "modules.dma.stall_cycles]\n");
+    const fs::path out = tmp().dir / "noframe_out";
+    const auto r = sweep(spec + " -o " + out.string());
+    BOOST_TEST(r.code == 1, r.output());
+    const auto rows = read_csv(out / "results.csv");
+    BOOST_REQUIRE(rows.size() == 3u);
+    for (const char* f : {"latency_ms", "peak_power_w", "m20k_blocks", "modules.dma.stall_cycles", "status"}) {
+        BOOST_TEST_CONTEXT(f) {
+            BOOST_REQUIRE(column(rows[0], f) < rows[0].size());
+            BOOST_TEST(rows[1][column(rows[0], f)] == (std::string(f) == "status" ? "failed" : ""));
+        }
+    }
+    BOOST_TEST(rows[1][column(rows[0], "pareto")] == "0");
+    BOOST_TEST(rows[2][column(rows[0], "status")] == "ok");
+    BOOST_TEST(rows[2][column(rows[0], "pareto")] == "1");
+    const auto json = nlohmann::json::parse(slurp(out / "results.json"));
+    BOOST_TEST(json["points"][0]["error"] == "no frame completed (2 timeout): no per-frame figures");
+    BOOST_TEST(json["points"][0]["figures"].empty());
+    const auto report =
+        nlohmann::json::parse(slurp(out / json["points"][1]["run_dir"].get<std::string>() / "report.json"));
+    BOOST_TEST(json["points"][1]["figures"]["peak_power_w"] == report["summary"]["peak_power_w"]);
+    BOOST_TEST(json["points"][1]["figures"]["m20k_blocks"] == report["resources"]["total"]["m20k_blocks"]);
+    BOOST_TEST(json["points"][1]["figures"]["modules.dma.stall_cycles"] == report["modules"]["dma"]["stall_cycles"]);
+}
+
+BOOST_AUTO_TEST_CASE(slurm_options_reach_the_job_script_and_sbatch) {
+    two_frames();
+    // A stand-in sbatch that keeps its arguments and answers with a job id, as --parsable does.
+    const fs::path bin = tmp().dir / "fake_bin";
+    fs::create_directories(bin);
+    std::ofstream(bin / "sbatch") << "#!/bin/sh\nprintf '%s\\n' \"$@\" > \"" << (tmp().dir / "sbatch_args.txt").string()
+                                  << "\"\necho 4242\n";
+    fs::permissions(bin / "sbatch", fs::perms::owner_all);
+    const std::string spec = write_spec("slurm.yaml",
+                                        "grid:\n  clock.hz: [100e6, 203e6]\n"
+                                        "slurm: {partition: batch, account: vision, time: \"0:30:00\", "
+                                        "sbatch_args: [\"--qos=low\"]}\n");
+    const fs::path out = tmp().dir / "slurm_out";
+    const auto r = orbvp::test::run_program("env",
+                                            "PATH=" + bin.string() + ":/usr/bin:/bin " + ORBVP_BIN + " sweep " + spec +
+                                                " -o " + out.string() +
+                                                " --backend slurm --no-wait --time 2-00 --cpus-per-task 2 "
+                                                "--sbatch-arg=--mem=2G",
+                                            tmp());
+    BOOST_REQUIRE_MESSAGE(r.code == 0, r.output());
+    BOOST_TEST(r.out.find("Slurm job 4242 submitted") != std::string::npos, r.output());
+    const std::string script = slurp(out / "slurm" / "batch0.sbatch");
+    BOOST_TEST(script.find(" sweep-task\n#SBATCH --job-name=orbvp-sweep\n") != std::string::npos, script);
+    // The spec's options, the command line's time and CPUs over the spec's, the extra arguments
+    // after the spec's, then the job script and its batch.
+    const std::string args = slurp(tmp().dir / "sbatch_args.txt");
+    BOOST_TEST(args.find("--array=0-1\n") != std::string::npos, args);
+    BOOST_TEST(args.find("\n--partition=batch\n--account=vision\n--time=2-00\n--cpus-per-task=2\n--qos=low\n"
+                         "--mem=2G\n" +
+                         (out / "slurm" / "batch0.sbatch").string() + "\n") != std::string::npos,
+               args);
+    // Refused before anything is submitted: a bad time, options without the Slurm backend.
+    for (const char* bad :
+         {"--backend slurm --time soon", "--partition batch", "--backend slurm --sbatch-arg=--wait"}) {
+        BOOST_TEST_CONTEXT(bad) {
+            const auto b = sweep(spec + " -o " + (tmp().dir / "slurm_bad").string() + " " + bad);
+            BOOST_TEST(b.code == 2, b.output());
+            BOOST_TEST(!fs::exists(tmp().dir / "slurm_bad"));
+        }
+    }
+}
+
 BOOST_AUTO_TEST_CASE(deadline_question) {
     two_frames();
     // The slowest clock at which the two frames take at most 8 ms each and none is dropped.
@@ -176,7 +250,8 @@ BOOST_AUTO_TEST_CASE(deadline_question) {
     double below = 0;
     bool answer_row = false;
     for (std::size_t i = 1; i < rows.size(); ++i) {
-        const double clock = std::stod(rows[i][0]), latency = std::stod(rows[i][column(rows[0], "latency_ms")]);
+        const std::string cell = rows[i][column(rows[0], "latency_ms")];
+        const double clock = std::stod(rows[i][0]), latency = cell.empty() ? 1e9 : std::stod(cell);  // no frame done
         if (clock == value) {
             answer_row = true;
             BOOST_TEST(latency <= 8.0);

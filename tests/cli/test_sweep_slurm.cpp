@@ -48,7 +48,9 @@ BOOST_AUTO_TEST_CASE(sweep_through_a_job_array) {
     const fs::path local = tmp().dir / "local", slurm = tmp().dir / "slurm_out", later = tmp().dir / "later";
     sweep(s + " -o " + local.string() + " -j 2");
     orbvp::test::LocalSlurm cluster(tmp().dir / "slurm");
-    const std::string out = sweep(s + " -o " + slurm.string() + " --backend slurm --chunk 2");
+    // The node's partition, a time limit and both its CPUs per task: each task runs its two points at once.
+    const std::string out =
+        sweep(s + " -o " + slurm.string() + " --backend slurm --chunk 2 --partition local --time 10 --cpus-per-task 2");
     BOOST_TEST(out.find("job array of 2 tasks") != std::string::npos, out);
     BOOST_TEST(slurp(slurm / "results.csv") == slurp(local / "results.csv"));
     BOOST_TEST(fs::exists(slurm / "slurm" / "batch0_1.log"));  // the second array task ran

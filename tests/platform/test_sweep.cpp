@@ -9,6 +9,7 @@
 #include <fstream>
 #include <unistd.h>
 
+#include "platform/report/report_figures.hpp"
 #include "platform/sweep/sweep_find.hpp"
 #include "platform/sweep/sweep_results.hpp"
 #include "tests/cli/cli_support.hpp"
@@ -39,7 +40,7 @@ std::map<std::string, double> figures(double latency, double skipped) {
     return f;
 }
 
-const std::set<std::string> kFigures(sweep_figures().begin(), sweep_figures().end());
+const RequireExpr::FigureCheck kFigures = report_figure_problem;
 
 // Figures as a known function of the parameter, so the bisection's answer is known exactly.
 struct FunctionBackend : SweepBackend {
@@ -106,6 +107,16 @@ BOOST_AUTO_TEST_CASE(bad_specs_name_file_line_and_key) {
         {"find: {parameter: timing.style, min: 1, max: 2, tolerance: 1, require: \"latency_ms < 3\"}\n",
          "is not numeric"},
         {"set: {clock.hz: 1e8}\ngrid: {clock.hz: [1e8]}\n", "both fixed (set) and varied"},
+        {"grid: {clock.hz: [1e8]}\nobjectives: [peak_powr_w]\n", "did you mean 'peak_power_w'"},
+        {"grid: {clock.hz: [1e8]}\nobjectives: [frames.latency_ms]\n", ":3: objectives: unknown figure"},
+        {"grid: {clock.hz: [1e8]}\nobjectives: [scenario]\n", "'scenario' is not a number"},
+        {"grid: {clock.hz: [1e8]}\nslurm: {time: soon}\n", ":3: slurm.time: 'soon'"},
+        {"grid: {clock.hz: [1e8]}\nslurm: {partition: \"a b\"}\n", ":3: slurm.partition"},
+        {"grid: {clock.hz: [1e8]}\nslurm: {cpus_per_task: 0}\n", ":3: slurm.cpus_per_task"},
+        {"grid: {clock.hz: [1e8]}\nslurm: {sbatch_args: [\"--array=1-3\"]}\n", "orbvp sets the array"},
+        {"grid: {clock.hz: [1e8]}\nslurm: {sbatch_args: [qos]}\n", "expected an sbatch option"},
+        {"grid: {clock.hz: [1e8]}\nslurm: {partiton: a}\n", "unknown key 'slurm.partiton' (did you mean 'partition'?)"},
+        {"grid: {clock.hz: [1e8]}\nsweep: {}\n", "unknown key 'sweep'"},
         {"objectives: [latency_ms]\n", "expected 'grid', 'random' or 'find'"},
     };
     int i = 0;
@@ -241,4 +252,95 @@ BOOST_AUTO_TEST_CASE(non_monotone_bisection_is_reported) {
     BOOST_TEST(o.answer["value"].is_null());
     BOOST_TEST(o.answer["reason"].get<std::string>().find("not monotone in clock.hz: latency_ms") != std::string::npos,
                o.answer["reason"]);
+}
+
+BOOST_AUTO_TEST_CASE(any_number_of_the_report_is_a_figure) {
+    // Short names are summary's or resources.total's; dotted paths reach every number.
+    for (const char* ok : {"latency_ms", "peak_power_w", "m20k_blocks", "m20k_bytes", "simulation_ms_per_frame",
+                           "modules.dma.stall_cycles", "modules.descriptor.stall_cycles_by_cause.detection",
+                           "memory.ddr_row_conflicts", "summary.energy_breakdown_mj.full_rate.device_static",
+                           "resources.blocks.ram1.m20k_blocks", "buffering.stream_hold_cycles_per_frame"})
+        BOOST_TEST(report_figure_problem(ok) == "", ok);
+    for (const char* bad : {"", "modules", "modules.dma", "frames.latency_ms", "summary..latency_ms", "orbvp_version"})
+        BOOST_TEST(report_figure_problem(bad) != "", bad);
+    const nlohmann::json rep = {{"summary", {{"peak_power_w", 3.5}, {"latency_ms", 2.0}}},
+                                {"resources", {{"total", {{"m20k_blocks", 293}}}}},
+                                {"modules", {{"dma", {{"stall_cycles", 7}}}}}};
+    BOOST_TEST(report_figure(rep, "peak_power_w") == 3.5);
+    BOOST_TEST(report_figure(rep, "m20k_blocks") == 293);
+    BOOST_TEST(report_figure(rep, "modules.dma.stall_cycles") == 7);
+    BOOST_CHECK_THROW(report_figure(rep, "modules.ram1.port_conflicts"), std::out_of_range);  // no such block here
+
+    const SweepSpec s = load_sweep_spec(write_spec("more.yaml",
+                                                   "find: {parameter: clock.hz, min: 50e6, max: 400e6, tolerance: 1e6, "
+                                                   "require: \"peak_power_w < 4 and modules.dma.stall_cycles >= 0 and "
+                                                   "latency_ms < 9\"}\n"
+                                                   "objectives: [m20k_blocks, latency_ms]\n"));
+    std::vector<std::string> columns = sweep_figures();
+    for (const char* extra : {"m20k_blocks", "modules.dma.stall_cycles", "peak_power_w"}) columns.push_back(extra);
+    BOOST_TEST(s.figures() == columns);
+    BOOST_TEST(s.find->require.holds({{"peak_power_w", 3}, {"modules.dma.stall_cycles", 0}, {"latency_ms", 1}}));
+}
+
+BOOST_AUTO_TEST_CASE(a_point_that_completed_no_frame_is_failed_with_its_reason_and_no_figures) {
+    const SweepSpec s = load_sweep_spec(write_spec("noframe.yaml",
+                                                   "grid: {clock.hz: [50e6, 203e6]}\n"
+                                                   "objectives: [latency_ms, peak_power_w]\n"));
+    nlohmann::json summary = nlohmann::json::object();
+    for (const auto& f : s.figures()) summary[f] = 1.0;
+    summary["latency_ms"] = 0.0;  // an average over nothing
+    summary["skipped_frames"] = 2.0;
+    nlohmann::json none = {{"summary", summary},
+                           {"resources", {{"total", summary}}},
+                           {"frames", {{{"status", "timeout"}}, {{"status", "timeout"}}, {{"status", "error"}}}}};
+    nlohmann::json good = none;
+    good["frames"] = {{{"status", "ok"}}};
+    good["summary"]["latency_ms"] = 4.0;
+    const auto pts = s.points();
+    std::vector<PointRecord> rs(2);
+    for (int i = 0; i < 2; ++i) {
+        rs[i].point = pts[i];
+        rs[i].result.ok = true;
+        rs[i].result.report = i == 0 ? none : good;
+        rs[i].run_dir = "runs/" + pts[i].hash;
+        read_figures(rs[i], s.figures());
+    }
+    BOOST_TEST(!rs[0].completed());
+    BOOST_TEST(rs[0].figures.empty());
+    BOOST_TEST(rs[0].error() ==
+               "no frame completed (1 error, 2 timeout, 2 skipped by the camera): no per-frame figures");
+    BOOST_TEST(rs[1].completed());
+    mark_pareto(rs, s.objectives);
+    BOOST_TEST(!rs[0].pareto);
+    BOOST_TEST(rs[1].pareto);
+    const std::string csv = results_csv(s, rs);
+    BOOST_TEST(csv.find("50000000,,,,,,,,,,,,,0,failed,runs/") != std::string::npos, csv);
+    BOOST_TEST(csv.find(",peak_power_w,pareto,status,run_dir\n") != std::string::npos, csv);
+    const nlohmann::json j = results_json(s, rs);
+    BOOST_TEST(j["points"][0]["status"] == "failed");
+    BOOST_TEST(j["points"][0]["figures"].empty());
+    BOOST_TEST(j["points"][0]["error"].get<std::string>().find("no frame completed") == 0);
+    BOOST_TEST(!j["points"][0].contains("exit_code"));
+    BOOST_TEST(j["points"][1]["figures"]["peak_power_w"] == 1.0);
+}
+
+BOOST_AUTO_TEST_CASE(slurm_options_from_the_spec_and_the_command_line) {
+    const SweepSpec s = load_sweep_spec(write_spec("slurm.yaml",
+                                                   "grid: {clock.hz: [1e8]}\nslurm: {partition: batch, account: "
+                                                   "vision, time: \"0:30:00\", "
+                                                   "cpus_per_task: 2, sbatch_args: [\"--qos=low\"]}\n"));
+    BOOST_TEST(s.slurm.problem() == "");
+    SlurmOptions cli;
+    cli.time = "2-00";
+    cli.sbatch_args = {"--mem=2G"};
+    const SlurmOptions o = s.slurm.overridden_by(cli);
+    BOOST_TEST((o.sbatch_arguments() == std::vector<std::string>{"--partition=batch", "--account=vision", "--time=2-00",
+                                                                 "--cpus-per-task=2", "--qos=low", "--mem=2G"}));
+    for (const char* t : {"30", "30:00", "1:30:00", "2-0", "2-12:30", "2-12:30:15", "UNLIMITED"})
+        BOOST_TEST(slurm_option_problem("time", t) == "", t);
+    for (const char* t : {"", "1h", "1:2:3:4", "-1", "1:30\n#SBATCH --x"})
+        BOOST_TEST(slurm_option_problem("time", t) != "", t);
+    for (const char* a : {"-ofoo", "--output=x", "--chdir=/", "-W", "--parsable", "--array=0-3", "", "x"})
+        BOOST_TEST(slurm_option_problem("sbatch_args", a) != "", a);
+    BOOST_TEST(slurm_option_problem("sbatch_args", "--exclusive") == "");
 }
