@@ -7,7 +7,7 @@ function(orbvp_room name)
   add_library(orbvp_platform_${name} STATIC ${R_UNPARSED_ARGUMENTS})
   target_link_libraries(orbvp_platform_${name} PUBLIC ${R_LINKS})
 endfunction()
-orbvp_room(host host/input_error.cpp host/fnv1a.cpp host/version.cpp host/child_process.cpp host/bundled_data.cpp host/gnuplot.cpp host/interrupt_cleanup.cpp host/verbosity.cpp
+orbvp_room(host host/input_error.cpp host/fnv1a.cpp host/version.cpp host/child_process.cpp host/bundled_data.cpp host/gnuplot.cpp host/interrupt_cleanup.cpp host/progress_bar.cpp host/verbosity.cpp
   LINKS orbvp_modules orbvp_sw yaml-cpp Threads::Threads)
 orbvp_room(output output/atomic_files.cpp output/atomic_output.cpp output/output_lock.cpp output/output_paths.cpp
   LINKS orbvp_platform_host)
@@ -38,7 +38,7 @@ orbvp_room(uncertainty uncertainty/histogram_plot.cpp uncertainty/latin_hypercub
   LINKS orbvp_platform_sweep)
 orbvp_room(calibrate calibrate/calibrate_command.cpp calibrate/calibration_fit.cpp calibrate/calibration_spec.cpp
   LINKS orbvp_platform_uncertainty)
-orbvp_room(cli cli/c_header_command.cpp cli/extract_command.cpp cli/info_commands.cpp cli/wordlength_command.cpp
+orbvp_room(cli cli/c_header_command.cpp cli/completion.cpp cli/extract_command.cpp cli/info_commands.cpp cli/wordlength_command.cpp
   LINKS orbvp_platform_calibrate)
 
 # orbvp's version (platform/host/version.hpp): project()'s, with `git describe` of the source
@@ -134,6 +134,21 @@ endforeach()
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/orbvp)
 # report.json's JSON Schema, for tools that read the reports.
 install(FILES ${PROJECT_SOURCE_DIR}/docs/report.schema.json DESTINATION ${CMAKE_INSTALL_DATADIR}/orbvp)
+
+# Shell completion, made by the program from its own command and parameter tables, installed
+# where bash-completion and zsh look for it.
+set(ORBVP_COMPLETION_DIR ${CMAKE_CURRENT_BINARY_DIR}/completion)
+add_custom_command(OUTPUT ${ORBVP_COMPLETION_DIR}/orbvp ${ORBVP_COMPLETION_DIR}/_orbvp
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${ORBVP_COMPLETION_DIR}
+  COMMAND ${CMAKE_COMMAND} -DORBVP=$<TARGET_FILE:orbvp> -DSHELL_NAME=bash -DOUT=${ORBVP_COMPLETION_DIR}/orbvp
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/write_completion.cmake
+  COMMAND ${CMAKE_COMMAND} -DORBVP=$<TARGET_FILE:orbvp> -DSHELL_NAME=zsh -DOUT=${ORBVP_COMPLETION_DIR}/_orbvp
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/write_completion.cmake
+  DEPENDS orbvp ${CMAKE_CURRENT_SOURCE_DIR}/cli/write_completion.cmake
+  COMMENT "orbvp completion bash, zsh" VERBATIM)
+add_custom_target(orbvp_completion ALL DEPENDS ${ORBVP_COMPLETION_DIR}/orbvp ${ORBVP_COMPLETION_DIR}/_orbvp)
+install(FILES ${ORBVP_COMPLETION_DIR}/orbvp DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions)
+install(FILES ${ORBVP_COMPLETION_DIR}/_orbvp DESTINATION ${CMAKE_INSTALL_DATADIR}/zsh/site-functions)
 
 set(ORBVP_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/orbvp)
 foreach(component Model Platform)

@@ -1,9 +1,11 @@
-// The orbvp program's own small commands (the model on images, the references); run, sweep,
+// The orbvp program's own small commands (the model on images, the references, completion); run, sweep,
 // calibrate and explain are declared in their rooms. Each returns the exit code: 0 done, 2 bad input.
 #pragma once
 #include <functional>
 #include <string>
 #include <vector>
+
+#include "platform/cli/completion.hpp"
 
 namespace orbvp {
 
@@ -24,6 +26,8 @@ struct WordlengthOptions {
 int run_wordlength(const WordlengthOptions& o);
 
 int print_params();
+// `orbvp completion SHELL`: the script for `commands`, with every parameter and scenario key.
+int print_completion(const std::string& shell, const std::vector<CompletionCommand>& commands);
 int print_regmap();
 int print_c_header();  // orbvp regmap --c-header
 // Calls f with the default configuration and the Control Unit's register bank built from it.

@@ -5,6 +5,7 @@
 
 #include "modules/control_unit/control_unit.hpp"
 #include "platform/cli/commands.hpp"
+#include "platform/config/scenario.hpp"
 #include "platform/soc/soc_config.hpp"
 
 namespace orbvp {
@@ -13,6 +14,16 @@ int print_params() {
     ParamSet p;
     SocConfig::declare(p);
     std::fputs(p.to_markdown().c_str(), stdout);
+    return 0;
+}
+
+int print_completion(const std::string& shell, const std::vector<CompletionCommand>& commands) {
+    ParamSet p;
+    SocConfig::declare(p);
+    std::vector<std::string> keys;
+    for (const auto& s : p.specs()) keys.push_back(s.key);
+    keys.insert(keys.end(), scenario_keys().begin(), scenario_keys().end());
+    std::fputs(completion_script(shell, commands, keys).c_str(), stdout);
     return 0;
 }
 

@@ -7,6 +7,7 @@
 
 #include "platform/calibrate/calibrate_command.hpp"
 #include "platform/cli/commands.hpp"
+#include "platform/cli/completion.hpp"
 #include "platform/host/input_error.hpp"
 #include "platform/host/version.hpp"
 #include "platform/host/verbosity.hpp"
@@ -15,10 +16,38 @@
 #include "platform/run/run_command.hpp"
 #include "platform/sweep/sweep_command.hpp"
 #include "platform/uncertainty/uncertainty_command.hpp"
+#include "tlm/config/closest_names.hpp"
 #include "tlm/config/param_set.hpp"
 
 // SystemC prints a banner before sc_main runs unless told not to, before main.
 static const int kQuietSystemC = ::setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 0);
+
+// The commands and their options as the command line declares them, for `orbvp completion`.
+static std::vector<orbvp::CompletionCommand> completion_table(const std::vector<CLI::App*>& commands) {
+    std::vector<orbvp::CompletionCommand> table;
+    for (const CLI::App* c : commands) {
+        if (c->get_group().empty()) continue;  // sweep-task: the Slurm job script's, not a person's
+        orbvp::CompletionCommand command{c->get_name(), c->get_description(), {}};
+        for (const CLI::Option* o : c->get_options()) {
+            orbvp::CompletionOption option;
+            for (const auto& s : o->get_snames()) option.names.push_back("-" + s);
+            for (const auto& l : o->get_lnames()) option.names.push_back("--" + l);
+            if (option.names.empty() || o == c->get_help_ptr()) continue;  // a positional; --help is added
+            option.takes_value = o->get_type_size() != 0;
+            // An IsMember check describes itself as {a,b}.
+            const std::string type = o->get_type_name();
+            const std::size_t open = type.find('{'), close = type.find('}', open);
+            for (std::size_t at = open + 1; open != std::string::npos && close != std::string::npos && at < close;) {
+                const std::size_t end = std::min(type.find(',', at), close);
+                option.choices.push_back(type.substr(at, end - at));
+                at = end + 1;
+            }
+            command.options.push_back(option);
+        }
+        table.push_back(command);
+    }
+    return table;
+}
 
 // SystemC's library provides main() and calls sc_main with the arguments.
 int sc_main(int argc, char** argv) {
@@ -135,6 +164,10 @@ int sc_main(int argc, char** argv) {
     diff->add_option("OUT_B", diff_opts.b, "output folder of `orbvp run` (the alternative)")->required();
     diff->add_flag("--json", diff_opts.json, "JSON instead of Markdown");
 
+    std::string completion_shell;
+    auto* completion = app.add_subcommand("completion", "print a shell completion script: orbvp completion bash|zsh");
+    completion->add_option("SHELL", completion_shell, "bash or zsh")->required()->check(CLI::IsMember({"bash", "zsh"}));
+
     auto* params = app.add_subcommand("params", "print every parameter: key, default, range, reasoning (Markdown)");
     auto* regmap = app.add_subcommand("regmap", "print the accelerator's register map (Markdown)");
     bool c_header = false;
@@ -153,10 +186,14 @@ int sc_main(int argc, char** argv) {
     if (argc > 1 && argv[1][0] != '-' &&
         std::none_of(commands.begin(), commands.end(), [&](const CLI::App* c) { return c->check_name(argv[1]); })) {
         std::string known;
+        std::vector<std::string> names;
         for (const CLI::App* c : commands)
-            if (!c->get_group().empty()) known += (known.empty() ? "" : ", ") + c->get_name();
-        std::cerr << "orbvp: unknown command '" << orbvp::printable(argv[1]) << "' (expected one of: " << known
-                  << ")\n";
+            if (!c->get_group().empty()) {
+                known += (known.empty() ? "" : ", ") + c->get_name();
+                names.push_back(c->get_name());
+            }
+        std::cerr << "orbvp: unknown command '" << orbvp::printable(argv[1]) << "'"
+                  << orbvp::did_you_mean(argv[1], names) << " (expected one of: " << known << ")\n";
         return orbvp::kExitBadInput;
     }
     try {
@@ -177,6 +214,7 @@ int sc_main(int argc, char** argv) {
     if (*uncertainty) return orbvp::run_uncertainty(unc);
     if (*explain) return orbvp::run_explain(explain_opts);
     if (*diff) return orbvp::run_diff(diff_opts);
+    if (*completion) return orbvp::print_completion(completion_shell, completion_table(commands));
     if (*params) return orbvp::print_params();
     if (*regmap) return c_header ? orbvp::print_c_header() : orbvp::print_regmap();
     if (*extract) return orbvp::run_extract(ex);

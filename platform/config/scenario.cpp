@@ -12,14 +12,58 @@
 
 #include "platform/config/yaml_file.hpp"
 #include "platform/host/bundled_data.hpp"
+#include "tlm/config/closest_names.hpp"
 #include "tlm/config/input_file.hpp"
 
 namespace orbvp {
 namespace fs = std::filesystem;
 namespace {
 
+// A node a --set made has no place in the file: its errors name the --set.
 std::string where(const std::string& path, const YAML::Node& n) {
+    if (n.Mark().line < 0) return "--set";
     return path + ":" + std::to_string(n.Mark().line + 1);
+}
+
+// The file's entry a --set of a scenario key replaces, before the file is read, so it is checked
+// as the file's would be.
+bool apply_scenario_set(YAML::Node& root, const std::string& assignment) {
+    const std::size_t eq = assignment.find('=');
+    const std::string key = assignment.substr(0, eq);
+    if (eq == std::string::npos ||
+        std::find(scenario_keys().begin(), scenario_keys().end(), key) == scenario_keys().end())
+        return false;
+    const std::string value = assignment.substr(eq + 1);
+    if (key.rfind("frames.", 0) != 0) {  // removed first: a new entry has no line, so errors name the --set
+        root.remove(key);
+        root[key] = value;
+        return true;
+    }
+    const std::string field = key.substr(7);
+    YAML::Node frames = root["frames"];
+    if (!frames.IsMap()) frames = YAML::Node(YAML::NodeType::Map);
+    if (field == "folder" || field == "files") {  // the frames named instead of the file's, and its count
+        frames.remove("folder");
+        frames.remove("files");
+        frames.remove("count");
+        if (field == "folder") {
+            frames["folder"] = value.empty() ? value : fs::absolute(value).string();
+        } else {
+            YAML::Node list(YAML::NodeType::Sequence);
+            std::size_t at = 0;
+            for (std::size_t comma; at <= value.size(); at = comma + 1) {
+                comma = std::min(value.find(',', at), value.size());
+                const std::string file = value.substr(at, comma - at);
+                list.push_back(file.empty() ? file : fs::absolute(file).string());
+            }
+            frames["files"] = list;
+        }
+    } else {
+        frames.remove(field);
+        frames[field] = value;
+    }
+    root["frames"] = frames;
+    return true;
 }
 
 std::vector<std::string> folder_frames(const fs::path& dir, const std::string& origin) {
@@ -119,6 +163,12 @@ void set_parameter(ParamSet& params, const std::string& path, const YAML::Node& 
 
 }  // namespace
 
+const std::vector<std::string>& scenario_keys() {
+    static const std::vector<std::string> k{"name",         "description",   "frames.folder", "frames.files",
+                                            "frames.count", "frames.repeat", "frames.resize"};
+    return k;
+}
+
 Scenario load_scenario(const std::string& given, const std::vector<std::string>& sets, void (*declare)(ParamSet&),
                        const std::vector<std::string>& overlays) {
     const std::string path = scenario_file(given);
@@ -126,8 +176,15 @@ Scenario load_scenario(const std::string& given, const std::vector<std::string>&
     s.path = path;
     s.name = fs::path(path).stem().string();
     declare(s.params);
-    const YAML::Node root = load_yaml_file(path, "scenario file");
+    YAML::Node root = load_yaml_file(path, "scenario file");
     if (!root.IsMap()) throw ParamError(path + ": expected a mapping with 'frames' and 'parameters'");
+    // Frames named by --set first: they drop the file's count, not a --set's.
+    std::vector<std::string> ordered = sets, parameter_sets;
+    std::stable_partition(ordered.begin(), ordered.end(), [](const std::string& a) {
+        return a.rfind("frames.folder=", 0) == 0 || a.rfind("frames.files=", 0) == 0;
+    });
+    for (const auto& a : ordered)
+        if (!apply_scenario_set(root, a)) parameter_sets.push_back(a);
     const fs::path dir = fs::path(path).parent_path();
     bool have_frames = false, named = false;
     for (const auto& kv : root) {
@@ -184,8 +241,9 @@ Scenario load_scenario(const std::string& given, const std::vector<std::string>&
                     s.resize_width = int(w);
                     s.resize_height = int(h);
                 } else {
-                    throw ParamError(fat + ": unknown key 'frames." + fk +
-                                     "' (expected folder, files, count, repeat, resize)");
+                    throw ParamError(fat + ": unknown key 'frames." + fk + "'" +
+                                     did_you_mean(fk, {"folder", "files", "count", "repeat", "resize"}) +
+                                     " (expected folder, files, count, repeat, resize)");
                 }
             }
             if (s.frames.empty()) throw ParamError(at + ": 'frames' names no frame (give folder or files)");
@@ -202,13 +260,15 @@ Scenario load_scenario(const std::string& given, const std::vector<std::string>&
             if (!v.IsMap()) throw ParamError(at + ": 'parameters': expected a mapping of key: value");
             for (const auto& p : v) set_parameter(s.params, path, p.first, p.second);
         } else {
-            throw ParamError(at + ": unknown key '" + key + "' (expected name, description, frames, parameters)");
+            throw ParamError(at + ": unknown key '" + key + "'" +
+                             did_you_mean(key, {"name", "description", "frames", "parameters"}) +
+                             " (expected name, description, frames, parameters)");
         }
     }
     if (!have_frames) throw ParamError(path + ": no 'frames' section");
     if (!named) check_name(s.name, path + ": the file name, the scenario's default name,");
     for (const std::string& overlay : overlays) apply_overlay(s.params, overlay);
-    for (const auto& a : sets) s.params.set_assignment(a, "--set " + a);
+    for (const auto& a : parameter_sets) s.params.set_assignment(a, "--set " + a);
     return s;
 }
 

@@ -31,6 +31,12 @@ struct Scenario {
 // `overlays` in order, then `sets`. Throws ParamError with file:line: key on any problem.
 Scenario load_scenario(const std::string& path, const std::vector<std::string>& sets, void (*declare)(ParamSet&),
                        const std::vector<std::string>& overlays = {});
+// The scenario's own keys (not parameters) that --set also takes: name, description, frames.folder,
+// frames.files (a comma-separated list), frames.count, frames.repeat, frames.resize. Frame paths
+// given so are relative to the current folder, as --set's file parameters are; frames.folder and
+// frames.files replace the file's frames and its count.
+const std::vector<std::string>& scenario_keys();
+
 // A parameter file (`--params FILE`, what `orbvp calibrate` writes as calibrated.yaml):
 //   parameters:
 //     pipeline.pixels_per_clock: 0.25

@@ -11,6 +11,7 @@
 #include "modules/feature_extractor/orb_extractor.hpp"
 #include "platform/config/scenario.hpp"
 #include "platform/host/input_error.hpp"
+#include "platform/host/progress_bar.hpp"
 #include "platform/host/verbosity.hpp"
 #include "platform/output/atomic_output.hpp"
 #include "platform/report/run_report.hpp"
@@ -92,12 +93,18 @@ int run_scenario(const RunOptions& o, const ArmTask& task, const std::string& pr
         soc->orb.control_unit.on_command(
             [&](const sc_core::sc_time& a, const sc_core::sc_time& b) { outputs.on_command(a, b); });
         int skipped = 0;
+        // On a terminal, a run longer than two seconds (ORBVP_PROGRESS_AFTER_S) shows how far it is.
+        const char* after = std::getenv("ORBVP_PROGRESS_AFTER_S");
+        ProgressBar progress(frames.size(), after && *after ? std::strtod(after, nullptr) : 2.0);
         soc->cpu0.set_task([&](sw::BusIo& io) {
             TaskContext context{io,
                                 cfg,
                                 standard_task_config(cfg, frames.size(), width, height),
                                 scale,
-                                [&](const sw::FrameReport& r) { outputs.on_frame(r); },
+                                [&](const sw::FrameReport& r) {
+                                    outputs.on_frame(r);
+                                    progress.draw(std::size_t(r.index) + 1, " frames");
+                                },
                                 0,
                                 cfg.sw.cpu_iss ? out.staging() + "/console.log" : ""};
             task(context);
@@ -110,6 +117,7 @@ int run_scenario(const RunOptions& o, const ArmTask& task, const std::string& pr
             if (soc->protocol_violations() == 0) throw;
             throw InputError("protocol violation (debug.protocol_check=on): " + soc->first_violation());
         }
+        progress.finish();
         const double wall_s =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() - outputs.write_seconds();
         outputs.end_of_simulation(sc_core::sc_time_stamp().to_seconds());

@@ -19,7 +19,8 @@ public:
           outdir_(std::move(outdir)),
           chunk_(chunk),
           wait_(wait),
-          run_args_(std::move(run_args)), options_(std::move(options)) {}
+          run_args_(std::move(run_args)),
+          options_(std::move(options)) {}
     // With wait: returns the records once the array has finished. Without: submits and returns
     // the records of the points already done (the others failed with "submitted").
     std::vector<PointRecord> evaluate(const std::vector<SweepPoint>& points) override;

@@ -75,10 +75,10 @@ SweepSpec SpecReader::read() {
         else if (key == "outputs") outputs(kv.second, where);
         else if (key == "slurm") slurm(kv.second, where);
         else
-            throw ParamError(where + ": unknown key '" + key + "'" +
-                             did_you_mean(key, {"scenario", "set", "grid", "random", "objectives", "find", "outputs",
-                                                "slurm"}) +
-                             " (expected scenario, set, grid, random, objectives, find, outputs, slurm)");
+            throw ParamError(
+                where + ": unknown key '" + key + "'" +
+                did_you_mean(key, {"scenario", "set", "grid", "random", "objectives", "find", "outputs", "slurm"}) +
+                " (expected scenario, set, grid, random, objectives, find, outputs, slurm)");
     }
     finish();
     return std::move(s_);

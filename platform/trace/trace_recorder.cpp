@@ -9,11 +9,12 @@ namespace orbvp {
 TraceRecorder::TraceRecorder(Soc& soc)
     : bus_(Soc::initiator_names().size()),
       initiators_(Soc::initiator_names()),
-      tick_s_(sc_core::sc_get_time_resolution().to_seconds()) {
+      tick_s_(sc_core::sc_get_time_resolution().to_seconds()),
+      modules_{soc.orb.name(), soc.camera.name(), soc.bus.name()} {
     const std::vector<AcceleratorBlock*> blocks = soc.orb.blocks();
     blocks_.reserve(blocks.size());  // the observers keep references into it
     for (AcceleratorBlock* b : blocks) {
-        blocks_.push_back({b->basename(), {}});
+        blocks_.push_back({b->basename(), b->name(), {}});
         Block& mine = blocks_.back();
         b->on_command_done([this, &mine](const BlockCommand& c, const sc_core::sc_time& a, const sc_core::sc_time& e) {
             record(mine, c, a.value(), e.value());
@@ -22,7 +23,7 @@ TraceRecorder::TraceRecorder(Soc& soc)
     line_buffers_.reserve(3);
     for (LineBufferModule* lb : {&soc.orb.lb1, &soc.orb.lb2, soc.orb.lb3.get()}) {
         if (!lb) continue;
-        line_buffers_.push_back({lb->basename(), {}});
+        line_buffers_.push_back({lb->basename(), lb->name(), {}});
         Block& mine = line_buffers_.back();
         lb->on_shift([this, &mine](int line, const sc_core::sc_time& t) {
             late_ = late_ || t.value() < taken_until_;

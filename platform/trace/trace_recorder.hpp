@@ -63,6 +63,7 @@ class TraceRecorder {
 public:
     struct Block {
         std::string name;
+        std::string module;  // its SystemC name (soc.orb.dma): its scope in trace.vcd
         // In the order the block finished them, those not yet taken; a deque grows without a
         // vector's copy of everything at each doubling.
         std::deque<BlockRecord> records;
@@ -108,6 +109,11 @@ public:
     const std::vector<IrqEdge>& camera_irq() const { return camera_irq_; }
     // Seconds per kernel tick.
     double tick_s() const { return tick_s_; }
+    // The SystemC names of the modules the other signals belong to (trace.vcd's scopes).
+    struct Modules {
+        std::string accelerator, camera, bus;
+    };
+    const Modules& modules() const { return modules_; }
 
 private:
     void record(Block& b, const BlockCommand& c, std::uint64_t start, std::uint64_t end);
@@ -122,6 +128,7 @@ private:
     std::vector<std::string> initiators_;
     std::vector<IrqEdge> orb_irq_, camera_irq_;
     double tick_s_;
+    Modules modules_;
     std::uint64_t taken_until_ = 0;
     bool late_ = false;
 };

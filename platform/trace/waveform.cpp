@@ -3,12 +3,26 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <limits>
 #include <stdexcept>
 #include <tuple>
 
 namespace orbvp {
 namespace {
+
+// A scope of trace.vcd: a SystemC module, its signals and its children, in first-seen order.
+struct Scope {
+    std::string name;
+    std::vector<std::uint32_t> signals;  // indices of Waveform's signals
+    std::vector<Scope> children;
+    Scope& child(const std::string& n) {
+        for (Scope& c : children)
+            if (c.name == n) return c;
+        children.push_back({n, {}, {}});
+        return children.back();
+    }
+};
 
 // VCD identifiers: printable characters '!'..'~', as many as needed.
 std::string vcd_id(std::size_t n) {
@@ -52,16 +66,17 @@ void value_text(std::ostream& out, int width, std::uint32_t v) {
 Waveform::Waveform(const std::string& path, const TraceRecorder& rec)
     : path_(path), body_path_(path + ".body"), rec_(rec), body_(body_path_, std::ios::binary) {
     if (!body_) throw std::runtime_error(body_path_ + ": cannot write");
-    orb_irq_ = add_signal("orb_irq", 1, true);
-    camera_irq_ = add_signal("camera_irq", 1, true);
-    orb_busy_ = add_signal("orb_busy", 1, true);  // the accelerator's BUSY: its commands run back to back
+    const TraceRecorder::Modules& m = rec.modules();
+    orb_irq_ = add_signal(m.accelerator, "irq", 1, true);
+    camera_irq_ = add_signal(m.camera, "irq", 1, true);
+    orb_busy_ = add_signal(m.accelerator, "busy", 1, true);  // the accelerator's BUSY: its commands run back to back
     for (const TraceRecorder::Block& b : rec.blocks()) {
-        block_busy_.push_back(add_signal(b.name + "_busy", 1, true));
-        block_line_.push_back(add_signal(b.name + "_line", 16, false));
+        block_busy_.push_back(add_signal(b.module, "busy", 1, true));
+        block_line_.push_back(add_signal(b.module, "line", 16, false));
     }
     // The held line buffers' HOLD (their shifted lines are detection's and the Gaussian's line
     // counters already).
-    for (const TraceRecorder::Block& b : rec.line_buffers()) lb_hold_.push_back(add_signal(b.name + "_hold", 1, false));
+    for (const TraceRecorder::Block& b : rec.line_buffers()) lb_hold_.push_back(add_signal(b.module, "hold", 1, false));
     for (std::size_t p = 0; p < rec.bus().size(); ++p) bus_signal(p);
 }
 
@@ -71,8 +86,9 @@ Waveform::~Waveform() {
     std::filesystem::remove(body_path_, ec);  // gone already after finish()
 }
 
-std::uint32_t Waveform::add_signal(const std::string& name, int width, bool declared) {
+std::uint32_t Waveform::add_signal(const std::string& module, const std::string& name, int width, bool declared) {
     Signal s;
+    s.module = module;
     s.name = name;
     s.width = width;
     s.declared = declared;
@@ -84,8 +100,9 @@ std::uint32_t Waveform::add_signal(const std::string& name, int width, bool decl
 std::uint32_t Waveform::bus_signal(std::size_t p) {
     while (bus_grant_.size() <= p) {
         const std::size_t q = bus_grant_.size();
-        bus_grant_.push_back(add_signal(
-            "bus_grant_" + (q < rec_.initiators().size() ? rec_.initiators()[q] : std::to_string(q)), 1, true));
+        bus_grant_.push_back(
+            add_signal(rec_.modules().bus,
+                       "grant_" + (q < rec_.initiators().size() ? rec_.initiators()[q] : std::to_string(q)), 1, true));
     }
     return bus_grant_[p];
 }
@@ -189,21 +206,44 @@ void Waveform::finish(const TraceBatch& last, std::uint64_t end_tick) {
     if (!body_) throw std::runtime_error(body_path_ + ": cannot write");
 
     std::ofstream out(path_, std::ios::binary);
-    out << "$version orbvp run $end\n$timescale " << timescale(rec_.tick_s()) << " $end\n$scope module soc $end\n";
+    out << "$version orbvp run $end\n$timescale " << timescale(rec_.tick_s()) << " $end\n";
+    // The module tree, each scope once, in the order its first signal was declared.
+    Scope root;
+    for (std::uint32_t i = 0; i < signals_.size(); ++i) {
+        const Signal& s = signals_[i];
+        if (!s.declared) continue;
+        Scope* at = &root;
+        std::string::size_type from = 0;
+        for (;;) {
+            const std::string::size_type dot = std::min(s.module.find('.', from), s.module.size());
+            at = &at->child(s.module.substr(from, dot - from));
+            if (dot == s.module.size()) break;
+            from = dot + 1;
+        }
+        at->signals.push_back(i);
+    }
     std::vector<std::string> id_of_body(
         static_cast<std::size_t>(body_ids_));  // the declared identifier of each body identifier
     std::vector<const Signal*> declared;
-    for (const Signal& s : signals_) {
-        if (!s.declared) continue;
-        const std::string id = vcd_id(declared.size());
-        if (s.body_id >= 0) id_of_body[std::size_t(s.body_id)] = id;
-        declared.push_back(&s);
-        std::string name = s.name;
-        std::replace(name.begin(), name.end(), '.', '_');
-        out << "$var wire " << s.width << " " << id << " " << name
-            << (s.width > 1 ? " [" + std::to_string(s.width - 1) + ":0]" : "") << " $end\n";
-    }
-    out << "$upscope $end\n$enddefinitions $end\n#0\n$dumpvars\n";
+    const std::function<void(const Scope&)> write_scope = [&](const Scope& sc) {
+        for (const std::uint32_t i : sc.signals) {
+            const Signal* s = &signals_[i];
+            const std::string id = vcd_id(declared.size());
+            if (s->body_id >= 0) id_of_body[std::size_t(s->body_id)] = id;
+            declared.push_back(s);
+            std::string name = s->name;  // an initiator's name may hold a dot, VCD's hierarchy separator
+            std::replace(name.begin(), name.end(), '.', '_');
+            out << "$var wire " << s->width << " " << id << " " << name
+                << (s->width > 1 ? " [" + std::to_string(s->width - 1) + ":0]" : "") << " $end\n";
+        }
+        for (const Scope& c : sc.children) {
+            out << "$scope module " << c.name << " $end\n";
+            write_scope(c);
+            out << "$upscope $end\n";
+        }
+    };
+    write_scope(root);
+    out << "$enddefinitions $end\n#0\n$dumpvars\n";
     for (std::size_t i = 0; i < declared.size(); ++i) {
         value_text(out, declared[i]->width, 0);
         out << vcd_id(i) << "\n";

@@ -4,7 +4,8 @@
 // busy (its commands, back to back merged), the accelerator's BUSY (orb_busy: the Control
 // Unit's commands), a bus grant per initiator (a transaction of it in flight), the line
 // counters of detection and of the Gaussian stage (the line being processed), the held line
-// buffers' HOLD and both interrupt lines. No $date section, so two equal runs give
+// buffers' HOLD and both interrupt lines, each in the scope of its SystemC module (soc.orb.dma's
+// busy, soc.axi's grant_cpu0, soc.orb's irq). No $date section, so two equal runs give
 // byte-identical files; time unit: the kernel's resolution.
 //
 // Written while the run goes on: each add() writes the changes before its batch's `until` to a
@@ -37,7 +38,7 @@ public:
 
 private:
     struct Signal {
-        std::string name;
+        std::string module, name;  // its module's SystemC name (soc.orb.dma) and its own (busy)
         int width = 1;
         bool declared = true;  // a line counter or a HOLD: once it has something to show
         int body_id = -1;      // its identifier in the body, from its first change on
@@ -51,7 +52,7 @@ private:
         std::uint32_t signal;  // index in signals_: the declaration order
         std::uint32_t value;
     };
-    std::uint32_t add_signal(const std::string& name, int width, bool declared);
+    std::uint32_t add_signal(const std::string& module, const std::string& name, int width, bool declared);
     void busy(std::uint32_t s, const TraceSpan& span);
     void close(Signal& s, std::uint32_t index);
     std::uint32_t bus_signal(std::size_t p);

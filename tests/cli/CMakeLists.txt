@@ -29,6 +29,8 @@ add_custom_target(update_golden
 # orbvp sweep on real frames, and through a real single-node Slurm that the test starts and
 # stops (slurm-wlm, munge).
 orbvp_add_test(test_sweep_cli SOURCES test_sweep_cli.cpp LIBS orbvp_platform)
+# did-you-mean, scenario keys through --set, shell completion in bash, the progress bar on a terminal.
+orbvp_add_test(test_cli_usability SOURCES test_cli_usability.cpp LIBS orbvp_platform)
 orbvp_add_test(test_uncertainty_cli SOURCES test_uncertainty_cli.cpp LIBS orbvp_platform)
 orbvp_add_test(test_sweep_slurm SOURCES test_sweep_slurm.cpp LIBS orbvp_platform LABELS slow)
 orbvp_add_test(test_uncertainty_slurm SOURCES test_uncertainty_slurm.cpp LIBS orbvp_platform LABELS slow)

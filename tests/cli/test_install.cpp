@@ -65,7 +65,8 @@ BOOST_AUTO_TEST_CASE(install_tree) {
     for (const char* f : {"bin/orbvp", "include/orbvp/platform/run/scenario_run.hpp", "include/orbvp/sw/hal/bus_io.hpp",
                           "include/orbvp/modules/feature_extractor/orb_extractor.hpp",
                           "share/orbvp/scenarios/default.yaml", "share/orbvp/scenarios/tech/stratix_v.yaml",
-                          "share/orbvp/scenarios/frames/PROVENANCE.md", "share/orbvp/report.schema.json"})
+                          "share/orbvp/scenarios/frames/PROVENANCE.md", "share/orbvp/report.schema.json",
+                          "share/bash-completion/completions/orbvp", "share/zsh/site-functions/_orbvp"})
         BOOST_TEST(fs::is_regular_file(prefix() / f), f);
     BOOST_TEST(fs::is_directory(prefix() / "share/orbvp/scenarios/frames/tum_fr3_office"));
     bool config = false, version = false, model = false;

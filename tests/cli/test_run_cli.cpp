@@ -106,7 +106,8 @@ BOOST_AUTO_TEST_CASE(default_scenario) {
     }
     // The waveform really holds the handshakes, with changes in it.
     const std::string vcd = slurp(out / "trace.vcd");
-    for (const char* signal : {"orb_irq", "orb_busy", "camera_irq"})
+    for (const char* signal : {"$scope module orb $end\n$var wire 1 ! irq $end\n$var wire 1 \" busy $end\n",
+                               "$scope module camera $end\n", " irq $end\n"})
         BOOST_TEST(vcd.find(signal) != std::string::npos, signal);
     BOOST_TEST(std::count(vcd.begin(), vcd.end(), '#') > 30);
     BOOST_REQUIRE(rep["parameters"].contains("fast.threshold"));

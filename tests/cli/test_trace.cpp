@@ -261,20 +261,40 @@ BOOST_AUTO_TEST_CASE(equal_runs_give_equal_waveforms) {
     BOOST_TEST(vcd.find("$date") == std::string::npos);
     BOOST_TEST(vcd.find("$timescale") != std::string::npos);
     BOOST_TEST(vcd == slurp(b / "trace.vcd"));
-    // The signals: each block's busy, the Control Unit's, a bus grant per initiator, the line
-    // counters and both interrupts; and what they did over the 8 frames.
-    std::map<std::string, std::string> id;  // name -> VCD identifier
+    // The signals, each in its SystemC module's scope (each scope once, every one closed): each
+    // block's busy, the Control Unit's, a bus grant per initiator, the line counters and both
+    // interrupts; and what they did over the 8 frames.
+    std::map<std::string, std::string> id;  // soc.orb.dma.busy -> VCD identifier
+    std::set<std::string> scopes;
+    std::vector<std::string> open;
     std::istringstream in(vcd);
     std::string line;
+    bool once = true;
     while (std::getline(in, line) && line != "$enddefinitions $end") {
         std::istringstream w(line);
         std::string var, wire, width, code, name;
-        if (w >> var >> wire >> width >> code >> name && var == "$var") id[name] = code;
+        if (w >> var && var == "$scope" && w >> wire >> name) {
+            open.push_back(name);
+            std::string path;
+            for (const auto& o : open) path += (path.empty() ? "" : ".") + o;
+            once = scopes.insert(path).second && once;
+        } else if (var == "$upscope") {
+            BOOST_REQUIRE(!open.empty());
+            open.pop_back();
+        } else if (var == "$var" && w >> wire >> width >> code >> name) {
+            std::string path;
+            for (const auto& o : open) path += o + ".";
+            id[path + name] = code;
+        }
     }
-    for (const char* s :
-         {"orb_irq", "camera_irq", "orb_busy", "dma_busy", "resize_busy", "feature_detection_busy", "orientation_busy",
-          "gaussian_busy", "descriptor_busy", "feature_detection_line", "gaussian_line", "bus_grant_cpu0",
-          "bus_grant_camera", "bus_grant_orb_dma", "bus_grant_traffic", "lb2_hold", "lb3_hold"})
+    BOOST_TEST(open.empty());
+    BOOST_TEST(once);
+    BOOST_TEST(scopes.count("soc.orb.descriptor"));
+    for (const char* s : {"soc.orb.irq", "soc.camera.irq", "soc.orb.busy", "soc.orb.dma.busy", "soc.orb.resize.busy",
+                          "soc.orb.feature_detection.busy", "soc.orb.orientation.busy", "soc.orb.gaussian.busy",
+                          "soc.orb.descriptor.busy", "soc.orb.feature_detection.line", "soc.orb.gaussian.line",
+                          "soc.axi.grant_cpu0", "soc.axi.grant_camera", "soc.axi.grant_orb_dma",
+                          "soc.axi.grant_traffic", "soc.orb.lb2.hold", "soc.orb.lb3.hold"})
         BOOST_TEST(id.count(s), "signal " << s);
     std::map<std::string, int> rises;
     std::map<std::string, int> max_line;
@@ -295,16 +315,16 @@ BOOST_AUTO_TEST_CASE(equal_runs_give_equal_waveforms) {
         }
     }
     BOOST_TEST(ordered);
-    BOOST_TEST(rises["orb_irq"] == 8);
-    BOOST_TEST(rises["camera_irq"] >= 8);
-    BOOST_TEST(rises["bus_grant_orb_dma"] >= 8);
-    BOOST_TEST(rises["bus_grant_cpu0"] >= 8);
-    BOOST_TEST(rises["bus_grant_traffic"] == 0);         // no background traffic in the default scenario
-    BOOST_TEST(rises["descriptor_busy"] > 8 * 100);      // a rise per hold
-    BOOST_TEST(rises["lb2_hold"] == rises["lb3_hold"]);  // held together, once per row of features
-    BOOST_TEST(rises["lb3_hold"] > 8 * 100);
-    BOOST_TEST(max_line["feature_detection_line"] == 479);
-    BOOST_TEST(max_line["gaussian_line"] == 479);
+    BOOST_TEST(rises["soc.orb.irq"] == 8);
+    BOOST_TEST(rises["soc.camera.irq"] >= 8);
+    BOOST_TEST(rises["soc.axi.grant_orb_dma"] >= 8);
+    BOOST_TEST(rises["soc.axi.grant_cpu0"] >= 8);
+    BOOST_TEST(rises["soc.axi.grant_traffic"] == 0);         // no background traffic in the default scenario
+    BOOST_TEST(rises["soc.orb.descriptor.busy"] > 8 * 100);  // a rise per hold
+    BOOST_TEST(rises["soc.orb.lb2.hold"] == rises["soc.orb.lb3.hold"]);  // held together, once per row of features
+    BOOST_TEST(rises["soc.orb.lb3.hold"] > 8 * 100);
+    BOOST_TEST(max_line["soc.orb.feature_detection.line"] == 479);
+    BOOST_TEST(max_line["soc.orb.gaussian.line"] == 479);
     BOOST_TEST(slurp(a / "trace.json") == slurp(b / "trace.json"));
 }
 

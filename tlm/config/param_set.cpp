@@ -1,5 +1,7 @@
 #include "tlm/config/param_set.hpp"
 
+#include "tlm/config/closest_names.hpp"
+
 #include <cerrno>
 #include <cctype>
 #include <cmath>
@@ -87,7 +89,8 @@ const ParamSet::Spec& ParamSet::spec(const std::string& key) const {
     if (const Spec* s = lookup(key)) return *s;
     std::vector<std::string> keys;
     for (const auto& s : specs_) keys.push_back(s.key);
-    throw ParamError("unknown parameter '" + key + "' (known: " + join(keys, ", ") + ")");
+    throw ParamError("unknown parameter '" + key + "'" + did_you_mean(key, keys) + " (`orbvp params` lists the " +
+                     std::to_string(keys.size()) + " keys)");
 }
 
 void ParamSet::set(const std::string& key, const std::string& value, const std::string& origin) {
