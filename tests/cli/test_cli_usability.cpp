@@ -115,19 +115,18 @@ BOOST_AUTO_TEST_CASE(progress_on_a_terminal_only) {
     const std::string args = "run scenarios/default.yaml --set frames.repeat=16 -o ";
     const std::string tty = tmp() / "tty.txt", bin = "ORBVP_PROGRESS_AFTER_S=0 '" + std::string(ORBVP_BIN) + "' ";
     // `script` gives the program a terminal; its output file is what the terminal showed.
-    const auto r = orbvp::test::run_program(
-        "script", "-qec \"" + bin + args + (tmp() / "p_tty") + "\" '" + tty + "'", tmp());
+    const auto r =
+        orbvp::test::run_program("script", "-qec \"" + bin + args + (tmp() / "p_tty") + "\" '" + tty + "'", tmp());
     BOOST_REQUIRE_MESSAGE(r.code == 0, r.output());
     const std::string shown = slurp(tty);
     BOOST_TEST(shown.find("/16 ") != std::string::npos, shown.substr(0, 400));
     BOOST_TEST(shown.find("ETA ") != std::string::npos);
     BOOST_TEST(shown.find("16/16 100% frames  ETA 0:00") != std::string::npos, shown.substr(0, 400));
-    const auto plain =
-        orbvp::test::run_program("env", bin + args + (tmp() / "p_plain"), tmp());  // stderr: a file
+    const auto plain = orbvp::test::run_program("env", bin + args + (tmp() / "p_plain"), tmp());  // stderr: a file
     BOOST_REQUIRE(plain.code == 0);
     BOOST_TEST(plain.err.find("ETA") == std::string::npos, plain.err);
-    const auto quiet = orbvp::test::run_program(
-        "script", "-qec \"" + bin + args + (tmp() / "p_quiet") + " -q\" '" + tty + "'", tmp());
+    const auto quiet =
+        orbvp::test::run_program("script", "-qec \"" + bin + args + (tmp() / "p_quiet") + " -q\" '" + tty + "'", tmp());
     BOOST_TEST(quiet.code == 0);
     BOOST_TEST(slurp(tty).find("ETA") == std::string::npos);
     // The bar changes no output file.
