@@ -24,3 +24,9 @@ parameters:
   fast.threshold: 20                     # paper silent; OpenCV's and ORB-SLAM2's default
   output.path: l2                        # paper, section III.A: results in the Output Buffer are finally sent to L2 cache
   input.path: ddr                        # paper, section III.A streams the camera into the Input Buffer, but its 14.8 ms cannot hold a 30 Hz readout
+# The orientation unit stays orientation.rtl_style = pipelined, the one structure the paper's
+# text names (two multipliers, two dividers, a square root). Its Table I at the paper's N = 8
+# points to a shared-step unit instead (folded: 943 ALUTs against 848, where pipelined has
+# 2 579), its registers to neither (576: folded 194, pipelined 2 852). With
+# --set orientation.rtl_style=folded the design totals 31 993 ALUTs (paper 25 648: +25 %, was
+# +31 %) and 20 353 registers (21 791: -7 %, was +6 %), at the same 10.42 ms (README, Table I).

@@ -74,7 +74,8 @@ void AccelConfig::complete(const ParamSet& p) {
         throw p.invalid(key_of(&SelectionConfig::selection),
                         "raster with descriptor.buffering = synchronized (top_n and grid select after the level's "
                         "detection: set descriptor.buffering = whole_image)");
-    if (orientation.rtl()) OrientationRtl::require(orb.orientation.word_length, orb.orientation.frac_bits);
+    if (orientation.rtl())
+        OrientationRtl::require({orientation.rtl_style, orb.orientation.word_length, orb.orientation.frac_bits});
     if (feature_detection.fast_rtl()) FastRtl::require();
     // A loaded pattern that reaches beyond the 15-pixel disc needs a taller LB3/RB3.
     lb3_half = std::max(15, int(std::ceil(pattern_radius(orb.pattern))));

@@ -38,6 +38,9 @@ struct BlockCommand : tlm::tlm_extension<BlockCommand> {
     bool error = false;              // the block could not do it (bus error, bad address)
     std::uint64_t cycles = 0;        // cycles the block was busy (also added to the delay)
     const char* bound_by = nullptr;  // the block or resource that set the command's end
+    // Orient: cycles from the command's start until its sin/cos is in RAM2; DetectRow: until the
+    // last of its row's is (0: the row has no feature).
+    std::uint64_t ready_cycles = 0;
     // Cycles the Control Unit held the block since its previous command, by cause: its stalls.
     struct Held {
         const char* cause = nullptr;

@@ -27,7 +27,8 @@ LevelExtraction::LevelExtraction(ControlUnit& cu, const ControlUnit::Job& job, i
       input_cause_(level == 0 ? "camera" : "resize"),
       orient_latency_(cu.period_ * double(cu.cfg_.orientation.latency_cycles)),
       row_first_(std::size_t(size_.height), 0),
-      row_count_(std::size_t(size_.height), 0) {
+      row_count_(std::size_t(size_.height), 0),
+      row_ready_(std::size_t(size_.height)) {
     if (resize_rec_)
         taps_ = std::make_unique<BilinearResizer>(size_.width, size_.height, next_size_.width, next_size_.height,
                                                   cu.cfg_.orb.pyramid_rule, cu.cfg_.orb.pyramid_scale);
@@ -83,12 +84,14 @@ bool LevelExtraction::stream_line(int y) {
     BlockCommand row;
     row.op = BlockOp::DetectRow;
     row.row = y;
+    const sc_core::sc_time row_start = t_det_;
     const BlockCommand r = send(cu_.feature_detection, row, t_det_);
     if (r.bound_by && std::string_view(r.bound_by) != "detection") ++det_memory_rows_;
     const int centre = y - kPatchRadius;
     if (centre >= 0) {
         row_first_[std::size_t(centre)] = next_index_;
         row_count_[std::size_t(centre)] = r.produced;
+        row_ready_[std::size_t(centre)] = row_start + cu_.period_ * double(r.ready_cycles);
         next_index_ += r.produced;
         dropped_ += r.dropped;
     }
@@ -112,7 +115,7 @@ bool LevelExtraction::stream_line(int y) {
         enqueue_row(described);
         return true;
     }
-    wait_for_orientation();
+    wait_for_orientation(row_ready_[std::size_t(described)]);
     const sc_core::sc_time hold_start = t_sync_;
     hold(true, hold_start);
     const std::uint64_t row_out_wait = describe_row(described);
@@ -126,9 +129,12 @@ bool LevelExtraction::stream_line(int y) {
     return true;
 }
 
-void LevelExtraction::wait_for_orientation() {
-    const sc_core::sc_time ready = t_det_ + orient_latency_;
+void LevelExtraction::wait_for_orientation(const sc_core::sc_time& row_ready) {
+    // The sin/cos of everything detected so far, or beyond that, of the row's features an
+    // iterative orientation unit has not yet done.
+    const sc_core::sc_time detected = t_det_ + orient_latency_, ready = std::max(detected, row_ready);
     if (ready <= t_sync_) return;
+    if (ready > detected) wait_orient_ += cycles_of(ready - std::max(detected, t_sync_));
     const std::uint64_t w = cycles_of(ready - t_sync_);
     wait_det_ += w;
     shift_det_ += w;
@@ -188,7 +194,7 @@ std::uint64_t LevelExtraction::describe_range(int first, int end) {
 }
 
 void LevelExtraction::enqueue_row(int r) {
-    const sc_core::sc_time oriented = t_det_ + orient_latency_;  // the row's sin/cos in RAM2
+    const sc_core::sc_time oriented = row_ready_[std::size_t(r)];  // the row's sin/cos in RAM2
     const int first = row_first_[std::size_t(r)], end = first + row_count_[std::size_t(r)];
     const int depth = cu_.cfg_.descriptor.queue_depth;
     for (int i = first; i < end && ok_; ++i) {
@@ -243,8 +249,14 @@ void LevelExtraction::finish_queue() {
     t_sync_ = done;
 }
 
+sc_core::sc_time LevelExtraction::all_oriented() const {
+    sc_core::sc_time last = t_det_ + orient_latency_;
+    for (const sc_core::sc_time& r : row_ready_) last = std::max(last, r);
+    return last;
+}
+
 void LevelExtraction::select() {
-    t_sel_ = t_det_ + orient_latency_;
+    t_sel_ = all_oriented();
     BlockCommand sel;
     sel.op = BlockOp::SelectFeatures;
     sel.count = next_index_;
@@ -257,7 +269,9 @@ void LevelExtraction::select() {
 void LevelExtraction::describe_level() {
     // The descriptors start once the whole level is smoothed into the RAM and the last sin/cos
     // is in RAM2 (and selected); the stream was never held.
-    const sc_core::sc_time oriented = std::max(t_sync_, t_det_ + orient_latency_);
+    const sc_core::sc_time detected = t_det_ + orient_latency_, ready = all_oriented();
+    if (ready > detected && ready > t_sync_) wait_orient_ += cycles_of(ready - std::max(t_sync_, detected));
+    const sc_core::sc_time oriented = std::max(t_sync_, ready);
     desc_start_ = selecting_ ? std::max(oriented, t_sel_) : oriented;
     wait_det_ += cycles_of(oriented - t_sync_);
     wait_sel_ += cycles_of(desc_start_ - oriented);
@@ -360,7 +374,8 @@ const char* LevelExtraction::bound_by() const {
                          2 * desc_memory_features_ > level_records_ ? "image_ram" : "descriptor"});
         parts.push_back({hold_desc_, "descriptor_hold"});
         parts.push_back({wait_out_, "output_buffer"});
-        parts.push_back({wait_det_, "detection"});
+        parts.push_back({wait_det_ - wait_orient_, "detection"});
+        parts.push_back({wait_orient_, "orientation"});
         if (selecting_) parts.push_back({wait_sel_, "feature_selection"});
         if (decoupled_) {
             parts.push_back({queue_wait_, "descriptor_queue"});

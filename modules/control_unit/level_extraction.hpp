@@ -38,8 +38,8 @@ private:
     void begin_level(sc_core::sc_time& local);
     // One line into LB1 and LB2 (and the row at LB3's centre described); false stops the level.
     bool stream_line(int y);
-    void wait_for_orientation();                             // the row's sin/cos before its descriptors
-    void hold(bool on, const sc_core::sc_time& hold_start);  // LB2 and LB3
+    void wait_for_orientation(const sc_core::sc_time& row_ready);  // the row's sin/cos before its descriptors
+    void hold(bool on, const sc_core::sc_time& hold_start);        // LB2 and LB3
     // The features of row `r`, `engines` at a time, from t_sync on (the Output Buffer drained
     // to DDR whenever full); returns the cycles waited for the Output Buffer.
     std::uint64_t describe_row(int r);
@@ -50,7 +50,9 @@ private:
     // decoupled: the features of row `r` into the queue, each to the first free engine; the
     // stream waits only while the queue is full.
     void enqueue_row(int r);
-    void finish_queue();              // decoupled: the level ends when the engines have emptied the queue
+    void finish_queue();  // decoupled: the level ends when the engines have emptied the queue
+    // When the last sin/cos detected so far is in RAM2 (an iterative orientation unit may lag).
+    sc_core::sc_time all_oriented() const;
     void describe_level();            // whole_image: every row (or the selected features) once the level is smoothed
     bool drain(sc_core::sc_time at);  // the Output Buffer to DDR
     // When `line` of this level is in RAM1 (the camera's or the overlapped resize's lines).
@@ -81,7 +83,8 @@ private:
 
     bool ok_ = true;
     sc_core::sc_time t_det_, t_sync_, t_dma_, t_rsz_, level_start_, desc_start_;
-    std::vector<int> row_first_, row_count_;  // each row's features in RAM3
+    std::vector<int> row_first_, row_count_;   // each row's features in RAM3
+    std::vector<sc_core::sc_time> row_ready_;  // when the last of each row's sin/cos is in RAM2
     int next_index_ = 0, level_records_ = 0, dropped_ = 0, buffered_ = 0, selected_ = 0;
     sc_core::sc_time t_sel_;  // when the selection has finished
     // decoupled: each engine's timeline, the queued features' ends, when the last record
@@ -96,6 +99,7 @@ private:
     // Hold cycles of the synchronized stages by cause, over the level and since the last shift
     // (given to the Gaussian stage and the descriptor as their stalls).
     std::uint64_t hold_desc_ = 0, wait_det_ = 0, wait_out_ = 0;
+    std::uint64_t wait_orient_ = 0;  // of wait_det_, the part an iterative orientation unit added
     std::uint64_t shift_hold_ = 0, shift_det_ = 0, shift_out_ = 0, desc_det_ = 0, desc_out_ = 0;
     std::uint64_t wait_input_ = 0, det_wait_input_ = 0, wait_sel_ = 0;
     int rz_row_ = 0, rz_ram1_rows_ = 0;

@@ -1,5 +1,7 @@
 #include "modules/feature_detection/feature_detection_module.hpp"
 
+#include <algorithm>
+
 #include "modules/common/corner_entry.hpp"
 #include "modules/feature_detection/feature_detection_cost.hpp"
 #include "modules/feature_detection/moments_kernel.hpp"
@@ -60,6 +62,7 @@ void FeatureDetectionModule::detect_row(BlockCommand& c) {
     }
     auto lb1_row = [&](int i) { return window + std::size_t(i) * width_; };
     c.produced = c.dropped = 0;
+    c.ready_cycles = 0;
     std::uint64_t mem3 = 0,
                   compute = std::uint64_t(cfg_.feature_detection.row_cycles(width_, cfg_.pipeline_pixels_per_clock));
     // Window lines: oldest = c.row - 30. Score row c.row - 14 (needs +-3 lines), then the centre
@@ -104,7 +107,8 @@ void FeatureDetectionModule::detect_row(BlockCommand& c) {
             orient.op = BlockOp::Orient;
             orient.index = stored_;
             sc_core::sc_time t = local_from(at);
-            send_command(orientation, orient, t, orient_payload_);
+            const BlockCommand o = send_command(orientation, orient, t, orient_payload_);
+            c.ready_cycles = std::max(c.ready_cycles, compute + moments_cycles + o.ready_cycles);
             moments_cycles += cfg_.feature_detection.moments_cycles_per_feature;
             ++stored_;
             ++c.produced;

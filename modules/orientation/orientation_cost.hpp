@@ -4,10 +4,10 @@
 #include "tlm/hw_cost.hpp"
 
 namespace orbvp {
-// The orientation unit (modules/orientation/rtl/orientation_unit.v: the word-length truncation,
-// 2 squaring multipliers, the square root and 2 dividers, pipelined for one feature a cycle) at
-// orientation.word_length (N) and orientation.frac_bits (F), from its Yosys table.
+// The orientation unit (modules/orientation/rtl: the word-length truncation, 2 squaring
+// multipliers, the square root and 2 dividers, pipelined or iterative by orientation.rtl_style)
+// at orientation.word_length (N) and orientation.frac_bits (F), from its style's Yosys table.
 HardwareCost orientation_cost(const AccelConfig& cfg);
-// The least-squares fit of that table the model evaluates (quadratic in N and F).
-const SynthFit& orientation_synth_fit();
+// The least-squares fit of a style's table the model evaluates (quadratic in N and F).
+const SynthFit& orientation_synth_fit(OrientationStyle style = OrientationStyle::Pipelined);
 }  // namespace orbvp

@@ -1,6 +1,7 @@
 // Orientation module (SystemC): reads a corner's moments from RAM3, truncates them to the
-// word length, computes sin/cos (2 multipliers, 1 square root, 2 dividers, pipelined: one
-// feature per cycle after `orientation.latency_cycles`) and writes them to RAM2.
+// word length, computes sin/cos (2 multipliers, 1 square root, 2 dividers; orientation.rtl_style:
+// pipelined, a feature every cycle, or iterative, a feature every `initiation_interval` cycles,
+// the later ones waiting in RAM3) and writes them to RAM2 `orientation.latency_cycles` later.
 #pragma once
 #include <memory>
 
@@ -19,6 +20,9 @@ public:
 private:
     void execute(BlockCommand& c) override;
     std::size_t ev_features_, ev_multiplies_, ev_divides_, ev_sqrts_;
+    std::size_t stall_busy_ = 0;
+    sc_core::sc_time free_at_;             // when the unit takes its next feature
+    sc_core::sc_time waited_until_;        // the end of the last wait counted as a stall
     std::unique_ptr<OrientationRtl> rtl_;  // orientation.impl = rtl: the clocked Verilated unit
 };
 

@@ -62,22 +62,35 @@ std::vector<std::vector<double>> yosys_table(const std::string& path, const std:
 
 }  // namespace
 
-// The orientation unit's ALUTs and registers come from its RTL's Yosys table
-// (modules/orientation/rtl/synth_results.csv) through the model's least-squares fit: within 2 %
-// of every synthesized point, and between them the fitted quadratic.
+// The orientation unit's ALUTs and registers come from its RTL's Yosys table, one per
+// orientation.rtl_style (modules/orientation/rtl/synth_results*.csv), through the model's
+// least-squares fit: within 2 % of every synthesized point, and between them the fitted quadratic.
 BOOST_AUTO_TEST_CASE(orientation_unit_resources_are_the_yosys_table) {
-    const auto table = yosys_table("modules/orientation/rtl/synth_results.csv", "N,F,aluts,registers,dsps,memory_bits");
-    BOOST_TEST_REQUIRE(table.size() >= 18u + 16u);  // N = 4..21 at F = 14, and the F grid
-    for (const auto& row : table) {
-        BOOST_TEST_CONTEXT("N = " << row[0] << ", F = " << row[1]) {
-            const Resources r = of(orientation_cost(config({"orientation.word_length=" + std::to_string(int(row[0])),
-                                                            "orientation.frac_bits=" + std::to_string(int(row[1]))})));
-            BOOST_TEST(r.aluts == row[2], boost::test_tools::tolerance(0.02));
-            BOOST_TEST(r.registers == row[3], boost::test_tools::tolerance(0.02));
-            BOOST_TEST(r.dsps == row[4]);  // the two multipliers, as the technology file maps them
+    const struct {
+        const char* style;
+        const char* table;
+        OrientationStyle id;
+        std::size_t points;
+    } styles[] = {{"pipelined", "synth_results.csv", OrientationStyle::Pipelined, 18 + 16},  // N = 4..21, F grid
+                  {"iterative", "synth_results_iterative.csv", OrientationStyle::Iterative, 4 + 6},
+                  {"folded", "synth_results_folded.csv", OrientationStyle::Folded, 4 + 6}};
+    for (const auto& st : styles) {
+        const auto table =
+            yosys_table(std::string("modules/orientation/rtl/") + st.table, "N,F,aluts,registers,dsps,memory_bits");
+        BOOST_TEST_REQUIRE(table.size() >= st.points);
+        for (const auto& row : table) {
+            BOOST_TEST_CONTEXT(st.style << ", N = " << row[0] << ", F = " << row[1]) {
+                const Resources r =
+                    of(orientation_cost(config({std::string("orientation.rtl_style=") + st.style,
+                                                "orientation.word_length=" + std::to_string(int(row[0])),
+                                                "orientation.frac_bits=" + std::to_string(int(row[1]))})));
+                BOOST_TEST(r.aluts == row[2], boost::test_tools::tolerance(0.02));
+                BOOST_TEST(r.registers == row[3], boost::test_tools::tolerance(0.02));
+                BOOST_TEST(r.dsps == row[4]);  // the two multipliers, as the technology file maps them
+            }
         }
+        BOOST_TEST(orientation_synth_fit(st.id).max_relative_residual() < 0.02, st.style);
     }
-    BOOST_TEST(orientation_synth_fit().max_relative_residual() < 0.02);
 }
 
 BOOST_AUTO_TEST_CASE(table_one_orientation_unit_is_a_check) {

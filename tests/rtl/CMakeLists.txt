@@ -22,9 +22,9 @@ if(ORBVP_RTL)
 endif()
 
 if(YOSYS_EXECUTABLE)
-  # The orientation unit at the paper's two points of Table I and the descriptor engine at one
-  # test a clock (one lane, hierarchically), through the synth targets.
-  foreach(point orientation_n8 orientation_n21 descriptor_t1)
+  # The orientation unit at the paper's two points of Table I, its iterative styles at N = 8, and
+  # the descriptor engine at one test a clock (one lane, hierarchically), through the synth targets.
+  foreach(point orientation_n8 orientation_n21 orientation_iterative_n8 orientation_folded_n8 descriptor_t1)
     add_test(NAME synth_${point} COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target synth_${point})
     set_tests_properties(synth_${point} PROPERTIES FIXTURES_SETUP synth_points LABELS "rtl;slow")
   endforeach()

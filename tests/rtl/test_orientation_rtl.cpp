@@ -60,7 +60,7 @@ std::vector<Moments> corner_cases() {
 }
 
 int mismatches(const OrientationRtlPoint& p, const std::vector<Moments>& in) {
-    OrientationRtl rtl(p.word_length, p.frac_bits);
+    OrientationRtl rtl(p);
     OrientationRtlTiming timing;
     const std::vector<SinCos> out = rtl.stream(in, timing);
     BOOST_TEST_REQUIRE(out.size() == in.size());
@@ -70,9 +70,10 @@ int mismatches(const OrientationRtlPoint& p, const std::vector<Moments>& in) {
         const SinCos want = orientation(in[i].m10, in[i].m01, cfg);
         if (out[i].sin_q != want.sin_q || out[i].cos_q != want.cos_q) {
             if (++bad <= 5)
-                BOOST_TEST_MESSAGE("N=" << p.word_length << " (" << in[i].m10 << ", " << in[i].m01 << "): rtl "
-                                        << out[i].sin_q << "/" << out[i].cos_q << ", kernel " << want.sin_q << "/"
-                                        << want.cos_q);
+                BOOST_TEST_MESSAGE(orientation_style_name(p.style)
+                                   << " N=" << p.word_length << " (" << in[i].m10 << ", " << in[i].m01 << "): rtl "
+                                   << out[i].sin_q << "/" << out[i].cos_q << ", kernel " << want.sin_q << "/"
+                                   << want.cos_q);
         }
     }
     return bad;
@@ -80,10 +81,14 @@ int mismatches(const OrientationRtlPoint& p, const std::vector<Moments>& in) {
 
 }  // namespace
 
-BOOST_AUTO_TEST_CASE(the_build_verilated_the_papers_word_length) {
-    bool paper = false;
-    for (const auto& p : orientation_rtl_points()) paper |= p.word_length == 8 && p.frac_bits == 14;
-    BOOST_TEST(paper);
+BOOST_AUTO_TEST_CASE(the_build_verilated_the_papers_word_length_in_every_style) {
+    for (OrientationStyle style :
+         {OrientationStyle::Pipelined, OrientationStyle::Iterative, OrientationStyle::Folded}) {
+        bool paper = false;
+        for (const auto& p : orientation_rtl_points())
+            paper |= p.style == style && p.word_length == 8 && p.frac_bits == 14;
+        BOOST_TEST(paper, orientation_style_name(style));
+    }
 }
 
 BOOST_AUTO_TEST_CASE(every_bit_equals_the_kernel_on_real_keypoints) {
@@ -91,7 +96,8 @@ BOOST_AUTO_TEST_CASE(every_bit_equals_the_kernel_on_real_keypoints) {
     BOOST_TEST_REQUIRE(m.size() > 10000u);
     BOOST_TEST_MESSAGE(m.size() << " keypoints");
     for (const auto& p : orientation_rtl_points()) {
-        BOOST_TEST_CONTEXT("word_length " << p.word_length << ", frac_bits " << p.frac_bits) {
+        BOOST_TEST_CONTEXT(orientation_style_name(p.style)
+                           << ", word_length " << p.word_length << ", frac_bits " << p.frac_bits) {
             BOOST_TEST(mismatches(p, m) == 0);
         }
     }
@@ -100,34 +106,38 @@ BOOST_AUTO_TEST_CASE(every_bit_equals_the_kernel_on_real_keypoints) {
 BOOST_AUTO_TEST_CASE(every_bit_equals_the_kernel_on_corner_cases) {
     const auto m = corner_cases();
     for (const auto& p : orientation_rtl_points()) {
-        BOOST_TEST_CONTEXT("word_length " << p.word_length << ", frac_bits " << p.frac_bits) {
+        BOOST_TEST_CONTEXT(orientation_style_name(p.style)
+                           << ", word_length " << p.word_length << ", frac_bits " << p.frac_bits) {
             BOOST_TEST(mismatches(p, m) == 0);
         }
     }
 }
 
-// The TLM model's orientation timing (AccelConfig: orientation.latency_cycles in force, one
-// feature per clock) against what the RTL takes. Tolerance: 0 cycles, since the TLM's latency is
-// the RTL's stage count (N + 2F + 8); a difference is a bug in one of them.
+// The TLM model's orientation timing (AccelConfig: orientation.latency_cycles in force and the
+// style's initiation interval) against what each style's RTL takes. Tolerance: 0 cycles, since
+// the TLM's figures are the RTL's clock counts (orientation_rtl_latency, _interval); a
+// difference is a bug in one of them.
 BOOST_AUTO_TEST_CASE(tlm_timing_equals_the_measured_rtl_latency_and_initiation_interval) {
     const auto& m = keypoint_moments();
     const std::vector<Moments> burst(m.begin(), m.begin() + 500);
     for (const auto& p : orientation_rtl_points()) {
-        BOOST_TEST_CONTEXT("word_length " << p.word_length) {
+        BOOST_TEST_CONTEXT(orientation_style_name(p.style) << ", word_length " << p.word_length) {
             ParamSet params;
             AccelConfig::declare(params);
+            params.set("orientation.rtl_style", orientation_style_name(p.style), "test");
             params.set("orientation.word_length", std::to_string(p.word_length), "test");
             params.set("orientation.frac_bits", std::to_string(p.frac_bits), "test");
             const AccelConfig cfg = AccelConfig::from(params);
             const auto tlm_latency = std::uint64_t(cfg.orientation.latency_cycles);
-            constexpr std::uint64_t kTlmInitiationInterval = 1;  // OrientationModule: busy 1 cycle a feature
+            // OrientationModule: busy this long a feature, the next one waiting
+            const auto tlm_interval = std::uint64_t(cfg.orientation.initiation_interval);
 
-            OrientationRtl rtl(p.word_length, p.frac_bits);
+            OrientationRtl rtl(p);
             OrientationRtlTiming t;
             rtl.stream(burst, t);
             BOOST_TEST(t.latency_cycles == tlm_latency);
-            BOOST_TEST(t.initiation_interval == kTlmInitiationInterval);
-            BOOST_TEST(t.total_cycles == tlm_latency + burst.size() - 1);
+            BOOST_TEST(t.initiation_interval == tlm_interval);
+            BOOST_TEST(t.total_cycles == tlm_latency + (burst.size() - 1) * tlm_interval);
             std::uint64_t alone = 0;
             rtl.compute(m[0].m10, m[0].m01, alone);  // what the platform's adapter measures per feature
             BOOST_TEST(alone == tlm_latency);
@@ -137,7 +147,7 @@ BOOST_AUTO_TEST_CASE(tlm_timing_equals_the_measured_rtl_latency_and_initiation_i
 
 BOOST_AUTO_TEST_CASE(moments_beyond_the_ports_are_refused) {
     const auto& p = orientation_rtl_points().front();
-    OrientationRtl rtl(p.word_length, p.frac_bits);
+    OrientationRtl rtl(p);
     std::uint64_t latency = 0;
     BOOST_CHECK_THROW(rtl.compute(1 << 20, 0, latency), std::out_of_range);
     BOOST_CHECK_THROW(rtl.compute(0, -(1 << 20) - 1, latency), std::out_of_range);
@@ -145,11 +155,12 @@ BOOST_AUTO_TEST_CASE(moments_beyond_the_ports_are_refused) {
 
 BOOST_AUTO_TEST_CASE(a_point_not_verilated_is_a_configuration_error) {
     try {
-        OrientationRtl rtl(13, 9);
+        OrientationRtl rtl({OrientationStyle::Folded, 13, 9});
         BOOST_FAIL("expected a configuration error");
     } catch (const ParamError& e) {
         const std::string what = e.what();
         BOOST_TEST(what.find("orientation.impl") != std::string::npos);
+        BOOST_TEST(what.find("orientation.rtl_style = folded") != std::string::npos);
         BOOST_TEST(what.find("orientation.word_length = 13") != std::string::npos);
     }
 }

@@ -104,6 +104,42 @@ BOOST_AUTO_TEST_CASE(rtl_takes_the_cycles_the_tlm_model_assumes) {
     }
 }
 
+// The iterative orientation units (orientation.rtl_style), model and RTL: the same features as
+// the pipelined unit, the same frame cycles with either implementation, the unit busy its
+// initiation interval per feature, and the features it kept waiting named as its stall.
+BOOST_AUTO_TEST_CASE(iterative_styles_take_the_cycles_the_tlm_model_assumes) {
+    const std::string sc = scenario();
+    for (const char* style : {"iterative", "folded"}) {
+        BOOST_TEST_CONTEXT(style) {
+            std::map<std::string, nlohmann::json> reports;
+            for (const char* impl : {"model", "rtl"}) {
+                const std::string out = tmp() / (std::string("out_") + style + "_" + impl);
+                const auto r = orbvp_cli("run " + sc + " -o " + out + " --set orientation.rtl_style=" + style +
+                                         " --set orientation.impl=" + impl);
+                BOOST_TEST_REQUIRE(r.code == 0, r.output());
+                for (int i = 0; i < 2; ++i) {
+                    char name[32];
+                    std::snprintf(name, sizeof name, "/features/frame_%04d.csv", i);
+                    BOOST_TEST((slurp(out + name) == slurp(runs().model + name)), impl << ", frame " << i);
+                }
+                reports[impl] = report(out);
+            }
+            const auto& m = reports["model"];
+            const auto& r = reports["rtl"];
+            long features = 0;
+            for (std::size_t i = 0; i < 2; ++i) {
+                BOOST_TEST(r["frames"][i]["accelerator_cycles"] == m["frames"][i]["accelerator_cycles"]);
+                for (const auto& n : r["frames"][i]["features_per_level"]) features += n.get<long>();
+            }
+            BOOST_TEST(m["modules"] == r["modules"]);
+            const auto& orientation = r["modules"]["orientation"];
+            BOOST_TEST(orientation["busy_cycles"].get<long>() % features == 0);
+            BOOST_TEST(orientation["busy_cycles"].get<long>() / features > 1);
+            BOOST_TEST(orientation["stall_cycles_by_cause"].contains("previous_feature"), orientation.dump());
+        }
+    }
+}
+
 BOOST_AUTO_TEST_CASE(a_word_length_without_verilated_rtl_is_refused_before_simulating) {
     const std::string out = tmp() / "out_refused";
     const auto r =

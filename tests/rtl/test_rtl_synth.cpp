@@ -42,7 +42,9 @@ Table committed_table(const std::string& path, std::size_t params) {
     return t;
 }
 
-Table orientation_table() { return committed_table("modules/orientation/rtl/synth_results.csv", 2); }
+Table orientation_table(const std::string& suffix = "") {
+    return committed_table("modules/orientation/rtl/synth_results" + suffix + ".csv", 2);
+}
 Table descriptor_table() { return committed_table("modules/descriptor/rtl/synth_results.csv", 3); }
 
 nlohmann::json fresh(const std::string& name) {
@@ -65,6 +67,13 @@ BOOST_AUTO_TEST_CASE(committed_tables_equal_a_fresh_synthesis) {
             const nlohmann::json j = fresh("orientation_n" + std::to_string(n));
             BOOST_TEST(j["parameters"]["N"].get<long>() == n);
             check_equal(j, orientation.rows.at({n, 14}));
+        }
+    }
+    for (const char* style : {"iterative", "folded"}) {
+        BOOST_TEST_CONTEXT("orientation " << style << " N = 8 (regenerate: cmake --build build --target synth_table)") {
+            const nlohmann::json j = fresh(std::string("orientation_") + style + "_n8");
+            BOOST_TEST(j["parameters"]["N"].get<long>() == 8);
+            check_equal(j, orientation_table(std::string("_") + style).rows.at({8, 14}));
         }
     }
     BOOST_TEST_CONTEXT("descriptor T = 1 (regenerate: cmake --build build --target synth_table)") {
@@ -97,6 +106,30 @@ BOOST_AUTO_TEST_CASE(orientation_table_covers_every_word_length_with_the_expecte
     // More fraction bits, a wider unit at every N.
     for (long n : {4L, 8L, 14L, 21L})
         BOOST_TEST(table.rows.at({n, 20}).at("aluts") > table.rows.at({n, 6}).at("aluts"), "N = " << n);
+}
+
+// The iterative units: one step of each operation, so their registers are the widths of one
+// feature's state, far below the pipeline's stages x widths, and grow by little with N; folding
+// four steps into a clock costs logic, not registers.
+BOOST_AUTO_TEST_CASE(iterative_tables_trade_area_for_throughput) {
+    const Table pipelined = orientation_table(), iterative = orientation_table("_iterative"),
+                folded = orientation_table("_folded");
+    for (const Table* t : {&iterative, &folded}) {
+        BOOST_TEST((t->columns == pipelined.columns));
+        BOOST_TEST(t->rows.size() >= 10u);
+    }
+    for (long n : {4L, 8L, 14L, 21L}) {
+        BOOST_TEST_CONTEXT("N = " << n) {
+            const auto &p = pipelined.rows.at({n, 14}), &i = iterative.rows.at({n, 14}), &f = folded.rows.at({n, 14});
+            BOOST_TEST(i.at("registers") * 5 < p.at("registers"));
+            BOOST_TEST(i.at("aluts") < f.at("aluts"));
+            BOOST_TEST(f.at("aluts") < p.at("aluts"));
+            BOOST_TEST(i.at("dsps") == 2);  // the two multipliers, as the pipeline's
+            BOOST_TEST(f.at("dsps") == 2);
+            BOOST_TEST(i.at("memory_bits") == 0);
+        }
+    }
+    BOOST_TEST(iterative.rows.at({21, 14}).at("registers") < 2 * iterative.rows.at({8, 14}).at("registers"));
 }
 
 BOOST_AUTO_TEST_CASE(descriptor_table_is_linear_in_its_lanes) {

@@ -50,11 +50,15 @@ function(orbvp_synth_table)
   add_dependencies(synth_table synth_table_${S_BLOCK})
 endfunction()
 
-# orbvp_synth_results_inc(TABLE path): the committed table as C++ rows for the block's resource
-# model, {{parameters...}, aluts, registers, dsps, memory_bits}, in synth_results.inc of the
-# block's build folder (written at configure time; editing the table re-configures).
+# orbvp_synth_results_inc(TABLE path [INC name]): the committed table as C++ rows for the block's
+# resource model, {{parameters...}, aluts, registers, dsps, memory_bits}, in INC (default
+# synth_results.inc) of the block's build folder (written at configure time; editing the table
+# re-configures).
 function(orbvp_synth_results_inc)
-  cmake_parse_arguments(S "" "TABLE" "" ${ARGN})
+  cmake_parse_arguments(S "" "TABLE;INC" "" ${ARGN})
+  if(NOT S_INC)
+    set(S_INC synth_results.inc)
+  endif()
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${S_TABLE})
   file(STRINGS ${S_TABLE} lines)
   list(POP_FRONT lines header)
@@ -71,6 +75,6 @@ function(orbvp_synth_results_inc)
     string(APPEND rows "    {{${params}}, ${resources}},\n")
   endforeach()
   file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR} ${S_TABLE})
-  file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/synth_results.inc
+  file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/${S_INC}
        CONTENT "// Generated from ${rel} (columns ${header}): one SynthResult a row.\n${rows}")
 endfunction()

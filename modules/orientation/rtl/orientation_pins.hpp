@@ -1,5 +1,5 @@
 // The orientation unit's ports as the clocked adapter sees them, one clock at a time. Each
-// Verilated parameter point (word length N, fraction bits F) is its own C++ class; this interface
+// Verilated parameter point (style, word length N, fraction bits F) is its own C++ class; this interface
 // lets the adapter drive whichever one the configuration asks for.
 #pragma once
 #include <cstdint>
@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "modules/orientation/orientation_kernel.hpp"
+#include "modules/orientation/orientation_params.hpp"
 
 namespace orbvp {
 
@@ -22,17 +23,19 @@ public:
     // One full clock period: rising edge, then falling edge.
     virtual void clock() = 0;
     virtual void set_reset(bool asserted) = 0;
+    virtual bool in_ready() const = 0;  // the unit takes the driven inputs at the next rising edge
     virtual bool out_valid() const = 0;
     virtual SinCos result() const = 0;  // sign-extended sin_q, cos_q
 };
 
 struct OrientationRtlPoint {
+    OrientationStyle style;
     int word_length, frac_bits;
 };
 
 // The parameter points this build Verilated (empty when it was configured without Verilator).
 const std::vector<OrientationRtlPoint>& orientation_rtl_points();
 // The Verilated unit of one point; nullptr when this build did not Verilate it.
-std::unique_ptr<OrientationPins> make_orientation_pins(int word_length, int frac_bits);
+std::unique_ptr<OrientationPins> make_orientation_pins(const OrientationRtlPoint& point);
 
 }  // namespace orbvp

@@ -15,28 +15,32 @@ constexpr std::uint64_t kMaxLatency = 4096;
 std::string built_points_text() {
     std::string s;
     for (const auto& p : orientation_rtl_points())
-        s += (s.empty() ? "" : ", ") + std::to_string(p.word_length) + "/" + std::to_string(p.frac_bits);
+        s += (s.empty() ? "" : ", ") + std::string(orientation_style_name(p.style)) + " " +
+             std::to_string(p.word_length) + "/" + std::to_string(p.frac_bits);
     return s;
 }
 
 }  // namespace
 
-void OrientationRtl::require(int word_length, int frac_bits) {
+void OrientationRtl::require(const OrientationRtlPoint& point) {
     if (orientation_rtl_points().empty())
         throw ParamError(
             "orientation.impl = rtl: this build has no Verilated RTL; install Debian's package "
             "'verilator' and configure with -DORBVP_RTL=ON, or use orientation.impl = model");
     for (const auto& p : orientation_rtl_points())
-        if (p.word_length == word_length && p.frac_bits == frac_bits) return;
-    throw ParamError(
-        "orientation.impl = rtl: no Verilated unit for orientation.word_length = " + std::to_string(word_length) +
-        ", orientation.frac_bits = " + std::to_string(frac_bits) + " (this build has word_length/frac_bits " +
-        built_points_text() + "; add the point to -DORBVP_RTL_ORIENTATION_WORD_LENGTHS)");
+        if (p.style == point.style && p.word_length == point.word_length && p.frac_bits == point.frac_bits) return;
+    throw ParamError("orientation.impl = rtl: no Verilated unit for orientation.rtl_style = " +
+                     std::string(orientation_style_name(point.style)) +
+                     ", orientation.word_length = " + std::to_string(point.word_length) +
+                     ", orientation.frac_bits = " + std::to_string(point.frac_bits) +
+                     " (this build has style word_length/frac_bits " + built_points_text() +
+                     "; add the point to -DORBVP_RTL_ORIENTATION_WORD_LENGTHS or "
+                     "-DORBVP_RTL_ORIENTATION_STYLE_WORD_LENGTHS)");
 }
 
-OrientationRtl::OrientationRtl(int word_length, int frac_bits) {
-    require(word_length, frac_bits);
-    pins_ = make_orientation_pins(word_length, frac_bits);
+OrientationRtl::OrientationRtl(const OrientationRtlPoint& point) {
+    require(point);
+    pins_ = make_orientation_pins(point);
     pins_->drive(false, 0, 0);
     pins_->set_reset(true);
     tick();
@@ -59,6 +63,7 @@ void OrientationRtl::check_range(std::int32_t m) const {
 SinCos OrientationRtl::compute(std::int32_t m10, std::int32_t m01, std::uint64_t& latency_cycles) {
     check_range(m10);
     check_range(m01);
+    if (!pins_->in_ready()) throw std::logic_error("orientation RTL: the unit is busy after its last result");
     pins_->drive(true, m10, m01);
     tick();
     pins_->drive(false, 0, 0);
@@ -76,17 +81,20 @@ std::vector<SinCos> OrientationRtl::stream(const std::vector<Moments>& in, Orien
     out.reserve(in.size());
     timing = {};
     std::uint64_t cycle = 0, last_out = 0;
+    std::size_t next = 0;
     while (out.size() < in.size()) {
-        if (cycle < in.size()) {
-            check_range(in[cycle].m10);
-            check_range(in[cycle].m01);
-            pins_->drive(true, in[cycle].m10, in[cycle].m01);
+        const bool offered = next < in.size(), taken = offered && pins_->in_ready();
+        if (offered) {
+            check_range(in[next].m10);
+            check_range(in[next].m01);
+            pins_->drive(true, in[next].m10, in[next].m01);
         } else {
             pins_->drive(false, 0, 0);
         }
         tick();
         ++cycle;
-        if (cycle > in.size() + kMaxLatency) throw std::logic_error("orientation RTL: stream stalled");
+        if (taken) ++next;
+        if (cycle > (in.size() + 1) * kMaxLatency) throw std::logic_error("orientation RTL: stream stalled");
         if (!pins_->out_valid()) continue;
         if (out.empty()) timing.latency_cycles = cycle;
         else timing.initiation_interval = std::max(timing.initiation_interval, cycle - last_out);

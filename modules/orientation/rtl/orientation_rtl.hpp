@@ -24,13 +24,13 @@ struct OrientationRtlTiming {
 class OrientationRtl {
 public:
     // Throws ParamError naming orientation.impl when this build has no Verilated unit for the point.
-    OrientationRtl(int word_length, int frac_bits);
+    explicit OrientationRtl(const OrientationRtlPoint& point);
     // The same check without building anything: what AccelConfig runs before a simulation starts.
-    static void require(int word_length, int frac_bits);
+    static void require(const OrientationRtlPoint& point);
 
     // One feature alone through the pipeline; `latency_cycles` = clocks until its result is valid.
     SinCos compute(std::int32_t m10, std::int32_t m01, std::uint64_t& latency_cycles);
-    // Features presented one per clock (the rate the pipeline claims to accept).
+    // Features presented back to back: each driven until the unit takes it (in_ready).
     std::vector<SinCos> stream(const std::vector<Moments>& in, OrientationRtlTiming& timing);
     std::uint64_t clocks() const { return clocks_; }  // every clock period driven so far
 

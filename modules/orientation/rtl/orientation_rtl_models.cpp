@@ -1,5 +1,5 @@
 // The Verilated parameter points of this build. CMake writes orientation_rtl_models.inc: one
-// X(word_length, frac_bits, class) per point and the classes' headers, or an empty list when the
+// X(style, word_length, frac_bits, class) per point and the classes' headers, or an empty list when the
 // build has no Verilator (then every rtl request is a configuration error, never a fallback).
 #include <memory>
 #include <vector>
@@ -11,20 +11,20 @@ namespace orbvp {
 
 const std::vector<OrientationRtlPoint>& orientation_rtl_points() {
     static const std::vector<OrientationRtlPoint> points = {
-#define ORBVP_POINT(n, f, V) {n, f},
+#define ORBVP_POINT(s, n, f, V) {OrientationStyle::s, n, f},
         ORBVP_ORIENTATION_RTL_MODELS(ORBVP_POINT)
 #undef ORBVP_POINT
     };
     return points;
 }
 
-std::unique_ptr<OrientationPins> make_orientation_pins(int word_length, int frac_bits) {
-#define ORBVP_MAKE(n, f, V) \
-    if (word_length == n && frac_bits == f) return std::make_unique<VerilatedOrientation<V>>(f);
+std::unique_ptr<OrientationPins> make_orientation_pins(const OrientationRtlPoint& p) {
+#define ORBVP_MAKE(s, n, f, V)                                                    \
+    if (p.style == OrientationStyle::s && p.word_length == n && p.frac_bits == f) \
+        return std::make_unique<VerilatedOrientation<V>>(f);
     ORBVP_ORIENTATION_RTL_MODELS(ORBVP_MAKE)
 #undef ORBVP_MAKE
-    (void)word_length;
-    (void)frac_bits;
+    (void)p;
     return nullptr;
 }
 

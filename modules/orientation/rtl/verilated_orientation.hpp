@@ -3,10 +3,18 @@
 #pragma once
 #include <verilated.h>
 
+#include <type_traits>
+#include <utility>
+
 #include "modules/common/rtl/verilated_clock.hpp"
 #include "modules/orientation/rtl/orientation_pins.hpp"
 
 namespace orbvp {
+
+template <class V, class = void>
+struct has_in_ready : std::false_type {};
+template <class V>
+struct has_in_ready<V, std::void_t<decltype(std::declval<V&>().in_ready)>> : std::true_type {};
 
 template <class V>
 class VerilatedOrientation final : public OrientationPins {
@@ -27,6 +35,11 @@ public:
     }
     void clock() override { clock_period(model_); }
     void set_reset(bool asserted) override { model_.rst = asserted; }
+    // The pipelined unit has no in_ready port: it takes a feature every clock.
+    bool in_ready() const override {
+        if constexpr (has_in_ready<V>::value) return model_.in_ready;
+        return true;
+    }
     bool out_valid() const override { return model_.out_valid; }
     SinCos result() const override { return {sign_extend(model_.sin_q), sign_extend(model_.cos_q)}; }
 
