@@ -172,12 +172,7 @@ std::uint64_t LevelExtraction::describe_range(int first, int end) {
                 ++dropped_;
                 continue;
             }
-            BlockCommand d;
-            d.op = BlockOp::Describe;
-            d.index = i;
-            d.count = buffered_;
-            d.held = {{{"detection", desc_det_}, {"output_buffer", desc_out_}, {}}};
-            desc_det_ = desc_out_ = 0;
+            const BlockCommand d = describe_command(i);
             sc_core::sc_time t = t_sync_;
             const BlockCommand res = send(cu_.descriptor, d, t);
             ok_ = !res.error;
@@ -191,6 +186,16 @@ std::uint64_t LevelExtraction::describe_range(int first, int end) {
         t_sync_ = batch_end;
     }
     return out_wait;
+}
+
+BlockCommand LevelExtraction::describe_command(int i) {
+    BlockCommand d;
+    d.op = BlockOp::Describe;
+    d.index = i;
+    d.count = buffered_;
+    d.held = {{{"detection", desc_det_}, {"output_buffer", desc_out_}, {}}};
+    desc_det_ = desc_out_ = 0;
+    return d;
 }
 
 void LevelExtraction::enqueue_row(int r) {
@@ -225,13 +230,7 @@ void LevelExtraction::enqueue_row(int r) {
             t = ready;
             ok_ = drain(t);
         }
-        BlockCommand d;
-        d.op = BlockOp::Describe;
-        d.index = i;
-        d.count = buffered_;
-        d.held = {{{"detection", desc_det_}, {"output_buffer", desc_out_}, {}}};
-        desc_det_ = desc_out_ = 0;
-        const BlockCommand res = send(cu_.descriptor, d, t);
+        const BlockCommand res = send(cu_.descriptor, describe_command(i), t);
         ok_ = ok_ && !res.error;
         *engine = t;
         t_written_ = std::max(t_written_, t);

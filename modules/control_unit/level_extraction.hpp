@@ -50,6 +50,8 @@ private:
     // decoupled: the features of row `r` into the queue, each to the first free engine; the
     // stream waits only while the queue is full.
     void enqueue_row(int r);
+    // The Describe command of feature i, carrying (and clearing) the holds since the last one.
+    BlockCommand describe_command(int i);
     void finish_queue();  // decoupled: the level ends when the engines have emptied the queue
     // When the last sin/cos detected so far is in RAM2 (an iterative orientation unit may lag).
     sc_core::sc_time all_oriented() const;
