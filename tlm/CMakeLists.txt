@@ -24,6 +24,7 @@ add_library(orbvp_tlm STATIC
   onchip_ram.cpp
   dmi_cache.cpp
   process_guard.cpp
+  sanitizer_main_stack.cpp
 )
 target_link_libraries(orbvp_tlm
   PUBLIC PkgConfig::SYSTEMC nlohmann_json::nlohmann_json orbvp_config

@@ -22,6 +22,7 @@
 #include "platform/soc/fault_injector.hpp"
 #include "platform/soc/soc.hpp"
 #include "tlm/process_guard.hpp"
+#include "tlm/sanitizer_main_stack.hpp"
 
 namespace orbvp {
 namespace fs = std::filesystem;
@@ -112,6 +113,7 @@ int run_scenario(const RunOptions& o, const ArmTask& task, const std::string& pr
         });
         const auto t0 = std::chrono::steady_clock::now();
         try {
+            const SanitizerMainStack main_stack_after;
             sc_core::sc_start();
         } catch (const std::exception&) {
             if (soc->protocol_violations() == 0) throw;

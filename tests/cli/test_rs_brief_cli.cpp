@@ -52,10 +52,11 @@ BOOST_AUTO_TEST_CASE(platform_describes_what_the_model_describes) {
 BOOST_AUTO_TEST_CASE(resources_from_its_parts) {
     const Run& steered = run_with("");
     const Run& rs = run_with(kRs);
-    const auto& parts = rs.report["resources"]["blocks"]["descriptor"]["parts"];
+    const auto& descriptor = rs.report["resources"]["blocks"]["descriptor"];
     for (const char* part : {"engines", "angle_bin", "bit_rotator", "descriptor_register"})
-        BOOST_TEST(parts.contains(part), part);
-    BOOST_TEST(!rs.report["resources"]["blocks"]["descriptor"]["memories"].contains("pattern"));
+        BOOST_TEST(descriptor.at("parts").contains(part), part);
+    // No pattern ROM: the block declares no memories at all, so the key may be absent.
+    BOOST_TEST(!(descriptor.contains("memories") && descriptor["memories"].contains("pattern")));
     BOOST_TEST(aluts(rs, "descriptor") * 4 < aluts(steered, "descriptor"));
     // The same cycles per feature; its pattern stays within 15 pixels, so LB3 is the paper's 31
     // lines instead of the default pattern's 43 and the descriptor follows detection sooner.

@@ -43,11 +43,15 @@
 #include <functional>
 #include <string>
 
+#include "tlm/sanitizer_main_stack.hpp"
+
 namespace orbvp::testing {
 
 // Completes elaboration (binding checks, end_of_elaboration) once; later calls do nothing.
 inline void elaborate() {
-    if (sc_core::sc_get_status() == sc_core::SC_ELABORATION) sc_core::sc_start(sc_core::SC_ZERO_TIME);
+    if (sc_core::sc_get_status() != sc_core::SC_ELABORATION) return;
+    const SanitizerMainStack main_stack_after;
+    sc_core::sc_start(sc_core::SC_ZERO_TIME);
 }
 
 // Starts fn as a dynamic SC_THREAD; it runs at the next run().
@@ -59,6 +63,7 @@ inline void spawn(const std::string& name, std::function<void()> fn) {
 // Runs until no event is pending (or for at most `limit`), returns the simulated time elapsed.
 inline sc_core::sc_time run(const sc_core::sc_time& limit = sc_core::sc_time(1, sc_core::SC_SEC)) {
     const sc_core::sc_time start = sc_core::sc_time_stamp();
+    const SanitizerMainStack main_stack_after;
     sc_core::sc_start(limit, sc_core::SC_EXIT_ON_STARVATION);
     return sc_core::sc_time_stamp() - start;
 }
