@@ -1,11 +1,14 @@
 // report.json against its schema (docs/report.schema.json, installed as
 // share/orbvp/report.schema.json): every bundled scenario's report is valid, every key it has is
 // described, its schema_version is the schema's and its orbvp_version is `orbvp --version`'s;
-// and the checker refuses what the schema does not allow.
+// every number the schema describes names its unit; and the checker refuses what the schema does
+// not allow.
 #define BOOST_TEST_MODULE test_report_schema
 #include <boost/test/unit_test.hpp>
 
+#include <algorithm>
 #include <filesystem>
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -41,7 +44,45 @@ json report_of(const fs::path& scenario) {
     return json::parse(orbvp::test::slurp(out + "/report.json"));
 }
 
+bool is_number(const json& node) {
+    const json t = node.value("type", json());
+    const auto numeric = [](const json& one) { return one == "number" || one == "integer"; };
+    return t.is_array() ? std::any_of(t.begin(), t.end(), numeric) : numeric(t);
+}
+
+// The numbers of the schema whose unit is neither in their key (latency_ms) nor in their
+// description ("cycles over the run", "... (count)").
+void unitless_numbers(const json& node, const std::string& path, const std::string& key,
+                      std::vector<std::string>& found) {
+    static const std::regex unit_suffix("_(ms|s|ns|us|mj|pj|w|hz|bytes|bits|cycles|fps)$");
+    static const std::regex unit_first("^(ms|s|ns|us|W|mJ|pJ|Hz|MHz|bytes|bits|words|cycles|fraction)\\b");
+    static const std::regex unit_named(
+        "\\b(bytes|bits|words|cycles|frames per second)\\b|\\((count|index|code|register value)\\b|in the unit");
+    if (!node.is_object()) return;
+    const std::string d = node.value("description", "");
+    if (is_number(node) && !std::regex_search(key, unit_suffix) && !std::regex_search(d, unit_first) &&
+        !std::regex_search(d, unit_named))
+        found.push_back(path + ": \"" + d + "\"");
+    if (node.contains("properties"))
+        for (const auto& [k, v] : node["properties"].items()) unitless_numbers(v, path + "/" + k, k, found);
+    if (node.contains("items")) unitless_numbers(node["items"], path + "[]", key, found);
+    if (node.contains("additionalProperties")) unitless_numbers(node["additionalProperties"], path + "/*", key, found);
+    if (node.contains("$defs"))
+        for (const auto& [k, v] : node["$defs"].items()) unitless_numbers(v, "#" + k, k, found);
+}
+
 }  // namespace
+
+BOOST_AUTO_TEST_CASE(every_number_names_its_unit) {
+    std::vector<std::string> unitless;
+    unitless_numbers(schema(), "", "", unitless);
+    BOOST_TEST(unitless.empty(), "numbers without a unit in their key or description:" << joined(unitless));
+    std::vector<std::string> planted;  // the check finds one
+    json bad = schema();
+    bad["properties"]["summary"]["properties"]["mystery"] = {{"type", "number"}, {"description", "how much"}};
+    unitless_numbers(bad, "", "", planted);
+    BOOST_TEST(planted.size() == 1u);
+}
 
 BOOST_AUTO_TEST_CASE(every_bundled_scenarios_report_is_valid_and_described) {
     orbvp::test::SchemaSubset checker(schema());
