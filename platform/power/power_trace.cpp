@@ -147,6 +147,7 @@ PowerTrace::Written PowerTrace::finish(const std::vector<RecordedFrame>& frames,
     const std::size_t group = (n + kPlotPoints - 1) / kPlotPoints, points = (n + group - 1) / group;
     // One stream per stacked area, each writing its own block of the file.
     std::vector<std::ofstream> areas(write_plot ? stride : 0);
+    const std::vector<std::size_t> order = stack_order();
     if (write_plot) areas[0].open(plot_path, std::ios::binary | std::ios::trunc);
     for (std::size_t a = 1; a < areas.size(); ++a) {
         areas[a].open(plot_path, std::ios::binary | std::ios::in | std::ios::out);
@@ -210,7 +211,7 @@ PowerTrace::Written PowerTrace::finish(const std::vector<RecordedFrame>& frames,
         if (k % group == 0) group_ms = start_ms;
         double top = 0;
         for (std::size_t a = 0; a < areas.size(); ++a) {
-            top += row[a];
+            top += row[order[a]];
             tops[a] = k % group == 0 ? top : std::max(tops[a], top);
             if ((k + 1) % group && k + 1 != n) continue;
             const double record[2] = {group_ms, tops[a]};
@@ -233,27 +234,36 @@ PowerTrace::Written PowerTrace::finish(const std::vector<RecordedFrame>& frames,
     return out;
 }
 
+std::vector<std::size_t> PowerTrace::stack_order() const {
+    const std::size_t cols = blocks_.size() + 1;  // the blocks, then ddr, static, arm
+    std::vector<std::size_t> order{cols, cols - 1, cols + 1};
+    for (std::size_t b = 0; b + 1 < cols; ++b) order.push_back(b);
+    return order;
+}
+
 std::string PowerTrace::gnuplot_script(std::size_t n, const std::string& data_name, const std::string& png_name) const {
-    // Stacked areas: area a (0 .. areas-1) is the sum of the first a+1 columns, drawn largest
-    // first, each from its own block of the plot data finish() wrote (gnuplot reads only that block).
-    const std::size_t areas = blocks_.size() + 3;
+    // Stacked areas: area a (0 .. areas-1) is the sum of the first a+1 columns of stack_order(),
+    // drawn largest first, each from its own block of the plot data finish() wrote (gnuplot reads
+    // only that block).
+    const std::vector<std::size_t> order = stack_order();
     auto area = [&](std::size_t a) {
         return "'" + gnuplot_text(data_name) + "' binary record=" + std::to_string(n) +
                " skip=" + std::to_string(a * n * 2 * sizeof(double)) + " format='%2double' using 1:2";
     };
     std::string gp = "set terminal pngcairo size 1100,560\nset output '" + gnuplot_text(png_name) +
-                     "'\nset termoption noenhanced\nset title 'Power over time (stacked)'\n"
-                     "set xlabel 'simulated time (ms)'\nset ylabel 'power (W)'\nset grid\nset key outside right top\n"
-                     "set style fill solid 0.85 noborder\nplot ";
+                     "'\nset termoption noenhanced\nset title 'Power over time (stacked; static, DDR and ARM at the "
+                     "base)'\nset xlabel 'simulated time (ms)'\nset ylabel 'power (W)'\nset grid\n"
+                     "set key outside right top\nset style fill solid 0.85 noborder\nplot ";
     std::vector<std::string> names = blocks_;
     for (const char* extra : {"ddr", "static", "arm"}) names.push_back(extra);
-    // Distinct colours for up to 20 areas (gnuplot's default cycle repeats after 8).
+    // The base in greys; the blocks in 20 distinct colours (gnuplot's default cycle repeats after 8).
+    static const char* kBase[] = {"#d9d9d9", "#b0b0b0", "#8a8a8a"};
     static const char* kColours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2",
-                                     "#7f7f7f", "#bcbd22", "#17becf", "#aec7e8", "#ffbb78", "#98df8a", "#ff9896",
-                                     "#c5b0d5", "#c49c94", "#f7b6d2", "#dbdb8d", "#9edae5", "#393b79"};
-    for (std::size_t a = areas; a-- > 0;)
-        gp += area(a) + " with filledcurves x1 lc rgb '" + kColours[a % 20] + "' title '" + gnuplot_text(names[a]) +
-              "'" + (a > 0 ? ", " : "\n");
+                                     "#bcbd22", "#17becf", "#aec7e8", "#ffbb78", "#98df8a", "#ff9896", "#c5b0d5",
+                                     "#c49c94", "#f7b6d2", "#dbdb8d", "#9edae5", "#393b79", "#637939"};
+    for (std::size_t a = order.size(); a-- > 0;)
+        gp += area(a) + " with filledcurves x1 lc rgb '" + (a < 3 ? kBase[a] : kColours[(a - 3) % 20]) + "' title '" +
+              gnuplot_text(names[order[a]]) + "'" + (a > 0 ? ", " : "\n");
     return gp;
 }
 

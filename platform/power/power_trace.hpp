@@ -50,7 +50,7 @@ public:
     // At the end (end_s: the run's length): every window in order into power.csv at csv_path
     // (header "time_ms,<block>_w...,ddr_w,static_w,arm_w,total_w", one row per window: its
     // start) and the plot data at plot_path: native doubles, per stacked area (whose top is the
-    // running sum of the columns) a block of at most kPlotPoints (start in ms, top) records, so
+    // running sum of the columns in stack_order()) a block of at most kPlotPoints (start in ms, top) records, so
     // gnuplot reads only its own block (parsing power.csv's text once per area cost more than the
     // whole simulation). An empty path: that file is not written (its figures still come back).
     // Throws std::runtime_error naming a file that cannot be written. `total`
@@ -75,6 +75,9 @@ private:
         std::vector<std::vector<double>> active;  // per window: the ARM's active terms in frame order
     };
     Partial sum(const std::vector<RecordedFrame>& frames, std::size_t first, std::size_t end, std::size_t n) const;
+    // The plot's stack, bottom up, as power.csv's columns: the run-long base (static, DDR, ARM)
+    // first, so that the blocks' small varying shares sit on it instead of being split by it.
+    std::vector<std::size_t> stack_order() const;
 
     const Soc& soc_;
     const PowerModel& power_;

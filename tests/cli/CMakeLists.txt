@@ -48,6 +48,9 @@ target_compile_definitions(test_install PRIVATE ORBVP_CMAKE="${CMAKE_COMMAND}" O
 # Frame decoding (libspng, libjpeg-turbo, PGM) against OpenCV's imread on real photographs.
 orbvp_add_test(test_image_io SOURCES test_image_io.cpp LIBS orbvp_platform ${OpenCV_LIBS})
 
+# power.png, timeline.png and a sweep's plots drawn by gnuplot from small runs, decoded by OpenCV.
+orbvp_add_test(test_plots SOURCES test_plots.cpp LIBS ${OpenCV_LIBS})
+
 # trace.json (trace-event format) and trace.vcd of orbvp run: structure, tracks, times, determinism.
 orbvp_add_test(test_trace SOURCES test_trace.cpp LIBS orbvp_platform)
 # Written as the run goes: a task reporting frames out of step fails the run rather than the traces.
