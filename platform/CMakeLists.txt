@@ -34,7 +34,7 @@ orbvp_room(run run/command_budget.cpp run/diff_command.cpp run/explain_command.c
 target_sources(orbvp_platform_run PRIVATE run/firmware_task.cpp)  # cpu.model=iss
 orbvp_room(sweep sweep/require_expr.cpp sweep/slurm_backend.cpp sweep/slurm_options.cpp sweep/sweep_backend.cpp sweep/sweep_command.cpp sweep/sweep_find.cpp sweep/sweep_outdir.cpp sweep/sweep_plots.cpp sweep/sweep_progress.cpp sweep/sweep_results.cpp sweep/sweep_spec.cpp sweep/sweep_spec_reader.cpp sweep/spec_values.cpp
   LINKS orbvp_platform_run)
-orbvp_room(uncertainty uncertainty/histogram_plot.cpp uncertainty/latin_hypercube.cpp uncertainty/sensitivity.cpp uncertainty/tornado_plot.cpp uncertainty/uncertainty_command.cpp uncertainty/uncertainty_plan.cpp uncertainty/uncertainty_report.cpp
+orbvp_room(uncertainty uncertainty/histogram_plot.cpp uncertainty/latin_hypercube.cpp uncertainty/sensitivity.cpp uncertainty/sweep_point_studies.cpp uncertainty/tornado_plot.cpp uncertainty/uncertainty_command.cpp uncertainty/uncertainty_plan.cpp uncertainty/uncertainty_report.cpp
   LINKS orbvp_platform_sweep)
 orbvp_room(calibrate calibrate/calibrate_command.cpp calibrate/calibration_fit.cpp calibrate/calibration_spec.cpp
   LINKS orbvp_platform_uncertainty)

@@ -15,6 +15,7 @@
 #include "platform/run/explain_command.hpp"
 #include "platform/run/run_command.hpp"
 #include "platform/sweep/sweep_command.hpp"
+#include "platform/uncertainty/sweep_point_studies.hpp"
 #include "platform/uncertainty/uncertainty_command.hpp"
 #include "tlm/config/closest_names.hpp"
 #include "tlm/config/param_set.hpp"
@@ -126,6 +127,15 @@ int sc_main(int argc, char** argv) {
         ->add_option("--sbatch-arg", sw.slurm.sbatch_args,
                      "slurm: one more sbatch option, as --sbatch-arg=--qos=low (repeatable; after slurm.sbatch_args)")
         ->allow_extra_args(false);
+    sweep
+        ->add_option("--uncertainty", sw.uncertainty,
+                     "an uncertainty study of N samples at each point (its values fixed): 5/50/95 % columns, "
+                     "error bars")
+        ->check(CLI::Range(orbvp::kMinUncertaintySamples, 100000));
+    std::uint64_t sweep_seed = 1;
+    auto* sweep_seed_option = sweep->add_option("--uncertainty-seed", sweep_seed,
+                                                "seed of every point's samples (default 1): the same seed, the same "
+                                                "files");
     std::string task_script, task_batch;
     auto* sweep_task = app.add_subcommand("sweep-task", "")->group("");  // the Slurm job script's interpreter
     sweep_task->add_option("SCRIPT", task_script)->required();
@@ -208,7 +218,11 @@ int sc_main(int argc, char** argv) {
     }
     orbvp::Verbosity::set(quiet ? -1 : verbose);
     if (*runcmd) return orbvp::run_platform(run);
-    if (*sweep) return orbvp::run_sweep(sw);
+    if (*sweep) {
+        if (sweep_seed_option->count() > 0) sw.uncertainty_seed = sweep_seed;
+        orbvp::SweepPointStudies studies;
+        return orbvp::run_sweep(sw, &studies);
+    }
     if (*sweep_task) return orbvp::run_sweep_task(task_batch);
     if (*calibrate) return orbvp::run_calibrate(cal);
     if (*uncertainty) return orbvp::run_uncertainty(unc);

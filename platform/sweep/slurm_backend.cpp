@@ -54,7 +54,7 @@ std::vector<PointRecord> SlurmBackend::evaluate(const std::vector<SweepPoint>& p
     if (!todo.empty()) {
         const fs::path dir = fs::absolute(fs::path(outdir_) / "slurm");
         fs::create_directories(dir);
-        const std::string tag = "batch" + std::to_string(batches_++);
+        const std::string tag = batch_name + std::to_string(batches_++);
         nlohmann::json batch = {{"scenario", fs::absolute(scenario_).string()},
                                 {"outdir", fs::absolute(outdir_).string()},
                                 {"chunk", chunk_},

@@ -25,6 +25,9 @@ public:
     // the records of the points already done (the others failed with "submitted").
     std::vector<PointRecord> evaluate(const std::vector<SweepPoint>& points) override;
     const std::string& job_id() const { return job_id_; }
+    // The job files' names under OUTDIR/slurm: <batch_name><n>.json, .sbatch, _<task>.log. Two
+    // backends of one OUTDIR (a sweep's points and their studies' runs) name theirs apart.
+    std::string batch_name = "batch";
 
 private:
     std::string scenario_, outdir_;

@@ -1,8 +1,11 @@
 // `orbvp sweep` and the interpreter of its Slurm array tasks.
 #pragma once
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "platform/sweep/point_studies.hpp"
 #include "platform/sweep/slurm_options.hpp"
 
 namespace orbvp {
@@ -15,8 +18,12 @@ struct SweepOptions {
     bool wait = true;               // slurm: false = submit, then `--collect`
     std::string collect;            // OUTDIR of a submitted sweep to gather
     SlurmOptions slurm;             // slurm: over the spec's slurm: section
+    int uncertainty = 0;            // --uncertainty N: each point's study (over the spec's uncertainty:)
+    std::optional<std::uint64_t> uncertainty_seed;  // --uncertainty-seed S
 };
-int run_sweep(SweepOptions o);
+// `studies`: what --uncertainty (or the spec's uncertainty:) runs at each point; a sweep that asks
+// for them without is refused.
+int run_sweep(SweepOptions o, PointStudies* studies = nullptr);
 int run_sweep_task(const std::string& batch_file);  // inside a Slurm array task
 
 }  // namespace orbvp

@@ -34,10 +34,12 @@ void refuse(const fs::path& dir, const std::string& written_by, const std::vecto
 
 }  // namespace
 
-std::unique_ptr<OutputLock> claim_sweep_outdir(const std::string& outdir, const SweepSpec& spec, bool write) {
+std::unique_ptr<OutputLock> claim_sweep_outdir(const std::string& outdir, const SweepSpec& spec, bool write,
+                                               const std::vector<std::string>& extra) {
     std::set<std::string> names{"sweep.json",   "runs",        "plots",      "slurm",      "results.csv",
                                 "results.json", "answer.json", "pareto.png", "frame-cache"};
     for (const auto& k : spec.varied_keys()) names.insert(k + ".png");
+    names.insert(extra.begin(), extra.end());
     return claim_points_outdir(outdir, {"orbvp sweep", "results.csv", names}, write);
 }
 

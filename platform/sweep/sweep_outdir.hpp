@@ -8,6 +8,7 @@
 #include <memory>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "platform/sweep/sweep_spec.hpp"
 
@@ -19,7 +20,9 @@ class OutputLock;
 // (held while the returned lock lives: a second sweep into it is refused), creates it and
 // writes the marker with the names this sweep may write (so a sweep killed half-way leaves a
 // folder its next run accepts). `--collect` checks without writing (and returns no lock).
-std::unique_ptr<OutputLock> claim_sweep_outdir(const std::string& outdir, const SweepSpec& spec, bool write);
+// `extra`: the names the sweep's point studies write (PointStudies::outdir_names).
+std::unique_ptr<OutputLock> claim_sweep_outdir(const std::string& outdir, const SweepSpec& spec, bool write,
+                                               const std::vector<std::string>& extra = {});
 
 // The same for another command whose points run under OUTDIR/runs (`orbvp uncertainty`): the
 // marker's written_by, the file only that command writes, and the top-level names it may write.

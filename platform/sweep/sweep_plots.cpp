@@ -24,6 +24,14 @@ std::string quoted(const std::string& s) { return "'" + gnuplot_text(s) + "'"; }
 
 std::string label(const std::string& f) { return figure_is_maximized(f) ? f + " (higher is better)" : f; }
 
+// " low high" of a point's 5-95 % interval of `f` (sweep --uncertainty), or the value twice (no bar)
+// when its study has none.
+std::string interval_columns(const PointRecord& r, const std::string& f, double value) {
+    const auto it = r.intervals.find(f);
+    return it == r.intervals.end() ? " " + std::to_string(value) + " " + std::to_string(value)
+                                   : " " + std::to_string(it->second.p5) + " " + std::to_string(it->second.p95);
+}
+
 // A plot's files, under the same fixed names in gnuplot's private folder and in OUTDIR/plots
 // (kept there so the plot can be redrawn by hand: cd plots && gnuplot NAME.gp).
 class PlotFiles {
@@ -46,6 +54,7 @@ private:
 
 void pareto_plot(PlotFiles& files, const SweepSpec& spec, const std::vector<PointRecord>& rs) {
     const std::string x = spec.objectives[0], y = spec.objectives.size() > 1 ? spec.objectives[1] : "";
+    const bool bars = spec.uncertainty.on();  // each point's 5-95 % interval
     std::string all, front;
     std::vector<std::pair<double, double>> f;
     int i = 0;
@@ -53,7 +62,9 @@ void pareto_plot(PlotFiles& files, const SweepSpec& spec, const std::vector<Poin
         ++i;
         if (!r.completed()) continue;
         const double xv = r.figures.at(x), yv = y.empty() ? double(i) : r.figures.at(y);
-        all += std::to_string(xv) + " " + std::to_string(yv) + "\n";
+        all += std::to_string(xv) + " " + std::to_string(yv);
+        if (bars) all += interval_columns(r, x, xv) + (y.empty() ? "" : interval_columns(r, y, yv));
+        all += "\n";
         if (r.pareto) f.emplace_back(xv, yv);
     }
     std::sort(f.begin(), f.end());
@@ -65,8 +76,12 @@ void pareto_plot(PlotFiles& files, const SweepSpec& spec, const std::vector<Poin
                "set terminal pngcairo size 900,640\nset output 'pareto.png'\nset termoption noenhanced\nset title " +
                    quoted(title) + "\nset grid\nset key outside bottom center horizontal\n" +
                    "set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\n" + "set xlabel " + quoted(label(x)) +
-                   "\nset ylabel " + quoted(y.empty() ? "point" : label(y)) + "\n" +
-                   "plot 'pareto_all.dat' using 1:2 with points pt 7 ps 0.8 lc rgb '#a0a0a0' title 'all points', "
+                   "\nset ylabel " + quoted(y.empty() ? "point" : label(y)) + "\n" + "plot 'pareto_all.dat' " +
+                   (!bars       ? std::string("using 1:2 with points pt 7 ps 0.8")
+                    : y.empty() ? std::string("using 1:2:3:4 with xerrorbars pt 7 ps 0.8")
+                                : std::string("using 1:2:3:4:5:6 with xyerrorbars pt 7 ps 0.8")) +
+                   " lc rgb '#a0a0a0' title 'all points" + (bars ? " (5-95 % intervals)" : "") +
+                   "', "
                    "'pareto_front.dat' using 1:2 with points pt 7 ps 1.4 lc rgb '#d62728' title 'Pareto front (over "
                    "every objective)'\n");
 }
@@ -75,14 +90,18 @@ void parameter_plot(PlotFiles& files, const std::string& name, const std::string
                     const SweepSpec& spec, const std::vector<PointRecord>& rs) {
     bool all_numeric = true;
     for (const auto& r : rs) all_numeric = all_numeric && numeric(r.point.values[column].second);
-    std::map<std::string, int> ordinal;  // a choice parameter: its values in order of appearance
+    std::map<std::string, int> ordinal;       // a choice parameter: its values in order of appearance
+    const bool bars = spec.uncertainty.on();  // each objective's value, then its 5-95 % interval
     std::string data;
     for (const auto& r : rs) {
         if (!r.completed()) continue;
         const std::string& v = r.point.values[column].second;
         if (!ordinal.count(v)) ordinal.emplace(v, int(ordinal.size()));
         data += all_numeric ? v : std::to_string(ordinal[v]);
-        for (const auto& o : spec.objectives) data += " " + std::to_string(r.figures.at(o));
+        for (const auto& o : spec.objectives) {
+            data += " " + std::to_string(r.figures.at(o));
+            if (bars) data += interval_columns(r, o, r.figures.at(o));
+        }
         data += " \"" + gnuplot_text(v) + "\"\n";
     }
     files.write(name + ".dat", data);
@@ -95,8 +114,11 @@ void parameter_plot(PlotFiles& files, const std::string& name, const std::string
     if (all_numeric) gp += "set xlabel " + quoted(key) + "\n";
     for (std::size_t i = 0; i < n; ++i) {
         gp += "set title " + quoted(label(spec.objectives[i])) + "\n";
-        gp += "plot '" + name + ".dat' using 1:" + std::to_string(i + 2) +
-              (all_numeric ? "" : ":xtic(" + std::to_string(n + 2) + ")") + " with points pt 7 ps 1 lc rgb '#1f77b4'\n";
+        const std::size_t per = bars ? 3 : 1, c = 2 + per * i, label_column = 2 + per * n;
+        gp += "plot '" + name + ".dat' using 1:" + std::to_string(c) +
+              (bars ? ":" + std::to_string(c + 1) + ":" + std::to_string(c + 2) : "") +
+              (all_numeric ? "" : ":xtic(" + std::to_string(label_column) + ")") + " with " +
+              (bars ? "yerrorbars" : "points") + " pt 7 ps 1 lc rgb '#1f77b4'\n";
     }
     files.draw(name, gp + "unset multiplot\n");
 }

@@ -98,11 +98,25 @@ std::string results_csv(const SweepSpec& spec, const std::vector<PointRecord>& r
     for (const auto& k : spec.varied_keys()) out += csv_field(k) + ",";
     const std::vector<std::string> figures = spec.figures();
     for (const auto& f : figures) out += csv_field(f) + ",";
-    out += "pareto,status,run_dir\n";
+    out += "pareto,status,run_dir";
+    // the intervals after every column of a sweep without them, which keep their places
+    const bool intervals = spec.uncertainty.on();
+    if (intervals)
+        for (const auto& f : figures)
+            out += "," + csv_field(f + "_p5") + "," + csv_field(f + "_p50") + "," + csv_field(f + "_p95");
+    out += "\n";
     for (const auto& r : records) {
         for (const auto& [k, v] : r.point.values) out += csv_field(v) + ",";
         for (const auto& f : figures) out += (r.completed() ? number(r.figures.at(f)) : "") + ",";
-        out += std::string(r.pareto ? "1" : "0") + "," + r.status() + "," + csv_field(r.run_dir) + "\n";
+        out += std::string(r.pareto ? "1" : "0") + "," + r.status() + "," + csv_field(r.run_dir);
+        if (intervals)
+            for (const auto& f : figures) {
+                const auto it = r.intervals.find(f);
+                out += it == r.intervals.end()
+                           ? std::string(",,,")
+                           : "," + number(it->second.p5) + "," + number(it->second.p50) + "," + number(it->second.p95);
+            }
+        out += "\n";
     }
     return out;
 }
@@ -118,16 +132,25 @@ nlohmann::json results_json(const SweepSpec& spec, const std::vector<PointRecord
                             {"reused", r.reused},   {"wall_s", r.result.wall_s}};
         if (!r.completed()) p["error"] = r.error();
         if (!r.result.ok) p["exit_code"] = r.result.exit_code;
+        if (spec.uncertainty.on()) {
+            nlohmann::json intervals = nlohmann::json::object();
+            for (const auto& [k, v] : r.intervals) intervals[k] = {{"p5", v.p5}, {"p50", v.p50}, {"p95", v.p95}};
+            p["intervals"] = intervals;
+            p["uncertainty_dir"] = r.study_dir;
+        }
         points.push_back(p);
     }
     nlohmann::json fixed = nlohmann::json::object();
     for (const auto& [k, v] : spec.fixed) fixed[k] = v;
-    return {{"spec", spec.path},
-            {"scenario", spec.scenario},
-            {"set", fixed},
-            {"varied", spec.varied_keys()},
-            {"objectives", spec.objectives},
-            {"points", points}};
+    nlohmann::json j = {{"spec", spec.path},
+                        {"scenario", spec.scenario},
+                        {"set", fixed},
+                        {"varied", spec.varied_keys()},
+                        {"objectives", spec.objectives},
+                        {"points", points}};
+    if (spec.uncertainty.on())
+        j["uncertainty"] = {{"samples", spec.uncertainty.samples}, {"seed", spec.uncertainty.seed}};
+    return j;
 }
 
 void write_results(const std::string& outdir, const SweepSpec& spec, const std::vector<PointRecord>& records) {

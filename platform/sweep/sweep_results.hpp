@@ -11,6 +11,11 @@
 
 namespace orbvp {
 
+// A figure's 5 %, 50 % and 95 % points over a point's uncertainty study (sweep --uncertainty).
+struct FigureInterval {
+    double p5 = 0, p50 = 0, p95 = 0;
+};
+
 struct PointRecord {
     SweepPoint point;
     PointResult result;
@@ -26,6 +31,10 @@ struct PointRecord {
     const std::string& error() const { return result.ok ? no_frame : result.error; }
     bool pareto = false;
     std::string run_dir;  // relative to the sweep's OUTDIR
+    // With --uncertainty: per figure of SweepSpec::figures(), when the study had samples; and
+    // the study's folder relative to OUTDIR.
+    std::map<std::string, FigureInterval> intervals;
+    std::string study_dir;
 };
 
 // The run folder of a point inside OUTDIR.
@@ -38,8 +47,8 @@ void read_figures(PointRecord& r, const std::vector<std::string>& names = sweep_
 // Marks the non-dominated ok points (each objective minimized, or maximized, figure_is_maximized).
 void mark_pareto(std::vector<PointRecord>& records, const std::vector<std::string>& objectives);
 
-// results.csv: varied parameters, spec.figures(), pareto, status, run_dir. Deterministic (no wall
-// time).
+// results.csv: varied parameters, spec.figures(), pareto, status, run_dir and, with
+// --uncertainty, <figure>_p5, <figure>_p50, <figure>_p95 per figure. Deterministic (no wall time).
 std::string results_csv(const SweepSpec& spec, const std::vector<PointRecord>& records);
 nlohmann::json results_json(const SweepSpec& spec, const std::vector<PointRecord>& records);
 

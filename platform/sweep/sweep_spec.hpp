@@ -10,6 +10,8 @@
 //   outputs: [report]                       # what each point writes (orbvp run --outputs);
 //                                           # default report: report.json and trace.csv only
 //   slurm: {partition: batch, time: "0:30:00"}   # optional: --backend slurm's requests
+//   uncertainty: {samples: 16, seed: 1}     # optional: an uncertainty study at each point
+//                                           # (orbvp sweep --uncertainty N), not with find:
 // or, instead of grid/random, a deadline question answered by bisection:
 //   find: {parameter: clock.hz, min: 50e6, max: 400e6, tolerance: 1e6,
 //          require: "skipped_frames == 0 and latency_ms <= 16.7"}
@@ -46,6 +48,15 @@ struct FindSpec {
     RequireExpr require;
 };
 
+// Each point's uncertainty study (`uncertainty:` or --uncertainty N): `samples` Latin hypercube
+// samples of the scenario's ranged parameters with the point's values fixed; none when 0.
+struct UncertaintySpec {
+    int samples = 0;
+    std::uint64_t seed = 1;
+    bool on() const { return samples > 0; }
+};
+constexpr int kMinUncertaintySamples = 2;
+
 struct SweepPoint {
     std::vector<std::pair<std::string, std::string>> values;  // the varied keys, canonical text
     std::string hash;                                         // 16 hex digits: scenario + every --set
@@ -65,6 +76,7 @@ struct SweepSpec {
     OutputSet outputs = OutputSet::report_only();  // each point's (OutputSet::parse of `outputs:`)
     std::optional<FindSpec> find;
     SlurmOptions slurm;
+    UncertaintySpec uncertainty;
 
     std::vector<std::string> varied_keys() const;  // results.csv's parameter columns, in order
     // results.csv's figure columns: sweep_figures(), then the other figures the objectives and

@@ -47,6 +47,7 @@ private:
     void find(const YAML::Node& v, const std::string& where);
     void outputs(const YAML::Node& v, const std::string& where);
     void slurm(const YAML::Node& v, const std::string& where);
+    void uncertainty(const YAML::Node& v, const std::string& where);
     // The points named so far, checked as each axis and the samples are read: the values kept
     // until a spec is refused stay under twice the cap.
     void check_points() const;
@@ -56,7 +57,7 @@ private:
     const fs::path dir_;
     ParamSet params_;
     SweepSpec s_;
-    std::string grid_at_, random_at_;
+    std::string grid_at_, random_at_, uncertainty_at_;
     bool have_random_ = false;
 };
 
@@ -74,11 +75,12 @@ SweepSpec SpecReader::read() {
         else if (key == "find") find(kv.second, where);
         else if (key == "outputs") outputs(kv.second, where);
         else if (key == "slurm") slurm(kv.second, where);
+        else if (key == "uncertainty") uncertainty(kv.second, where);
         else
-            throw ParamError(
-                where + ": unknown key '" + key + "'" +
-                did_you_mean(key, {"scenario", "set", "grid", "random", "objectives", "find", "outputs", "slurm"}) +
-                " (expected scenario, set, grid, random, objectives, find, outputs, slurm)");
+            throw ParamError(where + ": unknown key '" + key + "'" +
+                             did_you_mean(key, {"scenario", "set", "grid", "random", "objectives", "find", "outputs",
+                                                "slurm", "uncertainty"}) +
+                             " (expected scenario, set, grid, random, objectives, find, outputs, slurm, uncertainty)");
     }
     finish();
     return std::move(s_);
@@ -303,6 +305,32 @@ void SpecReader::slurm(const YAML::Node& v, const std::string& where) {
     }
 }
 
+void SpecReader::uncertainty(const YAML::Node& v, const std::string& where) {
+    if (!v.IsMap()) throw ParamError(where + ": uncertainty: expected {samples, seed}");
+    uncertainty_at_ = where;
+    bool have_samples = false;
+    for (const auto& u : v) {
+        const std::string uk = u.first.as<std::string>();
+        const std::string uw = at(path_, u.first);
+        if (uk != "samples" && uk != "seed")
+            throw ParamError(uw + ": unknown key 'uncertainty." + uk + "' (expected samples, seed)");
+        const double x = yaml_number(path_, u.second, "uncertainty." + uk);
+        const double least = uk == "samples" ? kMinUncertaintySamples : 0;
+        if (x < least || x != std::floor(x) || x > 1e9)
+            throw ParamError(uw + ": uncertainty." + uk + ": expected " +
+                             (uk == "samples" ? "an integer of at least " + std::to_string(kMinUncertaintySamples)
+                                              : std::string("a non-negative integer")) +
+                             ", not " + format_number(x));
+        if (uk == "samples") {
+            s_.uncertainty.samples = int(x);
+            have_samples = true;
+        } else {
+            s_.uncertainty.seed = std::uint64_t(x);
+        }
+    }
+    if (!have_samples) throw ParamError(where + ": uncertainty: expected samples");
+}
+
 void SpecReader::check_points() const {
     double points = std::max(1, s_.samples);
     std::string factors = s_.samples > 0 ? std::to_string(s_.samples) + " samples" : "";
@@ -319,6 +347,10 @@ void SpecReader::finish() {
     if (s_.scenario.empty()) throw ParamError(path_ + ": no 'scenario'");
     if (s_.find && (!s_.grid.empty() || have_random_))
         throw ParamError(path_ + ": find: cannot be combined with grid or random");
+    if (s_.find && !uncertainty_at_.empty())
+        throw ParamError(uncertainty_at_ +
+                         ": uncertainty: a find: spec bisects on each point's figures, not on intervals; "
+                         "study the answer with orbvp uncertainty --set instead");
     if (!s_.find && s_.grid.empty() && !have_random_) throw ParamError(path_ + ": expected 'grid', 'random' or 'find'");
     for (const auto& k : s_.varied_keys())
         for (const auto& [fk, fv] : s_.fixed)

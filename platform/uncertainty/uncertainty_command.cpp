@@ -6,8 +6,6 @@
 
 #include "platform/host/input_error.hpp"
 #include "platform/host/verbosity.hpp"
-#include "platform/output/atomic_files.hpp"
-#include "platform/output/atomic_output.hpp"
 #include "platform/output/output_lock.hpp"
 #include "platform/run/point_runner.hpp"
 #include "platform/sweep/slurm_backend.hpp"
@@ -43,22 +41,17 @@ struct StudyRuns {
 // Runs the plan's points not yet done under outdir (claimed by the caller).
 StudyRuns run_study(const UncertaintyPlan& plan, const std::string& outdir, const UncertaintyOptions& o) {
     fs::create_directories(fs::path(outdir) / "tech");
-    for (const auto& [file, text] : plan.technology_files) {
-        AtomicFiles f({{file, rewritten_by_sweep}}, {});
-        write_text_file(f.staging(0), text);
-        f.commit();
-    }
+    write_technology_files(plan);
     const unsigned jobs = o.jobs > 0 ? unsigned(o.jobs) : std::max(1u, std::thread::hardware_concurrency());
     const std::vector<std::string> run_args =
         point_run_args(OutputSet::report_only(), (fs::path(outdir) / "frame-cache").string());
     LocalBackend local(plan.scenario, outdir, jobs, run_args);
     SlurmBackend slurm(plan.scenario, outdir, o.chunk, true, run_args);
     SweepBackend& backend = o.backend == "slurm" ? static_cast<SweepBackend&>(slurm) : local;
+    const std::vector<PointRecord> records = backend.evaluate(plan.distinct_points());
     StudyRuns runs;
-    for (auto& r : backend.evaluate(plan.distinct_points())) {
-        if (r.completed()) runs.reports.emplace(r.point.hash, std::move(r.result.report));
-        else ++runs.failed;
-    }
+    for (const auto& r : records) runs.failed += r.completed() ? 0 : 1;
+    add_reports(records, runs.reports);
     return runs;
 }
 
@@ -66,14 +59,8 @@ StudyRuns run_study(const UncertaintyPlan& plan, const std::string& outdir, cons
 // study sampled, by which `orbvp run` of the same scenario finds it (platform/run/uncertainty_sibling).
 void write_study(const std::string& outdir, const UncertaintyPlan& plan, const nlohmann::json& study,
                  const std::map<std::string, std::vector<double>>& samples) {
-    for (const auto& [name, text] :
-         {std::pair<std::string, std::string>{"uncertainty.json", study.dump(2) + "\n"},
-          {"uncertainty.md", uncertainty_markdown(study)},
-          {"scenario.yaml", read_input_file(plan.scenario, "scenario file", kMaxYamlBytes)}}) {
-        AtomicFiles f({{(fs::path(outdir) / name).string(), rewritten_by_sweep}}, {});
-        write_text_file(f.staging(0), text);
-        f.commit();
-    }
+    write_study_tables(outdir, study,
+                       {{"scenario.yaml", read_input_file(plan.scenario, "scenario file", kMaxYamlBytes)}});
     if (samples.empty()) return;
     plot_tornados(outdir, study);
     plot_histograms(outdir, study, samples);

@@ -11,6 +11,8 @@
 #include <sstream>
 
 #include "platform/config/scenario.hpp"
+#include "platform/output/atomic_files.hpp"
+#include "platform/output/atomic_output.hpp"
 #include "platform/power/power_model.hpp"
 #include "tlm/config/input_file.hpp"
 #include "tlm/technology.hpp"
@@ -74,7 +76,7 @@ std::vector<SweepPoint> UncertaintyPlan::distinct_points() const {
 }
 
 UncertaintyPlan plan_uncertainty(const std::string& scenario, std::size_t samples, std::uint64_t seed,
-                                 const std::string& outdir, const std::vector<std::string>& sets) {
+                                 const std::string& outdir, const std::vector<std::string>& sets, bool one_at_a_time) {
     const Scenario sc = load_scenario(scenario, sets, &SocConfig::declare);
     UncertaintyPlan plan;
     plan.scenario = sc.path;
@@ -136,11 +138,20 @@ UncertaintyPlan plan_uncertainty(const std::string& scenario, std::size_t sample
         plan.samples.push_back(point(v));
         plan.values.push_back(std::move(x));
     }
-    for (std::size_t j = 0; j < plan.sampled.size(); ++j) {
+    for (std::size_t j = 0; one_at_a_time && j < plan.sampled.size(); ++j) {
         plan.at_low.push_back(point({{j, end_value(plan.sampled[j], plan.sampled[j].low)}}));
         plan.at_high.push_back(point({{j, end_value(plan.sampled[j], plan.sampled[j].high)}}));
     }
     return plan;
+}
+
+void write_technology_files(const UncertaintyPlan& plan) {
+    for (const auto& [file, text] : plan.technology_files) {
+        std::filesystem::create_directories(std::filesystem::path(file).parent_path());
+        AtomicFiles f({{file, rewritten_by_sweep}}, {});
+        write_text_file(f.staging(0), text);
+        f.commit();
+    }
 }
 
 }  // namespace orbvp

@@ -31,7 +31,7 @@ struct UncertaintyPlan {
     SweepPoint nominal;
     std::vector<SweepPoint> samples;
     std::vector<std::vector<double>> values;  // [sample][sampled assumption], as run
-    std::vector<SweepPoint> at_low, at_high;  // [sampled assumption]
+    std::vector<SweepPoint> at_low, at_high;  // [sampled assumption], or none (one_at_a_time off)
     // The technology file variants the points name (power.technology), path -> text: written
     // into OUTDIR/tech/ before anything runs, each named by its contents' hash.
     std::map<std::string, std::string> technology_files;
@@ -43,8 +43,13 @@ struct UncertaintyPlan {
 // Throws ParamError (file:line, key, what was expected) for a scenario or range it refuses.
 // `outdir` is where the technology variants will lie (their paths are in the points). `sets`
 // ("key=value", as --set) hold in every point, and a ranged key among them is fixed, not sampled
-// (a measured or calibrated value).
+// (a measured or calibrated value). Without `one_at_a_time` the plan has no tornado (at_low and
+// at_high empty): the intervals only, as a sweep's point studies take them.
 UncertaintyPlan plan_uncertainty(const std::string& scenario, std::size_t samples, std::uint64_t seed,
-                                 const std::string& outdir, const std::vector<std::string>& sets = {});
+                                 const std::string& outdir, const std::vector<std::string>& sets = {},
+                                 bool one_at_a_time = true);
+
+// Writes the plan's technology file variants (technology_files), each whole or not at all.
+void write_technology_files(const UncertaintyPlan& plan);
 
 }  // namespace orbvp

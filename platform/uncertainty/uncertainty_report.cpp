@@ -3,8 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <optional>
 
+#include "platform/output/atomic_files.hpp"
+#include "platform/output/atomic_output.hpp"
+#include "platform/report/report_figures.hpp"
 #include "platform/uncertainty/latin_hypercube.hpp"
 #include "platform/uncertainty/sensitivity.hpp"
 
@@ -23,8 +27,21 @@ std::optional<double> figure_of(const ReportsByHash& reports, const SweepPoint& 
     const auto it = reports.find(p.hash);
     if (it == reports.end()) return std::nullopt;
     const nlohmann::json& s = it->second.at("summary");
-    const nlohmann::json& t = it->second.at("resources").at("total");
-    return s.contains(f) ? s.at(f).get<double>() : t.at(f).get<double>();
+    return s.contains(f) ? s.at(f).get<double>() : report_figure(it->second, f);  // a sweep's objective too
+}
+
+// A tornado run's figure: none when the plan has no tornado.
+std::optional<double> end_figure(const ReportsByHash& reports, const std::vector<SweepPoint>& ends, std::size_t k,
+                                 const std::string& f) {
+    return k < ends.size() ? figure_of(reports, ends[k], f) : std::nullopt;
+}
+
+// uncertainty.md's rows: the headline figures in their order, then any other the study has.
+std::vector<std::string> study_figures(const nlohmann::json& study) {
+    std::vector<std::string> out = uncertainty_figures();
+    for (const auto& [f, j] : study.at("figures").items())
+        if (std::find(out.begin(), out.end(), f) == out.end()) out.push_back(f);
+    return out;
 }
 
 nlohmann::json or_null(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(); }
@@ -50,7 +67,13 @@ std::string ranked_by(const nlohmann::json& fig) {
 
 }  // namespace
 
-nlohmann::json uncertainty_json(const UncertaintyPlan& plan, const ReportsByHash& reports) {
+void add_reports(const std::vector<PointRecord>& records, ReportsByHash& reports) {
+    for (const auto& r : records)
+        if (r.completed()) reports.emplace(r.point.hash, r.result.report);
+}
+
+nlohmann::json uncertainty_json(const UncertaintyPlan& plan, const ReportsByHash& reports,
+                                const std::vector<std::string>& figure_names) {
     nlohmann::json assumptions = nlohmann::json::array(), fixed = nlohmann::json::array();
     for (const auto& a : plan.sampled)
         assumptions.push_back({{"key", a.key},
@@ -82,8 +105,9 @@ nlohmann::json uncertainty_json(const UncertaintyPlan& plan, const ReportsByHash
         nominal_report == reports.end()
             ? nlohmann::json::object()
             : nominal_report->second.at("summary").value("paper_targets", nlohmann::json::object());
+    const bool tornado = !plan.at_low.empty() || plan.sampled.empty();
     nlohmann::json figures = nlohmann::json::object();
-    for (const auto& f : uncertainty_figures()) {
+    for (const auto& f : figure_names) {
         nlohmann::json j = {{"nominal", or_null(figure_of(reports, plan.nominal, f))}};
         if (!ok.empty()) {
             std::vector<double> y;
@@ -102,15 +126,16 @@ nlohmann::json uncertainty_json(const UncertaintyPlan& plan, const ReportsByHash
             const bool linear = regressed && r.r2 >= kLinearEnough;
             const std::vector<double> first = regressed ? first_order_indices(x, y) : std::vector<double>();
             j["linear_r2"] = regressed ? nlohmann::json(r.r2) : nlohmann::json();
-            j["ranking"] = !r.y_varies  ? "none: nothing moves the figure"
+            j["ranking"] = !r.y_varies              ? "none: nothing moves the figure"
+                           : !regressed && !tornado ? "none: fewer than 2 x (assumptions + 1) samples, and no runs at "
+                                                      "the range's ends"
                            : !regressed ? "swing between the range's ends (fewer than 2 x (assumptions + 1) samples)"
                            : linear     ? "standardized regression coefficients (linear_r2 >= 0.7): share = SRC^2"
                                         : "first-order indices (linear_r2 < 0.7, the response is not linear): share = "
                                           "Var(E[figure | assumption]) / Var(figure)";
             std::vector<double> weight(columns);
             for (std::size_t k = 0; k < weight.size(); ++k) {
-                const auto lo = k < plan.sampled.size() ? figure_of(reports, plan.at_low[k], f) : std::nullopt,
-                           hi = k < plan.sampled.size() ? figure_of(reports, plan.at_high[k], f) : std::nullopt;
+                const auto lo = end_figure(reports, plan.at_low, k, f), hi = end_figure(reports, plan.at_high, k, f);
                 weight[k] = linear ? r.src[k] * r.src[k] : regressed ? first[k] : lo && hi ? std::abs(*hi - *lo) : 0.0;
             }
             if (regressed && r.y_varies)
@@ -123,7 +148,7 @@ nlohmann::json uncertainty_json(const UncertaintyPlan& plan, const ReportsByHash
             // uncertainty.md marks it.
             std::vector<bool> moves(plan.sampled.size());
             for (std::size_t k = 0; k < moves.size(); ++k) {
-                const auto lo = figure_of(reports, plan.at_low[k], f), hi = figure_of(reports, plan.at_high[k], f);
+                const auto lo = end_figure(reports, plan.at_low, k, f), hi = end_figure(reports, plan.at_high, k, f);
                 const auto nom = figure_of(reports, plan.nominal, f);
                 moves[k] = !(lo && hi && nom && *lo == *nom && *hi == *nom);
             }
@@ -133,14 +158,16 @@ nlohmann::json uncertainty_json(const UncertaintyPlan& plan, const ReportsByHash
                              [&](std::size_t a, std::size_t b) { return weight[a] > weight[b]; });
             nlohmann::json ranked = nlohmann::json::array();
             for (std::size_t k : order) {
-                if (!r.y_varies) break;
-                ranked.push_back({{"key", plan.sampled[k].key},
-                                  {"src", regressed ? nlohmann::json(r.src[k]) : nlohmann::json()},
-                                  {"first_order", regressed ? nlohmann::json(first[k]) : nlohmann::json()},
-                                  {"variance_share", regressed ? nlohmann::json(weight[k]) : nlohmann::json()},
-                                  {"moves_it_alone", bool(moves[k])},
-                                  {"at_low", or_null(figure_of(reports, plan.at_low[k], f))},
-                                  {"at_high", or_null(figure_of(reports, plan.at_high[k], f))}});
+                if (!r.y_varies || (!regressed && !tornado)) break;
+                nlohmann::json a = {{"key", plan.sampled[k].key},
+                                    {"src", regressed ? nlohmann::json(r.src[k]) : nlohmann::json()},
+                                    {"first_order", regressed ? nlohmann::json(first[k]) : nlohmann::json()},
+                                    {"variance_share", regressed ? nlohmann::json(weight[k]) : nlohmann::json()}};
+                if (tornado)
+                    a.update({{"moves_it_alone", bool(moves[k])},
+                              {"at_low", or_null(end_figure(reports, plan.at_low, k, f))},
+                              {"at_high", or_null(end_figure(reports, plan.at_high, k, f))}});
+                ranked.push_back(a);
             }
             j["ranked"] = ranked;
             if (paper.contains(f)) {
@@ -229,7 +256,7 @@ std::string uncertainty_markdown(const nlohmann::json& study) {
     const auto shown = [](const nlohmann::json& v) {
         return v.is_number() ? number(v.get<double>()) : std::string("-");
     };
-    for (const auto& f : uncertainty_figures()) {
+    for (const auto& f : study_figures(study)) {
         const nlohmann::json& j = study.at("figures").at(f);
         std::string drivers;
         if (j.value("zero_width", false)) drivers = "none: no assumption moves it";
@@ -242,7 +269,7 @@ std::string uncertainty_markdown(const nlohmann::json& study) {
                                         ? std::to_string(int(std::lround(100 * share.get<double>()))) + " %"
                                         : shown(r.at("at_low")) + " .. " + shown(r.at("at_high"));
             drivers += (drivers.empty() ? "" : ", ") + r.at("key").get<std::string>() + " (" + how + ")" +
-                       (r.at("moves_it_alone").get<bool>() ? "" : " †");
+                       (r.value("moves_it_alone", true) ? "" : " †");
         }
         const std::string paper = j.contains("paper") ? number(j["paper"]["value"].get<double>()) + ", " +
                                                             j["paper"]["position"].get<std::string>()
@@ -264,7 +291,9 @@ std::string uncertainty_markdown(const nlohmann::json& study) {
         const nlohmann::json& fig = study.at("figures").at(f);
         std::vector<nlohmann::json> ranked;
         for (const auto& r : fig.value("ranked", nlohmann::json::array()))
-            if (r.at("moves_it_alone").get<bool>()) ranked.push_back(r);
+            if (r.value("moves_it_alone", true)) ranked.push_back(r);
+        // a figure that varies with nothing ranked: too few samples and no tornado (a sweep's point)
+        const bool unranked = !fig.value("zero_width", true) && fig.value("ranked", nlohmann::json::array()).empty();
         std::string keys;
         for (std::size_t i = 0; i < ranked.size() && i < 2; ++i)
             keys +=
@@ -274,7 +303,10 @@ std::string uncertainty_markdown(const nlohmann::json& study) {
                      : "");
         md += std::string("- ") + f + ", 5-95 % width " +
               (fig.contains("p5") ? number(fig["p95"].get<double>() - fig["p5"].get<double>()) : "-") + ": " +
-              (keys.empty() ? "nothing: no assumption moves it" : keys) + "\n";
+              (!keys.empty() ? keys
+               : unranked    ? "not ranked (" + fig.value("ranking", std::string("-")) + ")"
+                             : std::string("nothing: no assumption moves it")) +
+              "\n";
     }
     if (study.contains("against")) {
         const nlohmann::json& c = study["against"];
@@ -305,6 +337,18 @@ std::string uncertainty_markdown(const nlohmann::json& study) {
         md += "| `" + a.at("key").get<std::string>() + "` | " + a.at("value").get<std::string>() +
               " | (not sampled) | | " + a.at("why").get<std::string>() + " | |\n";
     return md;
+}
+
+void write_study_tables(const std::string& dir, const nlohmann::json& study,
+                        const std::vector<std::pair<std::string, std::string>>& extra) {
+    std::vector<std::pair<std::string, std::string>> files{{"uncertainty.json", study.dump(2) + "\n"},
+                                                           {"uncertainty.md", uncertainty_markdown(study)}};
+    files.insert(files.end(), extra.begin(), extra.end());
+    for (const auto& [name, text] : files) {
+        AtomicFiles f({{(std::filesystem::path(dir) / name).string(), rewritten_by_sweep}}, {});
+        write_text_file(f.staging(0), text);
+        f.commit();
+    }
 }
 
 }  // namespace orbvp

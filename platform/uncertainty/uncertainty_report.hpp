@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "platform/sweep/sweep_results.hpp"
 #include "platform/uncertainty/uncertainty_plan.hpp"
 
 namespace orbvp {
@@ -18,8 +19,14 @@ const std::vector<std::string>& uncertainty_figures();
 
 // The runs' reports by point hash (a failed run has none).
 using ReportsByHash = std::map<std::string, nlohmann::json>;
+// Adds the reports of the completed records (the sweep's runners') to `reports`.
+void add_reports(const std::vector<PointRecord>& records, ReportsByHash& reports);
 
-nlohmann::json uncertainty_json(const UncertaintyPlan& plan, const ReportsByHash& reports);
+// `figures`: report_figures.hpp names (a sweep's objectives may add to the headline ones). A plan
+// without a tornado (one_at_a_time off) has no `at_low`, `at_high` or `moves_it_alone`, and its
+// ranking needs enough samples for the regression.
+nlohmann::json uncertainty_json(const UncertaintyPlan& plan, const ReportsByHash& reports,
+                                const std::vector<std::string>& figures = uncertainty_figures());
 
 // Per figure, the values of the samples whose runs gave a report, in sample order.
 std::map<std::string, std::vector<double>> figure_samples(const UncertaintyPlan& plan, const ReportsByHash& reports);
@@ -34,5 +41,10 @@ const std::string& against_folder();
 nlohmann::json comparison_json(const UncertaintyPlan& a, const ReportsByHash& a_reports, const UncertaintyPlan& b,
                                const ReportsByHash& b_reports);
 std::string uncertainty_markdown(const nlohmann::json& study);
+
+// Writes `dir`/uncertainty.json and `dir`/uncertainty.md of `study` (each whole or not at all),
+// and `extra` (name, text) beside them.
+void write_study_tables(const std::string& dir, const nlohmann::json& study,
+                        const std::vector<std::pair<std::string, std::string>>& extra = {});
 
 }  // namespace orbvp

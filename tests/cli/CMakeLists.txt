@@ -32,6 +32,8 @@ orbvp_add_test(test_sweep_cli SOURCES test_sweep_cli.cpp LIBS orbvp_platform)
 # did-you-mean, scenario keys through --set, shell completion in bash, the progress bar on a terminal.
 orbvp_add_test(test_cli_usability SOURCES test_cli_usability.cpp LIBS orbvp_platform)
 orbvp_add_test(test_uncertainty_cli SOURCES test_uncertainty_cli.cpp LIBS orbvp_platform)
+# orbvp sweep --uncertainty: a study at each point of a sweep.
+orbvp_add_test(test_sweep_uncertainty_cli SOURCES test_sweep_uncertainty_cli.cpp LIBS orbvp_platform)
 orbvp_add_test(test_sweep_slurm SOURCES test_sweep_slurm.cpp LIBS orbvp_platform LABELS slow)
 orbvp_add_test(test_uncertainty_slurm SOURCES test_uncertainty_slurm.cpp LIBS orbvp_platform LABELS slow)
 

@@ -8,6 +8,7 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <random>
 #include <thread>
 #include <unistd.h>
@@ -68,4 +69,45 @@ BOOST_AUTO_TEST_CASE(sweep_through_a_job_array) {
     BOOST_REQUIRE(done);
     sweep("--collect " + later.string());
     BOOST_TEST(slurp(later / "results.csv") == slurp(local / "results.csv"));
+}
+
+// --uncertainty: the points' studies go to a job array of their own (uncertainty0.sbatch) beside
+// the points' (batch0), and give what a local sweep gives, waited for or collected.
+BOOST_AUTO_TEST_CASE(studied_sweep_through_job_arrays) {
+    spec();  // two.yaml
+    const std::string s = tmp() / "studied.yaml";
+    std::ofstream(s) << "scenario: two.yaml\ngrid:\n  clock.hz: [100e6, 203e6]\nuncertainty: {samples: 3}\n";
+    const fs::path local = tmp().dir / "studied_local", slurm = tmp().dir / "studied_slurm",
+                   later = tmp().dir / "studied_later";
+    sweep(s + " -o " + local.string() + " -j 2");
+    const auto studies = [](const fs::path& out) {
+        std::map<std::string, std::string> m;
+        for (const auto& e : fs::directory_iterator(out / "uncertainty"))
+            m[e.path().filename().string()] = slurp(e.path() / "uncertainty.json");
+        return m;
+    };
+    orbvp::test::LocalSlurm cluster(tmp().dir / "slurm_studied");
+    sweep(s + " -o " + slurm.string() + " --backend slurm --chunk 4");
+    BOOST_TEST(fs::exists(slurm / "slurm" / "uncertainty0.sbatch"));
+    BOOST_TEST(slurp(slurm / "results.csv") == slurp(local / "results.csv"));
+    BOOST_TEST(studies(slurm) == studies(local));
+
+    const std::string submitted = sweep(s + " -o " + later.string() + " --backend slurm --no-wait --chunk 4");
+    BOOST_TEST(submitted.find(" and ") != std::string::npos, submitted);  // two job ids
+    // the points' and the samples' run folders (a sample's is named after its technology file
+    // variant's path, under its OUTDIR: not the local sweep's names)
+    const auto reports = [](const fs::path& out) {
+        std::size_t n = 0;
+        for (const auto& e : fs::directory_iterator(out / "runs")) n += fs::exists(e.path() / "report.json") ? 1 : 0;
+        return n;
+    };
+    bool done = false;
+    for (int i = 0; i < 120 && !done; ++i) {
+        done = reports(later) == reports(local);
+        if (!done) std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    }
+    BOOST_REQUIRE(done);
+    sweep("--collect " + later.string());
+    BOOST_TEST(slurp(later / "results.csv") == slurp(local / "results.csv"));
+    BOOST_TEST(studies(later) == studies(local));
 }
