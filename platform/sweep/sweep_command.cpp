@@ -42,8 +42,8 @@ void apply_uncertainty(const SweepOptions& o, const nlohmann::json& submitted, S
         throw InputError("--uncertainty: expected at least " + std::to_string(kMinUncertaintySamples) +
                          " samples, not " + std::to_string(o.uncertainty));
     if (submitted.contains("uncertainty")) {
-        spec.uncertainty.samples = submitted["uncertainty"].at("samples").get<int>();
-        spec.uncertainty.seed = submitted["uncertainty"].at("seed").get<std::uint64_t>();
+        spec.uncertainty.samples = submitted.at("uncertainty").at("samples").get<int>();
+        spec.uncertainty.seed = submitted.at("uncertainty").at("seed").get<std::uint64_t>();
     }
     if (o.uncertainty > 0) spec.uncertainty.samples = o.uncertainty;
     if (o.uncertainty_seed && !spec.uncertainty.on())
