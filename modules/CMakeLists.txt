@@ -8,6 +8,7 @@ add_library(orbvp_model STATIC
   feature_detection/feature_selection_params.cpp
   feature_detection/feature_selection_kernel.cpp
   orientation/orientation_kernel.cpp
+  orientation/orientation_config.cpp
   gaussian/gaussian_kernel.cpp
   descriptor/brief_pattern.cpp
   descriptor/descriptor_kernel.cpp

@@ -27,7 +27,7 @@ orbvp_room(power power/power_model.cpp power/power_trace.cpp
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/report.schema.json)
 file(READ ${PROJECT_SOURCE_DIR}/docs/report.schema.json ORBVP_REPORT_SCHEMA)
 configure_file(report/report_schema_text.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/report_schema_text.cpp @ONLY)
-orbvp_room(report report/buffering_report.cpp report/command_report.cpp report/feature_csv.cpp report/report_figures.cpp report/report_frames.cpp report/run_report.cpp ${CMAKE_CURRENT_BINARY_DIR}/report_schema_text.cpp
+orbvp_room(report report/buffering_report.cpp report/command_report.cpp report/feature_csv.cpp report/measured_orb_report.cpp report/report_figures.cpp report/report_frames.cpp report/run_report.cpp ${CMAKE_CURRENT_BINARY_DIR}/report_schema_text.cpp
   LINKS orbvp_platform_power)
 orbvp_room(run run/command_budget.cpp run/diff_command.cpp run/explain_command.cpp run/report_table.cpp run/run_folder_report.cpp run/point_runner.cpp run/run_command.cpp run/run_outputs.cpp run/output_set.cpp run/scenario_run.cpp run/uncertainty_sibling.cpp
   LINKS orbvp_platform_report)
@@ -63,8 +63,9 @@ endif()
 set_source_files_properties(host/version.cpp PROPERTIES COMPILE_DEFINITIONS ORBVP_VERSION="${ORBVP_VERSION_STRING}")
 # The build tree's fallback for the bundled data (platform/host/bundled_data.hpp).
 set_source_files_properties(host/bundled_data.cpp PROPERTIES COMPILE_DEFINITIONS ORBVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# cpu.model=iss's bundled firmware (sw/firmware), empty when the ARM cross compiler is missing.
-set_source_files_properties(run/firmware_task.cpp PROPERTIES COMPILE_DEFINITIONS ORBVP_FIRMWARE_ELF="${ORBVP_FIRMWARE_ELF}")
+# cpu.model=iss's bundled firmwares (sw/firmware), empty when the ARM cross compiler is missing.
+set_source_files_properties(run/firmware_task.cpp PROPERTIES COMPILE_DEFINITIONS
+  "ORBVP_FIRMWARE_ELF=\"${ORBVP_FIRMWARE_ELF}\";ORBVP_SOFTWARE_ORB_ELF=\"${ORBVP_SOFTWARE_ORB_ELF}\"")
 # No OpenCV here: frames are decoded with libspng and libjpeg-turbo (platform/frames/image_io.cpp).
 # Eigen (header-only) for the least squares of orbvp calibrate and orbvp uncertainty; include path
 # only, so the exported targets do not depend on Eigen's CMake package.

@@ -1,7 +1,7 @@
 # Software that runs on the ARM cores: the accelerator's register-level driver and the SLAM
 # front end. No SystemC here: the platform backs sw::BusIo with TLM transactions, the real chip
 # with the Linux MMIO backend of hal/ (mmap'ed windows, UIO interrupts).
-add_library(orbvp_sw STATIC software_config.cpp orb_driver.cpp camera_driver.cpp slam_frontend.cpp frame_task.cpp frontend_cost.cpp software_orb.cpp
+add_library(orbvp_sw STATIC software_config.cpp orb_driver.cpp camera_driver.cpp slam_frontend.cpp frame_task.cpp frontend_cost.cpp software_orb_task.cpp software_orb.cpp
   hal/mapped_window.cpp hal/uio_interrupt.cpp hal/linux_mmio_bus.cpp hal/recording_bus_io.cpp)
 target_link_libraries(orbvp_sw PUBLIC orbvp_model)
 
@@ -10,6 +10,7 @@ target_link_libraries(orbvp_sw PUBLIC orbvp_model)
 # project, since it needs its own toolchain (sw/firmware/CMakeLists.txt says why).
 find_program(ORBVP_ARM_GXX arm-none-eabi-g++)
 set(ORBVP_FIRMWARE_ELF "" PARENT_SCOPE)
+set(ORBVP_SOFTWARE_ORB_ELF "" PARENT_SCOPE)
 if(ORBVP_ARM_GXX)  # with its C++ library (libstdc++-arm-none-eabi-newlib): the driver uses std::vector
   execute_process(COMMAND ${ORBVP_ARM_GXX} -mcpu=cortex-a9 -mfpu=neon -mfloat-abi=hard -print-file-name=libstdc++.a
     OUTPUT_VARIABLE arm_libstdcxx OUTPUT_STRIP_TRAILING_WHITESPACE)
@@ -29,7 +30,8 @@ if(ORBVP_ARM_GXX)
       -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER} -DCMAKE_C_COMPILER_LAUNCHER=${CMAKE_C_COMPILER_LAUNCHER}
     BUILD_ALWAYS ON  # the sub-build is incremental: it rebuilds what changed in sw/
     INSTALL_COMMAND ""
-    BUILD_BYPRODUCTS "${fw_dir}/orbvp_firmware.elf")
+    BUILD_BYPRODUCTS "${fw_dir}/orbvp_firmware.elf" "${fw_dir}/orbvp_software_orb.elf")
   set(ORBVP_FIRMWARE_ELF "${fw_dir}/orbvp_firmware.elf" PARENT_SCOPE)
+  set(ORBVP_SOFTWARE_ORB_ELF "${fw_dir}/orbvp_software_orb.elf" PARENT_SCOPE)  # extractor.engine=arm
   set(ORBVP_FIRMWARE_DIR "${fw_dir}" PARENT_SCOPE)
 endif()

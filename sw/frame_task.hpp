@@ -3,8 +3,10 @@
 // hands the features to the SLAM front end. process_frame() is one frame of it, for tasks that
 // plan their frames their own way.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <functional>
+#include <vector>
 
 #include "sw/camera_driver.hpp"
 #include "sw/orb_driver.hpp"
@@ -41,6 +43,14 @@ struct FrameTaskConfig {
 enum class FrameStatus { Ok, Error, Timeout, Dropped };
 const char* status_name(FrameStatus s);
 
+// cpu.model=iss with extractor.engine=arm: one pyramid level of ORB in software as the firmware
+// measured it on the ISS: the level's pixels and the instructions of each stage, in the order of
+// the sw_orb.* parameters (pyramid, FAST, Gaussian, moments, orientation, descriptor).
+struct MeasuredLevel {
+    std::uint64_t pixels = 0;
+    std::array<std::uint64_t, 6> instructions{};
+};
+
 struct FrameReport {
     int index = 0;  // camera sequence number of the frame processed
     FrameStatus status = FrameStatus::Ok;
@@ -49,9 +59,10 @@ struct FrameReport {
     double latency_s() const { return result.interrupt_s - start_s; }  // START to interrupt
     OrbFrameResult result;
     TrackingResult tracking;
-    double tracked_s = 0;                // the front end finished with the frame
-    double software_s = 0;               // the ARM computing the features itself (ORB in software)
-    std::uint64_t cpu_instructions = 0;  // cpu.model=iss: instructions the core executed since the frame before
+    double tracked_s = 0;                        // the front end finished with the frame
+    double software_s = 0;                       // the ARM computing the features itself (ORB in software)
+    std::uint64_t cpu_instructions = 0;          // cpu.model=iss: instructions the core executed since the frame before
+    std::vector<MeasuredLevel> measured_levels;  // cpu.model=iss with extractor.engine=arm
     // The ARM's own work on the frame: reading the records back and tracking them (and the
     // extraction when it runs ORB in software).
     double cpu_active_s() const { return tracked_s - result.interrupt_s + software_s; }

@@ -7,7 +7,7 @@
 #include <functional>
 
 #include "modules/feature_extractor/orb_extractor.hpp"
-#include "sw/frame_task.hpp"
+#include "sw/software_orb_task.hpp"
 #include "tlm/config/param_table.hpp"
 
 namespace orbvp::sw {
@@ -23,7 +23,7 @@ struct SoftwareOrbCost {
     double cycles(const ExtractResult& r) const;
 };
 
-// Like run_frame_task, with the extraction done by `orb` on the core instead of the accelerator.
+// run_software_extraction_task with the reference model `orb`, its time declared by `cost`.
 int run_software_orb_task(BusIo& io, const OrbExtractor& orb, const SoftwareOrbCost& cost, SlamFrontend& frontend,
                           const FrameTaskConfig& cfg, const std::function<void(const FrameReport&)>& on_frame);
 

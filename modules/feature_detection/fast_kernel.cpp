@@ -3,6 +3,8 @@
 #include <algorithm>
 #ifdef __SSE2__
 #include <emmintrin.h>
+#elif defined(__ARM_NEON)
+#include <arm_neon.h>
 #endif
 
 namespace orbvp {
@@ -74,8 +76,51 @@ void FastDetector::score_row(const GrayImage& img, int y, int* scores, FastActiv
     score_line(img.row(y), img.width, scores, act);
 }
 
-#ifdef __SSE2__
+#if defined(__SSE2__) || defined(__ARM_NEON)
+#define ORBVP_FAST_BLOCKS 1
 namespace {
+
+// Sixteen unsigned bytes and the few operations the segment test needs, on x86's SSE2 or the
+// ARM's NEON (the firmware of extractor.engine=arm): one segment test for both.
+#ifdef __SSE2__
+using Bytes = __m128i;
+Bytes load(const std::uint8_t* p) { return _mm_loadu_si128(reinterpret_cast<const __m128i*>(p)); }
+Bytes splat(int v) { return _mm_set1_epi8(char(v)); }
+Bytes add_saturated(Bytes a, Bytes b) { return _mm_adds_epu8(a, b); }
+Bytes sub_saturated(Bytes a, Bytes b) { return _mm_subs_epu8(a, b); }
+Bytes at_most(Bytes a, Bytes b) { return _mm_cmpeq_epi8(_mm_subs_epu8(a, b), _mm_setzero_si128()); }  // 0xFF: a <= b
+Bytes either(Bytes a, Bytes b) { return _mm_or_si128(a, b); }
+Bytes both(Bytes a, Bytes b) { return _mm_and_si128(a, b); }
+unsigned lane_mask(Bytes a) { return unsigned(_mm_movemask_epi8(a)); }  // bit i: lane i's top bit
+// Eight scores from `s` all 0.
+bool zero8(const int* s) {
+    const __m128i a = _mm_loadu_si128(reinterpret_cast<const __m128i*>(s));
+    const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(s + 4));
+    return _mm_movemask_epi8(_mm_cmpeq_epi32(_mm_or_si128(a, b), _mm_setzero_si128())) == 0xFFFF;
+}
+#else
+using Bytes = uint8x16_t;
+Bytes load(const std::uint8_t* p) { return vld1q_u8(p); }
+Bytes splat(int v) { return vdupq_n_u8(std::uint8_t(v)); }
+Bytes add_saturated(Bytes a, Bytes b) { return vqaddq_u8(a, b); }
+Bytes sub_saturated(Bytes a, Bytes b) { return vqsubq_u8(a, b); }
+Bytes at_most(Bytes a, Bytes b) { return vcleq_u8(a, b); }
+Bytes either(Bytes a, Bytes b) { return vorrq_u8(a, b); }
+Bytes both(Bytes a, Bytes b) { return vandq_u8(a, b); }
+unsigned lane_mask(Bytes a) {  // lanes are 0 or 0xFF: each keeps its bit, three pairwise adds gather them
+    const uint8x16_t bits = {1, 2, 4, 8, 16, 32, 64, 128, 1, 2, 4, 8, 16, 32, 64, 128};
+    const uint8x16_t m = vandq_u8(a, bits);
+    uint8x8_t p = vpadd_u8(vget_low_u8(m), vget_high_u8(m));
+    p = vpadd_u8(p, p);
+    p = vpadd_u8(p, p);
+    return unsigned(vget_lane_u8(p, 0)) | unsigned(vget_lane_u8(p, 1)) << 8;
+}
+bool zero8(const int* s) {
+    const uint32x4_t o = vorrq_u32(vld1q_u32(reinterpret_cast<const std::uint32_t*>(s)),
+                                   vld1q_u32(reinterpret_cast<const std::uint32_t*>(s + 4)));
+    return vget_lane_u64(vreinterpret_u64_u32(vorr_u32(vget_low_u32(o), vget_high_u32(o))), 0) == 0;
+}
+#endif
 
 // Set bits of a 16-bit lane mask (__builtin_popcount is a library call on baseline x86-64).
 unsigned lanes(unsigned m) {
@@ -87,13 +132,12 @@ unsigned lanes(unsigned m) {
 
 // Lanes where every arc of 9 contiguous ring pixels holds a pixel of `n` (n[k]: 0xFF where ring
 // pixel k fails the polarity): no arc passes. Arc k..k+8 = k..k+3 | k+4..k+7 | k+8.
-__m128i no_arc(const __m128i* n) {
-    __m128i o2[16], o4[16];
-    for (int k = 0; k < 16; ++k) o2[k] = _mm_or_si128(n[k], n[(k + 1) & 15]);
-    for (int k = 0; k < 16; ++k) o4[k] = _mm_or_si128(o2[k], o2[(k + 2) & 15]);
-    __m128i all = _mm_set1_epi8(char(0xFF));
-    for (int k = 0; k < 16; ++k)
-        all = _mm_and_si128(all, _mm_or_si128(_mm_or_si128(o4[k], o4[(k + 4) & 15]), n[(k + 8) & 15]));
+Bytes no_arc(const Bytes* n) {
+    Bytes o2[16], o4[16];
+    for (int k = 0; k < 16; ++k) o2[k] = either(n[k], n[(k + 1) & 15]);
+    for (int k = 0; k < 16; ++k) o4[k] = either(o2[k], o2[(k + 2) & 15]);
+    Bytes all = splat(0xFF);
+    for (int k = 0; k < 16; ++k) all = both(all, either(either(o4[k], o4[(k + 4) & 15]), n[(k + 8) & 15]));
     return all;
 }
 
@@ -106,35 +150,35 @@ __m128i no_arc(const __m128i* n) {
 // centres (most of a frame) the other twelve ring pixels are never loaded.
 int score_blocks(const std::uint8_t* row, int w, const int* ofs, int t, int* scores, unsigned long long& full,
                  unsigned long long& corners) {
-    const __m128i tv = _mm_set1_epi8(char(t)), zero = _mm_setzero_si128();
+    const Bytes tv = splat(t);
     int x = 3;
     for (; x + 16 <= w - 3; x += 16) {
-        for (int i = 0; i < 16; i += 4) _mm_storeu_si128(reinterpret_cast<__m128i*>(scores + x + i), zero);
+        std::fill(scores + x, scores + x + 16, 0);
         const std::uint8_t* p = row + x;
-        const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
-        const __m128i hi = _mm_adds_epu8(v, tv), lo = _mm_subs_epu8(v, tv);  // saturation = no such pixel
-        __m128i nb[16], nd[16];
-        __m128i fail_b = zero, fail_d = zero;  // lanes where a polarity failed a pair
+        const Bytes v = load(p);
+        const Bytes hi = add_saturated(v, tv), lo = sub_saturated(v, tv);  // saturation = no such pixel
+        Bytes nb[16], nd[16];
+        Bytes fail_b = splat(0), fail_d = splat(0);  // lanes where a polarity failed a pair
         auto pair = [&](int k) {
             for (int j : {k, k + 8}) {
-                const __m128i q = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + ofs[j]));
-                nb[j] = _mm_cmpeq_epi8(_mm_subs_epu8(q, hi), zero);
-                nd[j] = _mm_cmpeq_epi8(_mm_subs_epu8(lo, q), zero);
+                const Bytes q = load(p + ofs[j]);
+                nb[j] = at_most(q, hi);
+                nd[j] = at_most(lo, q);
             }
-            fail_b = _mm_or_si128(fail_b, _mm_and_si128(nb[k], nb[k + 8]));
-            fail_d = _mm_or_si128(fail_d, _mm_and_si128(nd[k], nd[k + 8]));
+            fail_b = either(fail_b, both(nb[k], nb[k + 8]));
+            fail_d = either(fail_d, both(nd[k], nd[k + 8]));
         };
         pair(0);
         pair(4);
-        if (_mm_movemask_epi8(_mm_and_si128(fail_b, fail_d)) == 0xFFFF) continue;
+        if (lane_mask(both(fail_b, fail_d)) == 0xFFFF) continue;
         for (int k : {2, 6, 1, 3, 5, 7}) pair(k);
-        const unsigned bright = ~unsigned(_mm_movemask_epi8(fail_b)) & 0xFFFFu;
-        const unsigned dark = ~unsigned(_mm_movemask_epi8(fail_d)) & 0xFFFFu;
+        const unsigned bright = ~lane_mask(fail_b) & 0xFFFFu;
+        const unsigned dark = ~lane_mask(fail_d) & 0xFFFFu;
         if (!(bright | dark)) continue;
         full += lanes(bright | dark);
         unsigned corner = 0;
-        if (bright) corner |= ~unsigned(_mm_movemask_epi8(no_arc(nb))) & bright;
-        if (dark) corner |= ~unsigned(_mm_movemask_epi8(no_arc(nd))) & dark;
+        if (bright) corner |= ~lane_mask(no_arc(nb)) & bright;
+        if (dark) corner |= ~lane_mask(no_arc(nd)) & dark;
         corners += lanes(corner);
         for (; corner; corner &= corner - 1) {
             const int i = __builtin_ctz(corner);
@@ -181,11 +225,11 @@ void FastDetector::score_line(const std::uint8_t* row, int w, int* scores, FastA
         scores[x] = corner_score(p, ofs, threshold_);
     };
     int x = 3;
-#ifdef __SSE2__
+#ifdef ORBVP_FAST_BLOCKS
     x = score_blocks(row, w, ofs, t, scores, full, corners);
 #endif
     if (x < w) std::fill(scores + x, scores + w, 0);
-    for (; x < w - 3; ++x) classify(x);  // the last centres (and every centre without SSE2)
+    for (; x < w - 3; ++x) classify(x);  // the last centres (and every centre without SIMD)
     if (act) {
         act->pixels_tested += (unsigned long long)(w - 6);
         act->full_tests += full;
@@ -204,12 +248,10 @@ void FastDetector::nms_row(const int* prev, const int* cur, const int* next, int
             out.push_back({x, y, s});
     };
     int x = x0;
-#ifdef __SSE2__
+#ifdef ORBVP_FAST_BLOCKS
     // Few pixels are corners: skip eight scores at a time while they are all 0.
     for (; x + 8 <= x1; x += 8) {
-        const __m128i a = _mm_loadu_si128(reinterpret_cast<const __m128i*>(cur + x));
-        const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(cur + x + 4));
-        if (_mm_movemask_epi8(_mm_cmpeq_epi32(_mm_or_si128(a, b), _mm_setzero_si128())) == 0xFFFF) continue;
+        if (zero8(cur + x)) continue;
         for (int i = x; i < x + 8; ++i) suppress(i);
     }
 #endif

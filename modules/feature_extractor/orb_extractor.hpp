@@ -4,27 +4,11 @@
 #pragma once
 #include <vector>
 
-#include "modules/common/feature.hpp"
-#include "modules/common/gray_image.hpp"
 #include "modules/feature_detection/fast_kernel.hpp"
+#include "modules/feature_extractor/extract_result.hpp"
 #include "modules/feature_extractor/orb_config.hpp"
 
 namespace orbvp {
-
-struct LevelResult {
-    GrayImage image;                // RAM1: the level, unsmoothed
-    GrayImage smoothed;             // the Gaussian's output, streamed through LB3/RB3 in hardware
-    std::vector<Feature> features;  // kept features, raster order
-    int detected = 0;               // corners after NMS and the border rule
-    int dropped = 0;                // detected, not kept: beyond features.max_per_level or not selected
-    FastActivity fast_activity;
-};
-
-struct ExtractResult {
-    std::vector<LevelResult> levels;
-    int total_features() const;
-    int total_dropped() const;
-};
 
 class OrbExtractor {
 public:

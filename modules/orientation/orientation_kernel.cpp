@@ -3,30 +3,30 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "tlm/config/param_table.hpp"
-
 namespace orbvp {
 
-const ParamTable<OrientationConfig>& OrientationConfig::params() {
-    static const auto table =
-        ParamTable<OrientationConfig>()
-            .integer("orientation.word_length", &OrientationConfig::word_length, 8, 4, 21, "bits",
-                     "N, bits kept of the moments after dropping common leading zeros (paper: 8)")
-            .integer("orientation.frac_bits", &OrientationConfig::frac_bits, 14, 6, 20, "bits",
-                     "fraction bits of sin/cos in RAM2: Q1.14 fits a 16-bit word (paper silent)")
-            .range(12, 15, "assumption: Q1.12 to Q1.15, the fractions a 16-bit word holds with the sign");
-    return table;
-}
-
-OrientationConfig::OrientationConfig() { params().set_defaults(*this); }
 namespace {
+
+// An unsigned 128-bit value as two 64-bit halves: a^2 + b^2 shifted by 2F reaches 2^83 (N = 21,
+// F = 20), and 32-bit ARM (the firmware of extractor.engine=arm) has no 128-bit integer type.
+struct Wide {
+    std::uint64_t hi, lo;
+    bool operator>(const Wide& o) const { return hi != o.hi ? hi > o.hi : lo > o.lo; }
+};
+
+Wide shifted(std::uint64_t v, int k) { return k == 0 ? Wide{0, v} : Wide{v >> (64 - k), v << k}; }  // 0 <= k < 64
+
+Wide square(std::uint64_t r) {
+    const std::uint64_t a = r >> 32, b = r & 0xFFFFFFFFu, ab = a * b, lo = b * b + (ab << 33);
+    return {a * a + (ab >> 31) + (lo < b * b ? 1 : 0), lo};
+}
 
 // floor(sqrt(v)), what the hardware's bit-serial square-root unit delivers: a floating
 // estimate corrected to the exact integer, so the result does not depend on rounding.
-std::uint64_t isqrt(unsigned __int128 v) {
-    auto r = std::uint64_t(std::sqrt(static_cast<long double>(v)));
-    while (r > 0 && (unsigned __int128)r * r > v) --r;
-    while ((unsigned __int128)(r + 1) * (r + 1) <= v) ++r;
+std::uint64_t isqrt(const Wide& v) {
+    auto r = std::uint64_t(std::sqrt(double(v.hi) * 18446744073709551616.0 + double(v.lo)));
+    while (r > 0 && square(r) > v) --r;
+    while (!(square(r + 1) > v)) ++r;
     return r;
 }
 
@@ -54,8 +54,8 @@ SinCos orientation(std::int32_t m10, std::int32_t m01, const OrientationConfig& 
     const std::int64_t one = std::int64_t(1) << cfg.frac_bits;
     if (t.m10 == 0 && t.m01 == 0) return {0, std::int32_t(one)};
     const std::int64_t a = t.m10, b = t.m01;
-    const unsigned __int128 norm2 = (unsigned __int128)(a * a + b * b) << (2 * cfg.frac_bits);
-    const std::int64_t r = std::int64_t(isqrt(norm2));  // sqrt(a^2+b^2) in Q.F
+    const std::int64_t r =
+        std::int64_t(isqrt(shifted(std::uint64_t(a * a + b * b), 2 * cfg.frac_bits)));  // sqrt(a^2+b^2) in Q.F
     auto divide = [&](std::int64_t num) {
         const std::int64_t q = ((std::llabs(num) << (2 * cfg.frac_bits)) + r / 2) / r;
         const std::int64_t c = q > one ? one : q;

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "platform/report/command_report.hpp"
+#include "platform/report/measured_orb_report.hpp"
 
 namespace orbvp {
 
@@ -43,6 +44,7 @@ void ReportFrames::add(const RecordedFrame& r, std::size_t position, const std::
         // A run whose Control Unit ran other frames than the ARM reported is refused by run_report.
         {"commands", position < timelines.size() ? commands_json(timelines[position]) : nlohmann::json::array()}};
     if (cfg.sw.cpu_iss) e["cpu_instructions"] = r.cpu_instructions;  // measured on the ISS
+    if (!r.measured_levels.empty()) e["cpu_stage_instructions"] = measured_levels_json(r);
     if (r.status != sw::FrameStatus::Ok)  // what the driver read before it reset the accelerator
         e["fault"] = {{"status_register", r.result.status},
                       {"error_code", r.result.error_code},

@@ -6,6 +6,7 @@
 #include "platform/host/version.hpp"
 #include "platform/power/power_model.hpp"
 #include "platform/report/buffering_report.hpp"
+#include "platform/report/measured_orb_report.hpp"
 
 namespace orbvp {
 
@@ -136,6 +137,7 @@ nlohmann::json run_report(const RunFacts& f) {
           {"registers", 21791},
           {"bram_bytes", 1180000},
           {"dsps", 8}}}};
+    if (c.sw.cpu_iss && c.software_orb()) summary["software_orb_measured"] = measured_software_orb(f.frames);
     nlohmann::json bus = nlohmann::json::array();
     // Each initiator's share of the bytes moved and of the time the channels were held.
     double all_bytes = 0, all_bus_s = 0;

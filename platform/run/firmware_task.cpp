@@ -39,7 +39,7 @@ port::FirmwareJob firmware_job(const TaskContext& t) {
     return j;
 }
 
-sw::FrameReport frame_report(const ArmIss& iss, std::uint32_t address) {
+sw::FrameReport frame_report(const ArmIss& iss, std::uint32_t address, const std::vector<LevelSize>& sizes) {
     port::FirmwareFrame f;
     iss.read_ram(address, &f, sizeof f);
     if (f.levels > std::uint32_t(port::kMaxLevels) || f.status > std::uint32_t(sw::FrameStatus::Dropped))
@@ -50,6 +50,7 @@ sw::FrameReport frame_report(const ArmIss& iss, std::uint32_t address) {
     r.start_s = f.start_s;
     r.end_s = f.end_s;
     r.tracked_s = f.tracked_s;
+    r.software_s = f.software_s;
     r.result.status = f.result_status;
     r.result.error_code = f.error_code;
     r.result.timed_out = f.timed_out != 0;
@@ -63,24 +64,71 @@ sw::FrameReport frame_report(const ArmIss& iss, std::uint32_t address) {
     r.tracking.matches = f.tracking_matches;
     r.tracking.mean_distance = f.tracking_mean_distance;
     r.tracking.distances = f.tracking_distances;
+    if (f.orb_stages) {
+        port::FirmwareOrbStages stages;
+        iss.read_ram(f.orb_stages, &stages, sizeof stages);
+        for (std::uint32_t k = 0; k < f.levels && k < sizes.size(); ++k) {
+            sw::MeasuredLevel& l = r.measured_levels.emplace_back();
+            l.pixels = std::uint64_t(sizes[k].width) * std::uint64_t(sizes[k].height);
+            std::copy(stages.instructions[k], stages.instructions[k] + port::kOrbStages, l.instructions.begin());
+        }
+    }
     return r;
+}
+
+std::vector<LevelSize> level_sizes(const TaskContext& t) {
+    const OrbConfig& o = t.config.accel.orb;
+    return pyramid_sizes(t.standard.job.width, t.standard.job.height, o.pyramid_levels, o.pyramid_scale);
+}
+
+// extractor.engine=arm: the reference model's configuration for the kernels on the ARM.
+port::FirmwareOrbJob firmware_orb_job(const TaskContext& t) {
+    const OrbConfig& o = t.config.accel.orb;
+    port::FirmwareOrbJob j{};
+    j.resize_rule = std::uint32_t(o.pyramid_rule);
+    j.fast_threshold = std::uint32_t(o.fast_threshold);
+    j.border = std::uint32_t(o.features_border);
+    j.max_per_level = std::uint32_t(o.features_max_per_level);
+    j.word_length = std::uint32_t(o.orientation.word_length);
+    j.frac_bits = std::uint32_t(o.orientation.frac_bits);
+    j.gaussian_kernel = std::uint32_t(o.gaussian_kernel);
+    j.rotation = std::uint32_t(o.descriptor_rotation);
+    j.polarity = std::uint32_t(o.descriptor_polarity);
+    j.pyramid_scale = o.pyramid_scale;
+    const std::vector<LevelSize> sizes = level_sizes(t);
+    for (std::size_t k = 0; k < sizes.size(); ++k) {
+        j.level_width[k] = sizes[k].width;
+        j.level_height[k] = sizes[k].height;
+    }
+    for (std::size_t i = 0; i < o.pattern.size(); ++i) {
+        const PointPair& p = o.pattern[i];
+        j.pattern[i][0] = std::int8_t(p.x1);
+        j.pattern[i][1] = std::int8_t(p.y1);
+        j.pattern[i][2] = std::int8_t(p.x2);
+        j.pattern[i][3] = std::int8_t(p.y2);
+    }
+    return j;
 }
 
 }  // namespace
 
 std::string firmware_path(const SocConfig& cfg) {
-    return cfg.sw.cpu_firmware.empty() ? std::string(ORBVP_FIRMWARE_ELF) : cfg.sw.cpu_firmware;
+    if (!cfg.sw.cpu_firmware.empty()) return cfg.sw.cpu_firmware;
+    return cfg.software_orb() ? ORBVP_SOFTWARE_ORB_ELF : ORBVP_FIRMWARE_ELF;
 }
 
 void check_firmware_run(const ParamSet& p, const SocConfig& cfg) {
     if (!cfg.sw.cpu_iss) return;
-    const std::string& model = key_of(&sw::SoftwareConfig::cpu_iss);
-    if (cfg.software_orb())
-        throw p.invalid(model, "task with extractor.engine=arm (the ISS runs the driver's firmware, not ORB)");
+    if (cfg.software_orb() && !cfg.accel.orb.selection.raster())
+        throw p.invalid(key_of(&SelectionConfig::selection),
+                        "raster with cpu.model=iss and extractor.engine=arm (the ARM's ORB firmware keeps the first "
+                        "features.max_per_level corners of a level)");
     const std::string& key = key_of(&sw::SoftwareConfig::cpu_firmware);
     const std::string path = firmware_path(cfg);
     if (path.empty())
-        throw p.invalid(key, "an ARM ELF: this build has no bundled firmware (arm-none-eabi-gcc was not found)");
+        throw p.invalid(key, std::string("an ARM ELF: this build has no bundled ") +
+                                 (cfg.software_orb() ? "software ORB firmware for extractor.engine=arm" : "firmware") +
+                                 " (arm-none-eabi-g++ and its libstdc++ were not found when it was configured)");
     try {
         const ElfImage image(path);
         if (image.entry() >= IssConfig().ram_bytes) throw std::runtime_error(path + ": entry outside local RAM");
@@ -100,6 +148,7 @@ void run_firmware(TaskContext& t) {
     ic.cpi = cfg.sw.cpu_cpi;
     ic.clock_hz = cfg.sw.cpu_clock_hz;
     ic.runaway_instructions = std::uint64_t(cfg.sw.cpu_runaway_instructions);
+    if (cfg.software_orb()) port.set_orb_job(firmware_orb_job(t));
     iss = std::make_unique<ArmIss>(*core, port, ic);
     iss->load(ElfImage(firmware_path(cfg)));
     iss->map_device(SocConfig::kOrbRegsBase, SocConfig::kOrbRegsSize);
@@ -120,13 +169,14 @@ void run_firmware(TaskContext& t) {
     iss->map_memory(l2_from, l2_to - l2_from, false);
     iss->map_memory(l2_to, ddr_end - l2_to);
     std::uint64_t before = 0;
+    const std::vector<LevelSize> sizes = level_sizes(t);
     auto write_console = [&] {
         if (t.console_log.empty()) return;
         std::ofstream(t.console_log, std::ios::binary) << port.console();
     };
     try {
         iss->run([&](std::uint32_t address) {
-            sw::FrameReport r = frame_report(*iss, address);
+            sw::FrameReport r = frame_report(*iss, address, sizes);
             r.cpu_instructions = iss->instructions() - before;
             before = iss->instructions();
             t.record(r);

@@ -27,9 +27,21 @@ function(orbvp_add_firmware name)
 endfunction()
 
 # The bundled firmware: sw/'s driver, camera driver, frame task and front end, unchanged.
-orbvp_add_firmware(orbvp_firmware main.cpp frontend_cost.cpp
-  "${ORBVP_SOURCE_DIR}/sw/orb_driver.cpp" "${ORBVP_SOURCE_DIR}/sw/camera_driver.cpp"
-  "${ORBVP_SOURCE_DIR}/sw/frame_task.cpp" "${ORBVP_SOURCE_DIR}/sw/slam_frontend.cpp")
+add_library(orbvp_fw_frames STATIC firmware_frames.cpp frontend_cost.cpp
+  "${ORBVP_SOURCE_DIR}/sw/camera_driver.cpp" "${ORBVP_SOURCE_DIR}/sw/slam_frontend.cpp")
+target_link_libraries(orbvp_fw_frames PUBLIC orbvp_fw_runtime)
+orbvp_add_firmware(orbvp_firmware main.cpp "${ORBVP_SOURCE_DIR}/sw/orb_driver.cpp" "${ORBVP_SOURCE_DIR}/sw/frame_task.cpp")
+target_link_libraries(orbvp_firmware PRIVATE orbvp_fw_frames)
+
+# extractor.engine=arm: ORB in software, the reference model's kernels for the ARM (only the
+# kernels: the configuration, with its parameter code, stays on the host, which sends the job).
+set(kernels "${ORBVP_SOURCE_DIR}/modules")
+orbvp_add_firmware(orbvp_software_orb software_orb_main.cpp "${ORBVP_SOURCE_DIR}/sw/software_orb_task.cpp"
+  "${kernels}/resize/resize_kernel.cpp" "${kernels}/feature_detection/fast_kernel.cpp"
+  "${kernels}/feature_detection/moments_kernel.cpp" "${kernels}/orientation/orientation_kernel.cpp"
+  "${kernels}/gaussian/gaussian_kernel.cpp" "${kernels}/descriptor/descriptor_kernel.cpp"
+  "${kernels}/descriptor/rs_brief.cpp")
+target_link_libraries(orbvp_software_orb PRIVATE orbvp_fw_frames)
 
 # Small programs of the ISS's tests, and the C firmware example (with orbvp_regs.h).
 add_subdirectory("${ORBVP_SOURCE_DIR}/tests/iss/firmware" "${CMAKE_CURRENT_BINARY_DIR}/tests/iss/firmware")

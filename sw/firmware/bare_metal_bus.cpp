@@ -24,12 +24,18 @@ std::uint64_t now_ps() {
 std::uint32_t port_read(std::uint32_t offset) { return *reg(port::BASE + offset); }
 void port_write(std::uint32_t offset, std::uint32_t value) { *reg(port::BASE + offset) = value; }
 
-port::FirmwareJob read_job() {
-    port::FirmwareJob job;
+namespace {
+template <class Job>
+Job read_words(std::uint32_t offset) {
+    Job job;
     auto* words = reinterpret_cast<std::uint32_t*>(&job);
-    for (unsigned i = 0; i < sizeof job / 4; ++i) words[i] = port_read(port::JOB + 4 * i);
+    for (unsigned i = 0; i < sizeof job / 4; ++i) words[i] = port_read(offset + 4 * i);
     return job;
 }
+}  // namespace
+
+port::FirmwareJob read_job() { return read_words<port::FirmwareJob>(port::JOB); }
+port::FirmwareOrbJob read_orb_job() { return read_words<port::FirmwareOrbJob>(port::ORB_JOB); }
 
 std::uint64_t instructions_executed() {
     const std::uint32_t lo = port_read(port::INSTRUCTIONS_LO);

@@ -28,6 +28,8 @@ std::uint32_t port_read(std::uint32_t offset);
 void port_write(std::uint32_t offset, std::uint32_t value);
 // The run's job, from the port's JOB window.
 port::FirmwareJob read_job();
+// extractor.engine=arm: the ORB configuration, from the port's ORB_JOB window.
+port::FirmwareOrbJob read_orb_job();
 std::uint64_t instructions_executed();
 // What the IRQ handler does for wait_for_interrupt: notes the pending lines and masks them
 // (the devices' lines are level-sensitive and stay high until the driver acknowledges them).

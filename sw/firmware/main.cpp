@@ -4,78 +4,21 @@
 // on the console. The front end's tracking runs here too, so its CPU time is measured in
 // instructions (cpu.cycles_per_feature / cpu.cycles_per_distance are the task model's).
 #include <cstdio>
-#include <exception>
 
-#include "platform/soc/iss/port_map.hpp"
 #include "sw/firmware/bare_metal_bus.hpp"
-#include "sw/frame_task.hpp"
+#include "sw/firmware/firmware_frames.hpp"
 
 using namespace orbvp;
-
-extern "C" [[noreturn]] void firmware_exit(int code);
-
-namespace {
-
-sw::FrameTaskConfig task_config(const port::FirmwareJob& j) {
-    sw::FrameTaskConfig c;
-    c.frames = int(j.frames);
-    c.camera_base = j.camera_base;
-    c.job.width = int(j.width);
-    c.job.height = int(j.height);
-    c.job.stride = int(j.stride);
-    c.job.out_addr = j.out_addr;
-    c.job.out_capacity = int(j.out_capacity);
-    c.job.threshold = int(j.threshold);
-    c.job.levels = int(j.levels);
-    c.job.max_per_level = int(j.max_per_level);
-    c.job.irq_timeout_s = j.irq_timeout_s;
-    return c;
-}
-
-void report(const sw::FrameReport& r) {
-    port::FirmwareFrame f{};
-    f.index = std::uint32_t(r.index);
-    f.status = std::uint32_t(r.status);
-    f.result_status = r.result.status;
-    f.error_code = r.result.error_code;
-    f.timed_out = r.result.timed_out;
-    f.levels = std::uint32_t(r.result.features_per_level.size());
-    for (std::uint32_t k = 0; k < f.levels && k < std::uint32_t(port::kMaxLevels); ++k) {
-        f.features_per_level[k] = r.result.features_per_level[k];
-        f.dropped_per_level[k] = r.result.dropped_per_level[k];
-    }
-    f.feature_count = std::uint32_t(r.result.features.size());
-    f.features = std::uint32_t(reinterpret_cast<std::uintptr_t>(r.result.features.data()));
-    f.cycles = r.result.cycles;
-    f.tracking_distances = r.tracking.distances;
-    f.tracking_features = r.tracking.features;
-    f.tracking_matches = r.tracking.matches;
-    f.tracking_mean_distance = r.tracking.mean_distance;
-    f.start_s = r.start_s;
-    f.end_s = r.end_s;
-    f.interrupt_s = r.result.interrupt_s;
-    f.tracked_s = r.tracked_s;
-    fw::port_write(port::REPORT, std::uint32_t(reinterpret_cast<std::uintptr_t>(&f)));
-}
-
-}  // namespace
 
 int main() {
     const port::FirmwareJob job = fw::read_job();
     std::printf("orbvp firmware: %d frames of %dx%d, %d levels\n", int(job.frames), int(job.width), int(job.height),
                 int(job.levels));
-    try {
+    fw::run_and_exit([&] {
         fw::BareMetalBus bus;
         sw::OrbDriver driver(bus, job.orb_regs, job.orb_imem);
-        sw::SlamFrontend frontend(std::vector<double>(job.level_scale, job.level_scale + job.levels),
-                                  job.slam_search_radius, int(job.slam_max_distance));
-        const int skipped = sw::run_frame_task(bus, driver, frontend, task_config(job), report);
-        std::printf("orbvp firmware: done, %d frames skipped\n", skipped);
-        std::fflush(stdout);
-        firmware_exit(skipped);
-    } catch (const std::exception& e) {
-        std::printf("orbvp firmware: %s\n", e.what());
-        std::fflush(stdout);
-        firmware_exit(int(port::EXIT_FAILURE_CODE));
-    }
+        sw::SlamFrontend frontend = fw::frontend(job);
+        return sw::run_frame_task(bus, driver, frontend, fw::task_config(job),
+                                  [](const sw::FrameReport& r) { fw::send_report(r); });
+    });
 }

@@ -7,3 +7,6 @@ target_compile_definitions(test_iss PRIVATE ORBVP_ISS_FIRMWARE="${iss_fw}"
 add_dependencies(test_iss orbvp_firmware)
 # The second bundled scenario's frames, firmware against task model (about a minute).
 orbvp_add_test(test_iss_fang SOURCES test_iss_fang.cpp LABELS "cli;iss;slow")
+# extractor.engine=arm: the reference model's kernels on the ISS against the reference model.
+orbvp_add_test(test_iss_software_orb SOURCES test_iss_software_orb.cpp LABELS "cli;iss")
+add_dependencies(test_iss_software_orb orbvp_firmware)

@@ -92,3 +92,33 @@ BOOST_AUTO_TEST_CASE(frac_bits_scale_the_output) {
     BOOST_TEST(sc.sin_q == 838861);  // 0.8 * 2^20 = 838860.8
     BOOST_TEST(sc.cos_q == 629146);  // 0.6 * 2^20 = 629145.6
 }
+
+// The square root's argument, (m10^2 + m01^2) << 2F, reaches 2^83 at N = 21, F = 20: the
+// kernel's two-word arithmetic (32-bit ARM has no 128-bit integer) against 128-bit integers.
+BOOST_AUTO_TEST_CASE(square_root_past_64_bits_is_exact) {
+    std::mt19937 rng(7);
+    std::uniform_int_distribution<std::int32_t> moment(-(1 << 21), 1 << 21);
+    int mismatches = 0, checked = 0;
+    for (const int f : {12, 14, 20})
+        for (int i = 0; i < 20000; ++i) {
+            const OrientationConfig cfg(21, f);
+            const std::int32_t m10 = i < 8 ? 3 << i : moment(rng), m01 = i < 8 ? 4 << i : moment(rng);
+            const TruncatedMoments t = truncate_moments(m10, m01, cfg.word_length);
+            if (t.m10 == 0 && t.m01 == 0) continue;
+            const unsigned __int128 v = (unsigned __int128)(std::int64_t(t.m10) * t.m10 + std::int64_t(t.m01) * t.m01)
+                                        << (2 * f);
+            auto r = std::uint64_t(std::sqrt(static_cast<long double>(v)));
+            while ((unsigned __int128)r * r > v) --r;
+            while ((unsigned __int128)(r + 1) * (r + 1) <= v) ++r;
+            const std::int64_t one = std::int64_t(1) << f, root = std::int64_t(r);
+            auto divide = [&](std::int64_t num) {
+                const std::int64_t q = std::min<std::int64_t>(one, ((std::llabs(num) << (2 * f)) + root / 2) / root);
+                return std::int32_t(num < 0 ? -q : q);
+            };
+            const SinCos sc = orientation(m10, m01, cfg);
+            mismatches += sc.sin_q != divide(t.m01) || sc.cos_q != divide(t.m10);
+            ++checked;
+        }
+    BOOST_TEST(checked > 59000);
+    BOOST_TEST(mismatches == 0);
+}

@@ -6,11 +6,24 @@ namespace orbvp {
 
 CorePort::CorePort(const port::FirmwareJob& job, Clocks clocks) : job_(job), clocks_(std::move(clocks)) {}
 
+void CorePort::set_orb_job(const port::FirmwareOrbJob& job) {
+    orb_job_ = job;
+    has_orb_job_ = true;
+}
+
+namespace {
+// A word of the job struct `job` that the port shows at `base`, if `offset` lies in it.
+template <class Job>
+bool job_word(const Job& job, std::uint32_t base, std::uint32_t offset, std::uint32_t& value) {
+    if (offset < base || offset + 4 > base + sizeof job) return false;
+    std::memcpy(&value, reinterpret_cast<const std::uint8_t*>(&job) + (offset - base), 4);
+    return true;
+}
+}  // namespace
+
 bool CorePort::read(std::uint32_t offset, std::uint32_t& value) {
-    if (offset >= port::JOB && offset + 4 <= port::JOB + sizeof job_) {
-        std::memcpy(&value, reinterpret_cast<const std::uint8_t*>(&job_) + (offset - port::JOB), 4);
+    if (job_word(job_, port::JOB, offset, value) || (has_orb_job_ && job_word(orb_job_, port::ORB_JOB, offset, value)))
         return true;
-    }
     switch (offset) {
     case port::TIME_PS_LO: {
         const std::uint64_t t = clocks_.now_ps();

@@ -17,6 +17,8 @@ public:
         std::function<std::uint64_t()> instructions;  // executed so far
     };
     CorePort(const port::FirmwareJob& job, Clocks clocks);
+    // extractor.engine=arm: the ORB_JOB window's contents (without it the window is undecoded).
+    void set_orb_job(const port::FirmwareOrbJob& job);
 
     // Returns false for an offset the port does not decode (the ISS answers a bus error).
     bool read(std::uint32_t offset, std::uint32_t& value);
@@ -37,6 +39,8 @@ public:
 
 private:
     port::FirmwareJob job_;
+    port::FirmwareOrbJob orb_job_{};
+    bool has_orb_job_ = false;
     Clocks clocks_;
     std::uint32_t enable_ = 0, time_hi_ = 0, instructions_hi_ = 0;
     std::uint64_t timer_at_ = 0;
