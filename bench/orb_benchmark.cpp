@@ -338,24 +338,31 @@ int main(int argc, char** argv) {
                 fastest.sim, fastest.sim / best.sim);
         else std::printf("orbvp run with %s=rtl: refused (this build has no Verilator)\n", key);
     }
-    // The firmware on the ISS (cpu.model=iss): the instructions per second of host time spent
-    // executing them, device callbacks excluded, as the run prints it. Best of 3.
-    double mips = 0;
-    for (int r = 0; r < 3; ++r) {
-        WholeProcess iss;
-        if (!whole_process({ORBVP_BIN, "run", tmp + "/bench.yaml", "-o", tmp + "/iss", "--set", "cpu.model=iss"},
-                           tmp + "/iss.log", n, iss))
-            break;
-        std::ifstream log(tmp + "/iss.log");
-        for (std::string line; std::getline(log, line);)
-            if (const auto at = line.find("the ISS ran them at "); at != std::string::npos)
-                mips = std::max(mips, std::atof(line.c_str() + at + 20));
-    }
+    // The firmwares on the ISS (cpu.model=iss): the instructions per second of host time spent
+    // executing them, device callbacks excluded, as the run prints it. Best of 3. The driver's
+    // firmware waits for the accelerator most of a frame; ORB in software (extractor.engine=arm,
+    // the first two frames of fang2017_krait) is the core computing without a pause.
+    auto iss_mips = [&](const std::string& scenario, const std::vector<std::string>& sets) {
+        std::vector<std::string> argv = {ORBVP_BIN, "run", scenario, "-o", tmp + "/iss", "--set", "cpu.model=iss"};
+        argv.insert(argv.end(), sets.begin(), sets.end());
+        double best_mips = 0;
+        for (int r = 0; r < 3; ++r) {
+            WholeProcess iss;
+            if (!whole_process(argv, tmp + "/iss.log", n, iss)) break;
+            std::ifstream log(tmp + "/iss.log");
+            for (std::string line; std::getline(log, line);)
+                if (const auto at = line.find("the ISS ran them at "); at != std::string::npos)
+                    best_mips = std::max(best_mips, std::atof(line.c_str() + at + 20));
+        }
+        return best_mips;
+    };
+    const double mips = iss_mips(tmp + "/bench.yaml", {});
+    const double orb_mips = iss_mips("scenarios/fang2017_krait.yaml", {"--set", "frames.count=2"});
     if (mips > 0)
         std::printf(
             "orbvp run with cpu.model=iss (the bundled firmware on the Cortex-A9 ISS): %.1f M instructions/s "
-            "of host time, best of 3 (target >= 50)\n",
-            mips);
+            "of host time, best of 3 (target >= 50); ORB in software on it (extractor.engine=arm): %.1f M\n",
+            mips, orb_mips);
     else std::printf("orbvp run with cpu.model=iss: refused (this build has no ARM firmware)\n");
     std::filesystem::remove_all(tmp);  // the folder mkdtemp made for this run
     if (!idle) std::printf("orbvp_bench: NOT IDLE (see the first line): do not quote these ratios\n");

@@ -32,7 +32,7 @@ const ParamTable<SoftwareConfig>& SoftwareConfig::params() {
                     "instructions it executes (docs/iss.md)")
             .file("cpu.firmware", &SoftwareConfig::cpu_firmware, "",
                   "ELF the instruction-set simulator loads with cpu.model=iss; empty = the bundled build of sw/ "
-                  "(sw/firmware)")
+                  "(sw/firmware: the driver's firmware, or with extractor.engine=arm the reference ORB's kernels)")
             .real("cpu.cpi", &SoftwareConfig::cpu_cpi, 1.5, 0.5, 10, "cycles/instruction",
                   "cycles per instruction of the firmware on the ISS, caches hit (bus accesses add their own "
                   "latency); assumption: a dual-issue out-of-order Cortex-A9 runs integer code at 1-2 CPI")

@@ -132,7 +132,8 @@ const ParamTable<SocConfig>& SocConfig::params() {
             .choice("extractor.engine", &SocConfig::extractor_engine,
                     {{"accelerator", ExtractorEngine::Accelerator}, {"arm", ExtractorEngine::Arm}},
                     "who extracts ORB: the accelerator, or cpu0 in software (the paper's Table II baselines: the "
-                    "reference model's features, the sw_orb.* cost model's time, the core's power)")
+                    "reference model's features, the sw_orb.* cost model's time, the core's power; with "
+                    "cpu.model=iss the reference model's kernels as ARM machine code, timed by their instructions)")
             .nest(&SocConfig::sw, sw::SoftwareConfig::params())
             .nest(&SocConfig::fault, FaultConfig::params());
     return table;
