@@ -7,6 +7,7 @@
 #define BOOST_TEST_MODULE test_iss_software_orb
 #include <boost/test/unit_test.hpp>
 
+#include "tests/cli/schema_subset.hpp"
 #include "tests/iss/iss_runs.hpp"
 
 namespace fs = std::filesystem;
@@ -53,6 +54,10 @@ BOOST_AUTO_TEST_CASE(arm_orb_equals_the_reference_model_and_measures_its_stages)
         BOOST_TEST(stages < all);
         BOOST_TEST(stages > all / 2);
     }
+    orbvp::test::SchemaSubset checker(nlohmann::json::parse(orbvp::test::slurp("docs/report.schema.json")));
+    const bool valid = checker.validate(rep);
+    BOOST_TEST(valid, (checker.errors.empty() ? "" : checker.errors.front()));
+    BOOST_TEST(checker.undescribed.empty());
     const nlohmann::json& measured = rep.at("summary").at("software_orb_measured");
     BOOST_TEST(measured.size() == 6u);
     for (const auto& [key, value] : measured.items()) BOOST_TEST(value.get<double>() > 0, key);
