@@ -159,8 +159,10 @@ BOOST_AUTO_TEST_CASE(parameter_files_apply_after_the_scenario_and_before_set) {
 }
 
 BOOST_AUTO_TEST_CASE(shipped_specs_load) {
-    for (const char* s : {"scenarios/calibration/fang2017.yaml", "scenarios/calibration/fang2017_krait.yaml",
-                          "scenarios/calibration/fang2017_i5.yaml", "tests/cli/data/calibration/recover.yaml"}) {
+    for (const char* s :
+         {"scenarios/calibration/fang2017.yaml", "scenarios/calibration/fang2017_krait.yaml",
+          "scenarios/calibration/fang2017_i5.yaml", "scenarios/calibration/fang2017_krait_measured.yaml",
+          "scenarios/calibration/fang2017_i5_measured.yaml", "tests/cli/data/calibration/recover.yaml"}) {
         BOOST_TEST_CONTEXT(s) {
             const CalibrationSpec spec = load_calibration_spec(s);
             BOOST_TEST(!spec.fit.empty());
