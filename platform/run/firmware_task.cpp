@@ -137,6 +137,26 @@ void check_firmware_run(const ParamSet& p, const SocConfig& cfg) {
     }
 }
 
+void check_firmware_frame(const SocConfig& cfg, int width, int height) {
+    if (!cfg.sw.cpu_iss || !cfg.software_orb()) return;
+    const OrbConfig& o = cfg.accel.orb;
+    std::uint64_t images = std::uint64_t(width) * std::uint64_t(height);
+    for (const LevelSize& l : pyramid_sizes(width, height, o.pyramid_levels, o.pyramid_scale))
+        images += 2 * std::uint64_t(l.width) * std::uint64_t(l.height);
+    std::uint64_t image_end = 0;
+    const ElfImage firmware(firmware_path(cfg));
+    for (const ElfSegment& s : firmware.segments())
+        image_end = std::max<std::uint64_t>(image_end, std::uint64_t(s.address) + s.memory_bytes);
+    const std::uint64_t ram = IssConfig().ram_bytes, room = ram > image_end ? ram - image_end : 0;
+    if (images > room)
+        throw std::invalid_argument(std::to_string(width) + "x" + std::to_string(height) +
+                                    ": ORB in software on the ISS (cpu.model=iss, extractor.engine=arm) holds the "
+                                    "frame and each level "
+                                    "twice, " +
+                                    std::to_string(images >> 10) + " KiB, and the core's local RAM has " +
+                                    std::to_string(room >> 10) + " KiB beside the firmware");
+}
+
 void run_firmware(TaskContext& t) {
     auto* core = dynamic_cast<ArmCore*>(&t.io);
     if (!core) throw std::logic_error("cpu.model=iss needs the SoC's cpu0");

@@ -82,6 +82,7 @@ int run_scenario(const RunOptions& o, const ArmTask& task, const std::string& pr
                              std::to_string(cfg.accel.frame_max_height) + ", at least 64x64)");
         try {
             check_frame_size(width, height, cfg.accel.orb);
+            check_firmware_frame(cfg, width, height);
         } catch (const std::invalid_argument& e) {
             throw InputError(sc.frames.front() + ": " + e.what());
         }

@@ -95,4 +95,14 @@ BOOST_AUTO_TEST_CASE(refuses_what_the_firmware_cannot_run) {
     BOOST_TEST(missing.code == 2, missing.output());
     BOOST_TEST(missing.err.find("cpu.firmware") != std::string::npos, missing.err);
     BOOST_TEST(!fs::exists(tmp().dir / "missing"));
+    // Frames whose levels do not fit the core's local RAM: refused before simulating.
+    const CliRun big = orbvp::test::run_program(ORBVP_BIN,
+                                                "run " + kKrait + " -o " + (tmp() / "big") +
+                                                    " --set cpu.model=iss --set frames.resize=2560x1920 "
+                                                    "--set frame.max_width=2560 --set frame.max_height=1920",
+                                                tmp());
+    BOOST_TEST(big.code == 2, big.output());
+    BOOST_TEST(big.err.find("2560x1920: ORB in software on the ISS") != std::string::npos, big.err);
+    BOOST_TEST(big.err.find("local RAM") != std::string::npos, big.err);
+    BOOST_TEST(!fs::exists(tmp().dir / "big"));
 }
