@@ -161,4 +161,4 @@ configure_package_config_file(orbvpConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/o
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/orbvpConfigVersion.cmake
                                  COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/orbvpConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/orbvpConfigVersion.cmake
-        DESTINATION ${ORBVP_CMAKE_DIR})
+              ${PROJECT_SOURCE_DIR}/cmake/orbvpSystemC.cmake DESTINATION ${ORBVP_CMAKE_DIR})

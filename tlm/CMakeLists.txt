@@ -27,5 +27,5 @@ add_library(orbvp_tlm STATIC
   sanitizer_main_stack.cpp
 )
 target_link_libraries(orbvp_tlm
-  PUBLIC PkgConfig::SYSTEMC nlohmann_json::nlohmann_json orbvp_config
+  PUBLIC orbvp::systemc nlohmann_json::nlohmann_json orbvp_config
   PRIVATE yaml-cpp)

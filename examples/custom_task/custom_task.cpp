@@ -10,7 +10,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <systemc>
 
 #include "platform/run/run_command.hpp"
@@ -48,9 +47,6 @@ void adaptive_threshold_task(orbvp::TaskContext& t, int target) {
     t.skipped_frames = camera.skipped();
 }
 
-// SystemC prints its banner when its kernel starts, before sc_main, unless told not to.
-const int kQuietSystemC = ::setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 0);
-
 }  // namespace
 
 // SystemC's library provides main() and calls sc_main.
@@ -64,6 +60,8 @@ int sc_main(int argc, char** argv) {
     app.add_option("--target-features", target, "features per frame the threshold aims at")
         ->check(CLI::Range(1, 1 << 20));
     CLI11_PARSE(app, argc, argv);
+    // run_scenario reports a bad scenario, key or value itself (the file, the key, what was
+    // expected) before simulating and returns 2; a failure of the run 1; nothing escapes it.
     return orbvp::run_scenario(
         options, [target](orbvp::TaskContext& t) { adaptive_threshold_task(t, target); }, "custom_task");
 }

@@ -20,9 +20,6 @@
 #include "tlm/config/closest_names.hpp"
 #include "tlm/config/param_set.hpp"
 
-// SystemC prints a banner before sc_main runs unless told not to, before main.
-static const int kQuietSystemC = ::setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 0);
-
 // The commands and their options as the command line declares them, for `orbvp completion`.
 static std::vector<orbvp::CompletionCommand> completion_table(const std::vector<CLI::App*>& commands) {
     std::vector<orbvp::CompletionCommand> table;

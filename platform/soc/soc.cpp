@@ -1,5 +1,14 @@
 #include "platform/soc/soc.hpp"
 
+#include <cstdlib>
+
+namespace {
+// SystemC prints its banner before sc_main unless told not to. Every program built on the
+// platform links this file (it makes the SoC), so each is quiet unless its user asks for the
+// banner (SC_COPYRIGHT_MESSAGE=ENABLE).
+const int kQuietSystemC = ::setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 0);
+}  // namespace
+
 namespace orbvp {
 
 Soc::Soc(sc_core::sc_module_name name, const SocConfig& c, FrameSequence frames)

@@ -4,8 +4,10 @@
 // `custom_task SCENARIO -o OUTDIR` (installed beside orbvp, from another folder) on the bundled
 // frames, giving the standard OUTDIR with its
 // own per-frame thresholds, which the accelerator really used (features equal `orbvp extract`
-// at that threshold). A consumer of orbvp::model and orbvp::sw (the driver and HAL) builds without SystemC, and a project
-// that includes orbvp with add_subdirectory gets its targets but not its tests.
+// at that threshold), without SystemC's banner. A consumer of orbvp::model and orbvp::sw (the
+// driver and HAL) builds without SystemC; without SystemC the platform component is reported not
+// found rather than failing; a project that includes orbvp with add_subdirectory gets its
+// libraries but not its tests, RTL models or synthesis.
 #define BOOST_TEST_MODULE test_install
 #include <boost/test/unit_test.hpp>
 
@@ -105,6 +107,7 @@ BOOST_AUTO_TEST_CASE(custom_task_out_of_tree) {
                                  q(share / "scenarios/default.yaml") + " -o " + q(out) + " --target-features 1000",
                                  scratch(), cwd.string());
     BOOST_TEST_REQUIRE(r.code == 0, r.output());
+    BOOST_TEST(r.output().find("Copyright (c) 1996") == std::string::npos, "SystemC's banner:\n" << r.output());
 
     // The standard OUTDIR.
     for (const char* f : {"report.json", "trace.csv", "trace.vcd"}) BOOST_TEST(fs::is_regular_file(out / f), f);
@@ -175,6 +178,37 @@ BOOST_AUTO_TEST_CASE(model_component_without_systemc) {
     BOOST_TEST(r.code == 0, r.output());
 }
 
+// SystemC missing (pkg-config pointed at an empty folder, no SystemCLanguage package): the
+// platform component is reported not found, with its reason, and the model is still there.
+BOOST_AUTO_TEST_CASE(platform_component_not_found_without_systemc) {
+    install_once();
+    const fs::path src = scratch().dir / "optional_platform", none = scratch().dir / "no_pkgconfig";
+    fs::create_directories(src);
+    fs::create_directories(none);
+    std::ofstream(src / "CMakeLists.txt")
+        << "cmake_minimum_required(VERSION 3.25)\nproject(optional_platform CXX)\n"
+           "find_package(orbvp 0.1 REQUIRED COMPONENTS model OPTIONAL_COMPONENTS platform)\n"
+           "if(orbvp_platform_FOUND OR TARGET orbvp::platform OR NOT TARGET orbvp::model)\n"
+           "  message(FATAL_ERROR \"platform found without SystemC\")\nendif()\n"
+           "message(STATUS \"orbvp platform: ${orbvp_platform_NOT_FOUND_MESSAGE}\")\n";
+    const CliRun r = run_program(ORBVP_CMAKE,
+                                 "-S " + q(src) + " -B " + q(scratch().dir / "optional_platform_build") +
+                                     " -DCMAKE_PREFIX_PATH=" + q(prefix()) + " -DSystemCLanguage_DIR=" + q(none),
+                                 scratch(), "", "env PKG_CONFIG_LIBDIR=" + q(none) + " ");
+    BOOST_TEST_REQUIRE(r.code == 0, r.output());
+    BOOST_TEST(r.out.find("orbvp platform: orbvp's platform component needs orbvp::systemc") != std::string::npos,
+               r.out);
+    // Asked for as REQUIRED, the same missing SystemC fails the configure with that reason.
+    std::ofstream(src / "CMakeLists.txt") << "cmake_minimum_required(VERSION 3.25)\nproject(needs_platform CXX)\n"
+                                             "find_package(orbvp 0.1 REQUIRED COMPONENTS platform)\n";
+    const CliRun needed = run_program(ORBVP_CMAKE,
+                                      "-S " + q(src) + " -B " + q(scratch().dir / "needs_platform_build") +
+                                          " -DCMAKE_PREFIX_PATH=" + q(prefix()) + " -DSystemCLanguage_DIR=" + q(none),
+                                      scratch(), "", "env PKG_CONFIG_LIBDIR=" + q(none) + " ");
+    BOOST_TEST(needed.code != 0);
+    BOOST_TEST(needed.output().find("orbvp::systemc") != std::string::npos, needed.output());
+}
+
 BOOST_AUTO_TEST_CASE(add_subdirectory_works) {
     const fs::path src = scratch().dir / "parent";
     fs::create_directories(src);
@@ -183,7 +217,8 @@ BOOST_AUTO_TEST_CASE(add_subdirectory_works) {
                                              "add_subdirectory("
                                           << "\"" ORBVP_SOURCE_DIR "\""
                                           << " orbvp)\n"
-                                             "if(TARGET test_golden OR NOT TARGET orbvp::platform)\n"
+                                             "if(TARGET test_golden OR TARGET synth OR ORBVP_RTL OR "
+                                             "NOT TARGET orbvp::platform)\n"
                                              "  message(FATAL_ERROR \"orbvp's targets are not those of a "
                                              "subproject\")\nendif()\n"
                                              "add_executable(parent main.cpp)\n"

@@ -29,7 +29,7 @@
 //  - simulated time keeps advancing from one test case to the next: assert on differences of
 //    sc_time_stamp(), never on absolute times;
 //  - do not run free-running clocks in a bench, or run() never starves: pass it a time limit.
-// Link the executable with PkgConfig::SYSTEMC (orbvp_tlm brings it) and BOOST_TEST_DYN_LINK.
+// Link the executable with orbvp::systemc (orbvp_tlm brings it) and BOOST_TEST_DYN_LINK.
 
 #ifndef BOOST_TEST_MODULE
 #error "define BOOST_TEST_MODULE before including tlm/testing/sc_test_main.hpp"
