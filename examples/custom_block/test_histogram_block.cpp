@@ -50,7 +50,7 @@ BOOST_AUTO_TEST_CASE(histogram_block_runs_in_the_platform) {
     ResizeRule rule{};
     double scale = 0;
     std::uint64_t work = 0;  // a frame's streaming line cycles over its levels
-    const int code = run_scenario({sc.string(), out.string(), {}, {}}, [&](TaskContext& t) {
+    const int code = run_scenario({sc.string(), out.string(), {}, {}, {}, {}}, [&](TaskContext& t) {
         const auto* block = dynamic_cast<const HistogramModule*>(sc_core::sc_find_object("soc.orb.histogram"));
         BOOST_REQUIRE(block);
         const int levels = t.standard.job.levels;

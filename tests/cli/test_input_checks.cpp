@@ -172,7 +172,7 @@ BOOST_AUTO_TEST_CASE(an_exception_in_a_process_ends_the_run_cleanly) {
     const fs::path out = tmp().dir / "thrown_out";
     std::ostringstream err;
     std::streambuf* const old = std::cerr.rdbuf(err.rdbuf());
-    const int code = orbvp::run_scenario({sc.string(), out.string(), {}, {}}, [](orbvp::TaskContext& t) {
+    const int code = orbvp::run_scenario({sc.string(), out.string(), {}, {}, {}, {}}, [](orbvp::TaskContext& t) {
         orbvp::sw::OrbDriver orb = t.driver();
         orb.probe();
         throw std::runtime_error("the driver gave up");

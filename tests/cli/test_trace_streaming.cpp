@@ -26,7 +26,7 @@ BOOST_AUTO_TEST_CASE(a_task_reporting_frames_out_of_step_fails_the_run_instead_o
     const fs::path out = tmp.dir / "out";
     std::ostringstream err;
     std::streambuf* const old = std::cerr.rdbuf(err.rdbuf());
-    const int code = orbvp::run_scenario({sc.string(), out.string(), {}, {}}, [](orbvp::TaskContext& t) {
+    const int code = orbvp::run_scenario({sc.string(), out.string(), {}, {}, {}, {}}, [](orbvp::TaskContext& t) {
         orbvp::sw::OrbDriver orb = t.driver();
         orb.probe();
         orb.load_program(t.standard.job.levels);
