@@ -92,6 +92,10 @@ Bytes at_most(Bytes a, Bytes b) { return _mm_cmpeq_epi8(_mm_subs_epu8(a, b), _mm
 Bytes either(Bytes a, Bytes b) { return _mm_or_si128(a, b); }
 Bytes both(Bytes a, Bytes b) { return _mm_and_si128(a, b); }
 unsigned lane_mask(Bytes a) { return unsigned(_mm_movemask_epi8(a)); }  // bit i: lane i's top bit
+// Sixteen scores from `s` set to 0.
+void clear16(int* s) {
+    for (int i = 0; i < 16; i += 4) _mm_storeu_si128(reinterpret_cast<__m128i*>(s + i), _mm_setzero_si128());
+}
 // Eight scores from `s` all 0.
 bool zero8(const int* s) {
     const __m128i a = _mm_loadu_si128(reinterpret_cast<const __m128i*>(s));
@@ -114,6 +118,9 @@ unsigned lane_mask(Bytes a) {  // lanes are 0 or 0xFF: each keeps its bit, three
     p = vpadd_u8(p, p);
     p = vpadd_u8(p, p);
     return unsigned(vget_lane_u8(p, 0)) | unsigned(vget_lane_u8(p, 1)) << 8;
+}
+void clear16(int* s) {
+    for (int i = 0; i < 16; i += 4) vst1q_s32(reinterpret_cast<std::int32_t*>(s + i), vdupq_n_s32(0));
 }
 bool zero8(const int* s) {
     const uint32x4_t o = vorrq_u32(vld1q_u32(reinterpret_cast<const std::uint32_t*>(s)),
@@ -153,7 +160,7 @@ int score_blocks(const std::uint8_t* row, int w, const int* ofs, int t, int* sco
     const Bytes tv = splat(t);
     int x = 3;
     for (; x + 16 <= w - 3; x += 16) {
-        std::fill(scores + x, scores + x + 16, 0);
+        clear16(scores + x);
         const std::uint8_t* p = row + x;
         const Bytes v = load(p);
         const Bytes hi = add_saturated(v, tv), lo = sub_saturated(v, tv);  // saturation = no such pixel

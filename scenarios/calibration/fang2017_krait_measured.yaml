@@ -12,8 +12,8 @@ measurements:
   - name: table2-krait-measured-counts
     set:
       sw_orb.pyramid_instructions_per_pixel: 25.60
-      sw_orb.fast_instructions_per_pixel: 22.83
-      sw_orb.gaussian_instructions_per_pixel: 12.57
+      sw_orb.fast_instructions_per_pixel: 20.77
+      sw_orb.gaussian_instructions_per_pixel: 12.63
       sw_orb.moments_instructions_per_feature: 2787
       sw_orb.orientation_instructions_per_feature: 725.8
       sw_orb.descriptor_instructions_per_feature: 4806
