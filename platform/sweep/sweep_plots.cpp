@@ -1,9 +1,11 @@
 #include "platform/sweep/sweep_plots.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <set>
 #include <stdexcept>
 
 #include "platform/host/gnuplot.hpp"
@@ -22,14 +24,84 @@ bool numeric(const std::string& s) {
 
 std::string quoted(const std::string& s) { return "'" + gnuplot_text(s) + "'"; }
 
-std::string label(const std::string& f) { return figure_is_maximized(f) ? f + " (higher is better)" : f; }
+// An axis as a person reads it: a figure in words with its unit ("energy_per_frame_mj" ->
+// "energy per frame (mJ)"), a parameter by its key with its unit ("clock.hz (MHz)"), and the
+// factor its values are drawn at (hertz as MHz, bytes as KB).
+struct Axis {
+    std::string words;
+    double scale = 1;
+    std::string unit;
+};
 
-// " low high" of a point's 5-95 % interval of `f` (sweep --uncertainty), or the value twice (no bar)
-// when its study has none.
-std::string interval_columns(const PointRecord& r, const std::string& f, double value) {
+Axis axis_of(const std::string& key, bool figure) {
+    struct Unit {
+        const char* suffix;
+        const char* unit;
+        double scale;
+    };
+    static const Unit kUnits[] = {{"_ms", "ms", 1},       {"_mj", "mJ", 1},        {"_w", "W", 1},
+                                  {"_fps", "FPS", 1},     {"_hz", "MHz", 1e-6},    {".hz", "MHz", 1e-6},
+                                  {"_bytes", "KB", 1e-3}, {"_cycles", "cycles", 1}};
+    static const std::map<std::string, std::string> kWords{
+        {"aluts", "ALUTs"}, {"dsps", "DSPs"}, {"bram", "block RAM"}, {"m20k_blocks", "M20K blocks"}, {"avg", "mean"}};
+    std::string name = key, unit;
+    double scale = 1;
+    for (const Unit& u : kUnits) {
+        const std::string suffix = u.suffix;
+        if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0) {
+            name.erase(name.size() - suffix.size());
+            unit = u.unit;
+            scale = u.scale;
+            break;
+        }
+    }
+    if (figure) {  // words: each underscore-separated part, known abbreviations spelt out
+        std::string words;
+        for (std::size_t at = 0; at <= name.size();) {
+            const std::size_t end = std::min(name.find('_', at), name.size());
+            const std::string part = name.substr(at, end - at);
+            const auto w = kWords.find(part);
+            words += (words.empty() ? "" : " ") + (w == kWords.end() ? part : w->second);
+            at = end + 1;
+        }
+        name = words;
+    } else if (!unit.empty()) {
+        name = key;
+    }
+    std::string words = name + (unit.empty() ? "" : " (" + unit + ")");
+    if (figure && figure_is_maximized(key)) words += ", higher is better";
+    return {words, scale, unit};
+}
+
+std::string number(double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.9g", v);
+    return text;
+}
+
+// " low high" of a point's 5-95 % interval of `f` (sweep --uncertainty), or the value twice (no
+// bar) when its study has none; drawn at `scale`.
+std::string interval_columns(const PointRecord& r, const std::string& f, double value, double scale) {
     const auto it = r.intervals.find(f);
-    return it == r.intervals.end() ? " " + std::to_string(value) + " " + std::to_string(value)
-                                   : " " + std::to_string(it->second.p5) + " " + std::to_string(it->second.p95);
+    return it == r.intervals.end() ? " " + number(value * scale) + " " + number(value * scale)
+                                   : " " + number(it->second.p5 * scale) + " " + number(it->second.p95 * scale);
+}
+
+// The point's values of the varied keys but `skip` ("clock.hz=203 MHz fast.threshold=20"), each
+// in its axis's unit: a label.
+std::string values_label(const PointRecord& r, std::size_t skip = std::size_t(-1)) {
+    std::string text;
+    for (std::size_t c = 0; c < r.point.values.size(); ++c) {
+        if (c == skip) continue;
+        const auto& [key, value] = r.point.values[c];
+        const Axis a = axis_of(key, false);
+        const std::string shown = numeric(value) && a.scale != 1
+                                      ? number(std::strtod(value.c_str(), nullptr) * a.scale) + " " + a.unit
+                                      : value;
+        text += (text.empty() ? "" : " ") + key + "=" + shown;
+    }
+    text.erase(std::remove(text.begin(), text.end(), '"'), text.end());
+    return text;
 }
 
 // A plot's files, under the same fixed names in gnuplot's private folder and in OUTDIR/plots
@@ -54,71 +126,110 @@ private:
 
 void pareto_plot(PlotFiles& files, const SweepSpec& spec, const std::vector<PointRecord>& rs) {
     const std::string x = spec.objectives[0], y = spec.objectives.size() > 1 ? spec.objectives[1] : "";
+    const Axis ax = axis_of(x, true), ay = y.empty() ? Axis{"point", 1, ""} : axis_of(y, true);
     const bool bars = spec.uncertainty.on();  // each point's 5-95 % interval
     std::string all, front;
-    std::vector<std::pair<double, double>> f;
+    std::vector<std::pair<std::pair<double, double>, std::string>> f;
     int i = 0;
     for (const auto& r : rs) {
         ++i;
         if (!r.completed()) continue;
-        const double xv = r.figures.at(x), yv = y.empty() ? double(i) : r.figures.at(y);
-        all += std::to_string(xv) + " " + std::to_string(yv);
-        if (bars) all += interval_columns(r, x, xv) + (y.empty() ? "" : interval_columns(r, y, yv));
+        const double xv = r.figures.at(x) * ax.scale, yv = y.empty() ? double(i) : r.figures.at(y) * ay.scale;
+        all += number(xv) + " " + number(yv);
+        if (bars)
+            all += interval_columns(r, x, r.figures.at(x), ax.scale) +
+                   (y.empty() ? "" : interval_columns(r, y, r.figures.at(y), ay.scale));
         all += "\n";
-        if (r.pareto) f.emplace_back(xv, yv);
+        if (r.pareto) f.push_back({{xv, yv}, values_label(r)});
     }
     std::sort(f.begin(), f.end());
-    for (const auto& [a, b] : f) front += std::to_string(a) + " " + std::to_string(b) + "\n";
+    for (const auto& [xy, text] : f) front += number(xy.first) + " " + number(xy.second) + " \"" + text + "\"\n";
     files.write("pareto_all.dat", all);
     files.write("pareto_front.dat", front);
-    const std::string title = "Pareto front over " + std::to_string(spec.objectives.size()) + " objectives";
+    std::string objectives;
+    for (const auto& o : spec.objectives) objectives += (objectives.empty() ? "" : ", ") + axis_of(o, true).words;
+    const std::string title = "Pareto front over " + objectives;
     files.draw("pareto",
                "set terminal pngcairo size 900,640\nset output 'pareto.png'\nset termoption noenhanced\nset title " +
                    quoted(title) + "\nset grid\nset key outside bottom center horizontal\n" +
-                   "set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\n" + "set xlabel " + quoted(label(x)) +
-                   "\nset ylabel " + quoted(y.empty() ? "point" : label(y)) + "\n" + "plot 'pareto_all.dat' " +
+                   "set offsets graph 0.05, graph 0.15, graph 0.05, graph 0.05\n" + "set xlabel " + quoted(ax.words) +
+                   "\nset ylabel " + quoted(ay.words) + "\n" + "plot 'pareto_all.dat' " +
                    (!bars       ? std::string("using 1:2 with points pt 7 ps 0.8")
                     : y.empty() ? std::string("using 1:2:3:4 with xerrorbars pt 7 ps 0.8")
                                 : std::string("using 1:2:3:4:5:6 with xyerrorbars pt 7 ps 0.8")) +
                    " lc rgb '#a0a0a0' title 'all points" + (bars ? " (5-95 % intervals)" : "") +
                    "', "
                    "'pareto_front.dat' using 1:2 with points pt 7 ps 1.4 lc rgb '#d62728' title 'Pareto front (over "
-                   "every objective)'\n");
+                   "every objective)', 'pareto_front.dat' using 1:2:3 with labels left offset char 1,0.5 font ',8' "
+                   "tc rgb '#d62728' notitle\n");
 }
 
+// Each objective against one varied parameter: one series per combination of the other varied
+// parameters' values, so that a line shows what this parameter alone does.
 void parameter_plot(PlotFiles& files, const std::string& name, const std::string& key, std::size_t column,
                     const SweepSpec& spec, const std::vector<PointRecord>& rs) {
-    bool all_numeric = true;
-    for (const auto& r : rs) all_numeric = all_numeric && numeric(r.point.values[column].second);
+    bool all_numeric = true, all_integer = true;
+    for (const auto& r : rs) {
+        const std::string& v = r.point.values[column].second;
+        all_numeric = all_numeric && numeric(v);
+        all_integer = all_integer && v.find_first_not_of("0123456789-") == std::string::npos;
+    }
+    const Axis ax = all_numeric ? axis_of(key, false) : Axis{key, 1, ""};
     std::map<std::string, int> ordinal;       // a choice parameter: its values in order of appearance
+    std::vector<std::string> series;          // the other parameters' values, in order of appearance
+    std::map<std::string, std::string> data;  // per series its points
+    std::set<std::string> ticks;
     const bool bars = spec.uncertainty.on();  // each objective's value, then its 5-95 % interval
-    std::string data;
     for (const auto& r : rs) {
         if (!r.completed()) continue;
         const std::string& v = r.point.values[column].second;
         if (!ordinal.count(v)) ordinal.emplace(v, int(ordinal.size()));
-        data += all_numeric ? v : std::to_string(ordinal[v]);
+        const std::string other = values_label(r, column);
+        if (!data.count(other)) series.push_back(other);
+        std::string& d = data[other];
+        const std::string at =
+            all_numeric ? number(std::strtod(v.c_str(), nullptr) * ax.scale) : std::to_string(ordinal[v]);
+        ticks.insert(at);
+        d += at;
         for (const auto& o : spec.objectives) {
-            data += " " + std::to_string(r.figures.at(o));
-            if (bars) data += interval_columns(r, o, r.figures.at(o));
+            const Axis ay = axis_of(o, true);
+            d += " " + number(r.figures.at(o) * ay.scale);
+            if (bars) d += interval_columns(r, o, r.figures.at(o), ay.scale);
         }
-        data += " \"" + gnuplot_text(v) + "\"\n";
+        d += " \"" + gnuplot_text(v) + "\"\n";
     }
-    files.write(name + ".dat", data);
+    std::string text;
+    for (const auto& s : series) text += data[s] + "\n\n";  // one gnuplot data block (index) per series
+    files.write(name + ".dat", text);
     const std::size_t n = spec.objectives.size();
-    std::string gp =
-        "set terminal pngcairo size " + std::to_string(360 * n + 80) + ",420\nset output '" + name +
-        ".png'\nset termoption noenhanced\nset grid\nunset key\nset format x '%.3g'\nset xtics rotate by 30 right\n"
-        "set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\nset multiplot layout 1," +
-        std::to_string(n) + " title " + quoted("objectives against " + key + " (every point of the sweep)") + "\n";
-    if (all_numeric) gp += "set xlabel " + quoted(key) + "\n";
+    const bool keyed = series.size() > 1;
+    std::string gp = "set terminal pngcairo size " + std::to_string(360 * n + 80) + "," +
+                     std::to_string(keyed ? 420 + 16 * ((series.size() + 1) / 2) : 420) + "\nset output '" + name +
+                     ".png'\nset termoption noenhanced\nset grid\n" +
+                     (keyed ? "set key outside bottom center maxcols 2 font ',8'\n" : "unset key\n") +
+                     "set format x '%.3g'\nset xtics rotate by 30 right\n";
+    // An integer parameter with few values: a tick at each value, none between.
+    if (all_numeric && all_integer && ticks.size() <= 16 && ax.scale == 1) {
+        std::string list;
+        for (const auto& t : ticks) list += (list.empty() ? "" : ", ") + t;
+        gp += "set xtics (" + list + ")\n";
+    }
+    gp += "set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\nset multiplot layout 1," + std::to_string(n) +
+          " title " + quoted("objectives against " + ax.words + " (every point of the sweep)") + "\n";
+    gp += "set xlabel " + quoted(ax.words) + "\n";
+    static const char* kColours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
+                                     "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
     for (std::size_t i = 0; i < n; ++i) {
-        gp += "set title " + quoted(label(spec.objectives[i])) + "\n";
+        gp += "set title " + quoted(axis_of(spec.objectives[i], true).words) + "\nplot ";
         const std::size_t per = bars ? 3 : 1, c = 2 + per * i, label_column = 2 + per * n;
-        gp += "plot '" + name + ".dat' using 1:" + std::to_string(c) +
-              (bars ? ":" + std::to_string(c + 1) + ":" + std::to_string(c + 2) : "") +
-              (all_numeric ? "" : ":xtic(" + std::to_string(label_column) + ")") + " with " +
-              (bars ? "yerrorbars" : "points") + " pt 7 ps 1 lc rgb '#1f77b4'\n";
+        for (std::size_t g = 0; g < series.size(); ++g)
+            gp += std::string(g ? ", " : "") + "'" + name + ".dat' index " + std::to_string(g) +
+                  " using 1:" + std::to_string(c) +
+                  (bars ? ":" + std::to_string(c + 1) + ":" + std::to_string(c + 2) : "") +
+                  (all_numeric ? "" : ":xtic(" + std::to_string(label_column) + ")") + " with " +
+                  (bars ? "yerrorlines" : "linespoints") + " pt 7 ps 1 lc rgb '" + kColours[g % 10] + "' title " +
+                  quoted(series[g].empty() ? key : series[g]);
+        gp += "\n";
     }
     files.draw(name, gp + "unset multiplot\n");
 }

@@ -153,7 +153,7 @@ BOOST_AUTO_TEST_CASE(intervals_at_each_point) {
     // the Pareto plot draws each point's intervals
     BOOST_TEST(fs::is_regular_file(out / "pareto.png"));
     BOOST_TEST(slurp(out / "plots" / "pareto.gp").find("using 1:2:3:4:5:6 with xyerrorbars") != std::string::npos);
-    BOOST_TEST(slurp(out / "plots" / "fast.threshold.gp").find("with yerrorbars") != std::string::npos);
+    BOOST_TEST(slurp(out / "plots" / "fast.threshold.gp").find("with yerrorlines") != std::string::npos);
     BOOST_TEST(slurp(out / ".orbvp-output").find("\"uncertainty\"") != std::string::npos);
 }
 
