@@ -58,7 +58,7 @@ add_library(orbvp_modules STATIC
   descriptor/descriptor_cost.cpp
   control_unit/control_unit_cost.cpp
 )
-target_link_libraries(orbvp_modules PUBLIC orbvp_model orbvp_tlm orbvp_orientation_rtl orbvp_fast_rtl orbvp_descriptor_rtl)
+target_link_libraries(orbvp_modules PUBLIC orbvp_model orbvp_tlm orbvp_orientation_rtl orbvp_fast_rtl orbvp_moments_rtl orbvp_descriptor_rtl)
 # The resource models read the blocks' Yosys tables (modules/<block>/rtl/synth_results.inc) and
 # fit them with Eigen (header-only: include path only).
 target_include_directories(orbvp_modules PRIVATE ${PROJECT_BINARY_DIR} ${EIGEN3_INCLUDE_DIRS})

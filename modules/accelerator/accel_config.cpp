@@ -6,6 +6,7 @@
 
 #include "modules/descriptor/rtl/descriptor_rtl.hpp"
 #include "modules/feature_detection/rtl/fast_rtl.hpp"
+#include "modules/feature_detection/rtl/moments_rtl.hpp"
 #include "modules/orientation/rtl/orientation_rtl.hpp"
 
 namespace orbvp {
@@ -67,6 +68,7 @@ void AccelConfig::complete(const ParamSet& p) {
                                                                 " on the platform (the accelerator's per-level "
                                                                 "registers)");
     orientation.resolve(orb.orientation.word_length, orb.orientation.frac_bits);
+    feature_detection.resolve();
     descriptor.resolve(p, frame_max_width, frame_max_height);
     // top_n and grid know their features only when detection has finished the level, after the
     // synchronized descriptor described its rows.
@@ -77,6 +79,7 @@ void AccelConfig::complete(const ParamSet& p) {
     if (orientation.rtl())
         OrientationRtl::require({orientation.rtl_style, orb.orientation.word_length, orb.orientation.frac_bits});
     if (feature_detection.fast_rtl()) FastRtl::require();
+    if (feature_detection.moments_rtl()) MomentsRtl::require(feature_detection.moments_cycles_per_feature);
     // A loaded pattern that reaches beyond the 15-pixel disc needs a taller LB3/RB3.
     lb3_half = std::max(15, int(std::ceil(pattern_radius(orb.pattern))));
     if (descriptor.rtl() && orb.descriptor_rotation == RotationSense::RsBrief)

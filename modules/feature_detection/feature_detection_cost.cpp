@@ -4,15 +4,43 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "modules/common/rtl/synth_fit.hpp"
 #include "modules/common/rtl/synth_result.hpp"
 #include "modules/feature_detection/moments_kernel.hpp"
 
 namespace orbvp {
 
+MomentsShape moments_shape(int cycles_per_feature) {
+    // Slot j carries lines jC .. jC + C - 1 of the 31 (rtl/moments_axis.v); its tree has a leaf
+    // for every position the widest of them covers.
+    const int c = cycles_per_feature, side = 2 * kPatchRadius + 1;
+    MomentsShape s;
+    s.slots = (side + c - 1) / c;
+    for (int j = 0; j < s.slots; ++j) {
+        int half = 0;
+        for (int l = j * c; l < std::min(side, (j + 1) * c); ++l)
+            half = std::max(half, kDiscHalfWidth[std::size_t(std::abs(l - kPatchRadius))]);
+        s.leaves += 2 * half + 1;
+    }
+    return s;
+}
+
+const SynthFit& moments_synth_fit() {
+    static const std::vector<SynthResult> table = {
+#include "modules/feature_detection/rtl/synth_results_moments.inc"
+    };
+    // Per axis: the slots' registers and weights, a tree adder per leaf, a multiplexer input per
+    // leaf and line beyond the first (8 bits each).
+    static const SynthFit fit(table, [](const std::array<int, 3>& p) {
+        const MomentsShape s = moments_shape(p[0]);
+        return std::vector<double>{1, double(s.slots), double(s.leaves), double(s.leaves) * (p[0] - 1)};
+    });
+    return fit;
+}
+
 HardwareCost feature_detection_cost(const AccelConfig& cfg) {
     HardwareCost c;
     c.block = "feature_detection";
-    constexpr int kSide = 2 * kPatchRadius + 1;  // 31
     const int level_bits = 8;
 
     // The FAST unit (segment test, score, 3x3 NMS: modules/feature_detection/rtl/fast_unit.v) as
@@ -28,29 +56,14 @@ HardwareCost feature_detection_cost(const AccelConfig& cfg) {
     // The unit's score line buffer: lines y-2 and y-1, a score each per column.
     c.memories.push_back({"nms_score_lines", 2 * level_bits, std::uint64_t(cfg.frame_max_width)});
 
-    // Moments: column sums of the disc (for m10) and row sums (for m01), each column/row an
-    // adder tree; then m10 = sum x (col(x) - col(-x)) with x a constant (shift-add) and an
-    // adder tree over the 15 weighted pairs; the same for m01. One result per
-    // moments.cycles_per_feature cycles: a slower unit reuses a 1/C slice of the trees behind
-    // a C:1 multiplexer on RB1.
-    double tree = 0;
-    for (int v = -kPatchRadius; v <= kPatchRadius; ++v)
-        tree += adder_tree_bits(2 * kDiscHalfWidth[std::size_t(std::abs(v))] + 1, level_bits);
-    tree *= 2;                            // columns (m10) and rows (m01): the disc is symmetric
-    const int sum_bits = level_bits + 5;  // 31 pixels
-    double weighted = 0;
-    for (int x = 1; x <= kPatchRadius; ++x)  // col(x) - col(-x), then x times it as shift-adds
-        weighted += (sum_bits + 1) + (__builtin_popcount(unsigned(x)) - 1) * (sum_bits + 5);
-    weighted += adder_tree_bits(kPatchRadius, sum_bits + 5);
-    weighted *= 2;
-    const int per = cfg.feature_detection.moments_cycles_per_feature;
+    // The moments unit (rtl/moments_unit.v) as Yosys synthesized it at C = 1, 2, 4, 8, 16
+    // (synth_results_moments.csv), fitted in its structure at moments.cycles_per_feature.
+    const SynthResult unit = moments_synth_fit().at({cfg.feature_detection.moments_cycles_per_feature, 0, 0});
     LogicPart& mom = c.part("moments");
-    mom.adder_bits = (tree + weighted) / per;
-    if (per > 1) {
-        mom.mux_bits = double(disc_pixel_count()) * level_bits / per;
-        mom.mux_inputs = per;
-    }
-    mom.register_bits = 2.0 * kSide * sum_bits + 2 * 22 + (per > 1 ? 2 * 22 : 0);
+    mom.lut_functions = unit.aluts;
+    mom.register_bits = unit.registers;
+    mom.source = "Yosys: modules/feature_detection/rtl/synth_results_moments.csv, least squares in its slots, "
+                 "leaves and multiplexer inputs";
     LogicPart& ctl = c.part("corner_control");  // RAM3 address counter, capacity compare, handshake to orientation
     ctl.adder_bits = 2 * 20;
     ctl.register_bits = 20 + 8;

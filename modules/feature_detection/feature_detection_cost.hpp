@@ -1,5 +1,6 @@
 #pragma once
 #include "modules/accelerator/accel_config.hpp"
+#include "modules/common/rtl/synth_fit.hpp"
 #include "tlm/hw_cost.hpp"
 
 namespace orbvp {
@@ -8,4 +9,13 @@ namespace orbvp {
 // trees over the 721-pixel disc), all reading RB1. LB1/RB1 are costed as their own module
 // (modules/line_buffer/line_buffer_cost.*).
 HardwareCost feature_detection_cost(const AccelConfig& cfg);
+
+// The moments unit's structure at a folding factor (rtl/moments_axis.v, per axis): the slots
+// (lines a clock) and the leaves of their trees (pixels a clock).
+struct MomentsShape {
+    int slots = 0, leaves = 0;
+};
+MomentsShape moments_shape(int cycles_per_feature);
+// Its Yosys table (rtl/synth_results_moments.csv) fitted in that structure.
+const SynthFit& moments_synth_fit();
 }  // namespace orbvp

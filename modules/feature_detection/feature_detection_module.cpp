@@ -24,6 +24,8 @@ FeatureDetectionModule::FeatureDetectionModule(sc_core::sc_module_name name, con
     stall_ram1_ = declare_stall("ram1_port");
     stall_ram3_ = declare_stall("ram3_port");
     if (cfg.feature_detection.fast_rtl()) fast_rtl_ = std::make_unique<FastRtl>();
+    if (cfg.feature_detection.moments_rtl())
+        moments_rtl_ = std::make_unique<MomentsRtl>(cfg.feature_detection.moments_cycles_per_feature);
 }
 
 std::uint64_t FeatureDetectionModule::storage_bytes() const {
@@ -96,11 +98,15 @@ void FeatureDetectionModule::detect_row(BlockCommand& c) {
                 ++c.dropped;
                 continue;
             }
-            const Moments m = disc_moments(lb1_row(kPatchRadius) + k.x, width_);
+            // The moments unit takes a corner every moments.cycles_per_feature clocks; its result
+            // comes its latency later (the RTL's clocks, counted, with moments.impl = rtl).
+            const std::uint8_t* centre = lb1_row(kPatchRadius) + k.x;
+            std::uint64_t latency = std::uint64_t(cfg_.feature_detection.moments_latency_cycles);
+            const Moments m = moments_rtl_ ? moments_rtl_->compute(centre, width_, latency) : disc_moments(centre, width_);
             activity_.add(ev_moment_px_, std::uint64_t(disc_pixel_count()));
             std::uint8_t entry[kCornerEntryBytes];
             encode_corner({k.x, k.y, k.score, m.m10, m.m01}, entry);
-            const sc_core::sc_time at = period_ * double(compute + moments_cycles);
+            const sc_core::sc_time at = period_ * double(compute + moments_cycles + latency);
             mem3 += access(ram3, tlm::TLM_WRITE_COMMAND, std::uint64_t(stored_) * kCornerEntryBytes, entry,
                            sizeof entry, c, at);
             BlockCommand orient;
@@ -108,7 +114,7 @@ void FeatureDetectionModule::detect_row(BlockCommand& c) {
             orient.index = stored_;
             sc_core::sc_time t = local_from(at);
             const BlockCommand o = send_command(orientation, orient, t, orient_payload_);
-            c.ready_cycles = std::max(c.ready_cycles, compute + moments_cycles + o.ready_cycles);
+            c.ready_cycles = std::max(c.ready_cycles, compute + moments_cycles + latency + o.ready_cycles);
             moments_cycles += cfg_.feature_detection.moments_cycles_per_feature;
             ++stored_;
             ++c.produced;

@@ -11,6 +11,7 @@
 #include "modules/common/accelerator_block.hpp"
 #include "modules/feature_detection/fast_kernel.hpp"
 #include "modules/feature_detection/rtl/fast_rtl.hpp"
+#include "modules/feature_detection/rtl/moments_rtl.hpp"
 #include "modules/line_buffer/line_buffer_port.hpp"
 
 namespace orbvp {
@@ -31,7 +32,8 @@ private:
     int* scores(int row) { return &score_lines_[std::size_t(((row % 3) + 3) % 3) * width_]; }
 
     std::unique_ptr<FastDetector> fast_;
-    std::unique_ptr<FastRtl> fast_rtl_;  // fast.impl = rtl: the clocked Verilated unit scores and suppresses
+    std::unique_ptr<FastRtl> fast_rtl_;        // fast.impl = rtl: the clocked Verilated unit scores and suppresses
+    std::unique_ptr<MomentsRtl> moments_rtl_;  // moments.impl = rtl: the clocked Verilated moments unit
     std::vector<int> score_lines_;       // FAST scores of the last three rows, for NMS
     std::vector<std::uint8_t> line_;
     std::vector<Corner> corners_;

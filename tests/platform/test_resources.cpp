@@ -14,6 +14,7 @@
 
 #include "modules/descriptor/descriptor_cost.hpp"
 #include "modules/feature_detection/feature_detection_cost.hpp"
+#include "modules/feature_detection/moments_kernel.hpp"
 #include "modules/gaussian/gaussian_cost.hpp"
 #include "modules/line_buffer/line_buffer_cost.hpp"
 #include "modules/orientation/orientation_cost.hpp"
@@ -173,6 +174,35 @@ BOOST_AUTO_TEST_CASE(slower_moments_unit_trades_adders_for_a_multiplexer) {
     const Resources one = of(feature_detection_cost(config()));
     const Resources eight = of(feature_detection_cost(config({"moments.cycles_per_feature=8"})));
     BOOST_TEST(eight.aluts < one.aluts);
+    BOOST_TEST(eight.registers < one.registers);
+}
+
+// The moments unit's ALUTs and registers are its RTL's Yosys table at each folding factor
+// (modules/feature_detection/rtl/synth_results_moments.csv) through the model's least-squares fit
+// in the RTL's structure (slots, leaves, multiplexer inputs): within 2 % of every synthesized point.
+BOOST_AUTO_TEST_CASE(moments_unit_resources_are_the_yosys_table) {
+    const auto table =
+        yosys_table("modules/feature_detection/rtl/synth_results_moments.csv", "C,aluts,registers,dsps,memory_bits");
+    BOOST_TEST_REQUIRE(table.size() >= 4u);
+    for (const auto& row : table) {
+        BOOST_TEST_CONTEXT("moments.cycles_per_feature = " << row[0]) {
+            const HardwareCost fd =
+                feature_detection_cost(config({"moments.cycles_per_feature=" + std::to_string(int(row[0]))}));
+            const LogicPart* m = fd.find_part("moments");
+            BOOST_TEST_REQUIRE(m);
+            const Resources r = CostModel(tech()).resources(*m);
+            BOOST_TEST(r.aluts == row[1], boost::test_tools::tolerance(0.02));
+            BOOST_TEST(r.registers == row[2], boost::test_tools::tolerance(0.02));
+            BOOST_TEST(r.dsps == 0);
+            BOOST_TEST(row[3] == 0);  // the weights and the slice index's product are logic
+        }
+    }
+    BOOST_TEST(moments_synth_fit().max_relative_residual() < 0.02);
+    // The structure the fit reads: 31 lines of 721 pixels unfolded, ceil(31 / C) slots folded.
+    BOOST_TEST(moments_shape(1).slots == 31);
+    BOOST_TEST(moments_shape(1).leaves == disc_pixel_count());
+    BOOST_TEST(moments_shape(16).slots == 2);
+    BOOST_TEST(moments_shape(16).leaves == 2 * 31);
 }
 
 BOOST_AUTO_TEST_CASE(clocked_energy_per_cycle_is_the_clock_load) {

@@ -5,6 +5,7 @@ if(ORBVP_RTL)
   orbvp_add_test(test_orientation_rtl SOURCES test_orientation_rtl.cpp LIBS orbvp_platform)
   orbvp_add_test(test_fast_rtl SOURCES test_fast_rtl.cpp LIBS orbvp_platform)
   orbvp_add_test(test_descriptor_rtl SOURCES test_descriptor_rtl.cpp LIBS orbvp_platform)
+  orbvp_add_test(test_moments_rtl SOURCES test_moments_rtl.cpp LIBS orbvp_platform)
   # The Verilated units inside the platform, through the orbvp program.
   orbvp_add_test(test_rtl_platform SOURCES test_rtl_platform.cpp LIBS nlohmann_json::nlohmann_json LABELS cli)
   # orbvp as a build without Verilator links it: the same program with the RTL registries
@@ -12,6 +13,7 @@ if(ORBVP_RTL)
   add_executable(orbvp_without_verilator ${PROJECT_SOURCE_DIR}/platform/cli/main.cpp
                  ${PROJECT_SOURCE_DIR}/modules/orientation/rtl/orientation_rtl_models.cpp
                  ${PROJECT_SOURCE_DIR}/modules/feature_detection/rtl/fast_rtl_models.cpp
+                 ${PROJECT_SOURCE_DIR}/modules/feature_detection/rtl/moments_rtl_models.cpp
                  ${PROJECT_SOURCE_DIR}/modules/descriptor/rtl/descriptor_rtl_models.cpp)
   target_include_directories(orbvp_without_verilator PRIVATE ${PROJECT_BINARY_DIR}/modules/orientation/rtl/none
                                                              ${PROJECT_BINARY_DIR}/modules/feature_detection/rtl/none
@@ -22,9 +24,10 @@ if(ORBVP_RTL)
 endif()
 
 if(YOSYS_EXECUTABLE)
-  # The orientation unit at the paper's two points of Table I, its iterative styles at N = 8, and
+  # The orientation unit at the paper's two points of Table I, its iterative styles at N = 8, the
+  # moments unit folded by 16 (its quickest point, about a minute of CPU; C = 1 takes three), and
   # the descriptor engine at one test a clock (one lane, hierarchically), through the synth targets.
-  foreach(point orientation_n8 orientation_n21 orientation_iterative_n8 orientation_folded_n8 descriptor_t1)
+  foreach(point orientation_n8 orientation_n21 orientation_iterative_n8 orientation_folded_n8 moments_c16 descriptor_t1)
     add_test(NAME synth_${point} COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target synth_${point})
     set_tests_properties(synth_${point} PROPERTIES FIXTURES_SETUP synth_points LABELS "rtl;slow")
   endforeach()

@@ -1,4 +1,4 @@
-// orientation.impl = rtl and fast.impl = rtl in the platform, as a user runs them: on real frames
+// orientation.impl, fast.impl, moments.impl and descriptor.impl = rtl in the platform, as a user runs them: on real frames
 // the features are bit-identical to `orbvp extract` and to the C++ model's run, the frame timing
 // is the same cycle for cycle (the TLM's timing parameters are what the RTL takes), and a word
 // length this build did not Verilate is refused before the simulation.
@@ -35,7 +35,7 @@ std::string scenario() {
 }
 
 // The runs, once each: the C++ model and each Verilated block in its place.
-const char* const kImpls[] = {"orientation.impl", "fast.impl", "descriptor.impl"};
+const char* const kImpls[] = {"orientation.impl", "fast.impl", "moments.impl", "descriptor.impl"};
 struct Runs {
     std::string model;
     std::map<std::string, std::string> rtl;  // impl key -> output folder
@@ -138,6 +138,33 @@ BOOST_AUTO_TEST_CASE(iterative_styles_take_the_cycles_the_tlm_model_assumes) {
             BOOST_TEST(orientation["stall_cycles_by_cause"].contains("previous_feature"), orientation.dump());
         }
     }
+}
+
+// A folded moments unit (moments.cycles_per_feature = 16: a feature every 16 clocks, 17 to its
+// moments), model and RTL: the same features as the unfolded unit, the same frame cycles and
+// module reports with either implementation, and no frame faster than the unfolded unit's.
+BOOST_AUTO_TEST_CASE(a_folded_moments_unit_takes_the_cycles_the_tlm_model_assumes) {
+    const std::string sc = scenario();
+    std::map<std::string, nlohmann::json> reports;
+    for (const char* impl : {"model", "rtl"}) {
+        const std::string out = tmp() / (std::string("out_moments16_") + impl);
+        const auto r =
+            orbvp_cli("run " + sc + " -o " + out + " --set moments.cycles_per_feature=16 --set moments.impl=" + impl);
+        BOOST_TEST_REQUIRE(r.code == 0, r.output());
+        for (int i = 0; i < 2; ++i) {
+            char name[32];
+            std::snprintf(name, sizeof name, "/features/frame_%04d.csv", i);
+            BOOST_TEST((slurp(out + name) == slurp(runs().model + name)), impl << ", frame " << i);
+        }
+        reports[impl] = report(out);
+    }
+    const auto &m = reports["model"], &r = reports["rtl"], unfolded = report(runs().model);
+    for (std::size_t i = 0; i < 2; ++i) {
+        BOOST_TEST(r["frames"][i]["accelerator_cycles"] == m["frames"][i]["accelerator_cycles"]);
+        BOOST_TEST(r["frames"][i]["accelerator_cycles"].get<long>() >=
+                   unfolded["frames"][i]["accelerator_cycles"].get<long>());
+    }
+    BOOST_TEST(m["modules"] == r["modules"]);
 }
 
 BOOST_AUTO_TEST_CASE(a_word_length_without_verilated_rtl_is_refused_before_simulating) {

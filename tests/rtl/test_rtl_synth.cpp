@@ -1,6 +1,6 @@
 // The committed Yosys tables against a fresh synthesis (the synth_* fixtures run the synth
-// targets into build/synth): the orientation unit at N = 8 and N = 21, the descriptor engine
-// at T = 1 (hierarchical: one lane and the shared part). And the tables' own structure: every
+// targets into build/synth): the orientation unit at N = 8 and N = 21, the moments unit at C = 16,
+// the descriptor engine at T = 1 (hierarchical: one lane and the shared part). And the tables' own structure: every
 // word length 4..21, the two multipliers as the orientation unit's only DSP blocks, registers
 // growing with N as a pipeline's do; the descriptor engine linear in its lanes.
 #define BOOST_TEST_MODULE rtl_synth
@@ -76,6 +76,11 @@ BOOST_AUTO_TEST_CASE(committed_tables_equal_a_fresh_synthesis) {
             check_equal(j, orientation_table(std::string("_") + style).rows.at({8, 14}));
         }
     }
+    BOOST_TEST_CONTEXT("moments C = 16 (regenerate: cmake --build build --target synth_table)") {
+        const nlohmann::json j = fresh("moments_c16");
+        BOOST_TEST(j["parameters"]["C"].get<long>() == 16);
+        check_equal(j, committed_table("modules/feature_detection/rtl/synth_results_moments.csv", 1).rows.at({16}));
+    }
     BOOST_TEST_CONTEXT("descriptor T = 1 (regenerate: cmake --build build --target synth_table)") {
         const nlohmann::json j = fresh("descriptor_t1");
         BOOST_TEST(j["tool"].get<std::string>().find("-noflatten") != std::string::npos);
@@ -130,6 +135,28 @@ BOOST_AUTO_TEST_CASE(iterative_tables_trade_area_for_throughput) {
         }
     }
     BOOST_TEST(iterative.rows.at({21, 14}).at("registers") < 2 * iterative.rows.at({8, 14}).at("registers"));
+}
+
+// The moments unit folded: fewer adders and registers at every step of C (a slot's line sums
+// and its tree for each C lines), paid for in C:1 multiplexers on RB1, so the ALUTs fall by far
+// less than C; no DSP, no memory.
+BOOST_AUTO_TEST_CASE(moments_table_trades_adders_for_multiplexers) {
+    const Table t = committed_table("modules/feature_detection/rtl/synth_results_moments.csv", 1);
+    BOOST_TEST((t.columns == std::vector<std::string>{"C", "aluts", "registers", "dsps", "memory_bits"}));
+    long prev_aluts = 0, prev_registers = 0;
+    for (long c : {16L, 8L, 4L, 2L, 1L}) {
+        if (!t.rows.count({c})) continue;
+        BOOST_TEST_CONTEXT("C = " << c) {
+            const auto& r = t.rows.at({c});
+            BOOST_TEST(r.at("aluts") > prev_aluts);
+            BOOST_TEST(r.at("registers") > prev_registers);
+            BOOST_TEST(r.at("dsps") == 0);
+            BOOST_TEST(r.at("memory_bits") == 0);
+            prev_aluts = r.at("aluts");
+            prev_registers = r.at("registers");
+        }
+    }
+    BOOST_TEST(t.rows.at({16}).at("aluts") * 16 > t.rows.at({1}).at("aluts"));
 }
 
 BOOST_AUTO_TEST_CASE(descriptor_table_is_linear_in_its_lanes) {
