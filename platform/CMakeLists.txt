@@ -96,8 +96,8 @@ endif()
 # in the build tree and, installed, below include/orbvp.
 include(GNUInstallDirs)
 set(ORBVP_MODEL_LIBRARIES orbvp_config orbvp_model orbvp_sw)
-set(ORBVP_PLATFORM_LIBRARIES orbvp_tlm orbvp_orientation_rtl orbvp_fast_rtl orbvp_descriptor_rtl orbvp_modules orbvp_platform_host orbvp_platform_output orbvp_platform_config orbvp_platform_frames orbvp_platform_soc orbvp_platform_trace orbvp_platform_power orbvp_platform_report orbvp_platform_run orbvp_platform_sweep orbvp_platform_uncertainty orbvp_platform_calibrate orbvp_platform_cli orbvp_platform)
-foreach(verilated orbvp_orientation_verilated orbvp_fast_verilated orbvp_descriptor_verilated)
+set(ORBVP_PLATFORM_LIBRARIES orbvp_tlm orbvp_orientation_rtl orbvp_fast_rtl orbvp_moments_rtl orbvp_descriptor_rtl orbvp_modules orbvp_platform_host orbvp_platform_output orbvp_platform_config orbvp_platform_frames orbvp_platform_soc orbvp_platform_trace orbvp_platform_power orbvp_platform_report orbvp_platform_run orbvp_platform_sweep orbvp_platform_uncertainty orbvp_platform_calibrate orbvp_platform_cli orbvp_platform)
+foreach(verilated orbvp_orientation_verilated orbvp_fast_verilated orbvp_moments_verilated orbvp_descriptor_verilated)
   if(TARGET ${verilated})
     # Verilator's generated headers serve only the build of the RTL models: installed, the library
     # is just its object code.

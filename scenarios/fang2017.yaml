@@ -30,3 +30,21 @@ parameters:
 # 2 579), its registers to neither (576: folded 194, pipelined 2 852). With
 # --set orientation.rtl_style=folded the design totals 31 993 ALUTs (paper 25 648: +25 %, was
 # +31 %) and 20 353 registers (21 791: -7 %, was +6 %), at the same 10.42 ms (README, Table I).
+# The moments unit stays moments.cycles_per_feature = 1: the paper says only that feature
+# detection "computes the moments of a patch" on RB1. Its Yosys table puts the unfolded unit
+# (the whole 749-pixel disc a clock) at 22 914 ALUTs, 89 % of the paper's whole design (25 648),
+# so the paper's totals point to a folded one. C = 16 (two of the disc's 31 lines a clock,
+# 7 914 ALUTs, 104 registers) is the most folded unit synthesized, and it costs no latency: it
+# takes a corner every 16 clocks and the densest row of these frames has 20 corners, 320 clocks
+# of the 539-646 a row streams (one pixel a clock).
+# Re-derived with both (--set orientation.rtl_style=folded --set moments.cycles_per_feature=16):
+# 24 133 ALUTs (paper 25 648: -6 %), 19 607 registers (21 791: -10 %), 672 KB of block RAM in
+# 339 M20K blocks, 868 KB of capacity (1.18 MB: -43 % and -26 %), 5 DSPs (8), at 10.42 ms.
+# Unexplained: 1.18 MB. The paper names RAM1 (each level's image, 520 400 bytes), RAM2, RAM3,
+# LB1-LB3, the Input and Output Buffers and the Instruction Memory, and gives no size but RAM1's
+# and the line buffers'. Its "575K bytes ... saved" by the synchronized buffers is 2 x (640 x 480
+# - 31 x 640) = 574 720 bytes to 0.05 %: two whole VGA images less two LB3s, where orbvp's
+# descriptor.buffering = whole_image holds one (287 360 bytes more). If the paper's design keeps
+# two copies of each image in the same way (a frame written while the last is read), a second
+# RAM1 makes 1 191 968 bytes, the paper's 1.18 MB within 1 %; the paper does not say so. DSPs:
+# Table I gives the orientation unit 3 where its two squares take 2; the other 2 are not named.

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <vector>
 
-#include "modules/common/rtl/synth_fit.hpp"
 #include "modules/common/rtl/synth_result.hpp"
 #include "modules/feature_detection/moments_kernel.hpp"
 
@@ -25,17 +25,26 @@ MomentsShape moments_shape(int cycles_per_feature) {
     return s;
 }
 
-const SynthFit& moments_synth_fit() {
+SynthResult moments_synth_point(int cycles_per_feature) {
     static const std::vector<SynthResult> table = {
 #include "modules/feature_detection/rtl/synth_results_moments.inc"
     };
-    // Per axis: the slots' registers and weights, a tree adder per leaf, a multiplexer input per
-    // leaf and line beyond the first (8 bits each).
-    static const SynthFit fit(table, [](const std::array<int, 3>& p) {
-        const MomentsShape s = moments_shape(p[0]);
-        return std::vector<double>{1, double(s.slots), double(s.leaves), double(s.leaves) * (p[0] - 1)};
-    });
-    return fit;
+    // ABC maps the weighted sums of stage 2 irregularly from one C to the next (the ALUTs fall
+    // by 47 % from C = 2 to 4, by 2 % from 4 to 8), so no smooth form in the structure fits them
+    // (a least-squares one in slots, leaves and multiplexer inputs misses by 13 %): the model is
+    // the table's row, linear in C between rows, and the most folded row beyond it.
+    const double c = cycles_per_feature;
+    if (c >= table.back().parameters[0]) return table.back();
+    std::size_t i = 1;
+    while (table[i].parameters[0] < c) ++i;
+    const SynthResult &lo = table[i - 1], &hi = table[i];
+    const double t = (c - lo.parameters[0]) / (hi.parameters[0] - lo.parameters[0]);
+    auto mix = [t](double a, double b) { return std::round(a + t * (b - a)); };
+    return {{cycles_per_feature, 0, 0},
+            mix(lo.aluts, hi.aluts),
+            mix(lo.registers, hi.registers),
+            mix(lo.dsps, hi.dsps),
+            mix(lo.memory_bits, hi.memory_bits)};
 }
 
 HardwareCost feature_detection_cost(const AccelConfig& cfg) {
@@ -57,13 +66,12 @@ HardwareCost feature_detection_cost(const AccelConfig& cfg) {
     c.memories.push_back({"nms_score_lines", 2 * level_bits, std::uint64_t(cfg.frame_max_width)});
 
     // The moments unit (rtl/moments_unit.v) as Yosys synthesized it at C = 1, 2, 4, 8, 16
-    // (synth_results_moments.csv), fitted in its structure at moments.cycles_per_feature.
-    const SynthResult unit = moments_synth_fit().at({cfg.feature_detection.moments_cycles_per_feature, 0, 0});
+    // (synth_results_moments.csv), at moments.cycles_per_feature.
+    const SynthResult unit = moments_synth_point(cfg.feature_detection.moments_cycles_per_feature);
     LogicPart& mom = c.part("moments");
     mom.lut_functions = unit.aluts;
     mom.register_bits = unit.registers;
-    mom.source = "Yosys: modules/feature_detection/rtl/synth_results_moments.csv, least squares in its slots, "
-                 "leaves and multiplexer inputs";
+    mom.source = "Yosys: modules/feature_detection/rtl/synth_results_moments.csv, linear between its rows";
     LogicPart& ctl = c.part("corner_control");  // RAM3 address counter, capacity compare, handshake to orientation
     ctl.adder_bits = 2 * 20;
     ctl.register_bits = 20 + 8;

@@ -1,6 +1,6 @@
 #pragma once
 #include "modules/accelerator/accel_config.hpp"
-#include "modules/common/rtl/synth_fit.hpp"
+#include "modules/common/rtl/synth_result.hpp"
 #include "tlm/hw_cost.hpp"
 
 namespace orbvp {
@@ -16,6 +16,7 @@ struct MomentsShape {
     int slots = 0, leaves = 0;
 };
 MomentsShape moments_shape(int cycles_per_feature);
-// Its Yosys table (rtl/synth_results_moments.csv) fitted in that structure.
-const SynthFit& moments_synth_fit();
+// Its Yosys table (rtl/synth_results_moments.csv, C = 1, 2, 4, 8, 16) at a folding factor: the
+// row, linear in C between rows, the C = 16 row beyond (assumption: not synthesized there).
+SynthResult moments_synth_point(int cycles_per_feature);
 }  // namespace orbvp

@@ -102,7 +102,8 @@ void FeatureDetectionModule::detect_row(BlockCommand& c) {
             // comes its latency later (the RTL's clocks, counted, with moments.impl = rtl).
             const std::uint8_t* centre = lb1_row(kPatchRadius) + k.x;
             std::uint64_t latency = std::uint64_t(cfg_.feature_detection.moments_latency_cycles);
-            const Moments m = moments_rtl_ ? moments_rtl_->compute(centre, width_, latency) : disc_moments(centre, width_);
+            const Moments m =
+                moments_rtl_ ? moments_rtl_->compute(centre, width_, latency) : disc_moments(centre, width_);
             activity_.add(ev_moment_px_, std::uint64_t(disc_pixel_count()));
             std::uint8_t entry[kCornerEntryBytes];
             encode_corner({k.x, k.y, k.score, m.m10, m.m01}, entry);

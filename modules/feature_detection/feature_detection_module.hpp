@@ -34,7 +34,7 @@ private:
     std::unique_ptr<FastDetector> fast_;
     std::unique_ptr<FastRtl> fast_rtl_;        // fast.impl = rtl: the clocked Verilated unit scores and suppresses
     std::unique_ptr<MomentsRtl> moments_rtl_;  // moments.impl = rtl: the clocked Verilated moments unit
-    std::vector<int> score_lines_;       // FAST scores of the last three rows, for NMS
+    std::vector<int> score_lines_;             // FAST scores of the last three rows, for NMS
     std::vector<std::uint8_t> line_;
     std::vector<Corner> corners_;
     int level_ = 0, width_ = 0, height_ = 0, capacity_ = 0, stored_ = 0;

@@ -178,8 +178,8 @@ BOOST_AUTO_TEST_CASE(slower_moments_unit_trades_adders_for_a_multiplexer) {
 }
 
 // The moments unit's ALUTs and registers are its RTL's Yosys table at each folding factor
-// (modules/feature_detection/rtl/synth_results_moments.csv) through the model's least-squares fit
-// in the RTL's structure (slots, leaves, multiplexer inputs): within 2 % of every synthesized point.
+// (modules/feature_detection/rtl/synth_results_moments.csv): the row itself at every synthesized
+// folding factor, between them linear in C.
 BOOST_AUTO_TEST_CASE(moments_unit_resources_are_the_yosys_table) {
     const auto table =
         yosys_table("modules/feature_detection/rtl/synth_results_moments.csv", "C,aluts,registers,dsps,memory_bits");
@@ -191,13 +191,14 @@ BOOST_AUTO_TEST_CASE(moments_unit_resources_are_the_yosys_table) {
             const LogicPart* m = fd.find_part("moments");
             BOOST_TEST_REQUIRE(m);
             const Resources r = CostModel(tech()).resources(*m);
-            BOOST_TEST(r.aluts == row[1], boost::test_tools::tolerance(0.02));
-            BOOST_TEST(r.registers == row[2], boost::test_tools::tolerance(0.02));
+            BOOST_TEST(r.aluts == row[1]);
+            BOOST_TEST(r.registers == row[2]);
             BOOST_TEST(r.dsps == 0);
             BOOST_TEST(row[3] == 0);  // the weights and the slice index's product are logic
         }
     }
-    BOOST_TEST(moments_synth_fit().max_relative_residual() < 0.02);
+    const SynthResult three = moments_synth_point(3);  // halfway between C = 2 and 4
+    BOOST_TEST(three.aluts == std::round((table[1][1] + table[2][1]) / 2));
     // The structure the fit reads: 31 lines of 721 pixels unfolded, ceil(31 / C) slots folded.
     BOOST_TEST(moments_shape(1).slots == 31);
     BOOST_TEST(moments_shape(1).leaves == disc_pixel_count());

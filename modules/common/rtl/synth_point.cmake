@@ -46,6 +46,9 @@ endif()
 
 file(READ "${stat}" json)
 file(REMOVE "${stat}")
+# Yosys 0.23 prints a hierarchy deeper than two levels as text lines ("  $paramod\add\W=... 16")
+# inside the JSON: drop them (the design's totals follow as JSON).
+string(REGEX REPLACE "\n[ ]+[^]}\" \n][^\"\n]*[ ]+[0-9]+" "" json "${json}")
 string(JSON cells GET "${json}" design num_cells_by_type)
 string(JSON n LENGTH "${cells}")
 set(aluts 0)

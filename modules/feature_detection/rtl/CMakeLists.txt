@@ -22,7 +22,7 @@ orbvp_synth_results_inc(TABLE ${CMAKE_CURRENT_SOURCE_DIR}/synth_results.csv)
 
 # The moments unit's RTL (Verilog, parameter C = moments.cycles_per_feature, the folding factor):
 # Verilated into the platform as moments.impl = rtl, and synthesized with Yosys (target synth).
-set(ORBVP_MOMENTS_RTL ${CMAKE_CURRENT_SOURCE_DIR}/moments_unit.v
+set(ORBVP_MOMENTS_RTL ${CMAKE_CURRENT_SOURCE_DIR}/moments_unit.v ${CMAKE_CURRENT_SOURCE_DIR}/moments_axis.v
   ${PROJECT_SOURCE_DIR}/modules/common/rtl/carry_adder.v)
 # The unfolded unit and the most folded one; the generated C++ of C = 1 is 4 MB and takes minutes
 # to compile, so the points between are Verilated on request (-DORBVP_RTL_MOMENTS_CYCLES_PER_FEATURE).
@@ -42,7 +42,7 @@ if(ORBVP_RTL)
 endif()
 orbvp_rtl_registry(INC moments_rtl_models.inc MACRO ORBVP_MOMENTS_RTL_MODELS ENTRIES ${entries} HEADERS ${headers})
 
-# Synthesis at every folding factor the table holds, hierarchically (each adder a module of its own)
+# Synthesis at every folding factor the table holds, hierarchically (the two axes one module, each adder one)
 # with the products in logic: the weights are constants and the slice index has at most 4 bits.
 foreach(c 1 2 4 8 16)
   orbvp_synth_point(BLOCK moments POINT c${c} TOP moments_unit PARAMS C=${c} SOURCES ${ORBVP_MOMENTS_RTL}

@@ -24,9 +24,9 @@ void MomentsRtl::require(int cycles_per_feature) {
         if (c == cycles_per_feature) return;
         built += (built.empty() ? "" : ", ") + std::to_string(c);
     }
-    throw ParamError("moments.impl = rtl: no Verilated unit for moments.cycles_per_feature = " +
-                     std::to_string(cycles_per_feature) + " (this build has " + built +
-                     "; add it to -DORBVP_RTL_MOMENTS_CYCLES_PER_FEATURE)");
+    throw ParamError(
+        "moments.impl = rtl: no Verilated unit for moments.cycles_per_feature = " + std::to_string(cycles_per_feature) +
+        " (this build has " + built + "; add it to -DORBVP_RTL_MOMENTS_CYCLES_PER_FEATURE)");
 }
 
 MomentsRtl::MomentsRtl(int cycles_per_feature) {
