@@ -180,6 +180,11 @@ void parameter_plot(PlotFiles& files, const std::string& name, const std::string
     std::map<std::string, std::string> data;  // per series its points
     std::set<std::string> ticks;
     const bool bars = spec.uncertainty.on();  // each objective's value, then its 5-95 % interval
+    const std::vector<Axis> axes = [&] {
+        std::vector<Axis> a;
+        for (const auto& o : spec.objectives) a.push_back(axis_of(o, true));
+        return a;
+    }();
     for (const auto& r : rs) {
         if (!r.completed()) continue;
         const std::string& v = r.point.values[column].second;
@@ -191,10 +196,10 @@ void parameter_plot(PlotFiles& files, const std::string& name, const std::string
             all_numeric ? number(std::strtod(v.c_str(), nullptr) * ax.scale) : std::to_string(ordinal[v]);
         ticks.insert(at);
         d += at;
-        for (const auto& o : spec.objectives) {
-            const Axis ay = axis_of(o, true);
-            d += " " + number(r.figures.at(o) * ay.scale);
-            if (bars) d += interval_columns(r, o, r.figures.at(o), ay.scale);
+        for (std::size_t i = 0; i < spec.objectives.size(); ++i) {
+            const std::string& o = spec.objectives[i];
+            d += " " + number(r.figures.at(o) * axes[i].scale);
+            if (bars) d += interval_columns(r, o, r.figures.at(o), axes[i].scale);
         }
         d += " \"" + gnuplot_text(v) + "\"\n";
     }
@@ -220,7 +225,7 @@ void parameter_plot(PlotFiles& files, const std::string& name, const std::string
     static const char* kColours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
                                      "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
     for (std::size_t i = 0; i < n; ++i) {
-        gp += "set title " + quoted(axis_of(spec.objectives[i], true).words) + "\nplot ";
+        gp += "set title " + quoted(axes[i].words) + "\nplot ";
         const std::size_t per = bars ? 3 : 1, c = 2 + per * i, label_column = 2 + per * n;
         for (std::size_t g = 0; g < series.size(); ++g)
             gp += std::string(g ? ", " : "") + "'" + name + ".dat' index " + std::to_string(g) +
