@@ -16,8 +16,15 @@ orbvp_room(config config/model_params.cpp config/scenario.cpp config/yaml_file.c
 orbvp_room(frames frames/frame_cache.cpp frames/frame_decoder.cpp frames/frame_sequence.cpp frames/image_io.cpp
   LINKS orbvp_platform_config PRIVATE PkgConfig::SPNG JPEG::JPEG ZLIB::ZLIB)
 orbvp_room(soc soc/arm_core.cpp soc/fault_injector.cpp soc/frame_source.cpp soc/soc.cpp soc/soc_config.cpp soc/traffic_generator.cpp
-  soc/iss/arm_iss.cpp soc/iss/core_port.cpp soc/iss/elf_image.cpp
-  LINKS orbvp_platform_frames PRIVATE unicorn)
+  soc/iss/arm_iss.cpp soc/iss/core_port.cpp soc/iss/elf_image.cpp soc/iss/unicorn_api.cpp
+  LINKS orbvp_platform_frames PRIVATE ${CMAKE_DL_LIBS})
+# Unicorn is loaded when an ISS is made (soc/iss/unicorn_api.hpp says why): only its header and
+# the name of its shared library are needed here.
+find_library(ORBVP_UNICORN_LIBRARY unicorn REQUIRED)
+get_filename_component(_orbvp_unicorn_file "${ORBVP_UNICORN_LIBRARY}" REALPATH)
+get_filename_component(_orbvp_unicorn_file "${_orbvp_unicorn_file}" NAME)
+set_source_files_properties(soc/iss/unicorn_api.cpp PROPERTIES COMPILE_DEFINITIONS
+  "ORBVP_UNICORN_LIBRARY=\"${_orbvp_unicorn_file}\"")
 orbvp_room(trace trace/chrome_trace.cpp trace/timeline_plot.cpp trace/trace_recorder.cpp trace/waveform.cpp
   LINKS orbvp_platform_soc)
 orbvp_room(power power/power_model.cpp power/power_trace.cpp

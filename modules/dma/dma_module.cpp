@@ -127,15 +127,15 @@ void DmaModule::execute(BlockCommand& c) {
         const unsigned first = c.count > 0 ? unsigned(c.row) : 0;
         const unsigned lines = c.count > 0 ? unsigned(c.count) : unsigned(c.height);
         far_name_ = cfg_.paths.camera_stream() ? "camera" : "ddr";
-        buffer_.resize(std::size_t(w) * unsigned(c.height));
+        frame_.resize(std::size_t(w) * unsigned(c.height));
         sc_core::sc_time end = start;
         OnChip chip;
         const sc_core::sc_time last = stream(
             axi, tlm::TLM_READ_COMMAND, c.address + std::uint64_t(first) * unsigned(c.stride), std::uint64_t(c.stride),
-            w, lines, buffer_.data() + std::size_t(first) * w, c, [&](std::size_t, unsigned) { return start; },
+            w, lines, frame_.data() + std::size_t(first) * w, c, [&](std::size_t, unsigned) { return start; },
             [&](unsigned i, const sc_core::sc_time& arrived) {
                 const unsigned y = first + i;
-                std::uint8_t* line = buffer_.data() + std::size_t(y) * w;
+                std::uint8_t* line = frame_.data() + std::size_t(y) * w;
                 const sc_core::sc_time from = std::max(arrived, end);  // the on-chip writes take lines in turn
                 const sc_core::sc_time at = offset_of(from);
                 if (arrived > end) chip.data_wait += cycles_of(arrived - end);
@@ -154,16 +154,16 @@ void DmaModule::execute(BlockCommand& c) {
     } else if (c.op == BlockOp::StoreFeatures) {
         const unsigned bytes = unsigned(c.count) * kFeatureRecordBytes;
         if (bytes == 0) return void(c.bound_by = cfg_.paths.output_l2() ? "l2" : "ddr");
-        buffer_.resize(bytes);
+        records_.resize(bytes);
         // Each burst's records come from the Output Buffer just before it goes out (the port
         // reads them in turn), so reading overlaps the bursts already in flight.
         sc_core::sc_time read_end = start;
         far_name_ = cfg_.paths.output_l2() ? "l2" : "ddr";
         const sc_core::sc_time last = stream(
-            cfg_.paths.output_l2() ? acp : axi, tlm::TLM_WRITE_COMMAND, c.address, bytes, bytes, 1, buffer_.data(), c,
+            cfg_.paths.output_l2() ? acp : axi, tlm::TLM_WRITE_COMMAND, c.address, bytes, bytes, 1, records_.data(), c,
             [&](std::size_t offset, unsigned n) {
                 read_end += period_ * double(access(output_buffer, tlm::TLM_READ_COMMAND, offset,
-                                                    buffer_.data() + offset, n, c, offset_of(read_end)));
+                                                    records_.data() + offset, n, c, offset_of(read_end)));
                 return read_end;
             },
             [](unsigned, const sc_core::sc_time&) {});

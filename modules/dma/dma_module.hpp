@@ -55,7 +55,9 @@ private:
     // c.bound_by to what set the command's end and returns its cycles.
     std::uint64_t external(std::uint64_t bus_and_far, unsigned length, const OnChip& chip, std::size_t far,
                            BlockCommand& c);
-    std::vector<std::uint8_t> buffer_;
+    // A frame's lines and a level's records, apart: one buffer for both was regrown and
+    // zero-filled to the frame's size at every LOAD_FRAME.
+    std::vector<std::uint8_t> frame_, records_;
     std::size_t ev_bursts_, ev_bytes_in_, ev_bytes_out_, stall_ddr_, stall_ram1_, stall_input_buffer_, stall_camera_,
         stall_l2_;
     const char* far_name_ = "ddr";  // the far end of the current command

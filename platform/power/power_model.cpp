@@ -88,8 +88,15 @@ const HardwareCost& PowerModel::cost(const std::string& block) const {
 double PowerModel::event_pj(const BlockActivity& b) const {
     double pj = 0;
     if (!b.activity.size()) return pj;  // the Control Unit counts no events
-    const HardwareCost& c = cost(b.name);
-    for (const auto& e : b.activity.entries()) pj += double(e.count) * model_.event_pj(c, e.event);
+    std::vector<EventEnergy>& known = event_energy_[b.name];
+    const auto& entries = b.activity.entries();
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+        if (i == known.size() || known[i].event != entries[i].event) {  // a new event, or another order
+            known.resize(i);
+            known.push_back({entries[i].event, model_.event_pj(cost(b.name), entries[i].event)});
+        }
+        pj += double(entries[i].count) * known[i].pj;
+    }
     return pj;
 }
 

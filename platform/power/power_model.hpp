@@ -4,6 +4,7 @@
 // by area); the DDR (energy per byte and per row activation, its background power) and the
 // I/O; the processor's active and idle power. platform/ only sums what blocks declare.
 #pragma once
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -80,6 +81,14 @@ private:
     bool gated_;
     bool accelerator_;  // false when the ARM extracts ORB itself (extractor.engine = arm)
     double cpu_active_w_ = 0, cpu_idle_w_ = 0;
+    // Each block's energy per event (pJ), in its counters' order, worked out on first use: the
+    // cost model walks the event's parts and reads the technology by name, and power.csv asks
+    // for every block's events after every command.
+    struct EventEnergy {
+        std::string event;
+        double pj;
+    };
+    mutable std::map<std::string, std::vector<EventEnergy>, std::less<>> event_energy_;
 };
 
 }  // namespace orbvp

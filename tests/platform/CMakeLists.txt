@@ -2,6 +2,7 @@
 # the SoC's parts and TLM base-protocol conformance. Each executable elaborates one SystemC bench
 # (see tlm/testing/sc_test_main.hpp). The suites that run the orbvp program are in tests/cli.
 orbvp_add_test(test_register_map SOURCES test_register_map.cpp LIBS orbvp_platform)
+orbvp_add_test(test_unicorn_loading SOURCES test_unicorn_loading.cpp LIBS orbvp_platform LABELS iss)
 orbvp_add_test(test_param_keys   SOURCES test_param_keys.cpp   LIBS orbvp_platform)
 orbvp_add_test(test_blocks       SOURCES test_blocks.cpp       LIBS orbvp_platform)
 orbvp_add_test(test_protocol     SOURCES test_protocol.cpp     LIBS orbvp_platform)

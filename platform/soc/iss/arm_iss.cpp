@@ -4,9 +4,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <unicorn/unicorn.h>
 
 #include "platform/soc/arm_core.hpp"
+#include "platform/soc/iss/unicorn_api.hpp"
 
 namespace orbvp {
 
@@ -33,13 +33,15 @@ std::string hex(std::uint64_t v) {
     return b;
 }
 
+const UnicornApi& uc() { return UnicornApi::get(); }
+
 void check(uc_err e, const char* what) {
-    if (e != UC_ERR_OK) throw IssFault(std::string("unicorn: ") + what + ": " + uc_strerror(e));
+    if (e != UC_ERR_OK) throw IssFault(std::string("unicorn: ") + what + ": " + uc().strerror(e));
 }
 
-std::uint32_t reg(uc_engine* uc, int r) {
+std::uint32_t reg(uc_engine* engine, int r) {
     std::uint32_t v = 0;
-    uc_reg_read(uc, r, &v);
+    uc().reg_read(engine, r, &v);
     return v;
 }
 
@@ -71,23 +73,24 @@ bool unmapped_cb(uc_engine*, uc_mem_type type, std::uint64_t address, int, std::
 
 ArmIss::ArmIss(ArmCore& core, CorePort& port, const IssConfig& cfg)
     : core_(core), port_(port), cfg_(cfg), ram_(cfg.ram_bytes, 0) {
-    check(uc_open(UC_ARCH_ARM, UC_MODE_ARM, &uc_), "open");
-    check(uc_ctl_set_cpu_model(uc_, UC_CPU_ARM_CORTEX_A9), "Cortex-A9");
-    check(uc_mem_map_ptr(uc_, port::RAM_BASE, ram_.size(), UC_PROT_ALL, ram_.data()), "local RAM");
+    check(uc().open(UC_ARCH_ARM, UC_MODE_ARM, &uc_), "open");
+    check(uc().ctl(uc_, UC_CTL_WRITE(UC_CTL_CPU_MODEL, 1), UC_CPU_ARM_CORTEX_A9), "Cortex-A9");
+    check(uc().mem_map_ptr(uc_, port::RAM_BASE, ram_.size(), UC_PROT_ALL, ram_.data()), "local RAM");
     map_window(port::BASE, port::SIZE, Window::Port);
     uc_hook h;
-    check(uc_hook_add(uc_, &h, UC_HOOK_BLOCK, reinterpret_cast<void*>(block_cb), this, 1, 0), "block hook");
-    check(uc_hook_add(uc_, &h, UC_HOOK_MEM_UNMAPPED, reinterpret_cast<void*>(unmapped_cb), this, 1, 0),
+    check(uc().hook_add(uc_, &h, UC_HOOK_BLOCK, reinterpret_cast<void*>(block_cb), this, 1, 0), "block hook");
+    check(uc().hook_add(uc_, &h, UC_HOOK_MEM_UNMAPPED, reinterpret_cast<void*>(unmapped_cb), this, 1, 0),
           "unmapped "
           "hook");
-    check(uc_ctl_exits_enable(uc_), "exits");  // no exit address: only WFI, EXIT and faults end a slice
+    check(uc().ctl(uc_, UC_CTL_WRITE(UC_CTL_UC_USE_EXITS, 1), 1),
+          "exits");  // no exit address: only WFI, EXIT and faults end a slice
     // A slice is one global quantum of the core's time.
     const double quantum_s = tlm_utils::tlm_quantumkeeper::get_global_quantum().to_seconds();
     slice_ = std::max<std::uint64_t>(1, std::uint64_t(quantum_s * cfg_.clock_hz / cfg_.cpi));
 }
 
 ArmIss::~ArmIss() {
-    if (uc_) uc_close(uc_);
+    if (uc_) uc().close(uc_);
 }
 
 void ArmIss::load(const ElfImage& image) {
@@ -103,7 +106,7 @@ void ArmIss::load(const ElfImage& image) {
 
 void ArmIss::map_window(std::uint64_t base, std::uint64_t size, Window window) {
     regions_.push_back(std::make_unique<Region>(Region{this, base, window}));
-    check(uc_mmio_map(uc_, base, size, read_cb, regions_.back().get(), write_cb, regions_.back().get()),
+    check(uc().mmio_map(uc_, base, size, read_cb, regions_.back().get(), write_cb, regions_.back().get()),
           ("window at " + hex(base)).c_str());
 }
 
@@ -114,7 +117,7 @@ void ArmIss::map_memory(std::uint64_t base, std::uint64_t size, bool dmi_allowed
     tlm::tlm_dmi dmi;
     if (dmi_allowed && core_.direct_memory(base, dmi) && dmi.get_start_address() <= base &&
         dmi.get_end_address() >= base + size - 1) {
-        check(uc_mem_map_ptr(uc_, base, size, UC_PROT_ALL, dmi.get_dmi_ptr() + (base - dmi.get_start_address())),
+        check(uc().mem_map_ptr(uc_, base, size, UC_PROT_ALL, dmi.get_dmi_ptr() + (base - dmi.get_start_address())),
               "DMI memory");
         dmi_mapped_ = true;
         return;
@@ -135,7 +138,7 @@ std::uint32_t ArmIss::block_instructions(std::uint64_t address, std::uint32_t si
     std::uint32_t n = size / 4;
     if (reg(uc_, UC_ARM_REG_CPSR) & kCpsrT) {  // Thumb-2: 16-bit, or 32-bit when the first halfword says so
         std::vector<std::uint16_t> half(size / 2);
-        uc_mem_read(uc_, address, half.data(), half.size() * 2);
+        uc().mem_read(uc_, address, half.data(), half.size() * 2);
         n = 0;
         for (std::size_t i = 0; i < half.size(); ++i, ++n)
             if ((half[i] >> 11) >= 0x1D) ++i;
@@ -155,7 +158,7 @@ void ArmIss::on_block(std::uint64_t address, std::uint32_t size) {
              " instructions without a device access, a port access or a WFI that slept (cpu.runaway_instructions)");
     else if (executed_ >= slice_end_) {
         stopped_ = true;
-        uc_emu_stop(uc_);
+        uc().emu_stop(uc_);
     }
 }
 
@@ -163,11 +166,11 @@ void ArmIss::enter_irq(std::uint32_t return_address) {
     const std::uint32_t cpsr = reg(uc_, UC_ARM_REG_CPSR);
     const std::uint32_t irq = (cpsr & ~(kModeMask | kCpsrT)) | kModeIrq | kCpsrI | kCpsrA;
     const std::uint32_t lr = return_address + 4, pc = kIrqVector;
-    uc_reg_write(uc_, UC_ARM_REG_CPSR, &irq);  // switches to the IRQ mode's banked SP and LR
-    uc_reg_write(uc_, UC_ARM_REG_SPSR, &cpsr);
-    uc_reg_write(uc_, UC_ARM_REG_LR, &lr);
-    uc_reg_write(uc_, UC_ARM_REG_PC, &pc);  // Unicorn leaves the current block for the vector
-    irq_pending_ = false;                   // until the handler's next access says otherwise
+    uc().reg_write(uc_, UC_ARM_REG_CPSR, &irq);  // switches to the IRQ mode's banked SP and LR
+    uc().reg_write(uc_, UC_ARM_REG_SPSR, &cpsr);
+    uc().reg_write(uc_, UC_ARM_REG_LR, &lr);
+    uc().reg_write(uc_, UC_ARM_REG_PC, &pc);  // Unicorn leaves the current block for the vector
+    irq_pending_ = false;                     // until the handler's next access says otherwise
 }
 
 void ArmIss::account() {
@@ -192,7 +195,7 @@ void ArmIss::stop(const std::string& fault, std::optional<std::uint64_t> address
         fault_has_address_ = address.has_value();
     }
     stopped_ = true;
-    uc_emu_stop(uc_);
+    uc().emu_stop(uc_);
 }
 
 std::uint64_t ArmIss::on_read(std::uint64_t address, unsigned size, Window window) {
@@ -233,7 +236,7 @@ void ArmIss::on_write(std::uint64_t address, unsigned size, std::uint64_t value,
             stop("a write to an undecoded core-port register", address);
         if (port_.exited()) {
             stopped_ = true;
-            uc_emu_stop(uc_);
+            uc().emu_stop(uc_);
         }
     } else {
         try {
@@ -286,7 +289,7 @@ void ArmIss::run(const std::function<void(std::uint32_t)>& on_report) {
         slice_end_ = executed_ + slice_;
         stopped_ = false;
         const double start = host_seconds(), callbacks = callback_s_;
-        const uc_err e = uc_emu_start(uc_, pc | (thumb ? 1 : 0), 0, 0, 0);
+        const uc_err e = uc().emu_start(uc_, pc | (thumb ? 1 : 0), 0, 0, 0);
         emulation_s_ += host_seconds() - start - (callback_s_ - callbacks);
         pc = reg(uc_, UC_ARM_REG_PC);
         thumb = reg(uc_, UC_ARM_REG_CPSR) & kCpsrT;
@@ -296,7 +299,7 @@ void ArmIss::run(const std::function<void(std::uint32_t)>& on_report) {
         case UC_ERR_OK: break;
         case UC_ERR_INSN_INVALID: fail("an undefined instruction", pc, 0, false);
         case UC_ERR_EXCEPTION: fail("an exception the platform does not model (SVC, BKPT)", pc, 0, false);
-        default: fail(std::string("an access Unicorn refused (") + uc_strerror(e) + ")", pc, 0, false);
+        default: fail(std::string("an access Unicorn refused (") + uc().strerror(e) + ")", pc, 0, false);
         }
         if (!stopped_) sleep_in_wfi(pc);  // uc_emu_start returns by itself only at WFI
     }
