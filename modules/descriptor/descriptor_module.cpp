@@ -126,7 +126,7 @@ void DescriptorModule::describe_feature(BlockCommand& c) {
     if (rtl_) {  // the descriptor and its clocks are what the Verilated engine gives
         DescriptorRtlTiming timing;
         f.descriptor = rtl_->describe(centre, stride, cfg_.orb.pattern, {f.sin_q, f.cos_q}, timing);
-        compute = timing.cycles;
+        compute = timing.stream.total_cycles;
     } else if (rs_brief_) {  // the fixed tests, then the angle bin's bit rotation
         f.descriptor = steer_bits(describe(centre, stride, points_, cfg_.orb.descriptor_polarity, end),
                                   angle_bin({f.sin_q, f.cos_q}));

@@ -101,10 +101,10 @@ BOOST_AUTO_TEST_CASE(tlm_timing_equals_the_measured_rtl_cycles) {
                               cfg.orb.descriptor_polarity);
             DescriptorRtlTiming t;
             rtl.describe(level.smoothed.row(f.y) + f.x, level.smoothed.width, cfg.orb.pattern, {f.sin_q, f.cos_q}, t);
-            BOOST_TEST(t.cycles == std::uint64_t(cfg.descriptor.cycles_per_feature()));
+            BOOST_TEST(t.stream.total_cycles == std::uint64_t(cfg.descriptor.cycles_per_feature()));
             BOOST_TEST(t.groups == (256 + p.tests_per_cycle - 1) / p.tests_per_cycle);
-            BOOST_TEST(t.initiation_interval == (t.groups > 1 ? 1u : 0u));  // a group a clock
-            BOOST_TEST(t.latency_cycles == std::uint64_t(cfg.descriptor.latency_cycles) + 1);
+            BOOST_TEST(t.stream.initiation_interval == (t.groups > 1 ? 1u : 0u));  // a group a clock
+            BOOST_TEST(t.stream.latency_cycles == std::uint64_t(cfg.descriptor.latency_cycles) + 1);
         }
     }
 }

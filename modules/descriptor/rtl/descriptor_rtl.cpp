@@ -50,42 +50,29 @@ DescriptorRtl::DescriptorRtl(int tests_per_cycle, int frac_bits, int half, Rotat
     pins_->set_reset(false);
 }
 
-void DescriptorRtl::tick() {
-    pins_->clock();
-    ++clocks_;
-}
-
 Descriptor DescriptorRtl::describe(const std::uint8_t* centre, int stride, const BriefPattern& pattern,
                                    const SinCos& sc, DescriptorRtlTiming& timing) {
     const int tests = int(std::min<std::size_t>(pattern.size(), kDescriptorBits));
     const int t = tests_per_cycle_, groups = (tests + t - 1) / t;
     pins_->load_window(centre, stride, half_);
     Descriptor d{};
-    timing = {};
-    timing.groups = groups;
-    int out = 0;
-    std::uint64_t cycle = 0, last_out = 0;
-    while (out < groups) {
-        const int g = int(cycle);
-        if (g < groups) pins_->drive(true, sc, &pattern[std::size_t(g) * t], std::min(t, tests - g * t));
-        else pins_->drive(false, sc, nullptr, 0);
-        tick();
-        ++cycle;
-        if (cycle > std::uint64_t(groups + kMaxDrain))
-            throw std::logic_error("descriptor RTL: no result after a feature");
-        if (!pins_->out_valid()) continue;
-        if (out == 0) timing.latency_cycles = cycle;
-        else timing.initiation_interval = std::max(timing.initiation_interval, cycle - last_out);
-        last_out = cycle;
-        const std::uint32_t bits = pins_->bits();
-        for (int k = 0; k < t && out * t + k < tests; ++k) {
-            const int i = out * t + k;
-            d[std::size_t(i >> 3)] |= std::uint8_t(((bits >> k) & 1u) << (i & 7));
-        }
-        ++out;
-    }
-    pins_->drive(false, sc, nullptr, 0);
-    timing.cycles = cycle;
+    const RtlStreamTiming stream = clock_stream(
+        *pins_, std::size_t(groups), std::size_t(groups), std::uint64_t(groups + kMaxDrain),
+        "descriptor RTL: no result after a feature",
+        [&](std::size_t g) {
+            // A group a clock: the engine never refuses one.
+            if (g < std::size_t(groups)) pins_->drive(true, sc, &pattern[g * t], std::min(t, tests - int(g) * t));
+            else pins_->drive(false, sc, nullptr, 0);
+            return true;
+        },
+        [&](std::size_t out) {
+            const std::uint32_t bits = pins_->bits();
+            for (int k = 0; k < t && int(out) * t + k < tests; ++k) {
+                const int i = int(out) * t + k;
+                d[std::size_t(i >> 3)] |= std::uint8_t(((bits >> k) & 1u) << (i & 7));
+            }
+        });
+    timing = {stream, groups};
     return d;
 }
 

@@ -8,17 +8,17 @@
 #include <memory>
 
 #include "modules/common/feature.hpp"
+#include "modules/common/rtl/rtl_stream.hpp"
 #include "modules/descriptor/descriptor_kernel.hpp"
 #include "modules/descriptor/rtl/descriptor_pins.hpp"
 
 namespace orbvp {
 
-// What one feature measured on the RTL.
+// What one feature measured on the RTL: its groups as a stream (first group in to the last bits
+// out, to the first group's bits, the largest gap between groups' bits).
 struct DescriptorRtlTiming {
-    std::uint64_t cycles = 0;               // first group in to the last bits out
-    std::uint64_t latency_cycles = 0;       // first group in to its bits
-    std::uint64_t initiation_interval = 0;  // largest gap, in clocks, between consecutive groups' bits
-    int groups = 0;                         // groups of tests_per_cycle tests presented, one a clock
+    RtlStreamTiming stream;
+    int groups = 0;  // groups of tests_per_cycle tests presented, one a clock
 };
 
 class DescriptorRtl {
@@ -33,10 +33,8 @@ public:
                         DescriptorRtlTiming& timing);
 
 private:
-    void tick();
     std::unique_ptr<DescriptorPins> pins_;
     int tests_per_cycle_, half_;
-    std::uint64_t clocks_ = 0;
 };
 
 }  // namespace orbvp

@@ -1,6 +1,5 @@
 #include "modules/feature_detection/rtl/moments_rtl.hpp"
 
-#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -38,45 +37,36 @@ MomentsRtl::MomentsRtl(int cycles_per_feature) {
     pins_->set_reset(false);
 }
 
+template <class Read>
+RtlStreamTiming MomentsRtl::run(const std::uint8_t* const* centres, std::size_t n, int stride, std::uint64_t max_cycles,
+                                const char* stalled, Read&& read) {
+    // RB1 takes the next window only when the unit has read the last one's final slice.
+    return clock_stream(
+        *pins_, n, n, max_cycles, stalled,
+        [&](std::size_t i) {
+            const bool taken = i < n && pins_->in_ready();
+            if (taken) pins_->load_window(centres[i], stride);
+            pins_->set_valid(taken);
+            return taken;
+        },
+        read);
+}
+
 Moments MomentsRtl::compute(const std::uint8_t* centre, int stride, std::uint64_t& latency_cycles) {
     if (!pins_->in_ready()) throw std::logic_error("moments RTL: the unit is busy after its last result");
-    pins_->load_window(centre, stride);
-    pins_->set_valid(true);
-    tick();
-    pins_->set_valid(false);
-    latency_cycles = 1;
-    while (!pins_->out_valid()) {
-        if (latency_cycles >= kMaxLatency) throw std::logic_error("moments RTL: no result after 4096 clocks");
-        tick();
-        ++latency_cycles;
-    }
-    return pins_->result();
+    Moments m;
+    latency_cycles = run(&centre, 1, stride, kMaxLatency, "moments RTL: no result after 4096 clocks", [&](std::size_t) {
+                         m = pins_->result();
+                     }).latency_cycles;
+    return m;
 }
 
 std::vector<Moments> MomentsRtl::stream(const std::vector<const std::uint8_t*>& centres, int stride,
-                                        MomentsRtlTiming& timing) {
+                                        RtlStreamTiming& timing) {
     std::vector<Moments> out;
     out.reserve(centres.size());
-    timing = {};
-    std::uint64_t cycle = 0, last_out = 0;
-    std::size_t next = 0;
-    while (out.size() < centres.size()) {
-        // RB1 takes the next window only when the unit has read the last one's final slice.
-        const bool offered = next < centres.size() && pins_->in_ready();
-        if (offered) pins_->load_window(centres[next], stride);
-        pins_->set_valid(offered);
-        tick();
-        ++cycle;
-        if (offered) ++next;
-        if (cycle > (centres.size() + 1) * kMaxLatency) throw std::logic_error("moments RTL: stream stalled");
-        if (!pins_->out_valid()) continue;
-        if (out.empty()) timing.latency_cycles = cycle;
-        else timing.initiation_interval = std::max(timing.initiation_interval, cycle - last_out);
-        last_out = cycle;
-        out.push_back(pins_->result());
-    }
-    timing.total_cycles = cycle;
-    pins_->set_valid(false);
+    timing = run(centres.data(), centres.size(), stride, (centres.size() + 1) * kMaxLatency,
+                 "moments RTL: stream stalled", [&](std::size_t) { out.push_back(pins_->result()); });
     return out;
 }
 

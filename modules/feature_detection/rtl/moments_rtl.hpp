@@ -7,16 +7,10 @@
 #include <memory>
 #include <vector>
 
+#include "modules/common/rtl/rtl_stream.hpp"
 #include "modules/feature_detection/rtl/moments_pins.hpp"
 
 namespace orbvp {
-
-// What a stream of back-to-back windows measured on the RTL.
-struct MomentsRtlTiming {
-    std::uint64_t latency_cycles = 0;       // first input edge to its valid output
-    std::uint64_t initiation_interval = 0;  // largest gap, in clocks, between consecutive results (0: one window)
-    std::uint64_t total_cycles = 0;         // first input to last output
-};
 
 class MomentsRtl {
 public:
@@ -28,10 +22,14 @@ public:
     // One window alone; `latency_cycles` = clocks until its result is valid.
     Moments compute(const std::uint8_t* centre, int stride, std::uint64_t& latency_cycles);
     // Windows back to back (rows `stride` apart), each held in RB1 until the unit takes the next.
-    std::vector<Moments> stream(const std::vector<const std::uint8_t*>& centres, int stride, MomentsRtlTiming& timing);
+    std::vector<Moments> stream(const std::vector<const std::uint8_t*>& centres, int stride, RtlStreamTiming& timing);
 
 private:
     void tick() { pins_->clock(); }
+    // The windows through clock_stream(), each result to read(k).
+    template <class Read>
+    RtlStreamTiming run(const std::uint8_t* const* centres, std::size_t n, int stride, std::uint64_t max_cycles,
+                        const char* stalled, Read&& read);
     std::unique_ptr<MomentsPins> pins_;
 };
 

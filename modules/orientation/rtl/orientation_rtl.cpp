@@ -1,6 +1,5 @@
 #include "modules/orientation/rtl/orientation_rtl.hpp"
 
-#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -60,49 +59,45 @@ void OrientationRtl::check_range(std::int32_t m) const {
                                 std::to_string(kOrientationMomentBits) + "-bit ports");
 }
 
+template <class Read>
+RtlStreamTiming OrientationRtl::run(const Moments* in, std::size_t n, std::uint64_t max_cycles, const char* stalled,
+                                    Read&& read) {
+    // A feature is driven until the unit takes it (in_ready at the edge).
+    const RtlStreamTiming timing = clock_stream(
+        *pins_, n, n, max_cycles, stalled,
+        [&](std::size_t i) {
+            if (i == n) {
+                pins_->drive(false, 0, 0);
+                return false;
+            }
+            const bool taken = pins_->in_ready();
+            check_range(in[i].m10);
+            check_range(in[i].m01);
+            pins_->drive(true, in[i].m10, in[i].m01);
+            return taken;
+        },
+        read);
+    clocks_ += timing.total_cycles;
+    return timing;
+}
+
 SinCos OrientationRtl::compute(std::int32_t m10, std::int32_t m01, std::uint64_t& latency_cycles) {
     check_range(m10);
     check_range(m01);
     if (!pins_->in_ready()) throw std::logic_error("orientation RTL: the unit is busy after its last result");
-    pins_->drive(true, m10, m01);
-    tick();
-    pins_->drive(false, 0, 0);
-    latency_cycles = 1;
-    while (!pins_->out_valid()) {
-        if (latency_cycles >= kMaxLatency) throw std::logic_error("orientation RTL: no result after 4096 clocks");
-        tick();
-        ++latency_cycles;
-    }
-    return pins_->result();
+    const Moments one{m10, m01};
+    SinCos sc;
+    latency_cycles = run(&one, 1, kMaxLatency, "orientation RTL: no result after 4096 clocks", [&](std::size_t) {
+                         sc = pins_->result();
+                     }).latency_cycles;
+    return sc;
 }
 
-std::vector<SinCos> OrientationRtl::stream(const std::vector<Moments>& in, OrientationRtlTiming& timing) {
+std::vector<SinCos> OrientationRtl::stream(const std::vector<Moments>& in, RtlStreamTiming& timing) {
     std::vector<SinCos> out;
     out.reserve(in.size());
-    timing = {};
-    std::uint64_t cycle = 0, last_out = 0;
-    std::size_t next = 0;
-    while (out.size() < in.size()) {
-        const bool offered = next < in.size(), taken = offered && pins_->in_ready();
-        if (offered) {
-            check_range(in[next].m10);
-            check_range(in[next].m01);
-            pins_->drive(true, in[next].m10, in[next].m01);
-        } else {
-            pins_->drive(false, 0, 0);
-        }
-        tick();
-        ++cycle;
-        if (taken) ++next;
-        if (cycle > (in.size() + 1) * kMaxLatency) throw std::logic_error("orientation RTL: stream stalled");
-        if (!pins_->out_valid()) continue;
-        if (out.empty()) timing.latency_cycles = cycle;
-        else timing.initiation_interval = std::max(timing.initiation_interval, cycle - last_out);
-        last_out = cycle;
-        out.push_back(pins_->result());
-    }
-    timing.total_cycles = cycle;
-    pins_->drive(false, 0, 0);
+    timing = run(in.data(), in.size(), (in.size() + 1) * kMaxLatency, "orientation RTL: stream stalled",
+                 [&](std::size_t) { out.push_back(pins_->result()); });
     return out;
 }
 

@@ -9,17 +9,11 @@
 #include <memory>
 #include <vector>
 
+#include "modules/common/rtl/rtl_stream.hpp"
 #include "modules/feature_detection/moments_kernel.hpp"
 #include "modules/orientation/rtl/orientation_pins.hpp"
 
 namespace orbvp {
-
-// What a stream of back-to-back features measured on the RTL.
-struct OrientationRtlTiming {
-    std::uint64_t latency_cycles = 0;       // first input edge to its valid output
-    std::uint64_t initiation_interval = 0;  // largest gap, in clocks, between consecutive results (0: one feature)
-    std::uint64_t total_cycles = 0;         // first input to last output
-};
 
 class OrientationRtl {
 public:
@@ -31,12 +25,15 @@ public:
     // One feature alone through the pipeline; `latency_cycles` = clocks until its result is valid.
     SinCos compute(std::int32_t m10, std::int32_t m01, std::uint64_t& latency_cycles);
     // Features presented back to back: each driven until the unit takes it (in_ready).
-    std::vector<SinCos> stream(const std::vector<Moments>& in, OrientationRtlTiming& timing);
+    std::vector<SinCos> stream(const std::vector<Moments>& in, RtlStreamTiming& timing);
     std::uint64_t clocks() const { return clocks_; }  // every clock period driven so far
 
 private:
     void tick();
     void check_range(std::int32_t m) const;
+    // The features through clock_stream(), each result to read(k).
+    template <class Read>
+    RtlStreamTiming run(const Moments* in, std::size_t n, std::uint64_t max_cycles, const char* stalled, Read&& read);
     std::unique_ptr<OrientationPins> pins_;
     std::uint64_t clocks_ = 0;
 };
