@@ -11,6 +11,7 @@
 #include <string>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <utility>
 #include <vector>
 
 namespace orbvp::test {
@@ -77,6 +78,16 @@ inline CliRun run_program(const std::string& program, const std::string& args, c
     r.err = slurp(err);
     return r;
 }
+
+// A suite of one orbvp command: the scratch folder its cases share and the command run there
+// with a case's arguments (`sweep("spec.yaml -o out")`).
+struct CommandSuite {
+    std::string program, command;
+    ScratchDir scratch;
+    CommandSuite(std::string program_path, std::string name, const std::string& tag)
+        : program(std::move(program_path)), command(std::move(name)), scratch(tag) {}
+    CliRun operator()(const std::string& args) const { return run_program(program, command + " " + args, scratch); }
+};
 
 // A scenario file `file` in `scratch`: the first `count` bundled TUM fr3 office frames (the
 // default scenario's sequence) under `name`, then `extra` YAML (e.g. "parameters:\n  ...").

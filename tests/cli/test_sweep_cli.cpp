@@ -19,14 +19,8 @@ using orbvp::test::slurp;
 
 namespace {
 
-const orbvp::test::ScratchDir& tmp() {
-    static const orbvp::test::ScratchDir t("sweep_cli");
-    return t;
-}
-
-orbvp::test::CliRun sweep(const std::string& args) {
-    return orbvp::test::run_program(ORBVP_BIN, "sweep " + args, tmp());
-}
+const orbvp::test::CommandSuite sweep(ORBVP_BIN, "sweep", "sweep_cli");
+const orbvp::test::ScratchDir& tmp() { return sweep.scratch; }
 
 // Two real frames, so that each point is a short run.
 std::string two_frames() {

@@ -21,14 +21,8 @@ using orbvp::test::slurp;
 
 namespace {
 
-const orbvp::test::ScratchDir& tmp() {
-    static const orbvp::test::ScratchDir t("sweep_uncertainty_cli");
-    return t;
-}
-
-orbvp::test::CliRun sweep(const std::string& args) {
-    return orbvp::test::run_program(ORBVP_BIN, "sweep " + args, tmp());
-}
+const orbvp::test::CommandSuite sweep(ORBVP_BIN, "sweep", "sweep_uncertainty_cli");
+const orbvp::test::ScratchDir& tmp() { return sweep.scratch; }
 
 // One frame, and the bundled technology file without its ranges (test_uncertainty_cli does the
 // same), so that a point's study samples the parameters' 12 assumptions: 4 short runs a point.

@@ -1,7 +1,7 @@
 // The Verilated moments unit against the golden kernel (disc_moments() of
 // modules/feature_detection/moments_kernel.cpp): m10 and m01 bit for bit on the window of every
-// keypoint of real frames and on corner-case windows, at every folding factor this build
-// Verilated; and the unit's measured latency and initiation interval against the TLM's.
+// keypoint of real frames and on corner-case windows, at the folding factors the command line
+// names (checked_points()); and the unit's measured latency and initiation interval against the TLM's.
 #define BOOST_TEST_MODULE moments_rtl
 #include <boost/test/unit_test.hpp>
 #include <array>
@@ -12,8 +12,7 @@
 #include "modules/accelerator/accel_config.hpp"
 #include "modules/feature_detection/moments_kernel.hpp"
 #include "modules/feature_detection/rtl/moments_rtl.hpp"
-#include "modules/feature_extractor/orb_extractor.hpp"
-#include "platform/frames/image_io.hpp"
+#include "tests/rtl/rtl_support.hpp"
 #include "tlm/config/param_set.hpp"
 
 using namespace orbvp;
@@ -28,32 +27,17 @@ const std::uint8_t* centre_of(const Window& w) { return w.data() + kPatchRadius 
 // The RB1 window of every keypoint the reference model keeps on both levels of real frames.
 const std::vector<Window>& keypoint_windows() {
     static const std::vector<Window> all = [] {
-        const std::vector<std::string> frames = {
-            "scenarios/frames/tum_fr3_office/1341847980.722988.png",
-            "scenarios/frames/tum_fr3_office/1341847988.769740.png",
-            "scenarios/frames/tum_fr3_office/1341847996.874766.png",
-            "tests/data/tum_fr1_desk/01.png",
-            "tests/data/tum_fr1_desk/03.png",
-            "tests/data/oxford/graf/img1.png",
-        };
         std::vector<Window> w;
-        const OrbExtractor ex{OrbConfig{}};
-        for (const auto& path : frames) {
-            const auto pyramid = ex.build_pyramid(load_gray_image(path));
-            for (int level = 0; level < int(pyramid.size()); ++level) {
-                const GrayImage& img = pyramid[std::size_t(level)];
-                for (const Feature& f : ex.detect_level(level, img).features) {
-                    Window win;
-                    for (int v = 0; v < kSide; ++v)
-                        for (int u = 0; u < kSide; ++u)
-                            win[std::size_t(v * kSide + u)] = img.row(f.y + v - kPatchRadius)[f.x + u - kPatchRadius];
-                    // The extractor's moments are the kernel's on this window: the test of the test.
-                    const Moments m = disc_moments(centre_of(win), kSide);
-                    BOOST_TEST_REQUIRE((m.m10 == f.m10 && m.m01 == f.m01));
-                    w.push_back(win);
-                }
-            }
-        }
+        test::for_each_keypoint([&](const GrayImage& img, const Feature& f) {
+            Window win;
+            for (int v = 0; v < kSide; ++v)
+                for (int u = 0; u < kSide; ++u)
+                    win[std::size_t(v * kSide + u)] = img.row(f.y + v - kPatchRadius)[f.x + u - kPatchRadius];
+            // The extractor's moments are the kernel's on this window: the test of the test.
+            const Moments m = disc_moments(centre_of(win), kSide);
+            BOOST_TEST_REQUIRE((m.m10 == f.m10 && m.m01 == f.m01));
+            w.push_back(win);
+        });
         return w;
     }();
     return all;
@@ -103,9 +87,20 @@ std::vector<const std::uint8_t*> centres(const std::vector<Window>& w) {
     return c;
 }
 
+// The folding factors this run checks: those after `--` on its command line (CTest gives the
+// default tests the unfolded unit and the most folded one, the slow test the points between),
+// else every one this build Verilated.
+std::vector<int> checked_points() {
+    const auto& suite = boost::unit_test::framework::master_test_suite();
+    std::vector<int> c;
+    for (int i = 1; i < suite.argc; ++i) c.push_back(std::stoi(suite.argv[i]));
+    if (c.empty()) c.assign(moments_rtl_points().begin(), moments_rtl_points().end());
+    return c;
+}
+
 int mismatches(int cycles_per_feature, const std::vector<Window>& in) {
     MomentsRtl rtl(cycles_per_feature);
-    MomentsRtlTiming timing;
+    RtlStreamTiming timing;
     const std::vector<Moments> out = rtl.stream(centres(in), kSide, timing);
     BOOST_TEST_REQUIRE(out.size() == in.size());
     int bad = 0;
@@ -132,7 +127,7 @@ BOOST_AUTO_TEST_CASE(every_bit_equals_the_kernel_on_real_keypoints) {
     const auto& w = keypoint_windows();
     BOOST_TEST_REQUIRE(w.size() > 10000u);
     BOOST_TEST_MESSAGE(w.size() << " keypoints");
-    for (int c : moments_rtl_points()) BOOST_TEST(mismatches(c, w) == 0, "moments.cycles_per_feature " << c);
+    for (int c : checked_points()) BOOST_TEST(mismatches(c, w) == 0, "moments.cycles_per_feature " << c);
 }
 
 BOOST_AUTO_TEST_CASE(every_bit_equals_the_kernel_on_corner_cases) {
@@ -141,7 +136,7 @@ BOOST_AUTO_TEST_CASE(every_bit_equals_the_kernel_on_corner_cases) {
     // range, +-624750, is 510 wider than this disc reaches).
     BOOST_TEST(disc_moments(centre_of(w[2]), kSide).m10 == 624240);
     BOOST_TEST(disc_moments(centre_of(w[5]), kSide).m01 == -624240);
-    for (int c : moments_rtl_points()) BOOST_TEST(mismatches(c, w) == 0, "moments.cycles_per_feature " << c);
+    for (int c : checked_points()) BOOST_TEST(mismatches(c, w) == 0, "moments.cycles_per_feature " << c);
 }
 
 // The TLM's moments timing (AccelConfig: moments.latency_cycles in force, moments.cycles_per_feature
@@ -150,7 +145,7 @@ BOOST_AUTO_TEST_CASE(every_bit_equals_the_kernel_on_corner_cases) {
 BOOST_AUTO_TEST_CASE(tlm_timing_equals_the_measured_rtl_latency_and_initiation_interval) {
     const auto& w = keypoint_windows();
     const std::vector<Window> burst(w.begin(), w.begin() + 300);
-    for (int c : moments_rtl_points()) {
+    for (int c : checked_points()) {
         BOOST_TEST_CONTEXT("moments.cycles_per_feature " << c) {
             ParamSet params;
             AccelConfig::declare(params);
@@ -160,7 +155,7 @@ BOOST_AUTO_TEST_CASE(tlm_timing_equals_the_measured_rtl_latency_and_initiation_i
             const auto tlm_interval = std::uint64_t(cfg.feature_detection.moments_cycles_per_feature);
 
             MomentsRtl rtl(c);
-            MomentsRtlTiming t;
+            RtlStreamTiming t;
             rtl.stream(centres(burst), kSide, t);
             BOOST_TEST(t.latency_cycles == tlm_latency);
             BOOST_TEST(t.initiation_interval == tlm_interval);

@@ -9,10 +9,9 @@
 #include <vector>
 
 #include "modules/accelerator/accel_config.hpp"
-#include "modules/feature_extractor/orb_extractor.hpp"
 #include "modules/orientation/orientation_kernel.hpp"
 #include "modules/orientation/rtl/orientation_rtl.hpp"
-#include "platform/frames/image_io.hpp"
+#include "tests/rtl/rtl_support.hpp"
 #include "tlm/config/param_set.hpp"
 
 using namespace orbvp;
@@ -23,22 +22,8 @@ namespace {
 // do not depend on the word length).
 const std::vector<Moments>& keypoint_moments() {
     static const std::vector<Moments> all = [] {
-        const std::vector<std::string> frames = {
-            "scenarios/frames/tum_fr3_office/1341847980.722988.png",
-            "scenarios/frames/tum_fr3_office/1341847988.769740.png",
-            "scenarios/frames/tum_fr3_office/1341847996.874766.png",
-            "tests/data/tum_fr1_desk/01.png",
-            "tests/data/tum_fr1_desk/03.png",
-            "tests/data/oxford/graf/img1.png",
-        };
         std::vector<Moments> m;
-        const OrbExtractor ex{OrbConfig{}};
-        for (const auto& path : frames) {
-            const auto pyramid = ex.build_pyramid(load_gray_image(path));
-            for (int level = 0; level < int(pyramid.size()); ++level)
-                for (const Feature& f : ex.detect_level(level, pyramid[std::size_t(level)]).features)
-                    m.push_back({f.m10, f.m01});
-        }
+        test::for_each_keypoint([&](const GrayImage&, const Feature& f) { m.push_back({f.m10, f.m01}); });
         return m;
     }();
     return all;
@@ -61,7 +46,7 @@ std::vector<Moments> corner_cases() {
 
 int mismatches(const OrientationRtlPoint& p, const std::vector<Moments>& in) {
     OrientationRtl rtl(p);
-    OrientationRtlTiming timing;
+    RtlStreamTiming timing;
     const std::vector<SinCos> out = rtl.stream(in, timing);
     BOOST_TEST_REQUIRE(out.size() == in.size());
     const OrientationConfig cfg{p.word_length, p.frac_bits};
@@ -133,7 +118,7 @@ BOOST_AUTO_TEST_CASE(tlm_timing_equals_the_measured_rtl_latency_and_initiation_i
             const auto tlm_interval = std::uint64_t(cfg.orientation.initiation_interval);
 
             OrientationRtl rtl(p);
-            OrientationRtlTiming t;
+            RtlStreamTiming t;
             rtl.stream(burst, t);
             BOOST_TEST(t.latency_cycles == tlm_latency);
             BOOST_TEST(t.initiation_interval == tlm_interval);
