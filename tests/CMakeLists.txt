@@ -1,14 +1,15 @@
 # Boost.Test suites, one executable per block, run by CTest from the repository root so that
 # test data paths (scenarios/frames, tests/data) resolve the same everywhere.
 # Every test is labelled with its folder (model, tlm, platform) plus any LABELS given (cli, slow):
-# `ctest -L model` runs one label, `ctest -LE slow` leaves the slow ones out.
+# `ctest -L model` runs one label, `ctest -LE slow` leaves the slow ones out. ARGS go to the
+# test's command line.
 function(orbvp_add_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS;ARGS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} Boost::unit_test_framework)
   target_compile_definitions(${name} PRIVATE BOOST_TEST_DYN_LINK)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
-  add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  add_test(NAME ${name} COMMAND ${name} ${T_ARGS} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   get_filename_component(folder ${CMAKE_CURRENT_SOURCE_DIR} NAME)
   set_tests_properties(${name} PROPERTIES LABELS "${folder};${T_LABELS}")
   # A suite of tests/cli runs the orbvp program as a user does: it gets the program's path (as

@@ -5,7 +5,22 @@ if(ORBVP_RTL)
   orbvp_add_test(test_orientation_rtl SOURCES test_orientation_rtl.cpp LIBS orbvp_platform)
   orbvp_add_test(test_fast_rtl SOURCES test_fast_rtl.cpp LIBS orbvp_platform)
   orbvp_add_test(test_descriptor_rtl SOURCES test_descriptor_rtl.cpp LIBS orbvp_platform)
-  orbvp_add_test(test_moments_rtl SOURCES test_moments_rtl.cpp LIBS orbvp_platform)
+  # The moments unit: the unfolded and the most folded of this build's points in the default
+  # tests, the points between (-DORBVP_RTL_MOMENTS_CYCLES_PER_FEATURE="1;2;4;8;16") under slow.
+  set(points ${ORBVP_RTL_MOMENTS_CYCLES_PER_FEATURE})
+  list(SORT points COMPARE NATURAL)
+  list(GET points 0 unfolded)
+  list(GET points -1 most_folded)
+  set(ends ${unfolded} ${most_folded})
+  list(REMOVE_DUPLICATES ends)
+  set(between ${points})
+  list(REMOVE_ITEM between ${ends})
+  orbvp_add_test(test_moments_rtl SOURCES test_moments_rtl.cpp LIBS orbvp_platform ARGS -- ${ends})
+  if(between)
+    add_test(NAME test_moments_rtl_between COMMAND test_moments_rtl -- ${between}
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(test_moments_rtl_between PROPERTIES LABELS "rtl;slow")
+  endif()
   # The Verilated units inside the platform, through the orbvp program.
   orbvp_add_test(test_rtl_platform SOURCES test_rtl_platform.cpp LIBS nlohmann_json::nlohmann_json LABELS cli)
   # orbvp as a build without Verilator links it: the same program with the RTL registries

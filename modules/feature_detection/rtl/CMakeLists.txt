@@ -25,7 +25,8 @@ orbvp_synth_results_inc(TABLE ${CMAKE_CURRENT_SOURCE_DIR}/synth_results.csv)
 set(ORBVP_MOMENTS_RTL ${CMAKE_CURRENT_SOURCE_DIR}/moments_unit.v ${CMAKE_CURRENT_SOURCE_DIR}/moments_axis.v
   ${PROJECT_SOURCE_DIR}/modules/common/rtl/carry_adder.v)
 # The unfolded unit and the most folded one; the generated C++ of C = 1 is 4 MB and takes minutes
-# to compile, so the points between are Verilated on request (-DORBVP_RTL_MOMENTS_CYCLES_PER_FEATURE).
+# to compile, so the points between are Verilated on request (-DORBVP_RTL_MOMENTS_CYCLES_PER_FEATURE)
+# and then checked under the test label slow (tests/rtl/CMakeLists.txt).
 set(ORBVP_RTL_MOMENTS_CYCLES_PER_FEATURE "1;16" CACHE STRING
     "moments.cycles_per_feature points Verilated for moments.impl = rtl")
 orbvp_rtl_library(orbvp_moments_rtl moments_rtl.cpp moments_rtl_models.cpp)
