@@ -28,8 +28,8 @@ parameters:
 # text names (two multipliers, two dividers, a square root). Its Table I at the paper's N = 8
 # points to a shared-step unit instead (folded: 943 ALUTs against 848, where pipelined has
 # 2 579), its registers to neither (576: folded 194, pipelined 2 852). With
-# --set orientation.rtl_style=folded the design totals 31 993 ALUTs (paper 25 648: +25 %, was
-# +31 %) and 20 353 registers (21 791: -7 %, was +6 %), at the same 10.42 ms (README, Table I).
+# --set orientation.rtl_style=folded the design totals 39 133 ALUTs (paper 25 648: +53 %, was
+# +59 %) and 20 341 registers (21 791: -7 %, was +6 %), at the same 10.42 ms (README, Table I).
 # The moments unit stays moments.cycles_per_feature = 1: the paper says only that feature
 # detection "computes the moments of a patch" on RB1. Its Yosys table puts the unfolded unit
 # (the whole 749-pixel disc a clock) at 22 914 ALUTs, 89 % of the paper's whole design (25 648),
@@ -47,4 +47,7 @@ parameters:
 # descriptor.buffering = whole_image holds one (287 360 bytes more). If the paper's design keeps
 # two copies of each image in the same way (a frame written while the last is read), a second
 # RAM1 makes 1 191 968 bytes, the paper's 1.18 MB within 1 %; the paper does not say so. DSPs:
-# Table I gives the orientation unit 3 where its two squares take 2; the other 2 are not named.
+# orbvp's 5 are the orientation unit's two squares and the resize's three interpolation products.
+# Table I gives the orientation unit 3 where its two squares take 2, and the paper's other 5 are
+# 2 more than the resize's 3, in no block whose multipliers the paper names (the Gaussian's taps
+# are constants: shift-adds here). Unexplained: those 3 DSPs.

@@ -21,7 +21,8 @@ const ParamTable<SoftwareOrbCost>& SoftwareOrbCost::params() {
                   "separable 7x7 Gaussian per pixel: 14 multiply-adds, 8 lanes a vector, with loads and packing")
             .real("sw_orb.moments_instructions_per_feature", &SoftwareOrbCost::moments_instructions_per_feature, 2200,
                   0, 1e7, "instructions",
-                  "m10, m01 over the 721-pixel disc, as OpenCV's ICAngle: load, add, multiply-add per pixel (3)")
+                  "m10, m01 over the 749-pixel disc, as OpenCV's ICAngle: load, add, multiply-add per pixel (3 x 749, "
+                  "rounded)")
             .real("sw_orb.orientation_instructions_per_feature", &SoftwareOrbCost::orientation_instructions_per_feature,
                   100, 0, 1e7, "instructions", "atan2 and sin/cos of one angle (fastAtan2 + sincos, ~100 instructions)")
             .real("sw_orb.descriptor_instructions_per_feature", &SoftwareOrbCost::descriptor_instructions_per_feature,

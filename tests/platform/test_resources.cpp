@@ -199,7 +199,7 @@ BOOST_AUTO_TEST_CASE(moments_unit_resources_are_the_yosys_table) {
     }
     const SynthResult three = moments_synth_point(3);  // halfway between C = 2 and 4
     BOOST_TEST(three.aluts == std::round((table[1][1] + table[2][1]) / 2));
-    // The structure the fit reads: 31 lines of 721 pixels unfolded, ceil(31 / C) slots folded.
+    // The structure the fit reads: 31 lines of 749 pixels unfolded, ceil(31 / C) slots folded.
     BOOST_TEST(moments_shape(1).slots == 31);
     BOOST_TEST(moments_shape(1).leaves == disc_pixel_count());
     BOOST_TEST(moments_shape(16).slots == 2);
