@@ -5,6 +5,7 @@ add_library(orbvp_model STATIC
   resize/resize_kernel.cpp
   feature_detection/fast_kernel.cpp
   feature_detection/moments_kernel.cpp
+  feature_detection/fast_score_queue.cpp
   feature_detection/feature_selection_params.cpp
   feature_detection/feature_selection_kernel.cpp
   orientation/orientation_kernel.cpp

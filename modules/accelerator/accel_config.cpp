@@ -68,7 +68,7 @@ void AccelConfig::complete(const ParamSet& p) {
                                                                 " on the platform (the accelerator's per-level "
                                                                 "registers)");
     orientation.resolve(orb.orientation.word_length, orb.orientation.frac_bits);
-    feature_detection.resolve();
+    feature_detection.resolve(p);
     descriptor.resolve(p, frame_max_width, frame_max_height);
     // top_n and grid know their features only when detection has finished the level, after the
     // synchronized descriptor described its rows.

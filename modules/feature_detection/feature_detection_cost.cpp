@@ -65,6 +65,22 @@ HardwareCost feature_detection_cost(const AccelConfig& cfg) {
     // The unit's score line buffer: lines y-2 and y-1, a score each per column.
     c.memories.push_back({"nms_score_lines", 2 * level_bits, std::uint64_t(cfg.frame_max_width)});
 
+    // fast.score_per_cycle > 0: the queue in front of the scorer, a register FIFO of candidates
+    // (16 circle pixels, the centre, a 13-bit column) with its read and write pointers and count.
+    // The unit above is still costed whole: its Yosys table has a score tree per pixel a clock.
+    const FeatureDetectionParams& fd = cfg.feature_detection;
+    if (fd.score_queue()) {
+        const double entry_bits = 17 * level_bits + 13;
+        const double pointer_bits = 3 * std::ceil(std::log2(fd.fast_score_queue_depth + 2.0));
+        LogicPart& q = c.part("score_queue");
+        q.register_bits = fd.fast_score_queue_depth * entry_bits + pointer_bits;
+        q.mux_bits = entry_bits;  // the read port
+        q.mux_inputs = fd.fast_score_queue_depth;
+        q.adder_bits = pointer_bits;
+        // A candidate is written into one entry and read out of it.
+        c.events["scored_candidates"] = {{{"score_queue", 2.0 / fd.fast_score_queue_depth}}, {}, {}};
+    }
+
     // The moments unit (rtl/moments_unit.v) as Yosys synthesized it at C = 1, 2, 4, 8, 16
     // (synth_results_moments.csv), at moments.cycles_per_feature.
     const SynthResult unit = moments_synth_point(cfg.feature_detection.moments_cycles_per_feature);

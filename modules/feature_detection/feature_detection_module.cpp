@@ -23,6 +23,13 @@ FeatureDetectionModule::FeatureDetectionModule(sc_core::sc_module_name name, con
     ev_moment_px_ = activity_.declare("moment_macs");
     stall_ram1_ = declare_stall("ram1_port");
     stall_ram3_ = declare_stall("ram3_port");
+    // Declared only with a queue, so a design without one reports what it always did.
+    if (cfg.feature_detection.score_queue()) {
+        score_queue_ = std::make_unique<FastScoreQueue>(cfg.feature_detection.fast_score_per_cycle,
+                                                        cfg.feature_detection.fast_score_queue_depth);
+        ev_queued_ = activity_.declare("scored_candidates");
+        stall_scorer_ = declare_stall("fast_scorer");
+    }
     if (cfg.feature_detection.fast_rtl()) fast_rtl_ = std::make_unique<FastRtl>();
     if (cfg.feature_detection.moments_rtl())
         moments_rtl_ = std::make_unique<MomentsRtl>(cfg.feature_detection.moments_cycles_per_feature);
@@ -80,6 +87,14 @@ void FeatureDetectionModule::detect_row(BlockCommand& c) {
                                   fast_activity_);
     } else if (scorable) {
         fast_->score_line(lb1_row(kPatchRadius + 1), width_, scores(scored), &fast_activity_);
+        if (score_queue_) {
+            // The scorer's queue full: the stream waits (stall cycles of the row's own work).
+            const std::uint64_t wait =
+                score_queue_->row_stall_cycles(scores(scored), width_, cfg_.pipeline_pixels_per_clock);
+            compute += wait;
+            stalls_.add(stall_scorer_, wait);
+            activity_.add(ev_queued_, score_queue_->last_candidates());
+        }
     } else if (scored >= 0 && scored < height_) {
         std::fill(scores(scored), scores(scored) + width_, 0);
     }

@@ -10,6 +10,7 @@
 
 #include "modules/common/accelerator_block.hpp"
 #include "modules/feature_detection/fast_kernel.hpp"
+#include "modules/feature_detection/fast_score_queue.hpp"
 #include "modules/feature_detection/rtl/fast_rtl.hpp"
 #include "modules/feature_detection/rtl/moments_rtl.hpp"
 #include "modules/line_buffer/line_buffer_port.hpp"
@@ -32,16 +33,17 @@ private:
     int* scores(int row) { return &score_lines_[std::size_t(((row % 3) + 3) % 3) * width_]; }
 
     std::unique_ptr<FastDetector> fast_;
-    std::unique_ptr<FastRtl> fast_rtl_;        // fast.impl = rtl: the clocked Verilated unit scores and suppresses
-    std::unique_ptr<MomentsRtl> moments_rtl_;  // moments.impl = rtl: the clocked Verilated moments unit
-    std::vector<int> score_lines_;             // FAST scores of the last three rows, for NMS
+    std::unique_ptr<FastRtl> fast_rtl_;            // fast.impl = rtl: the clocked Verilated unit scores and suppresses
+    std::unique_ptr<MomentsRtl> moments_rtl_;      // moments.impl = rtl: the clocked Verilated moments unit
+    std::unique_ptr<FastScoreQueue> score_queue_;  // fast.score_per_cycle > 0
+    std::vector<int> score_lines_;                 // FAST scores of the last three rows, for NMS
     std::vector<std::uint8_t> line_;
     std::vector<Corner> corners_;
     int level_ = 0, width_ = 0, height_ = 0, capacity_ = 0, stored_ = 0;
     FastActivity fast_activity_;
     tlm::tlm_generic_payload orient_payload_;  // for the commands to the orientation unit
     std::size_t ev_pixels_, ev_full_tests_, ev_corners_, ev_features_, ev_dropped_, ev_moment_px_, stall_ram1_,
-        stall_ram3_;
+        stall_ram3_, ev_queued_ = 0, stall_scorer_ = 0;
 };
 
 }  // namespace orbvp

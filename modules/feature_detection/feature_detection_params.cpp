@@ -19,6 +19,14 @@ const ParamTable<FeatureDetectionParams>& FeatureDetectionParams::params() {
             .integer("fast.pipeline_cycles", &FeatureDetectionParams::fast_pipeline_cycles, 6, 0, 1000, "cycles",
                      "clocks a line of FAST + NMS takes beyond one per pixel (fill and drain): the stages of "
                      "modules/feature_detection/rtl/fast_unit.v, which test_fast_rtl measures")
+            .real("fast.score_per_cycle", &FeatureDetectionParams::fast_score_per_cycle, 0, 0, 16, "candidates/cycle",
+                  "candidates (pixels that pass the segment test) the FAST scorer scores a cycle, behind a queue of "
+                  "fast.score_queue_depth: a row whose candidates cluster stalls the stream. 0 = a score tree per "
+                  "pixel (rtl/fast_unit.v, the paper's streaming unit): never stalls")
+            .integer("fast.score_queue_depth", &FeatureDetectionParams::fast_score_queue_depth, 4, 1, 256, "candidates",
+                     "candidates waiting for the scorer with fast.score_per_cycle > 0, besides the one it scores "
+                     "(assumption: a register FIFO of 4, each entry a candidate's 16 circle pixels, centre and "
+                     "column, 149 bits; a deeper one would be a RAM)")
             .choice("fast.impl", &FeatureDetectionParams::fast_impl,
                     {{"model", BlockImpl::Model}, {"rtl", BlockImpl::Rtl}},
                     "FAST segment test, score and NMS: model = the C++ kernel; rtl = its Verilog "
@@ -30,7 +38,10 @@ const ParamTable<FeatureDetectionParams>& FeatureDetectionParams::params() {
     return table;
 }
 
-void FeatureDetectionParams::resolve() {
+void FeatureDetectionParams::resolve(const ParamSet& p) {
+    if (score_queue() && fast_rtl())
+        throw p.invalid(key_of(&FeatureDetectionParams::fast_score_per_cycle),
+                        "0 with fast.impl = rtl (the Verilog unit scores every pixel)");
     if (moments_latency_cycles == 0) moments_latency_cycles = moments_rtl_latency(moments_cycles_per_feature);
 }
 

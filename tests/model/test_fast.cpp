@@ -5,6 +5,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include "modules/feature_detection/fast_kernel.hpp"
+#include "modules/feature_detection/fast_score_queue.hpp"
 #include "tests/model/test_support.hpp"
 
 using namespace orbvp;
@@ -196,4 +197,97 @@ BOOST_AUTO_TEST_CASE(scores_equal_the_definition) {
             BOOST_TEST(mismatches == 0, "width " << img->width << ", t = " << t);
             if (t <= 20) BOOST_TEST(corners > 0);  // the comparison saw corners
         }
+}
+
+// fast.score_per_cycle: the scorer behind a queue stalls a row only where its candidates cluster.
+namespace {
+
+// A flat 160 x 64 image; with `band`, rows 24..39 carry deterministic noise in columns 40..119
+// (a dense textured band: most of its pixels pass the segment test).
+GrayImage band_image(bool band) {
+    GrayImage img(160, 64, 128);
+    std::uint32_t s = 12345;
+    if (band)
+        for (int y = 24; y < 40; ++y)
+            for (int x = 40; x < 120; ++x) {
+                s = s * 1664525u + 1013904223u;
+                img.at(x, y) = std::uint8_t(s >> 24);
+            }
+    return img;
+}
+
+// Per row of `img` (FAST scores at `threshold`), the stall cycles of a scorer of `rate`
+// candidates a cycle behind a queue of `depth`, one pixel a clock; and each row's candidates.
+struct RowStalls {
+    std::vector<std::uint64_t> stall, candidates;
+    std::uint64_t total() const {
+        std::uint64_t n = 0;
+        for (auto v : stall) n += v;
+        return n;
+    }
+};
+RowStalls row_stalls(const GrayImage& img, double rate, int depth, int threshold = 20) {
+    const FastDetector fast(threshold);
+    FastScoreQueue q(rate, depth);
+    RowStalls r;
+    std::vector<int> scores(std::size_t(img.width));
+    for (int y = 0; y < img.height; ++y) {
+        fast.score_row(img, y, scores.data());
+        r.stall.push_back(q.row_stall_cycles(scores.data(), img.width, 1.0));
+        r.candidates.push_back(q.last_candidates());
+    }
+    return r;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(score_queue_stalls_only_the_textured_band) {
+    BOOST_TEST(row_stalls(band_image(false), 0.125, 4).total() == 0u);
+    // A candidate every 8 cycles: each band row's 15-54 candidates in 80 pixels overflow the queue.
+    const RowStalls band = row_stalls(band_image(true), 0.125, 4);
+    for (int y = 0; y < 64; ++y) {
+        const std::size_t i = std::size_t(y);
+        if (y < 24 || y >= 40) {
+            BOOST_TEST(band.candidates[i] == 0u, "row " << y);
+            BOOST_TEST(band.stall[i] == 0u, "row " << y);
+        } else {
+            BOOST_TEST(band.candidates[i] >= 15u, "row " << y);
+            BOOST_TEST(band.stall[i] > 0u, "row " << y);
+        }
+    }
+}
+
+BOOST_AUTO_TEST_CASE(score_queue_monotone_in_rate_and_depth) {
+    const GrayImage img = band_image(true);
+    std::uint64_t before = ~0ull;
+    for (double rate : {0.125, 0.25, 0.5, 0.75, 1.0, 2.0}) {
+        const std::uint64_t s = row_stalls(img, rate, 4).total();
+        BOOST_TEST(s <= before, "rate " << rate);
+        before = s;
+    }
+    // A candidate a cycle keeps up with a pixel a clock: today's stream, whatever the queue.
+    BOOST_TEST(row_stalls(img, 1.0, 1).total() == 0u);
+    BOOST_TEST(row_stalls(img, 0.5, 1).total() > 0u);
+    std::uint64_t prev = ~0ull;
+    for (int depth : {1, 2, 4, 16, 64}) {
+        const std::uint64_t s = row_stalls(img, 0.5, depth).total();
+        BOOST_TEST(s <= prev, "depth " << depth);
+        prev = s;
+    }
+}
+
+BOOST_AUTO_TEST_CASE(score_queue_on_a_real_frame_follows_the_corners) {
+    const GrayImage img = orbvp::test::read_gray("scenarios/frames/tum_fr3_office/1341847980.722988.png");
+    const RowStalls r = row_stalls(img, 0.25, 4);
+    std::uint64_t stalled = 0, stalled_candidates = 0, all_candidates = 0;
+    for (std::size_t y = 0; y < r.stall.size(); ++y) {
+        all_candidates += r.candidates[y];
+        if (r.candidates[y] == 0) BOOST_TEST(r.stall[y] == 0u, "row " << y);
+        if (r.stall[y] > 0) ++stalled, stalled_candidates += r.candidates[y];
+    }
+    BOOST_TEST(all_candidates >= 5671u);  // at least the corners of the rows detect() scores (above)
+    BOOST_TEST(stalled > 0u);
+    BOOST_TEST(stalled < r.stall.size() / 2);  // only some rows: where the corners are
+    // A stalled row has more candidates than the frame's average row.
+    BOOST_TEST(double(stalled_candidates) / double(stalled) > 1.5 * double(all_candidates) / double(r.stall.size()));
 }
