@@ -38,7 +38,7 @@ FrameReport process_frame(BusIo& io, OrbDriver& driver, CameraDriver& camera, Sl
 int run_frame_task(BusIo& io, OrbDriver& driver, SlamFrontend& frontend, const FrameTaskConfig& cfg,
                    const std::function<void(const FrameReport&)>& on_frame) {
     driver.probe();
-    driver.load_program(cfg.job.levels);
+    if (!cfg.job.per_level) driver.load_program(cfg.job.levels);  // per level: a program each level
     CameraDriver camera(io, cfg.camera_base);
     for (int done = 0; done < cfg.frames;) {
         const CameraFrame frame = camera.next();

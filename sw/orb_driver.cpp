@@ -56,8 +56,12 @@ void OrbDriver::start(const OrbFrameJob& j) {
 }
 
 OrbFrameResult OrbDriver::wait_and_collect(const OrbFrameJob& j) {
+    return collect(j, !io_.wait_for_interrupt(IRQ_ORB, j.irq_timeout_s));
+}
+
+OrbFrameResult OrbDriver::collect(const OrbFrameJob& j, bool timed_out) {
     OrbFrameResult r;
-    r.timed_out = !io_.wait_for_interrupt(IRQ_ORB, j.irq_timeout_s);
+    r.timed_out = timed_out;
     r.interrupt_s = io_.now_seconds();
     r.status = read_reg(reg::STATUS);
     r.error_code = read_reg(reg::ERROR_CODE);
@@ -85,8 +89,20 @@ OrbFrameResult OrbDriver::wait_and_collect(const OrbFrameJob& j) {
 }
 
 OrbFrameResult OrbDriver::process(const OrbFrameJob& j) {
-    start(j);
-    return wait_and_collect(j);
+    if (!j.per_level) {
+        start(j);
+        return wait_and_collect(j);
+    }
+    for (int k = 0;; ++k) {
+        load_program(level_program(k));
+        if (k == 0) start(j);
+        else write_reg(reg::CTRL, reg::CTRL_IRQ_EN | reg::CTRL_START | reg::CTRL_CONTINUE);
+        if (k + 1 >= j.levels) return wait_and_collect(j);
+        const bool irq = io_.wait_for_interrupt(IRQ_ORB, j.irq_timeout_s);
+        const std::uint32_t status = read_reg(reg::STATUS);
+        if (!irq || (status & reg::STATUS_ERROR) || !(status & reg::STATUS_DONE)) return collect(j, !irq);
+        write_reg(reg::STATUS, reg::STATUS_DONE);  // acknowledge the level: the interrupt drops
+    }
 }
 
 void OrbDriver::recover() {

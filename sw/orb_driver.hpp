@@ -1,5 +1,6 @@
 // Register-level driver (HAL) of the ORB accelerator, as it would run on the ARM: program the
-// command list, set up a frame, start, sleep until the interrupt, read the records back.
+// command list, set up a frame, start, sleep until the interrupt, read the records back (or
+// level by level: program a level, start, sleep until its interrupt, then the next).
 #pragma once
 #include <cstdint>
 #include <stdexcept>
@@ -18,6 +19,9 @@ struct OrbFrameJob {
     int out_capacity = 0;  // records
     int threshold = 20, levels = 2, max_per_level = 4096;
     double irq_timeout_s = BusIo::kForever;  // how long the driver waits for the completion interrupt
+    // driver.mode: command_list (one program runs every level) or per_level (the driver programs
+    // one level, starts it, waits for its interrupt, then programs the next).
+    bool per_level = false;
 };
 
 struct OrbFrameResult {
@@ -50,7 +54,9 @@ public:
     // Sleeps until the interrupt (at most job.irq_timeout_s), reads status and counters, the
     // records from DDR if the frame is good, and clears the interrupt.
     OrbFrameResult wait_and_collect(const OrbFrameJob& job);
-    // start + wait_and_collect.
+    // start + wait_and_collect; with job.per_level, for each level its program, START (CONTINUE
+    // after level 0) and its interrupt, then the last level's wait_and_collect. A level that
+    // fails or times out ends the frame there, as if it were the last.
     OrbFrameResult process(const OrbFrameJob& job);
     // After a failed frame (error, timeout): SOFT_RESET, then waits until BUSY clears (a running
     // frame stops at its next line); throws DriverError if it never does. The next start()
@@ -61,6 +67,8 @@ public:
     void write_reg(std::uint32_t offset, std::uint32_t value);
 
 private:
+    // Reads status, counters and (if good) the records after the frame's wait; acknowledges.
+    OrbFrameResult collect(const OrbFrameJob& job, bool timed_out);
     BusIo& io_;
     std::uint64_t regs_, imem_;
 };

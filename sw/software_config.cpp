@@ -24,6 +24,11 @@ const ParamTable<SoftwareConfig>& SoftwareConfig::params() {
                   "slowest bundled frame (fang2017, 10.5 ms) so a good frame never times out, under 2 camera periods "
                   "at 30 FPS so a lost interrupt costs one frame (assumption)")
             .range(30, 66, "assumption: 3x the slowest frame to 2 camera periods at 30 FPS")
+            .choice("driver.mode", &SoftwareConfig::driver_per_level, {{"command_list", false}, {"per_level", true}},
+                    "command_list: the driver writes one command list that runs every level without the core; "
+                    "per_level: for each level it writes the level's commands, starts (CTRL.CONTINUE after level "
+                    "0) and waits for the level's interrupt, as simple designs are driven from the ARM: each "
+                    "level then pays the software's bus accesses and its interrupt wait")
             .choice("cpu.core", &SoftwareConfig::cpu_core, {{"krait", "krait"}, {"core_i5", "core_i5"}},
                     "processor whose active/idle power (technology file cpu.*) the ARM-side software runs on")
             .choice("cpu.model", &SoftwareConfig::cpu_iss, {{"task", false}, {"iss", true}},

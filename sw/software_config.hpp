@@ -18,8 +18,9 @@ struct SoftwareConfig {
     FrontendCost frontend;
     SoftwareOrbCost sw_orb;
     double driver_irq_timeout_ms;
-    std::string cpu_core;  // the technology file's cpu.<core>.* coefficients
-    bool cpu_iss;          // cpu.model: iss (the firmware on the instruction-set simulator) or task
+    bool driver_per_level;  // driver.mode = per_level
+    std::string cpu_core;   // the technology file's cpu.<core>.* coefficients
+    bool cpu_iss;           // cpu.model: iss (the firmware on the instruction-set simulator) or task
     std::string cpu_firmware;
     double cpu_cpi;
     double cpu_runaway_instructions;

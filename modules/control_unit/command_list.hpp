@@ -6,6 +6,8 @@
 //   EXTRACT k    detect, orient, smooth and describe level k through the synchronized line
 //                buffers; records stream out to DDR at OUT_ADDR
 //   SIGNAL       set STATUS.DONE and raise the interrupt (if CTRL.IRQ_EN)
+// A START with CTRL.CONTINUE runs the list again from word 0 in the same frame (its levels,
+// records and counters kept): a driver may run the frame a level at a time.
 //   5..15 k      a registered block's command on level k (modules/accelerator/block_registry.hpp)
 // An unknown opcode, a level out of range or not yet built, or running past the memory without
 // END stops the frame with STATUS.ERROR and ERROR_CODE = BAD_COMMAND.
@@ -28,13 +30,26 @@ constexpr int command_level(std::uint32_t word) { return int((word >> 24) & 0xF)
 
 constexpr int kInstructionMemoryWords = 256;
 
+// Level k's commands: level 0 is loaded, level k > 0 built from level k-1; then it is extracted.
+inline void append_level(std::vector<std::uint32_t>& p, int k) {
+    p.push_back(k == 0 ? encode_command(Opcode::LoadFrame) : encode_command(Opcode::Resize, k));
+    p.push_back(encode_command(Opcode::Extract, k));
+}
+
 // The usual program: load, then for each level build it and extract it, then signal.
 inline std::vector<std::uint32_t> standard_program(int levels) {
-    std::vector<std::uint32_t> p{encode_command(Opcode::LoadFrame)};
-    for (int k = 0; k < levels; ++k) {
-        if (k > 0) p.push_back(encode_command(Opcode::Resize, k));
-        p.push_back(encode_command(Opcode::Extract, k));
-    }
+    std::vector<std::uint32_t> p;
+    for (int k = 0; k < levels; ++k) append_level(p, k);
+    p.push_back(encode_command(Opcode::Signal));
+    p.push_back(encode_command(Opcode::End));
+    return p;
+}
+
+// One level's program, for a driver that starts each level itself (level 0 with START, the
+// others with START | CONTINUE) and waits for its interrupt before it programs the next.
+inline std::vector<std::uint32_t> level_program(int level) {
+    std::vector<std::uint32_t> p;
+    append_level(p, level);
     p.push_back(encode_command(Opcode::Signal));
     p.push_back(encode_command(Opcode::End));
     return p;

@@ -51,8 +51,11 @@ ControlUnit::Initiator& ControlUnit::block_socket(Opcode op) {
 void ControlUnit::declare_registers() {
     bank_.add("ID", reg::ID, reg::ID_VALUE, Access::ReadOnly).describe("identification, \"ORB1\"");
     bank_.add("VERSION", reg::VERSION, reg::VERSION_VALUE, Access::ReadOnly).describe("register map version 1.0");
-    r_.ctrl = &bank_.add("CTRL", reg::CTRL, 0, Access::ReadWrite, 0x7)
-                   .describe("bit0 START, bit1 SOFT_RESET (both self-clearing), bit2 IRQ_EN")
+    r_.ctrl = &bank_.add("CTRL", reg::CTRL, 0, Access::ReadWrite, 0xF)
+                   .describe(
+                       "bit0 START, bit1 SOFT_RESET, bit3 CONTINUE (self-clearing), bit2 IRQ_EN; START with "
+                       "CONTINUE runs the command list on in the frame of the last START (its levels, "
+                       "records and counters kept)")
                    .on_write([this](std::uint32_t, std::uint32_t v) { on_ctrl_write(v); });
     r_.status = &bank_.add("STATUS", reg::STATUS, 0, Access::Write1Clear, 0xE)
                      .describe("bit0 BUSY (read-only), bit1 DONE, bit2 ERROR, bit3 OVERFLOW: write 1 to clear")
@@ -129,9 +132,10 @@ void ControlUnit::on_status_write() {
 }
 
 void ControlUnit::on_ctrl_write(std::uint32_t v) {
-    r_.ctrl->set(v & reg::CTRL_IRQ_EN);  // START and SOFT_RESET read back as 0
+    r_.ctrl->set(v & reg::CTRL_IRQ_EN);  // START, SOFT_RESET and CONTINUE read back as 0
     if (v & reg::CTRL_SOFT_RESET) {
         abort_ = busy_;
+        frame_open_ = false;
         bank_.reset();
         if (busy_) r_.status->set(reg::STATUS_BUSY);  // until the frame stops at a line boundary
         irq_.lower();
@@ -139,6 +143,13 @@ void ControlUnit::on_ctrl_write(std::uint32_t v) {
     }
     if (!(v & reg::CTRL_START)) return;
     if (busy_) return fail(reg::ERR_START_WHILE_BUSY);  // the running frame goes on
+    continuing_ = v & reg::CTRL_CONTINUE;
+    if (continuing_) {
+        // The frame's job stays as its first START checked it; there must be one that ended well.
+        if (!frame_open_) return fail(reg::ERR_BAD_COMMAND);
+        begin_run();
+        return;
+    }
     // The registers are unsigned: a value from 0x80000000 up saturates instead of turning
     // negative in an int, so every range check below sees it as too large.
     auto field = [](const Register* r) { return int(std::min<std::uint32_t>(r->get(), INT_MAX)); };
@@ -154,6 +165,10 @@ void ControlUnit::on_ctrl_write(std::uint32_t v) {
     j.max_per_level = field(r_.max_per_level);
     if (const std::uint32_t e = validate(j)) return fail(e);
     job_ = j;
+    begin_run();
+}
+
+void ControlUnit::begin_run() {
     set_busy(true);
     r_.status->set((r_.status->get() & ~(reg::STATUS_DONE | reg::STATUS_ERROR | reg::STATUS_OVERFLOW)) |
                    reg::STATUS_BUSY);
@@ -186,19 +201,32 @@ void ControlUnit::run() {
 void ControlUnit::run_frames() {
     for (;;) {
         sc_core::wait(start_);
-        const sc_core::sc_time t0 = sc_core::sc_time_stamp();
-        frame_start_ = t0;
-        timelines_.emplace_back();
-        FrameTimeline& timeline = timelines_.back();
-        bool built[16] = {};
-        int records = 0;
-        line_ready_.assign(std::size_t(job_.levels), {});
-        stream_.active = false;
-        busy_until_ = t0;
-        for (int k = 0; k < reg::kMaxLevelRegisters; ++k) {
-            r_.features[k]->set(0);
-            r_.dropped[k]->set(0);
+        if (continuing_) {
+            // The Control Unit waited for the driver since the frame's last SIGNAL: its share.
+            CommandRecord wait;
+            wait.command = "DRIVER";
+            wait.level = command_level(first_command());
+            wait.start_cycle = timelines_.back().cycles;
+            wait.end_cycle = cycles_of(sc_core::sc_time_stamp() - frame_start_);
+            wait.bound_by = "software";
+            timelines_.back().commands.push_back(std::move(wait));
+        } else {
+            frame_start_ = sc_core::sc_time_stamp();
+            timelines_.emplace_back();
+            std::fill(std::begin(built_), std::end(built_), false);
+            records_ = 0;
+            line_ready_.assign(std::size_t(job_.levels), {});
+            stream_.active = false;
+            for (int k = 0; k < reg::kMaxLevelRegisters; ++k) {
+                r_.features[k]->set(0);
+                r_.dropped[k]->set(0);
+            }
         }
+        const sc_core::sc_time t0 = frame_start_;
+        FrameTimeline& timeline = timelines_.back();
+        bool* built = built_;
+        int& records = records_;
+        busy_until_ = sc_core::sc_time_stamp();
         bool ok = true;
         for (int pc = 0; ok && !abort_; ++pc) {
             if (pc >= kInstructionMemoryWords) {
@@ -249,12 +277,21 @@ void ControlUnit::run_frames() {
         std::uint32_t status = r_.status->get() & ~reg::STATUS_BUSY;
         if (total_dropped) status |= reg::STATUS_OVERFLOW;
         r_.status->set(status);
+        frame_open_ = ok && !frame_error_ && !abort_;
         set_busy(false);
         if (frame_error_) finish_irq();
         frame_error_ = false;
         abort_ = false;
-        ++frames_;
+        if (!continuing_) ++frames_;
     }
+}
+
+std::uint32_t ControlUnit::first_command() {
+    std::uint32_t word = 0;
+    tlm::tlm_generic_payload gp;
+    prepare_payload(gp, tlm::TLM_READ_COMMAND, 0, &word, 4);
+    imem->transport_dbg(gp);
+    return word;
 }
 
 bool ControlUnit::load_lines(int upto) {

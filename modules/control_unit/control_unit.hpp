@@ -60,6 +60,8 @@ public:
     RegisterBank& bank() { return bank_; }
     const RegisterBank& bank() const { return bank_; }
     bool busy() const { return busy_; }
+    // The running START continues the frame of the START before it (CTRL.CONTINUE).
+    bool continuing() const { return continuing_; }
     const bool& busy_ref() const { return busy_; }  // for sc_trace
     std::uint64_t frames_done() const { return frames_; }
     // START to BUSY clear, summed over the frames that finished (their timelines' cycles).
@@ -85,6 +87,8 @@ private:
     void on_ctrl_write(std::uint32_t value);
     void on_status_write();
     std::uint32_t validate(const Job& j) const;  // reg::ErrorCode
+    void begin_run();                            // BUSY, the thread told to run the command list
+    std::uint32_t first_command();               // word 0 of the Instruction Memory (a debug read)
     void record_error(std::uint32_t code);       // ERROR_CODE and STATUS.ERROR
     void fail(std::uint32_t code);               // a START refused: ERROR and the interrupt at once
     void stop_frame(std::uint32_t code);         // a running frame fails: ERROR now, the interrupt when it has stopped
@@ -133,6 +137,10 @@ private:
     std::vector<std::function<void(bool)>> busy_hooks_;
     std::function<void(const sc_core::sc_time&, const sc_core::sc_time&)> command_hook_;
     bool busy_ = false, abort_ = false, frame_error_ = false;
+    // continuing_: this START has CONTINUE; frame_open_: the last frame ended well, so one may.
+    bool continuing_ = false, frame_open_ = false;
+    bool built_[16] = {};  // the frame's levels in RAM1
+    int records_ = 0;      // the frame's records written
     std::vector<FrameTimeline> timelines_;
     sc_core::sc_time frame_start_;
     // When each line of each level is in RAM1; empty: all of it once the level is built.

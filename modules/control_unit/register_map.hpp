@@ -8,7 +8,7 @@ namespace orbvp::reg {
 
 constexpr std::uint32_t ID = 0x000;          // RO "ORB1"
 constexpr std::uint32_t VERSION = 0x004;     // RO
-constexpr std::uint32_t CTRL = 0x008;        // RW: START, SOFT_RESET (self-clearing), IRQ_EN
+constexpr std::uint32_t CTRL = 0x008;        // RW: START, SOFT_RESET, CONTINUE (self-clearing), IRQ_EN
 constexpr std::uint32_t STATUS = 0x00C;      // BUSY (RO) | DONE, ERROR, OVERFLOW (write 1 to clear)
 constexpr std::uint32_t ERROR_CODE = 0x010;  // RO: why STATUS.ERROR is set
 constexpr std::uint32_t FRAME_ADDR = 0x020;
@@ -31,6 +31,9 @@ constexpr std::uint32_t DROPPED_L0 = 0x120;   // RO, one per level
 constexpr std::uint32_t CTRL_START = 1u << 0;
 constexpr std::uint32_t CTRL_SOFT_RESET = 1u << 1;
 constexpr std::uint32_t CTRL_IRQ_EN = 1u << 2;
+// With START: the frame goes on (its levels, records and counters kept), for a driver that
+// programs and starts one level at a time.
+constexpr std::uint32_t CTRL_CONTINUE = 1u << 3;
 constexpr std::uint32_t STATUS_BUSY = 1u << 0;
 constexpr std::uint32_t STATUS_DONE = 1u << 1;
 constexpr std::uint32_t STATUS_ERROR = 1u << 2;

@@ -46,6 +46,7 @@ void print_header(const SocConfig& cfg, const RegisterBank& bank) {
           {{"CTRL_START", reg::CTRL_START},
            {"CTRL_SOFT_RESET", reg::CTRL_SOFT_RESET},
            {"CTRL_IRQ_EN", reg::CTRL_IRQ_EN},
+           {"CTRL_CONTINUE", reg::CTRL_CONTINUE},
            {"STATUS_BUSY", reg::STATUS_BUSY},
            {"STATUS_DONE", reg::STATUS_DONE},
            {"STATUS_ERROR", reg::STATUS_ERROR},

@@ -32,6 +32,7 @@ port::FirmwareJob firmware_job(const TaskContext& t) {
     j.levels = std::uint32_t(s.job.levels);
     j.max_per_level = std::uint32_t(s.job.max_per_level);
     j.slam_max_distance = std::uint32_t(t.config.sw.slam_max_distance);
+    j.per_level = s.job.per_level ? 1 : 0;
     j.irq_timeout_s = s.job.irq_timeout_s;
     j.slam_search_radius = t.config.sw.slam_search_radius;
     for (std::size_t k = 0; k < t.level_scale.size() && k < std::size_t(port::kMaxLevels); ++k)

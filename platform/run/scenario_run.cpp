@@ -42,6 +42,7 @@ sw::FrameTaskConfig standard_task_config(const SocConfig& cfg, int frames, int w
     task.job.levels = cfg.accel.orb.pyramid_levels;
     task.job.max_per_level = cfg.accel.orb.features_max_per_level;
     task.job.irq_timeout_s = cfg.sw.driver_irq_timeout_s();
+    task.job.per_level = cfg.sw.driver_per_level;
     task.frontend_cost = cfg.sw.frontend;
     return task;
 }

@@ -38,7 +38,7 @@ void FaultConfig::check(const ParamSet& p, int frames) const {
 FaultInjector::FaultInjector(Soc& soc, const FaultConfig& cfg) : soc_(soc), cfg_(cfg) {
     if (cfg_.any())
         soc_.orb.control_unit.on_busy_change([this](bool busy) {
-            if (busy) on_frame_start();
+            if (busy && !soc_.orb.control_unit.continuing()) on_frame_start();  // once a frame
         });
 }
 

@@ -137,7 +137,9 @@ private:
 };
 
 std::string command_name(const CommandRecord& c) {
-    return c.command == "RESIZE" || c.command == "EXTRACT" ? c.command + " " + std::to_string(c.level) : c.command;
+    return c.command == "RESIZE" || c.command == "EXTRACT" || c.command == "DRIVER"
+               ? c.command + " " + std::to_string(c.level)
+               : c.command;
 }
 
 std::string nested_name(const BlockRecord& r, int runs) {

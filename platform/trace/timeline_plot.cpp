@@ -98,8 +98,9 @@ std::optional<std::string> timeline_gnuplot_script(const std::vector<RecordedFra
     gp += "EOD\nplot $boxes using (($1+$2)/2):3:(($2-$1)/2):(0.38):4 with boxxyerror lc variable notitle";
     for (std::size_t k = 0; k < n && k < 8; ++k) {
         const CommandRecord& c = timelines[frame].commands[k];
-        const std::string name =
-            c.command == "RESIZE" || c.command == "EXTRACT" ? c.command + " " + std::to_string(c.level) : c.command;
+        const std::string name = c.command == "RESIZE" || c.command == "EXTRACT" || c.command == "DRIVER"
+                                     ? c.command + " " + std::to_string(c.level)
+                                     : c.command;
         gp += ", NaN with boxes lc " + std::to_string(k + 1) + " title '" + gnuplot_text(name) + "'";
     }
     gp +=

@@ -23,6 +23,7 @@ sw::FrameTaskConfig task_config(const port::FirmwareJob& j) {
     c.job.levels = int(j.levels);
     c.job.max_per_level = int(j.max_per_level);
     c.job.irq_timeout_s = j.irq_timeout_s;
+    c.job.per_level = j.per_level != 0;
     return c;
 }
 

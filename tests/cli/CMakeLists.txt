@@ -10,6 +10,7 @@ orbvp_add_test(test_selection_cli  SOURCES test_selection_cli.cpp  LIBS orbvp_pl
 orbvp_add_test(test_rs_brief_cli   SOURCES test_rs_brief_cli.cpp   LIBS orbvp_platform)
 orbvp_add_test(test_decoupled_cli SOURCES test_decoupled_cli.cpp  LIBS orbvp_platform)
 orbvp_add_test(test_score_queue_cli SOURCES test_score_queue_cli.cpp LIBS orbvp_platform)
+orbvp_add_test(test_driver_mode_cli SOURCES test_driver_mode_cli.cpp LIBS orbvp_platform)
 orbvp_add_test(test_hostile_inputs SOURCES test_hostile_inputs.cpp LIBS orbvp_platform LABELS reliability)
 
 # orbvp extract and the small tools, against the reference model.

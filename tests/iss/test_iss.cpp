@@ -125,6 +125,39 @@ BOOST_AUTO_TEST_CASE(bundled_firmware_equals_task_model) {
     BOOST_TEST(a == b);
 }
 
+// driver.mode=per_level in the firmware: the features of the task model's per-level driver
+// and of the firmware's command list, byte for byte; the core's instructions between the levels
+// (the interrupt, STATUS, the next level's program and START) make the frame slower than the
+// firmware's command list and than the task model's per-level driver, which charges only the
+// bus accesses.
+BOOST_AUTO_TEST_CASE(per_level_driver_in_the_firmware) {
+    const std::string sc = "scenarios/default.yaml", two = " --set frames.count=2",
+                      per_level = " --set driver.mode=per_level";
+    const fs::path list = orbvp::test::run_ok(tmp(), sc, "fw_list2", "--set cpu.model=iss" + two);
+    const fs::path fw = orbvp::test::run_ok(tmp(), sc, "fw_level", "--set cpu.model=iss" + per_level + two);
+    const fs::path task = orbvp::test::run_ok(tmp(), sc, "task_level", per_level + two);
+    const nlohmann::json l = orbvp::test::read_report(list), f = orbvp::test::read_report(fw),
+                         t = orbvp::test::read_report(task);
+    for (int i = 0; i < 2; ++i) {
+        const std::string csv = "features/frame_000" + std::to_string(i) + ".csv";
+        BOOST_TEST(orbvp::test::slurp(fw / csv) == orbvp::test::slurp(task / csv));
+        BOOST_TEST(orbvp::test::slurp(fw / csv) == orbvp::test::slurp(list / csv));
+        const auto latency = [i](const nlohmann::json& r) {
+            return r.at("frames").at(i).at("latency_ms").get<double>();
+        };
+        BOOST_TEST(latency(f) > latency(l));
+        BOOST_TEST(latency(f) > latency(t));
+        const auto driver_cycles = [i](const nlohmann::json& r) {
+            for (const auto& c : r.at("frames").at(i).at("commands"))
+                if (c.at("command") == "DRIVER")
+                    return c.at("end_cycle").get<double>() - c.at("start_cycle").get<double>();
+            return 0.0;
+        };
+        BOOST_TEST(driver_cycles(f) > driver_cycles(t));
+        BOOST_TEST(driver_cycles(t) > 0);
+    }
+}
+
 // output.path=l2: the records are read from the core's L2 (ACP), not from DDR.
 BOOST_AUTO_TEST_CASE(records_through_the_l2) {
     const std::string sc = "scenarios/default.yaml", l2 = "--set output.path=l2";

@@ -258,6 +258,64 @@ BOOST_AUTO_TEST_CASE(extract_twice_keeps_the_counters_consistent) {
     });
 }
 
+// CTRL.CONTINUE: a frame run a level at a time (a program and a START per level) writes the same
+// records and counters as the command list that runs both levels; CONTINUE needs a frame that
+// ended well (none after a SOFT_RESET) and is refused while BUSY.
+BOOST_AUTO_TEST_CASE(continue_runs_the_frame_a_level_at_a_time) {
+    sim([] {
+        AccelBench& b = bench();
+        auto records = [&b] {
+            const std::uint32_t n = b.rd(reg::FEATURES_TOTAL);
+            const std::uint8_t* p = b.ddr.data() + (kOutAddr - kDdr);
+            return std::vector<std::uint8_t>(p, p + std::size_t(n) * kFeatureRecordBytes);
+        };
+        b.fresh(2);
+        b.wr(reg::CTRL, reg::CTRL_START);
+        BOOST_REQUIRE(b.wait_idle());
+        const std::vector<std::uint8_t> whole = records();
+        const std::uint32_t l0 = b.rd(reg::FEATURES_L0), l1 = b.rd(reg::FEATURES_L0 + 4);
+        const std::uint32_t whole_cycles = b.rd(reg::FRAME_CYCLES_LO);
+        BOOST_REQUIRE(l0 > 0u && l1 > 0u);
+
+        b.fresh(2);
+        std::memset(b.ddr.data() + (kOutAddr - kDdr), 0, whole.size());
+        b.load_program(level_program(0));
+        b.wr(reg::CTRL, reg::CTRL_IRQ_EN | reg::CTRL_START);
+        BOOST_REQUIRE(b.wait_idle());
+        BOOST_TEST(b.rd(reg::STATUS) == reg::STATUS_DONE);
+        BOOST_TEST(b.rd(reg::FEATURES_L0) == l0);
+        b.wr(reg::STATUS, reg::STATUS_DONE);
+        sc_core::wait(20, sc_core::SC_US);  // the software's time between the levels
+        b.load_program(level_program(1));
+        b.wr(reg::CTRL, reg::CTRL_IRQ_EN | reg::CTRL_START | reg::CTRL_CONTINUE);
+        BOOST_TEST(b.rd(reg::CTRL) == reg::CTRL_IRQ_EN);  // CONTINUE self-clears
+        b.wr(reg::CTRL, reg::CTRL_IRQ_EN | reg::CTRL_START | reg::CTRL_CONTINUE);
+        BOOST_TEST(b.rd(reg::ERROR_CODE) == reg::ERR_START_WHILE_BUSY);
+        BOOST_REQUIRE(b.wait_idle());
+        BOOST_TEST((b.rd(reg::STATUS) & reg::STATUS_DONE) != 0u);
+        BOOST_TEST(b.rd(reg::FEATURES_L0) == l0);
+        BOOST_TEST(b.rd(reg::FEATURES_L0 + 4) == l1);
+        BOOST_TEST(b.rd(reg::FEATURES_TOTAL) == l0 + l1);
+        BOOST_TEST(records() == whole);
+        // The frame's cycles run from its first START: both levels and the 20 us between them.
+        BOOST_TEST(b.rd(reg::FRAME_CYCLES_LO) > whole_cycles + 20e-6 * b.cfg.clock_hz * 0.99);
+        const FrameTimeline& t = b.orb.control_unit.timelines().back();
+        const auto driver = std::find_if(t.commands.begin(), t.commands.end(),
+                                         [](const CommandRecord& c) { return c.command == "DRIVER"; });
+        BOOST_REQUIRE(driver != t.commands.end());
+        BOOST_TEST(driver->level == 1);
+        BOOST_TEST(driver->bound_by == "software");
+        BOOST_TEST(driver->end_cycle - driver->start_cycle >= std::uint64_t(20e-6 * b.cfg.clock_hz * 0.99));
+
+        b.wr(reg::CTRL, reg::CTRL_SOFT_RESET);
+        b.wr(reg::STATUS, 0xF);
+        b.load_program(level_program(1));
+        b.wr(reg::CTRL, reg::CTRL_IRQ_EN | reg::CTRL_START | reg::CTRL_CONTINUE);
+        BOOST_TEST(b.rd(reg::ERROR_CODE) == reg::ERR_BAD_COMMAND);
+        BOOST_TEST((b.rd(reg::STATUS) & (reg::STATUS_ERROR | reg::STATUS_BUSY)) == reg::STATUS_ERROR);
+    });
+}
+
 // Error code 8: the DDR answers the DMA's read of the frame with an error (an uncorrectable ECC
 // error): the frame stops with STATUS.ERROR, ERROR_CODE 8 and the interrupt; a SOFT_RESET and a
 // new START work again.

@@ -37,7 +37,7 @@ constexpr int kPatternPairs = 256;
 struct FirmwareJob {
     std::uint32_t frames, camera_base, orb_regs, orb_imem;
     std::uint32_t width, height, stride, out_addr, out_capacity;
-    std::uint32_t threshold, levels, max_per_level, slam_max_distance, reserved;
+    std::uint32_t threshold, levels, max_per_level, slam_max_distance, per_level;  // per_level: driver.mode
     double irq_timeout_s, slam_search_radius;
     double level_scale[kMaxLevels];
 };

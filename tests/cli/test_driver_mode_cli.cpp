@@ -1,0 +1,61 @@
+// driver.mode = per_level on real frames: the driver programs, starts and waits for each level.
+// The features are the command list's, bit for bit (LT and AT); a frame is never faster than
+// with the command list; the Control Unit's waits for the software are DRIVER commands, bound
+// by software, which `orbvp explain` lists with their share of the frame.
+#define BOOST_TEST_MODULE test_driver_mode_cli
+#include "tlm/testing/sc_test_main.hpp"
+
+#include "tests/cli/cli_support.hpp"
+#include "tests/cli/report_runs.hpp"
+
+using orbvp::test::features;
+using Run = orbvp::test::ReportRun;
+
+namespace {
+
+const orbvp::test::ScratchDir& tmp() {
+    static const orbvp::test::ScratchDir t("driver_mode_cli");
+    return t;
+}
+
+const std::string& scenario() {
+    static const std::string p = orbvp::test::tum_scenario(tmp(), "two.yaml", "two", 2);
+    return p;
+}
+
+const Run& run_with(const std::string& sets) { return orbvp::test::run_once(tmp(), scenario(), sets); }
+
+double frame_ms(const Run& r, int f) { return r.report.at("frames").at(f).at("latency_ms").get<double>(); }
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(per_level_same_features_never_faster) {
+    for (const std::string style : {"", " --set timing.style=at"}) {
+        const Run& list = run_with(style);
+        const Run& per_level = run_with("--set driver.mode=per_level" + style);
+        for (int f = 0; f < 2; ++f) {
+            BOOST_TEST(features(per_level, f) == features(list, f), style << " frame " << f);
+            BOOST_TEST(frame_ms(per_level, f) > frame_ms(list, f), style << " frame " << f);
+            // Level 1 waits for the driver: a DRIVER command between level 0's SIGNAL and RESIZE 1.
+            const nlohmann::json& cmds = per_level.report.at("frames").at(f).at("commands");
+            int drivers = 0;
+            for (const auto& c : cmds)
+                if (c.at("command") == "DRIVER") {
+                    ++drivers;
+                    BOOST_TEST(c.at("level") == 1);
+                    BOOST_TEST(c.at("bound_by") == "software");
+                    BOOST_TEST(c.at("end_cycle").get<double>() > c.at("start_cycle").get<double>());
+                }
+            BOOST_TEST(drivers == 1, style << " frame " << f);
+        }
+    }
+}
+
+BOOST_AUTO_TEST_CASE(explain_shows_the_software_share) {
+    const Run& per_level = run_with("--set driver.mode=per_level");
+    BOOST_TEST(per_level.report.at("parameters").at("driver.mode") == "per_level");
+    const auto r = orbvp::test::run_program(ORBVP_BIN, "explain " + per_level.dir, tmp());
+    BOOST_TEST(r.code == 0, r.output());
+    BOOST_TEST(r.out.find("| DRIVER 1 |") != std::string::npos, r.out);
+    BOOST_TEST(r.out.find("| software |") != std::string::npos, r.out);
+}
