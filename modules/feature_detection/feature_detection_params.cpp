@@ -27,6 +27,7 @@ const ParamTable<FeatureDetectionParams>& FeatureDetectionParams::params() {
                      "candidates waiting for the scorer with fast.score_per_cycle > 0, besides the one it scores "
                      "(assumption: a register FIFO of 4, each entry a candidate's 16 circle pixels, centre and "
                      "column, 149 bits; a deeper one would be a RAM)")
+            .range(4, 4, "not sampled: the depth is a design choice, not a tolerance")
             .choice("fast.impl", &FeatureDetectionParams::fast_impl,
                     {{"model", BlockImpl::Model}, {"rtl", BlockImpl::Rtl}},
                     "FAST segment test, score and NMS: model = the C++ kernel; rtl = its Verilog "
