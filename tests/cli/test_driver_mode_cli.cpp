@@ -8,6 +8,9 @@
 #include "tests/cli/cli_support.hpp"
 #include "tests/cli/report_runs.hpp"
 
+#include <fstream>
+#include <regex>
+
 using orbvp::test::features;
 using Run = orbvp::test::ReportRun;
 
@@ -58,4 +61,44 @@ BOOST_AUTO_TEST_CASE(explain_shows_the_software_share) {
     BOOST_TEST(r.code == 0, r.output());
     BOOST_TEST(r.out.find("| DRIVER 1 |") != std::string::npos, r.out);
     BOOST_TEST(r.out.find("| software |") != std::string::npos, r.out);
+}
+
+// scenarios/minimal.yaml: every parameter argued in a comment (a source or an assumption); it
+// runs like the other bundled scenarios (the reference model's features, bit for bit, none
+// dropped), with one level and the per-level driver, and is smaller than the paper's design.
+BOOST_AUTO_TEST_CASE(minimal_scenario_is_argued_and_runs) {
+    std::ifstream in("scenarios/minimal.yaml");
+    BOOST_TEST_REQUIRE(bool(in));
+    static const std::regex source("paper|Vitis Vision|Stratix V|Table I|Yosys|TUM|assumption");
+    bool in_parameters = false;
+    int keys = 0;
+    for (std::string line; std::getline(in, line);) {
+        if (line.rfind("parameters:", 0) == 0) in_parameters = true;
+        if (!in_parameters || line.rfind("  ", 0) != 0) continue;
+        ++keys;
+        const auto hash = line.find('#');
+        BOOST_TEST_REQUIRE(hash != std::string::npos, line << ": no comment");
+        BOOST_TEST(std::regex_search(line.substr(hash), source), line);
+    }
+    BOOST_TEST(keys >= 15);
+
+    const Run& minimal = orbvp::test::run_once(tmp(), "scenarios/minimal.yaml", "--set frames.count=1");
+    const Run& paper = orbvp::test::run_once(tmp(), "scenarios/fang2017.yaml", "--set frames.count=1");
+    const nlohmann::json& frame = minimal.report.at("frames").at(0);
+    BOOST_TEST(frame.at("status") == "ok");
+    BOOST_TEST(frame.at("features_per_level").size() == 1u);
+    BOOST_TEST(frame.at("dropped_per_level").at(0) == 0);
+    BOOST_TEST(minimal.report.at("parameters").at("driver.mode") == "per_level");
+    std::string sets;
+    for (const char* k : {"pyramid.levels", "fast.threshold", "orientation.word_length", "descriptor.pattern_region",
+                          "features.max_per_level"}) {
+        const nlohmann::json& v = minimal.report.at("parameters").at(k);
+        sets += std::string(" --set ") + k + "=" + (v.is_string() ? v.get<std::string>() : v.dump());
+    }
+    const std::string model = orbvp::test::extract_features(tmp(), 0, sets);
+    BOOST_TEST(features(minimal, 0) == model);
+    for (const char* r : {"aluts", "registers", "bram_bytes"})
+        BOOST_TEST(minimal.report.at("resources").at("total").at(r).get<double>() <
+                       paper.report.at("resources").at("total").at(r).get<double>(),
+                   r);
 }

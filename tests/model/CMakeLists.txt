@@ -10,3 +10,6 @@ foreach(t ${ORBVP_MODEL_TESTS} ${ORBVP_OPENCV_TESTS})
 endforeach()
 target_link_libraries(test_opencv_matching PRIVATE Eigen3::Eigen)
 set_property(TEST test_opencv_matching APPEND PROPERTY LABELS slow)
+# The bundled scenarios (scenario files, so the platform's library) on the Oxford pairs.
+orbvp_add_test(test_opencv_architectures SOURCES test_opencv_architectures.cpp LIBS orbvp_platform ${OpenCV_LIBS}
+               Eigen3::Eigen LABELS slow)
