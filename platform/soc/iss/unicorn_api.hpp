@@ -8,10 +8,19 @@
 namespace orbvp {
 
 // The entry points used, by their names without uc_: listed once for the members and the lookup.
-#define ORBVP_UNICORN_ENTRY_POINTS(X)                                                                       \
-    X(open)                                                                                                 \
-    X(close) X(ctl) X(strerror) X(mem_map_ptr) X(mmio_map) X(mem_read) X(hook_add) X(reg_read) X(reg_write) \
-        X(emu_start) X(emu_stop)
+#define ORBVP_UNICORN_ENTRY_POINTS(X) \
+    X(open)                           \
+    X(close)                          \
+    X(ctl)                            \
+    X(strerror)                       \
+    X(mem_map_ptr)                    \
+    X(mmio_map)                       \
+    X(mem_read)                       \
+    X(hook_add)                       \
+    X(reg_read)                       \
+    X(reg_write)                      \
+    X(emu_start)                      \
+    X(emu_stop)
 
 struct UnicornApi {
 #define ORBVP_UNICORN_MEMBER(name) decltype(&::uc_##name) name;
