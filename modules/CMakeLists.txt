@@ -2,6 +2,7 @@
 # the *_kernel files, library orbvp_model, no SystemC) beside its SystemC module (library
 # orbvp_modules), which calls the same kernels.
 add_library(orbvp_model STATIC
+  common/image_io.cpp
   resize/resize_kernel.cpp
   feature_detection/fast_kernel.cpp
   feature_detection/moments_kernel.cpp
@@ -17,7 +18,7 @@ add_library(orbvp_model STATIC
   feature_extractor/orb_config.cpp
   feature_extractor/orb_extractor.cpp
 )
-target_link_libraries(orbvp_model PUBLIC orbvp_config)
+target_link_libraries(orbvp_model PUBLIC orbvp_config PRIVATE PkgConfig::SPNG JPEG::JPEG ZLIB::ZLIB)
 target_compile_options(orbvp_model PRIVATE -O3)
 
 add_subdirectory(orientation/rtl)

@@ -13,8 +13,8 @@ orbvp_room(output output/atomic_files.cpp output/atomic_output.cpp output/output
   LINKS orbvp_platform_host)
 orbvp_room(config config/model_params.cpp config/scenario.cpp config/yaml_file.cpp
   LINKS orbvp_platform_output)
-orbvp_room(frames frames/frame_cache.cpp frames/frame_decoder.cpp frames/frame_sequence.cpp frames/image_io.cpp
-  LINKS orbvp_platform_config PRIVATE PkgConfig::SPNG JPEG::JPEG ZLIB::ZLIB)
+orbvp_room(frames frames/frame_cache.cpp frames/frame_decoder.cpp frames/frame_sequence.cpp
+  LINKS orbvp_platform_config)
 orbvp_room(soc soc/arm_core.cpp soc/fault_injector.cpp soc/frame_source.cpp soc/soc.cpp soc/soc_config.cpp soc/traffic_generator.cpp
   soc/iss/arm_iss.cpp soc/iss/core_port.cpp soc/iss/elf_image.cpp soc/iss/unicorn_api.cpp
   LINKS orbvp_platform_frames PRIVATE ${CMAKE_DL_LIBS})
@@ -73,7 +73,7 @@ set_source_files_properties(host/bundled_data.cpp PROPERTIES COMPILE_DEFINITIONS
 # cpu.model=iss's bundled firmwares (sw/firmware), empty when the ARM cross compiler is missing.
 set_source_files_properties(run/firmware_task.cpp PROPERTIES COMPILE_DEFINITIONS
   "ORBVP_FIRMWARE_ELF=\"${ORBVP_FIRMWARE_ELF}\";ORBVP_SOFTWARE_ORB_ELF=\"${ORBVP_SOFTWARE_ORB_ELF}\"")
-# No OpenCV here: frames are decoded with libspng and libjpeg-turbo (platform/frames/image_io.cpp).
+# No OpenCV here: frames are decoded with libspng and libjpeg-turbo (modules/common/image_io.cpp).
 # Eigen (header-only) for the least squares of orbvp calibrate and orbvp uncertainty; include path
 # only, so the exported targets do not depend on Eigen's CMake package.
 target_include_directories(orbvp_platform_calibrate PRIVATE ${EIGEN3_INCLUDE_DIRS})

@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "examples/custom_block/histogram_module.hpp"
-#include "platform/frames/image_io.hpp"
+#include "modules/common/image_io.hpp"
 #include "platform/run/run_command.hpp"
 #include "tests/cli/cli_support.hpp"
 

@@ -1,4 +1,4 @@
-#include "platform/frames/image_io.hpp"
+#include "modules/common/image_io.hpp"
 
 #include <cmath>
 #include <csetjmp>
@@ -27,9 +27,9 @@ std::vector<unsigned char> read_bytes(const std::string& path) {
     try {
         bytes = read_input_bytes(path, "file", kMaxImageFileBytes);
     } catch (const FileError& e) {
-        throw InputError(e.what());
+        throw ImageError(e.what());
     }
-    if (bytes.empty()) throw InputError(path + ": file is empty");
+    if (bytes.empty()) throw ImageError(path + ": file is empty");
     return bytes;
 }
 
@@ -38,12 +38,12 @@ Format format_of(const std::string& path, const std::vector<unsigned char>& b) {
     if (b.size() >= 8 && std::memcmp(b.data(), png, 8) == 0) return Format::Png;
     if (b.size() >= 2 && b[0] == 0xFF && b[1] == 0xD8) return Format::Jpeg;
     if (b.size() >= 2 && b[0] == 'P' && b[1] == '5') return Format::Pgm;
-    throw InputError(path + ": not a readable image (expected PNG, JPEG or binary PGM)");
+    throw ImageError(path + ": not a readable image (expected PNG, JPEG or binary PGM)");
 }
 
 void check_size(const std::string& path, long long w, long long h) {
     if (w < 1 || h < 1 || w > kMaxDecodedSide || h > kMaxDecodedSide)
-        throw InputError(path + ": header claims " + std::to_string(w) + "x" + std::to_string(h) +
+        throw ImageError(path + ": header claims " + std::to_string(w) + "x" + std::to_string(h) +
                          " pixels; orbvp reads images of 1.." + std::to_string(kMaxDecodedSide) + " pixels a side");
 }
 
@@ -75,14 +75,14 @@ spng_ihdr png_header(const std::string& path, const std::vector<unsigned char>& 
         check_size(path, be32(b, 16), be32(b, 20));
     }
     if (const int e = spng_get_ihdr(c.ctx, &ihdr))
-        throw InputError(path + ": not a readable PNG (" + spng_strerror(e) + ")");
+        throw ImageError(path + ": not a readable PNG (" + spng_strerror(e) + ")");
     return ihdr;
 }
 
 void check_png_trailer(const std::string& path, const std::vector<unsigned char>& b) {
     static const unsigned char iend[8] = {'I', 'E', 'N', 'D', 0xAE, 0x42, 0x60, 0x82};
     if (b.size() < 12 || std::memcmp(b.data() + b.size() - 8, iend, 8) != 0)
-        throw InputError(path + ": truncated PNG (no IEND chunk at the end)");
+        throw ImageError(path + ": truncated PNG (no IEND chunk at the end)");
 }
 
 // Every chunk's length and CRC, up to IEND: a damaged file is refused when the frames are
@@ -91,11 +91,11 @@ void check_png_trailer(const std::string& path, const std::vector<unsigned char>
 void check_png_chunks(const std::string& path, const std::vector<unsigned char>& b) {
     for (std::size_t at = 8;;) {
         if (b.size() - at < 12 || be32(b, at) > b.size() - at - 12)
-            throw InputError(path + ": truncated PNG (a chunk runs past the end of the file)");
+            throw ImageError(path + ": truncated PNG (a chunk runs past the end of the file)");
         const std::uint32_t len = be32(b, at);
         const std::string type(b.begin() + std::ptrdiff_t(at) + 4, b.begin() + std::ptrdiff_t(at) + 8);
         if (crc32(0, b.data() + at + 4, len + 4) != be32(b, at + 8 + len))
-            throw InputError(path + ": corrupt PNG (the CRC of its " + type + " chunk at byte " + std::to_string(at) +
+            throw ImageError(path + ": corrupt PNG (the CRC of its " + type + " chunk at byte " + std::to_string(at) +
                              " does not match)");
         if (type == "IEND") return;
         at += 12 + std::size_t(len);
@@ -116,10 +116,10 @@ GrayImage decode_png(const std::string& path, const std::vector<unsigned char>& 
              : (wide ? SPNG_FMT_RGBA16 : SPNG_FMT_RGBA8);
     std::size_t len = 0;
     if (const int e = spng_decoded_image_size(c.ctx, fmt, &len))
-        throw InputError(path + ": unsupported PNG (" + spng_strerror(e) + ")");
+        throw ImageError(path + ": unsupported PNG (" + spng_strerror(e) + ")");
     std::vector<unsigned char> px(len);
     if (const int e = spng_decode_image(c.ctx, px.data(), len, fmt, 0))
-        throw InputError(path + ": corrupt or truncated PNG (" + spng_strerror(e) + ")");
+        throw ImageError(path + ": corrupt or truncated PNG (" + spng_strerror(e) + ")");
     GrayImage g(w, ht);
     const std::size_t n = std::size_t(w) * std::size_t(ht);
     auto u16 = [&](std::size_t i) {
@@ -160,7 +160,7 @@ void check_jpeg_trailer(const std::string& path, const std::vector<unsigned char
     std::size_t end = b.size();
     while (end > 2 && b[end - 1] == 0) --end;
     if (end < 4 || b[end - 2] != 0xFF || b[end - 1] != 0xD9)
-        throw InputError(path + ": truncated JPEG (no end-of-image marker)");
+        throw ImageError(path + ": truncated JPEG (no end-of-image marker)");
 }
 
 // Header only (rows == nullptr) or the whole image into *rows; returns false with e.message set.
@@ -198,7 +198,7 @@ bool jpeg_run(const std::vector<unsigned char>& b, int& w, int& h, int& channels
 ImageHeader jpeg_header(const std::string& path, const std::vector<unsigned char>& b) {
     JpegError e;
     int w = 0, h = 0, ch = 0;
-    if (!jpeg_run(b, w, h, ch, nullptr, e)) throw InputError(path + ": not a readable JPEG (" + e.message + ")");
+    if (!jpeg_run(b, w, h, ch, nullptr, e)) throw ImageError(path + ": not a readable JPEG (" + e.message + ")");
     check_size(path, w, h);
     check_jpeg_trailer(path, b);
     return {w, h};
@@ -209,7 +209,7 @@ GrayImage decode_jpeg(const std::string& path, const std::vector<unsigned char>&
     JpegError e;
     int w = 0, h = 0, ch = 0;
     std::vector<unsigned char> px;
-    if (!jpeg_run(b, w, h, ch, &px, e)) throw InputError(path + ": corrupt JPEG (" + e.message + ")");
+    if (!jpeg_run(b, w, h, ch, &px, e)) throw ImageError(path + ": corrupt JPEG (" + e.message + ")");
     GrayImage g(w, h);
     for (std::size_t i = 0; i < g.pixels.size(); ++i)
         g.pixels[i] = ch == 1 ? px[i] : gray_of(px[3 * i], px[3 * i + 1], px[3 * i + 2]);
@@ -236,17 +236,17 @@ PgmHeader pgm_header(const std::string& path, const std::vector<unsigned char>& 
                 while (i < b.size() && b[i] != '\n') ++i;
             else break;
         }
-        if (i >= b.size() || !std::isdigit(b[i])) throw InputError(path + ": not a readable PGM (bad header)");
+        if (i >= b.size() || !std::isdigit(b[i])) throw ImageError(path + ": not a readable PGM (bad header)");
         while (i < b.size() && std::isdigit(b[i]) && *f < (1LL << 40)) *f = *f * 10 + (b[i++] - '0');
     }
-    if (i >= b.size() || !std::isspace(b[i])) throw InputError(path + ": not a readable PGM (bad header)");
+    if (i >= b.size() || !std::isspace(b[i])) throw ImageError(path + ": not a readable PGM (bad header)");
     p.data = i + 1;
     check_size(path, p.w, p.h);
     if (p.maxval < 1 || p.maxval > 65535)
-        throw InputError(path + ": PGM maxval " + std::to_string(p.maxval) + " (expected 1..65535)");
+        throw ImageError(path + ": PGM maxval " + std::to_string(p.maxval) + " (expected 1..65535)");
     const std::size_t need = std::size_t(p.w * p.h) * (p.maxval > 255 ? 2 : 1);
     if (b.size() - p.data < need)
-        throw InputError(path + ": truncated PGM (" + std::to_string(b.size() - p.data) +
+        throw ImageError(path + ": truncated PGM (" + std::to_string(b.size() - p.data) +
                          " bytes of samples, expected " + std::to_string(need) + ")");
     return p;
 }

@@ -8,7 +8,8 @@
 #include "modules/feature_extractor/orb_extractor.hpp"
 #include "platform/cli/commands.hpp"
 #include "platform/config/model_params.hpp"
-#include "platform/frames/image_io.hpp"
+#include "modules/common/image_io.hpp"
+#include "platform/host/input_error.hpp"
 #include "platform/host/verbosity.hpp"
 #include "platform/output/atomic_files.hpp"
 #include "platform/output/atomic_output.hpp"  // write_text_file

@@ -4,7 +4,7 @@
 #include <ctime>
 
 #include "modules/resize/resize_kernel.hpp"
-#include "platform/frames/image_io.hpp"
+#include "modules/common/image_io.hpp"
 
 namespace orbvp {
 namespace {

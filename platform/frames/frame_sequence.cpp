@@ -2,7 +2,8 @@
 
 #include <set>
 
-#include "platform/frames/image_io.hpp"
+#include "modules/common/image_io.hpp"
+#include "platform/host/input_error.hpp"
 
 namespace orbvp {
 

@@ -13,7 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "modules/feature_extractor/orb_extractor.hpp"
-#include "platform/frames/image_io.hpp"
+#include "modules/common/image_io.hpp"
 #include "platform/run/scenario_run.hpp"
 #include "platform/soc/soc.hpp"
 #include "tests/cli/cli_support.hpp"

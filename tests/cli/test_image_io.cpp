@@ -14,7 +14,8 @@
 #include <nlohmann/json.hpp>
 
 #include "platform/frames/frame_sequence.hpp"
-#include "platform/frames/image_io.hpp"
+#include "platform/host/input_error.hpp"
+#include "modules/common/image_io.hpp"
 #include "tests/cli/cli_support.hpp"
 
 namespace fs = std::filesystem;
@@ -82,7 +83,7 @@ std::string write(const std::string& name, const cv::Mat& m, const std::vector<i
 std::string refused(const std::string& path) {
     try {
         load_gray_image(path);
-    } catch (const InputError& e) {
+    } catch (const ImageError& e) {
         return e.what();
     }
     return "accepted";
@@ -141,10 +142,10 @@ BOOST_AUTO_TEST_CASE(bad_images_are_refused_with_their_name) {
     }
     const std::string huge_png = write_bytes("huge.png", huge);
     BOOST_TEST(refused(huge_png).find(huge_png + ": header claims 100000x100000 pixels") == 0u, refused(huge_png));
-    BOOST_CHECK_THROW(read_image_header(huge_png), InputError);
+    BOOST_CHECK_THROW(read_image_header(huge_png), ImageError);
     const std::string cut = write_bytes("cut.png", {png.begin(), png.begin() + std::ptrdiff_t(png.size() / 2)});
     BOOST_TEST(refused(cut).find("cut.png: truncated PNG") != std::string::npos, refused(cut));
-    BOOST_CHECK_THROW(read_image_header(cut), InputError);
+    BOOST_CHECK_THROW(read_image_header(cut), ImageError);
     std::vector<unsigned char> corrupt = png;
     for (std::size_t i = 200; i < 400; ++i) corrupt[i] ^= 0x5A;
     const std::string bad = write_bytes("corrupt.png", corrupt);

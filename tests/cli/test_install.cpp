@@ -159,16 +159,32 @@ BOOST_AUTO_TEST_CASE(model_component_without_systemc) {
                                              "if(TARGET orbvp::platform OR TARGET PkgConfig::SYSTEMC)\n"
                                              "  message(FATAL_ERROR \"the model component loaded SystemC\")\nendif()\n"
                                              "add_executable(model_consumer main.cpp)\n"
-                                             "target_link_libraries(model_consumer PRIVATE orbvp::model orbvp::sw)\n";
-    // A frame of bright squares on dark: every square's corners are FAST corners.
-    std::ofstream(src / "main.cpp") << "#include <cstdio>\n#include \"modules/feature_extractor/orb_extractor.hpp\"\n"
+                                             "target_link_libraries(model_consumer PRIVATE orbvp::model orbvp::sw)\n"
+                                             "target_compile_definitions(model_consumer PRIVATE "
+                                             "FRAMES=\"${orbvp_DATA_DIR}/"
+                                             "scenarios/frames/tum_fr3_office\")\n";
+    // A bundled photograph read with the model's image reader, a missing one refused, and a
+    // synthetic frame of bright squares on dark (every square's corners are FAST corners).
+    std::ofstream(src / "main.cpp") << "#include <cstdio>\n#include <filesystem>\n#include "
+                                       "\"modules/common/image_io.hpp\"\n"
+                                       "#include \"modules/feature_extractor/orb_extractor.hpp\"\n"
                                        "#include \"sw/hal/linux_mmio_bus.hpp\"\n#include \"tlm/config/param_set.hpp\"\n"
                                        "int main() {\n  orbvp::ParamSet p;\n  orbvp::OrbConfig::declare(p);\n"
+                                       "  const orbvp::OrbExtractor orb(orbvp::OrbConfig::from(p));\n"
+                                       "  for (const auto& f : std::filesystem::directory_iterator(FRAMES)) {\n"
+                                       "    const orbvp::GrayImage photo = orbvp::load_gray_image(f.path().string());\n"
+                                       "    std::printf(\"%dx%d %d\\n\", photo.width, photo.height, "
+                                       "orb.extract(photo).total_features());\n"
+                                       "    if (photo.width != 640 || orb.extract(photo).total_features() == 0) return "
+                                       "1;\n"
+                                       "  }\n"
+                                       "  try {\n    orbvp::load_gray_image(\"no_such_frame.png\");\n    return 1;\n"
+                                       "  } catch (const orbvp::ImageError& e) {\n    std::printf(\"%s\\n\", "
+                                       "e.what());\n  }\n"
                                        "  orbvp::GrayImage img(320, 240, 20);\n"
                                        "  for (int y = 40; y < 200; ++y) for (int x = 40; x < 280; ++x)\n"
                                        "    if ((x / 40 + y / 40) % 2) img.at(x, y) = 220;\n"
-                                       "  const orbvp::ExtractResult r = "
-                                       "orbvp::OrbExtractor(orbvp::OrbConfig::from(p)).extract(img);\n"
+                                       "  const orbvp::ExtractResult r = orb.extract(img);\n"
                                        "  std::printf(\"%d\\n\", r.total_features());\n"
                                        "  orbvp::sw::LinuxMmioBus board({}, {});  // the real-chip HAL links without "
                                        "SystemC too\n"
@@ -176,6 +192,8 @@ BOOST_AUTO_TEST_CASE(model_component_without_systemc) {
     const fs::path build = build_against_prefix(src, "model_consumer_build");
     const CliRun r = run_program((build / "model_consumer").string(), "", scratch());
     BOOST_TEST(r.code == 0, r.output());
+    BOOST_TEST(r.out.find("640x480") != std::string::npos, r.output());
+    BOOST_TEST(r.out.find("no_such_frame.png") != std::string::npos, r.output());
 }
 
 // SystemC missing (pkg-config pointed at an empty folder, no SystemCLanguage package): the

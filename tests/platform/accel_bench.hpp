@@ -16,7 +16,7 @@
 #include "modules/common/feature_record.hpp"
 #include "modules/control_unit/command_list.hpp"
 #include "modules/control_unit/register_map.hpp"
-#include "platform/frames/image_io.hpp"
+#include "modules/common/image_io.hpp"
 #include "tlm/config/param_set.hpp"
 #include "tlm/ddr_memory.hpp"
 #include "tlm/interconnect/axi_interconnect.hpp"

@@ -8,7 +8,7 @@
 #include <cstring>
 #include <tlm_utils/simple_initiator_socket.h>
 
-#include "platform/frames/image_io.hpp"
+#include "modules/common/image_io.hpp"
 #include "platform/soc/frame_source.hpp"
 #include "sw/camera_driver.hpp"
 #include "tlm/ddr_memory.hpp"

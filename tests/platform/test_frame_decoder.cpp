@@ -13,7 +13,7 @@
 #include "platform/frames/frame_cache.hpp"
 #include "platform/frames/frame_decoder.hpp"
 #include "platform/frames/frame_sequence.hpp"
-#include "platform/frames/image_io.hpp"
+#include "modules/common/image_io.hpp"
 #include "tests/cli/cli_support.hpp"
 
 namespace fs = std::filesystem;
@@ -94,7 +94,7 @@ BOOST_AUTO_TEST_CASE(a_file_that_no_longer_decodes_is_reported_by_name_and_the_o
     try {
         seq.frame(1);
         BOOST_ERROR("a missing file decoded");
-    } catch (const orbvp::InputError& e) {
+    } catch (const orbvp::ImageError& e) {
         BOOST_TEST(std::string(e.what()).find(gone + ": no such file") == 0u, e.what());
     }
     BOOST_TEST((seq.frame(2).pixels == orbvp::load_gray_image(files[2]).pixels));

@@ -12,7 +12,7 @@
 #include "modules/line_buffer/line_buffer_cost.hpp"
 #include "modules/line_buffer/line_buffer_module.hpp"
 #include "modules/line_buffer/line_buffer_port.hpp"
-#include "platform/frames/image_io.hpp"
+#include "modules/common/image_io.hpp"
 #include "tlm/cost_model.hpp"
 #include "tlm/payload.hpp"
 #include "tlm/technology.hpp"

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "modules/feature_extractor/orb_extractor.hpp"
-#include "platform/frames/image_io.hpp"
+#include "modules/common/image_io.hpp"
 
 namespace orbvp::test {
 

@@ -11,7 +11,7 @@
 #include "modules/accelerator/accel_config.hpp"
 #include "modules/descriptor/rtl/descriptor_rtl.hpp"
 #include "modules/feature_extractor/orb_extractor.hpp"
-#include "platform/frames/image_io.hpp"
+#include "modules/common/image_io.hpp"
 #include "tlm/config/param_set.hpp"
 
 using namespace orbvp;

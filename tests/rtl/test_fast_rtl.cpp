@@ -10,7 +10,7 @@
 #include "modules/accelerator/accel_config.hpp"
 #include "modules/feature_detection/rtl/fast_rtl.hpp"
 #include "modules/feature_extractor/orb_extractor.hpp"
-#include "platform/frames/image_io.hpp"
+#include "modules/common/image_io.hpp"
 #include "tlm/config/param_set.hpp"
 
 using namespace orbvp;

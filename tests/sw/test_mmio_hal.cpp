@@ -22,7 +22,7 @@
 #include "modules/common/feature_record.hpp"
 #include "modules/control_unit/command_list.hpp"
 #include "modules/control_unit/register_map.hpp"
-#include "platform/frames/image_io.hpp"
+#include "modules/common/image_io.hpp"
 #include "platform/run/scenario_run.hpp"
 #include "platform/soc/soc.hpp"
 #include "sw/hal/linux_mmio_bus.hpp"
