@@ -39,6 +39,7 @@ add_library(orbvp_modules STATIC
   common/accelerator_block.cpp
   common/rtl/synth_fit.cpp
   dma/dma_module.cpp
+  dma/stream_buffer.cpp
   resize/resize_module.cpp
   feature_detection/feature_detection_module.cpp
   feature_detection/feature_selection_module.cpp

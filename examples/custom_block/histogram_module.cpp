@@ -10,11 +10,11 @@
 namespace orbvp {
 namespace {
 // The registration: every OrbAccelerator of a program linking this file holds the block, its
-// RAM1 socket on one of RAM1's ports.
+// RAM1 socket on one of RAM1's ports (the accelerator's level memory).
 [[maybe_unused]] const bool registered = register_block(
     {"histogram", "HISTOGRAM", HistogramModule::kOpcode, [](OrbAccelerator& orb, const AccelConfig& cfg) {
          auto block = std::make_unique<HistogramModule>("histogram", cfg);
-         block->ram1.bind(orb.ram1_ports.users);
+         block->ram1.bind(orb.level_memory());
          return std::unique_ptr<AcceleratorBlock>(std::move(block));
      }});
 }  // namespace

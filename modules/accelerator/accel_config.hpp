@@ -55,8 +55,14 @@ struct AccelConfig {
     std::uint64_t ram1_offset(int level) const;
     std::vector<std::uint64_t> ram1_offsets;  // ram1_offset(0..levels), filled by from()
     std::uint64_t ram1_bytes() const { return ram1_offset(orb.pyramid_levels); }
+    // input.path = ddr_stream: level k >= 1 in DDR's level store, laid out as RAM1's levels from 1 on.
+    std::uint64_t level_store_offset(int level) const { return ram1_offset(level) - ram1_offset(1); }
+    std::uint64_t level_store_bytes() const { return ram1_bytes() - ram1_offset(1); }
     static constexpr int kRam3EntryBytes = kCornerEntryBytes;
     static constexpr int kRam2EntryBytes = 8;
+    // What the blocks' level-line memory is called as a stall cause and a bound: RAM1's ports, or
+    // with input.path = ddr_stream the stream's Input Buffer.
+    const char* level_memory() const { return paths.ddr_stream() ? "input_buffer" : "ram1_port"; }
     int streaming_row_cycles(int width) const {
         return int(std::ceil(width / pipeline_pixels_per_clock)) + pipeline_row_overhead_cycles;
     }

@@ -7,22 +7,22 @@
 namespace orbvp {
 namespace {
 sc_core::sc_time period(const AccelConfig& c) { return sc_core::sc_time(1.0 / c.clock_hz, sc_core::SC_SEC); }
+// Two lines ping-pong in front of RAM1, or the stream's line FIFO.
+int input_buffer_lines(const AccelConfig& c) { return c.paths.ddr_stream() ? c.paths.stream_buffer_lines : 2; }
 }  // namespace
 
 OrbAccelerator::OrbAccelerator(sc_core::sc_module_name name, const AccelConfig& cfg, std::uint64_t ddr_base,
                                std::uint64_t ddr_size)
     : sc_core::sc_module(name),
       imem("imem", 4 * kInstructionMemoryWords, 4, period(cfg)),
-      input_buffer("input_buffer", 2 * std::uint64_t(cfg.frame_max_width), std::uint64_t(cfg.ram_port_bytes),
-                   period(cfg)),
+      input_buffer("input_buffer", std::uint64_t(input_buffer_lines(cfg)) * std::uint64_t(cfg.frame_max_width),
+                   std::uint64_t(cfg.ram_port_bytes), period(cfg)),
       output_buffer("output_buffer", std::uint64_t(cfg.output_buffer_records) * kFeatureRecordBytes,
                     std::uint64_t(cfg.ram_port_bytes), period(cfg)),
-      ram1("ram1", cfg.ram1_bytes(), unsigned(cfg.ram_port_bytes), period(cfg)),
       ram2("ram2", std::uint64_t(cfg.orb.features_max_per_level) * AccelConfig::kRam2EntryBytes,
            unsigned(cfg.ram_port_bytes), period(cfg)),
       ram3("ram3", std::uint64_t(cfg.orb.features_max_per_level) * AccelConfig::kRam3EntryBytes,
            unsigned(cfg.ram_port_bytes), period(cfg)),
-      ram1_ports("ram1_ports", ram1, cfg.ram1_ports, period(cfg)),
       lb1("lb1", 2 * kPatchRadius + 1, cfg.frame_max_width, period(cfg)),
       lb2("lb2", kGaussianTaps, cfg.frame_max_width, period(cfg)),
       dma("dma", cfg),
@@ -48,17 +48,18 @@ OrbAccelerator::OrbAccelerator(sc_core::sc_module_name name, const AccelConfig& 
     control_unit.descriptor.bind(descriptor.cmd);
     // Data access part.
     dma.input_buffer.bind(input_buffer.ports);
-    ram1_ports.ram.bind(ram1.ports);
-    dma.ram1.bind(ram1_ports.users);
     dma.output_buffer.bind(output_buffer.ports);
-    // Feature Extractor: RAM1 feeds resize, detection and the Gaussian stage.
-    resize.ram1.bind(ram1_ports.users);
-    feature_detection.ram1.bind(ram1_ports.users);
+    // Feature Extractor: RAM1 (or the stream's Input Buffer) feeds resize, detection and the
+    // Gaussian stage; the level lines' socket of each block is named ram1 either way.
+    LevelLines& levels = *(levels_ = &level_lines(cfg));
+    dma.ram1.bind(levels);
+    resize.ram1.bind(levels);
+    feature_detection.ram1.bind(levels);
     feature_detection.ram3.bind(ram3.ports);
     feature_detection.orientation.bind(orientation.cmd);
     orientation.ram3.bind(ram3.ports);
     orientation.ram2.bind(ram2.ports);
-    gaussian.ram1.bind(ram1_ports.users);
+    gaussian.ram1.bind(levels);
     // The line buffers: each filled by its block, LB2 and LB3 held by the Control Unit.
     feature_detection.lb1.socket.bind(lb1.port);
     gaussian.lb2.socket.bind(lb2.port);
@@ -96,6 +97,24 @@ OrbAccelerator::OrbAccelerator(sc_core::sc_module_name name, const AccelConfig& 
     }
 }
 
+OrbAccelerator::LevelLines& OrbAccelerator::level_lines(const AccelConfig& cfg) {
+    if (cfg.paths.ddr_stream()) {
+        stream_buffer = std::make_unique<StreamBuffer>("stream_buffer", cfg.paths.stream_buffer_lines,
+                                                       unsigned(cfg.frame_max_width));
+        stream_buffer->ram.bind(input_buffer.ports);
+        writeback_buffer = std::make_unique<OnChipRam>(
+            "writeback_buffer", std::uint64_t(cfg.paths.stream_writeback_lines) * std::uint64_t(cfg.frame_max_width),
+            unsigned(cfg.ram_port_bytes), period(cfg));
+        resize.writeback.bind(writeback_buffer->ports);
+        dma.writeback.bind(writeback_buffer->ports);
+        return stream_buffer->users;
+    }
+    ram1 = std::make_unique<OnChipRam>("ram1", cfg.ram1_bytes(), unsigned(cfg.ram_port_bytes), period(cfg));
+    ram1_ports = std::make_unique<Ram1Ports>("ram1_ports", *ram1, cfg.ram1_ports, period(cfg));
+    ram1_ports->ram.bind(ram1->ports);
+    return ram1_ports->users;
+}
+
 std::vector<AcceleratorBlock*> OrbAccelerator::blocks() {
     std::vector<AcceleratorBlock*> b = {&dma, &resize, &feature_detection, &orientation, &gaussian, &descriptor};
     if (feature_selection) b.push_back(feature_selection.get());
@@ -109,7 +128,11 @@ std::vector<const AcceleratorBlock*> OrbAccelerator::blocks() const {
 }
 
 std::vector<const OnChipRam*> OrbAccelerator::memories() const {
-    std::vector<const OnChipRam*> m = {&imem, &input_buffer, &output_buffer, &ram1, &ram2, &ram3};
+    std::vector<const OnChipRam*> m = {&imem, &input_buffer, &output_buffer};
+    if (ram1) m.push_back(ram1.get());
+    m.push_back(&ram2);
+    m.push_back(&ram3);
+    if (writeback_buffer) m.push_back(writeback_buffer.get());
     if (image_ram) m.push_back(image_ram.get());
     if (patch_buffer) m.push_back(patch_buffer.get());
     return m;

@@ -12,6 +12,7 @@
 #include "modules/accelerator/accel_config.hpp"
 #include "modules/accelerator/block_registry.hpp"
 #include "modules/dma/dma_module.hpp"
+#include "modules/dma/stream_buffer.hpp"
 #include "modules/control_unit/control_unit.hpp"
 #include "modules/descriptor/descriptor_module.hpp"
 #include "modules/feature_detection/feature_detection_module.hpp"
@@ -41,8 +42,15 @@ public:
     IrqLine irq;
 
     // Every part, by its name in the paper, for statistics and tests.
-    OnChipRam imem, input_buffer, output_buffer, ram1, ram2, ram3;
-    Ram1Ports ram1_ports;       // every block's way into RAM1
+    OnChipRam imem, input_buffer, output_buffer;
+    // RAM1 and its port arbiter, every block's way into it; absent with input.path = ddr_stream,
+    // whose levels stream through the Input Buffer (stream_buffer) and go back to DDR through
+    // the write-back buffer.
+    std::unique_ptr<OnChipRam> ram1;
+    std::unique_ptr<Ram1Ports> ram1_ports;
+    std::unique_ptr<StreamBuffer> stream_buffer;
+    std::unique_ptr<OnChipRam> writeback_buffer;
+    OnChipRam ram2, ram3;
     LineBufferModule lb1, lb2;  // LB1/RB1 (31 lines), LB2/RB2 (7)
     // LB3/RB3 (descriptor.buffering = synchronized) or the whole-image RAM (whole_image).
     std::unique_ptr<LineBufferModule> lb3;
@@ -57,10 +65,19 @@ public:
     std::unique_ptr<FeatureSelectionModule> feature_selection;  // features.selection = top_n or grid
     ControlUnit control_unit;
 
+    // What a block's level-line socket (its `ram1`) binds to: RAM1's port arbiter, or with
+    // input.path = ddr_stream the stream buffer.
+    using LevelLines = tlm::tlm_base_target_socket_b<32, tlm::tlm_fw_transport_if<>, tlm::tlm_bw_transport_if<>>;
+    LevelLines& level_memory() { return *levels_; }
+
     // The paper's blocks, then the registered ones (block_registry.hpp).
     std::vector<const AcceleratorBlock*> blocks() const;
 
 private:
+    // What the blocks' level-line sockets bind to: RAM1's port arbiter, or the stream buffer
+    // (created here, with the write-back buffer, for input.path = ddr_stream).
+    LevelLines& level_lines(const AccelConfig& cfg);
+    LevelLines* levels_ = nullptr;
     std::vector<std::unique_ptr<AcceleratorBlock>> registered_;
     tlm_utils::simple_target_socket_optional<OrbAccelerator> no_acp_;
     void refuse(tlm::tlm_generic_payload& gp, sc_core::sc_time&) {

@@ -9,7 +9,7 @@
 namespace orbvp {
 
 enum class BlockOp : std::uint8_t {
-    LoadFrame,       // DMA: frame lines DDR -> Input Buffer -> RAM1 level 0
+    LoadFrame,       // DMA: frame lines DDR -> Input Buffer -> RAM1 level 0 (ddr_stream: level `level`'s lines)
     ResizeLevel,     // resize: RAM1 level k-1 -> RAM1 level k
     BeginLevel,      // a block prepares for level k (clears its line buffers)
     DetectRow,       // LB1 shifts one line in; FAST + NMS + moments of row `row` -> RAM3, orientation -> RAM2
@@ -20,6 +20,7 @@ enum class BlockOp : std::uint8_t {
     EndLevel,        // the level is done; carries the last holds (no work)
     Run,             // a registered block's command: its work on level `level` (modules/accelerator/block_registry.hpp)
     SelectFeatures,  // feature selection: of RAM3's `count` entries keep the selected first (and their RAM2)
+    WriteBack,       // DMA (input.path=ddr_stream): resized line `row` of `level` from the write-back buffer -> DDR
 };
 
 struct BlockCommand : tlm::tlm_extension<BlockCommand> {
@@ -46,7 +47,7 @@ struct BlockCommand : tlm::tlm_extension<BlockCommand> {
         const char* cause = nullptr;
         std::uint64_t cycles = 0;
     };
-    std::array<Held, 3> held{};
+    std::array<Held, 5> held{};
 
     tlm_extension_base* clone() const override { return new BlockCommand(*this); }
     void copy_from(const tlm_extension_base& other) override { *this = static_cast<const BlockCommand&>(other); }

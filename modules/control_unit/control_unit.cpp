@@ -191,6 +191,10 @@ std::uint32_t ControlUnit::validate(const Job& j) const {
     if (j.frame_addr < frame_lo || frame_end > frame_hi) return reg::ERR_FRAME_OUTSIDE_DDR;
     if (j.out_capacity < 1 || j.out_addr < ddr_base_ || out_end > ddr_end) return reg::ERR_OUTPUT_OUTSIDE_DDR;
     if (j.frame_addr < out_end && j.out_addr < frame_end) return reg::ERR_BUFFERS_OVERLAP;
+    const std::uint64_t level_end = level_base_ + level_size_;
+    if (level_size_ &&
+        ((j.out_addr < level_end && level_base_ < out_end) || (j.frame_addr < level_end && level_base_ < frame_end)))
+        return reg::ERR_BUFFERS_OVERLAP;
     return reg::ERR_NONE;
 }
 
@@ -245,7 +249,7 @@ void ControlUnit::run_frames() {
             // Overlapped: an EXTRACT k followed by RESIZE k+1 runs both at once.
             CommandRecord resize_rec;
             bool with_resize = false;
-            if (cfg_.schedule.overlapped() && command_opcode(word) == Opcode::Extract &&
+            if (cfg_.schedule.resize_beside_extract() && command_opcode(word) == Opcode::Extract &&
                 pc + 1 < kInstructionMemoryWords) {
                 std::uint32_t next = 0;
                 prepare_payload(gp, tlm::TLM_READ_COMMAND, std::uint64_t(pc + 1) * 4, &next, 4);
@@ -295,33 +299,80 @@ std::uint32_t ControlUnit::first_command() {
 }
 
 bool ControlUnit::load_lines(int upto) {
-    const Job& j = stream_.job;
-    upto = std::min(upto, j.height - 1);
+    upto = std::min(upto, stream_.height - 1);
+    const bool fifo = cfg_.paths.ddr_stream();
+    const int slots = cfg_.paths.stream_buffer_lines;
     for (; stream_.loaded <= upto; ++stream_.loaded) {
+        const int y = stream_.loaded;
         BlockCommand c;
         c.op = BlockOp::LoadFrame;
-        c.address = j.frame_addr;
-        c.stride = j.stride;
-        c.width = j.width;
-        c.height = j.height;
-        c.row = stream_.loaded;
+        c.level = stream_.level;
+        c.address = stream_.address;
+        c.stride = stream_.stride;
+        c.width = stream_.width;
+        c.height = stream_.height;
+        c.row = y;
         c.count = 1;
+        sc_core::sc_time from = stream_.t;
+        if (fifo) {
+            // The line is read once it is in DDR and its slot's line has had all its readers.
+            if (!stream_.in_ddr.empty()) from = std::max(from, stream_.in_ddr[std::size_t(y)]);
+            if (y >= slots) {
+                const std::size_t old = std::size_t(y - slots);
+                if (stream_.taken[old] < stream_.readers)
+                    throw std::logic_error("the Control Unit's stream order needs more than stream.buffer_lines");
+                from = std::max(from, stream_.released[old]);
+            }
+            stream_.slot_free[std::size_t(y)] = from;
+        }
         const sc_core::sc_time now = sc_core::sc_time_stamp();
-        sc_core::sc_time d = stream_.t > now ? stream_.t - now : sc_core::SC_ZERO_TIME;
+        sc_core::sc_time d = from > now ? from - now : sc_core::SC_ZERO_TIME;
         const BlockCommand r = send_command(dma, c, d, command_payload_);
         stream_.t = sc_core::sc_time_stamp() + d;
         if (r.bound_by) stream_.bound_by = r.bound_by;
         if (r.error) return false;
-        line_ready_[0][std::size_t(stream_.loaded)] = stream_.t;
+        line_ready_[std::size_t(stream_.level)][std::size_t(y)] = stream_.t;
+        if (fifo) stream_.late_cause[std::size_t(y)] = r.bound_by ? r.bound_by : "ddr";
     }
-    if (stream_.loaded == j.height && stream_.active) {
+    if (stream_.loaded == stream_.height && stream_.active) {
         stream_.active = false;
-        CommandRecord& rec = timelines_.back().commands.at(stream_.record);
-        rec.end_cycle = cycles_of(stream_.t - frame_start_);
-        rec.bound_by = stream_.bound_by;
+        if (cfg_.paths.camera_stream()) {
+            CommandRecord& rec = timelines_.back().commands.at(stream_.record);
+            rec.end_cycle = cycles_of(stream_.t - frame_start_);
+            rec.bound_by = stream_.bound_by;
+        }
         busy_until_ = std::max(busy_until_, stream_.t);
     }
     return true;
+}
+
+void ControlUnit::arm_level_stream(const Job& j, int k, int readers, const sc_core::sc_time& at) {
+    const LevelSize s = pyramid_sizes(j.width, j.height, k + 1, cfg_.orb.pyramid_scale)[std::size_t(k)];
+    stream_.active = true;
+    stream_.level = k;
+    stream_.address = k == 0 ? j.frame_addr : level_base_ + cfg_.level_store_offset(k);
+    stream_.stride = k == 0 ? j.stride : s.width;
+    stream_.width = s.width;
+    stream_.height = s.height;
+    stream_.loaded = 0;
+    stream_.t = at;
+    stream_.bound_by = "ddr";
+    stream_.readers = readers;
+    // Level k's lines were written back by RESIZE k beside EXTRACT k-1: their times in DDR.
+    stream_.in_ddr = k == 0 ? std::vector<sc_core::sc_time>{} : std::move(line_ready_[std::size_t(k)]);
+    const std::size_t h = std::size_t(s.height);
+    stream_.slot_free.assign(h, at);
+    stream_.released.assign(h, at);
+    stream_.taken.assign(h, 0);
+    stream_.late_cause.assign(h, "ddr");
+    line_ready_[std::size_t(k)].assign(h, at);
+}
+
+void ControlUnit::release_line(int line, const sc_core::sc_time& t) {
+    if (line < 0 || line >= int(stream_.taken.size())) return;
+    const std::size_t i = std::size_t(line);
+    stream_.released[i] = std::max(stream_.released[i], t);
+    ++stream_.taken[i];
 }
 
 bool ControlUnit::execute(const Job& j, std::uint32_t word, bool built[], int& records, sc_core::sc_time& local,
@@ -340,10 +391,20 @@ bool ControlUnit::execute(const Job& j, std::uint32_t word, bool built[], int& r
     switch (command_opcode(word)) {
     case Opcode::LoadFrame: {
         rec.command = "LOAD_FRAME";
+        if (cfg_.paths.ddr_stream()) {
+            // No RAM1 to load: each EXTRACT streams its level from DDR.
+            rec.bound_by = "dma";
+            built[0] = true;
+            return true;
+        }
         if (cfg_.paths.camera_stream()) {
             // Armed only: EXTRACT 0 takes the lines as they come (load_lines).
             stream_.active = true;
-            stream_.job = j;
+            stream_.level = 0;
+            stream_.address = j.frame_addr;
+            stream_.stride = j.stride;
+            stream_.width = j.width;
+            stream_.height = j.height;
             stream_.loaded = 0;
             stream_.t = sc_core::sc_time_stamp() + local;
             stream_.bound_by = "camera";
@@ -364,7 +425,9 @@ bool ControlUnit::execute(const Job& j, std::uint32_t word, bool built[], int& r
     }
     case Opcode::Resize: {
         rec.command = "RESIZE";
-        if (k < 1 || k >= j.levels || !built[k - 1]) return stop_frame(reg::ERR_BAD_COMMAND), false;
+        // Streamed, a level is resized only from its stream, by RESIZE k+1 right after EXTRACT k.
+        if (k < 1 || k >= j.levels || !built[k - 1] || cfg_.schedule.streamed())
+            return stop_frame(reg::ERR_BAD_COMMAND), false;
         c.op = BlockOp::ResizeLevel;
         c.level = k;
         line_ready_[std::size_t(k)].clear();
@@ -378,6 +441,7 @@ bool ControlUnit::execute(const Job& j, std::uint32_t word, bool built[], int& r
         rec.command = "EXTRACT";
         if (k >= j.levels || !built[k]) return stop_frame(reg::ERR_BAD_COMMAND), false;
         if (resize_rec) built[k + 1] = true;
+        if (cfg_.paths.ddr_stream()) arm_level_stream(j, k, resize_rec ? 3 : 2, sc_core::sc_time_stamp() + local);
         return LevelExtraction(*this, j, k, records, resize_rec).run(local, rec);
     case Opcode::Signal:
         rec.command = "SIGNAL";
@@ -396,7 +460,9 @@ bool ControlUnit::run_block(const Job& j, std::uint32_t word, const bool built[]
                                 [&](const BlockDispatch& d) { return d.opcode == command_opcode(word); });
     const int k = command_level(word);
     rec.command = b == blocks_.end() ? "UNKNOWN" : b->command;
-    if (b == blocks_.end() || k >= j.levels || !built[k]) return stop_frame(reg::ERR_BAD_COMMAND), false;
+    // Streamed, no RAM1 holds a level for a block to read.
+    if (b == blocks_.end() || k >= j.levels || !built[k] || cfg_.schedule.streamed())
+        return stop_frame(reg::ERR_BAD_COMMAND), false;
     BlockCommand c;
     c.op = BlockOp::Run;
     c.level = k;

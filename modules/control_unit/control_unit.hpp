@@ -9,6 +9,10 @@
 // With input.path=camera_stream LOAD_FRAME only arms the DMA: EXTRACT 0 has it take each camera
 // line as its rows need it. With schedule.levels=overlapped EXTRACT k drives RESIZE k+1 (the
 // next command) a line at a time beside it, and EXTRACT k+1 waits only for the lines it reads.
+// With input.path=ddr_stream (schedule.levels=streamed) there is no RAM1: LOAD_FRAME only arms,
+// EXTRACT k has the DMA stream level k's lines from DDR into the Input Buffer's line FIFO as
+// its rows need them (each line once its slot's last reader has taken the line before), and
+// RESIZE k+1 beside it writes each line back to DDR through the DMA, for EXTRACT k+1's stream.
 #pragma once
 #include <cstdint>
 #include <functional>
@@ -55,6 +59,9 @@ public:
     // Where a frame may be instead of DDR (the camera's stream windows with input.path =
     // camera_stream); checked at START.
     void set_frame_window(std::uint64_t base, std::uint64_t size) { frame_base_ = base, frame_size_ = size; }
+    // input.path = ddr_stream: the DDR region levels 1.. of a frame go to (level k at
+    // level_store_offset(k)); outputs may not overlap it (checked at START).
+    void set_level_store(std::uint64_t base, std::uint64_t size) { level_base_ = base, level_size_ = size; }
     // The cmd socket of the registered block with opcode `op` (the accelerator binds it).
     Initiator& block_socket(Opcode op);
     RegisterBank& bank() { return bank_; }
@@ -100,8 +107,13 @@ private:
                  CommandRecord& rec, CommandRecord* resize_rec = nullptr);
     // A registered block's command on level k (or an unknown opcode).
     bool run_block(const Job& j, std::uint32_t word, const bool built[], sc_core::sc_time& local, CommandRecord& rec);
-    // camera_stream: the DMA takes level 0's lines up to `upto` (the stream's own timeline).
+    // camera_stream, ddr_stream: the DMA takes the stream's lines up to `upto` (its own timeline).
     bool load_lines(int upto);
+    // ddr_stream: level k's stream from DDR (level 0: the frame); `readers` of each line
+    // (detection, the Gaussian stage, and the resize when it runs beside).
+    void arm_level_stream(const Job& j, int k, int readers, const sc_core::sc_time& at);
+    // ddr_stream: a reader has taken `line` of the stream at `t`; its slot is free once all have.
+    void release_line(int line, const sc_core::sc_time& t);
     std::uint64_t cycles_of(const sc_core::sc_time& t) const;
     void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
     unsigned transport_dbg(tlm::tlm_generic_payload& gp);
@@ -110,6 +122,7 @@ private:
     IrqLine& irq_;
     std::uint64_t ddr_base_, ddr_size_;
     std::uint64_t frame_base_ = 0, frame_size_ = 0;  // 0: frames are in DDR
+    std::uint64_t level_base_ = 0, level_size_ = 0;  // ddr_stream's level store
     sc_core::sc_time period_;
     RegisterBank bank_;
     // The registers the Control Unit itself reads and writes, kept when declared: the model side
@@ -145,13 +158,22 @@ private:
     sc_core::sc_time frame_start_;
     // When each line of each level is in RAM1; empty: all of it once the level is built.
     std::vector<std::vector<sc_core::sc_time>> line_ready_;
-    struct Stream {  // input.path=camera_stream: the frame being taken from the camera
+    struct Stream {  // the level being taken from the camera (camera_stream) or DDR (ddr_stream)
         bool active = false;
-        Job job{};
-        int loaded = 0;          // lines in RAM1
+        int level = 0;
+        std::uint64_t address = 0;
+        int stride = 0, width = 0, height = 0;
+        int loaded = 0;          // lines in RAM1 (or that entered the Input Buffer)
         sc_core::sc_time t;      // the DMA's input timeline
-        std::size_t record = 0;  // LOAD_FRAME's place in the frame's timeline
+        std::size_t record = 0;  // camera_stream: LOAD_FRAME's place in the frame's timeline
         const char* bound_by = "camera";
+        // ddr_stream: when each line is in DDR (written back; empty for the frame), when its
+        // slot was free (its read could start), how many readers it has and have taken it,
+        // and when the last did.
+        std::vector<sc_core::sc_time> in_ddr, slot_free, released;
+        std::vector<int> taken;
+        std::vector<const char*> late_cause;  // what set each line's arrival: ddr, bus or input_buffer
+        int readers = 0;
     } stream_;
     sc_core::sc_time busy_until_;  // the side timelines (stream, overlapped resize) end here
     std::uint64_t frames_ = 0, commands_ = 0, hold_cycles_ = 0, detection_wait_cycles_ = 0, input_wait_cycles_ = 0;

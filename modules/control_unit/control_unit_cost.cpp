@@ -16,7 +16,7 @@ HardwareCost control_unit_cost(const RegisterBank& bank, const LevelSchedule& sc
     seq.lut_functions = 80;                  // synchronized-buffer hold logic, START checks
     seq.adder_bits = 3 * 16 + 2 * 32;        // row/column counters; address-range compares
     seq.register_bits = 3 * 16 + 32 + 16;
-    if (schedule.overlapped()) {  // resize row counter, its source-line compare with the lines in RAM1, and
+    if (schedule.resize_beside_extract()) {  // resize row counter, its source-line compare with the lines in RAM1, and
         LogicPart& ov = c.part("resize_sequencer");  // the compare that holds EXTRACT k+1 behind it
         ov.lut_functions = 20;
         ov.adder_bits = 2 * 16;

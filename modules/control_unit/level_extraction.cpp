@@ -20,11 +20,14 @@ LevelExtraction::LevelExtraction(ControlUnit& cu, const ControlUnit::Job& job, i
       resize_rec_(resize_rec),
       size_(pyramid_sizes(job.width, job.height, next_ + 1, cu.cfg_.orb.pyramid_scale)[std::size_t(level)]),
       next_size_(pyramid_sizes(job.width, job.height, next_ + 1, cu.cfg_.orb.pyramid_scale)[std::size_t(next_)]),
-      streaming_(level == 0 && cu.stream_.active),
+      streaming_(cu.stream_.active && cu.stream_.level == level),
       whole_image_(cu.cfg_.descriptor.whole_image()),
       selecting_(!cu.cfg_.orb.selection.raster()),
       decoupled_(cu.cfg_.descriptor.decoupled()),
-      input_cause_(level == 0 ? "camera" : "resize"),
+      fifo_(cu.cfg_.paths.ddr_stream()),
+      input_cause_(fifo_        ? "ddr"
+                   : level == 0 ? "camera"
+                                : "resize"),
       orient_latency_(cu.period_ * double(cu.cfg_.orientation.latency_cycles)),
       row_first_(std::size_t(size_.height), 0),
       row_count_(std::size_t(size_.height), 0),
@@ -60,6 +63,8 @@ bool LevelExtraction::run(sc_core::sc_time& local, CommandRecord& rec) {
     t_det_ = t_sync_ = t_dma_ = t_rsz_ = level_start_ = now() + local;
     if (decoupled_) t_eng_.assign(std::size_t(cu_.cfg_.descriptor.engines), t_sync_);
     if (resize_rec_) cu_.line_ready_[std::size_t(next_)].assign(std::size_t(next_size_.height), t_det_);
+    t_wb_ = t_det_;
+    if (resize_rec_ && fifo_) wb_done_.assign(std::size_t(next_size_.height), t_det_), rz_done_ = wb_done_;
     for (int y = 0; y < size_.height && ok_ && !cu_.abort_; ++y)
         if (!stream_line(y)) break;
     desc_start_ = t_sync_;
@@ -68,6 +73,7 @@ bool LevelExtraction::run(sc_core::sc_time& local, CommandRecord& rec) {
     if (whole_image_ && ok_ && !cu_.abort_) describe_level();
     if (ok_ && buffered_) ok_ = drain(t_sync_);
     advance_resize(size_.height);
+    if (resize_rec_ && fifo_) write_back_upto(next_size_.height - 1);
     if (!ok_) cu_.stop_frame(reg::ERR_BUS);
     if (resize_rec_) record_resize();
     end_level(local);
@@ -76,16 +82,26 @@ bool LevelExtraction::run(sc_core::sc_time& local, CommandRecord& rec) {
 }
 
 bool LevelExtraction::stream_line(int y) {
+    const bool ok = stream_step(y);
+    // The resized lines whose start every on-chip timeline has passed go to DDR now: a DMA
+    // transfer issued earlier would drag an approximately-timed run's timelines up to it.
+    if (resize_rec_ && fifo_) write_back_passed(std::min(t_det_, t_sync_));
+    return ok;
+}
+
+bool LevelExtraction::stream_step(int y) {
     if (streaming_ && !cu_.load_lines(y)) return ok_ = false;
-    if (line_at(y) > t_det_) {
-        det_wait_input_ += cycles_of(line_at(y) - t_det_);
-        t_det_ = line_at(y);
-    }
+    std::uint64_t full = 0, late = 0;
+    const char* cause = wait_for_line(y, t_det_, full, late);
+    det_wait_input_ += late;
+    det_wait_full_ += full;
     BlockCommand row;
     row.op = BlockOp::DetectRow;
     row.row = y;
+    if (fifo_) row.held = {{{cause, late}, {"stream_buffer", full}, {}}};
     const sc_core::sc_time row_start = t_det_;
     const BlockCommand r = send(cu_.feature_detection, row, t_det_);
+    if (fifo_) release(det_free_, y, t_det_);
     if (r.bound_by && std::string_view(r.bound_by) != "detection") ++det_memory_rows_;
     const int centre = y - kPatchRadius;
     if (centre >= 0) {
@@ -96,18 +112,22 @@ bool LevelExtraction::stream_line(int y) {
         dropped_ += r.dropped;
     }
     if (streaming_ && !cu_.load_lines(y + kGaussianRadius)) return ok_ = false;
-    if (line_at(y + kGaussianRadius) > t_sync_) {  // LB2 takes lines up to y + 3
-        const std::uint64_t w = cycles_of(line_at(y + kGaussianRadius) - t_sync_);
-        wait_input_ += w;
-        cu_.input_wait_cycles_ += w;
-        t_sync_ = line_at(y + kGaussianRadius);
-    }
+    full = late = 0;
+    cause = wait_for_line(y + kGaussianRadius, t_sync_, full, late);  // LB2 takes lines up to y + 3
+    wait_input_ += late;
+    wait_full_ += full;
+    cu_.input_wait_cycles_ += late + full;
     advance_resize(y + 1);
     row.op = BlockOp::ShiftRow;  // LB2 -> Gaussian -> LB3 (LB3's centre is now `described`) or the RAM
     row.held = {{{hold_cause(), shift_hold_}, {"detection", shift_det_}, {"output_buffer", shift_out_}}};
+    if (fifo_) {
+        row.held[3] = {cause, late};
+        row.held[4] = {"stream_buffer", full};
+    }
     shift_hold_ = shift_det_ = shift_out_ = 0;
     const BlockCommand g = send(cu_.gaussian, row, t_sync_);
     ok_ = !g.error;
+    if (fifo_) release(gauss_free_, std::min(y + kGaussianRadius, size_.height - 1), t_sync_);
     if (g.bound_by && std::string_view(g.bound_by) != "gaussian") ++gauss_memory_rows_;
     const int described = y - cu_.cfg_.lb3_half;  // detection finished this row already
     if (whole_image_ || described < 0 || row_count_[std::size_t(described)] == 0) return true;
@@ -295,6 +315,54 @@ bool LevelExtraction::drain(sc_core::sc_time at) {
     return !r.error;
 }
 
+const char* LevelExtraction::wait_for_line(int line, sc_core::sc_time& t, std::uint64_t& full, std::uint64_t& late) {
+    const sc_core::sc_time at = line_at(line);
+    if (at <= t || !fifo_) {
+        if (at > t) late = cycles_of(at - t), t = at;
+        return input_cause_;
+    }
+    const std::size_t l = std::size_t(std::min(line, size_.height - 1));
+    const sc_core::sc_time freed = std::min(cu_.stream_.slot_free[l], at);
+    if (freed > t) full = cycles_of(freed - t);
+    late = cycles_of(at - std::max(t, freed));
+    t = at;
+    const char* cause = cu_.stream_.late_cause[l];
+    const std::string_view c(cause);
+    (c == "bus" ? late_bus_ : c == "ddr" ? late_ddr_ : late_port_) += late;
+    return cause;
+}
+
+const char* LevelExtraction::input_cause() const {
+    if (!fifo_) return input_cause_;
+    return late_port_ > std::max(late_ddr_, late_bus_) ? "input_buffer" : late_bus_ > late_ddr_ ? "bus" : "ddr";
+}
+
+void LevelExtraction::release(int& from, int to, const sc_core::sc_time& t) {
+    for (; from <= to; ++from) cu_.release_line(from, t);
+}
+
+void LevelExtraction::write_back_upto(int row) {
+    for (; wb_next_ <= row && wb_next_ < rz_row_ && ok_; ++wb_next_) write_back(wb_next_);
+}
+
+void LevelExtraction::write_back_passed(const sc_core::sc_time& frontier) {
+    while (wb_next_ < rz_row_ && rz_done_[std::size_t(wb_next_)] <= frontier && ok_) write_back(wb_next_++);
+}
+
+void LevelExtraction::write_back(int row) {
+    BlockCommand wb;
+    wb.op = BlockOp::WriteBack;
+    wb.level = next_;
+    wb.row = row;
+    wb.width = next_size_.width;
+    wb.address = cu_.level_base_ + cu_.cfg_.level_store_offset(next_) + std::uint64_t(row) * next_size_.width;
+    t_wb_ = std::max(t_wb_, rz_done_[std::size_t(row)]);
+    const BlockCommand r = send(cu_.dma, wb, t_wb_);
+    ok_ = ok_ && !r.error;
+    wb_done_[std::size_t(row)] = t_wb_;
+    cu_.line_ready_[std::size_t(next_)][std::size_t(row)] = t_wb_;
+}
+
 sc_core::sc_time LevelExtraction::line_at(int line) const {
     const std::vector<sc_core::sc_time>& arrivals = cu_.line_ready_[std::size_t(level_)];
     return arrivals.empty() ? sc_core::SC_ZERO_TIME : arrivals[std::size_t(std::min(line, size_.height - 1))];
@@ -307,6 +375,14 @@ void LevelExtraction::advance_resize(int progress_rows) {
         const int src = std::max(tap.index0, tap.index1);
         if (streaming_ && src >= cu_.stream_.loaded) break;  // not in RAM1 yet
         t_rsz_ = std::max(t_rsz_, line_at(src));
+        std::uint64_t wb_wait = 0;
+        const int W = cu_.cfg_.paths.stream_writeback_lines;
+        if (fifo_ && rz_row_ >= W) write_back_upto(rz_row_ - W);
+        if (fifo_ && rz_row_ >= W && wb_done_[std::size_t(rz_row_ - W)] > t_rsz_) {  // its write-back slot
+            wb_wait = cycles_of(wb_done_[std::size_t(rz_row_ - W)] - t_rsz_);
+            t_rsz_ = wb_done_[std::size_t(rz_row_ - W)];
+        }
+        wait_wb_ += wb_wait;
         BlockCommand rc;
         rc.op = BlockOp::ResizeLevel;
         rc.level = next_;
@@ -314,11 +390,18 @@ void LevelExtraction::advance_resize(int progress_rows) {
         rc.height = job_.height;
         rc.row = rz_row_;
         rc.count = 1;
+        if (fifo_) rc.held[0] = {"writeback_buffer", wb_wait};
         const BlockCommand r = send(cu_.resize, rc, t_rsz_);
         ok_ = !r.error;
         rz_work_ += r.cycles;
-        if (r.bound_by && std::string_view(r.bound_by) == "ram1_port") ++rz_ram1_rows_;
-        cu_.line_ready_[std::size_t(next_)][std::size_t(rz_row_++)] = t_rsz_;
+        if (r.bound_by && std::string_view(r.bound_by) == cu_.cfg_.level_memory()) ++rz_ram1_rows_;
+        if (fifo_) {
+            release(rz_free_, src, t_rsz_);
+            rz_done_[std::size_t(rz_row_)] = t_rsz_;
+        } else {
+            cu_.line_ready_[std::size_t(next_)][std::size_t(rz_row_)] = t_rsz_;
+        }
+        ++rz_row_;
     }
 }
 
@@ -326,12 +409,15 @@ void LevelExtraction::record_resize() {
     resize_rec_->command = "RESIZE";
     resize_rec_->level = next_;
     resize_rec_->start_cycle = cycles_of(level_start_ - cu_.frame_start_);
-    resize_rec_->end_cycle = cycles_of(t_rsz_ - cu_.frame_start_);
-    const std::uint64_t span = cycles_of(t_rsz_ - level_start_);
-    resize_rec_->bound_by = 2 * rz_work_ < span                     ? input_cause_
-                            : 2 * rz_ram1_rows_ > next_size_.height ? "ram1_port"
+    // ddr_stream: the level is built when its last line is in DDR.
+    const sc_core::sc_time end = std::max(t_rsz_, t_wb_);
+    resize_rec_->end_cycle = cycles_of(end - cu_.frame_start_);
+    const std::uint64_t span = cycles_of(end - level_start_);
+    resize_rec_->bound_by = 2 * wait_wb_ > span || 2 * cycles_of(end - t_rsz_) > span ? "ddr"
+                            : 2 * rz_work_ < span                   ? (fifo_ ? "stream" : input_cause_)
+                            : 2 * rz_ram1_rows_ > next_size_.height ? cu_.cfg_.level_memory()
                                                                     : "resize";
-    cu_.busy_until_ = std::max(cu_.busy_until_, t_rsz_);
+    cu_.busy_until_ = std::max(cu_.busy_until_, end);
 }
 
 void LevelExtraction::end_level(sc_core::sc_time& local) {
@@ -363,12 +449,13 @@ const char* LevelExtraction::bound_by() const {
     const std::uint64_t span = cycles_of(stream_end - level_start_);
     if (sync_critical) {
         // whole_image: the stream, then the descriptor pass (its Output Buffer waits inside it).
-        const std::uint64_t waits = desc_phase + wait_input_ +
+        const std::uint64_t waits = desc_phase + wait_input_ + wait_full_ +
                                     (whole_image_ ? wait_det_ + wait_sel_ : hold_desc_ + wait_out_ + wait_det_) +
                                     queue_wait_ + engine_tail_;
-        parts.push_back(
-            {span > waits ? span - waits : 0, 2 * gauss_memory_rows_ > size_.height ? "ram1_port" : "gaussian"});
-        parts.push_back({wait_input_, input_cause_});
+        parts.push_back({span > waits ? span - waits : 0,
+                         2 * gauss_memory_rows_ > size_.height ? cu_.cfg_.level_memory() : "gaussian"});
+        parts.push_back({wait_input_, input_cause()});
+        if (fifo_) parts.push_back({wait_full_, "stream_buffer"});
         parts.push_back({desc_phase > wait_out_ ? desc_phase - wait_out_ : 0,
                          2 * desc_memory_features_ > level_records_ ? "image_ram" : "descriptor"});
         parts.push_back({hold_desc_, "descriptor_hold"});
@@ -381,9 +468,11 @@ const char* LevelExtraction::bound_by() const {
             parts.push_back({engine_tail_, "descriptor"});
         }
     } else {
-        parts.push_back({span > det_wait_input_ ? span - det_wait_input_ : 0,
-                         2 * det_memory_rows_ > size_.height ? "ram1_port" : "detection"});
-        parts.push_back({det_wait_input_, input_cause_});
+        const std::uint64_t det_waits = det_wait_input_ + det_wait_full_;
+        parts.push_back({span > det_waits ? span - det_waits : 0,
+                         2 * det_memory_rows_ > size_.height ? cu_.cfg_.level_memory() : "detection"});
+        parts.push_back({det_wait_input_, input_cause()});
+        if (fifo_) parts.push_back({det_wait_full_, "stream_buffer"});
     }
     return std::max_element(parts.begin(), parts.end(), [](const auto& a, const auto& b) { return a.first < b.first; })
         ->second;

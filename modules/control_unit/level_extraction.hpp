@@ -3,7 +3,9 @@
 // (LB2 -> Gaussian -> LB3) follow, held while the descriptor works on the features of the row
 // at LB3's centre, or (descriptor.buffering = whole_image) describe the level after it; the DMA
 // drains the Output Buffer on a third timeline. With schedule.levels=overlapped it also drives
-// RESIZE k+1 a line at a time beside it. Constructed for one level, run once.
+// RESIZE k+1 a line at a time beside it. With input.path=ddr_stream every level is such a
+// stream from DDR: each reader hands its lines back (the Input Buffer's slots), and each resized
+// line goes to DDR through the write-back buffer and the DMA. Constructed for one level, run once.
 #pragma once
 #include <cstdint>
 #include <memory>
@@ -38,6 +40,7 @@ private:
     void begin_level(sc_core::sc_time& local);
     // One line into LB1 and LB2 (and the row at LB3's centre described); false stops the level.
     bool stream_line(int y);
+    bool stream_step(int y);
     void wait_for_orientation(const sc_core::sc_time& row_ready);  // the row's sin/cos before its descriptors
     void hold(bool on, const sc_core::sc_time& hold_start);        // LB2 and LB3
     // The features of row `r`, `engines` at a time, from t_sync on (the Output Buffer drained
@@ -57,8 +60,21 @@ private:
     sc_core::sc_time all_oriented() const;
     void describe_level();            // whole_image: every row (or the selected features) once the level is smoothed
     bool drain(sc_core::sc_time at);  // the Output Buffer to DDR
-    // When `line` of this level is in RAM1 (the camera's or the overlapped resize's lines).
+    // When `line` of this level is in RAM1 (the camera's or the overlapped resize's lines) or,
+    // ddr_stream, in the Input Buffer.
     sc_core::sc_time line_at(int line) const;
+    // A wait from `t` for `line`, split into the part its slot was not free (the Input Buffer
+    // full: a reader behind) and the part it was on its way (`late`); moves t to the line and
+    // returns what made it late (ddr_stream: the DDR, the bus or the Input Buffer's write port).
+    const char* wait_for_line(int line, sc_core::sc_time& t, std::uint64_t& full, std::uint64_t& late);
+    const char* input_cause() const;  // of the waits for lines: the largest cause
+    // ddr_stream: lines [from, to] handed back by a reader at t (from advances past them).
+    void release(int& from, int to, const sc_core::sc_time& t);
+    // ddr_stream: resized line `row` from the write-back buffer to DDR; the lines not yet
+    // written up to `row`; those the resize finished by `frontier`.
+    void write_back(int row);
+    void write_back_upto(int row);
+    void write_back_passed(const sc_core::sc_time& frontier);
     // Overlapped: RESIZE level+1's output lines up to detection's progress, each once the source
     // lines it interpolates are in RAM1.
     void advance_resize(int progress_rows);
@@ -79,6 +95,7 @@ private:
     const bool whole_image_;
     const bool selecting_;  // features.selection is top_n or grid
     const bool decoupled_;  // descriptor.buffering = decoupled
+    const bool fifo_;       // input.path = ddr_stream: the level's lines pass through the Input Buffer
     const char* const input_cause_;
     const sc_core::sc_time orient_latency_;
     std::unique_ptr<BilinearResizer> taps_;  // overlapped only
@@ -105,6 +122,15 @@ private:
     std::uint64_t shift_hold_ = 0, shift_det_ = 0, shift_out_ = 0, desc_det_ = 0, desc_out_ = 0;
     std::uint64_t wait_input_ = 0, det_wait_input_ = 0, wait_sel_ = 0;
     int rz_row_ = 0, rz_ram1_rows_ = 0;
+    // ddr_stream: the next line each reader hands back, the DMA's write-back timeline and when
+    // each resized line is in DDR, the waits for a free Input Buffer slot ("stream_buffer"),
+    // for lines from DDR (the level's stream) and for a free write-back slot.
+    int det_free_ = 0, gauss_free_ = 0, rz_free_ = 0;
+    sc_core::sc_time t_wb_;
+    std::vector<sc_core::sc_time> wb_done_, rz_done_;  // each resized line in DDR, out of the resize
+    int wb_next_ = 0;                                  // the first resized line not yet written back
+    std::uint64_t det_wait_full_ = 0, wait_full_ = 0, wait_wb_ = 0;
+    std::uint64_t late_ddr_ = 0, late_bus_ = 0, late_port_ = 0;  // the lines' lateness by cause
     std::uint64_t rz_work_ = 0;  // cycles the resize worked; the rest of its span it waited for lines
 };
 

@@ -21,6 +21,22 @@ HardwareCost dma_cost(const AccelConfig& cfg) {
         st.register_bits = 16 + 16;
         st.lut_functions = 10;
     }
+    if (cfg.paths.ddr_stream()) {
+        // The level stream's read side (level base, line counter) and the write-back's (level
+        // base, line counter, burst length), and the Input Buffer's line FIFO: a level-line tag
+        // per slot and its compare, the slot counter.
+        LogicPart& rd = c.part("level_stream");
+        rd.adder_bits = 32 + 16 + 32 + 16;
+        rd.register_bits = 32 + 16 + 32 + 16 + 16;
+        rd.lut_functions = 30;  // the read/write-back interleave, the slot-free handshake with the Control Unit
+        LogicPart& fifo = c.part("stream_tags");
+        const int slots = cfg.paths.stream_buffer_lines;
+        fifo.register_bits = 32 * slots + 8;
+        fifo.adder_bits = 32 * slots;  // one address compare per slot
+        fifo.mux_bits = 16;            // the hit slot's RAM address
+        fifo.mux_inputs = slots;
+        c.events["writeback_bytes"] = {{{"datapath", 1.0 / cfg.bus_width_bytes}}, {}, {}};
+    }
     if (cfg.paths.output_l2()) {  // a second AXI write master (AW/W/B) on the ACP, with its own address counter
         LogicPart& acp = c.part("acp_port");
         acp.adder_bits = 32;

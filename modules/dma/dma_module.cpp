@@ -17,15 +17,17 @@ DmaModule::DmaModule(sc_core::sc_module_name name, const AccelConfig& cfg)
       input_buffer("input_buffer"),
       ram1("ram1"),
       output_buffer("output_buffer"),
+      writeback("writeback"),
       slots_(std::size_t(std::max(1, cfg.dma.outstanding))) {
     ev_bursts_ = activity_.declare("bursts");
     ev_bytes_in_ = activity_.declare("bytes_in");
     ev_bytes_out_ = activity_.declare("bytes_out");
     stall_ddr_ = declare_stall("ddr");
-    stall_ram1_ = declare_stall("ram1_port");
+    if (!cfg.paths.ddr_stream()) stall_ram1_ = declare_stall("ram1_port");  // ddr_stream: no RAM1
     stall_input_buffer_ = declare_stall("input_buffer");
     stall_camera_ = declare_stall("camera");
     stall_l2_ = declare_stall("l2");
+    if (cfg.paths.ddr_stream()) ev_writeback_bytes_ = activity_.declare("writeback_bytes");
 }
 
 std::uint64_t DmaModule::beat_cycles(unsigned length) const {
@@ -58,7 +60,7 @@ std::uint64_t DmaModule::external(std::uint64_t bus_and_far, unsigned length, co
     // RAM1 as their write cycles are.
     const std::uint64_t excess = chip.span - bus_and_far, written = chip.input_buffer + chip.ram1;
     const std::uint64_t ram1 = written ? excess * chip.ram1 / written : excess;
-    stalls_.add(stall_ram1_, ram1);
+    if (ram1) stalls_.add(stall_ram1_, ram1);
     stalls_.add(stall_input_buffer_, excess - ram1);
     // Both write ram.port_bytes a cycle; RAM1 is named when its port conflicts make it longer.
     c.bound_by = chip.data_wait >= std::max(chip.input_buffer, chip.ram1) ? transfer
@@ -116,6 +118,25 @@ sc_core::sc_time DmaModule::stream(BusMaster& port, tlm::tlm_command cmd, std::u
     return last;
 }
 
+template <class Socket>
+sc_core::sc_time DmaModule::write_out(BusMaster& port, Socket& from, std::uint64_t from_base, std::uint64_t address,
+                                      unsigned bytes, std::vector<std::uint8_t>& buffer, BlockCommand& c) {
+    // Each burst's bytes come from the on-chip memory just before it goes out (the port reads
+    // them in turn), so reading overlaps the bursts already in flight.
+    const sc_core::sc_time start = command_start();
+    buffer.resize(bytes);
+    sc_core::sc_time read_end = start;
+    return stream(
+        port, tlm::TLM_WRITE_COMMAND, address, bytes, bytes, 1, buffer.data(), c,
+        [&](std::size_t offset, unsigned n) {
+            const sc_core::sc_time at = read_end > start ? read_end - start : sc_core::SC_ZERO_TIME;
+            read_end += period_ * double(access(from, tlm::TLM_READ_COMMAND, from_base + offset, buffer.data() + offset,
+                                                n, c, at));
+            return read_end;
+        },
+        [](unsigned, const sc_core::sc_time&) {});
+}
+
 void DmaModule::execute(BlockCommand& c) {
     const sc_core::sc_time start = command_start();
     const auto offset_of = [&](const sc_core::sc_time& t) { return t > start ? t - start : sc_core::SC_ZERO_TIME; };
@@ -128,6 +149,8 @@ void DmaModule::execute(BlockCommand& c) {
         const unsigned lines = c.count > 0 ? unsigned(c.count) : unsigned(c.height);
         far_name_ = cfg_.paths.camera_stream() ? "camera" : "ddr";
         frame_.resize(std::size_t(w) * unsigned(c.height));
+        // ddr_stream: the lines' level-line addresses, which the stream buffer resolves to its slots.
+        const std::uint64_t level_base = cfg_.ram1_offset(cfg_.paths.ddr_stream() ? c.level : 0);
         sc_core::sc_time end = start;
         OnChip chip;
         const sc_core::sc_time last = stream(
@@ -139,9 +162,13 @@ void DmaModule::execute(BlockCommand& c) {
                 const sc_core::sc_time from = std::max(arrived, end);  // the on-chip writes take lines in turn
                 const sc_core::sc_time at = offset_of(from);
                 if (arrived > end) chip.data_wait += cycles_of(arrived - end);
-                const std::uint64_t ib =
-                    access(input_buffer, tlm::TLM_WRITE_COMMAND, std::uint64_t(y % 2) * w, line, w, c, at);
-                const std::uint64_t r1 = access(ram1, tlm::TLM_WRITE_COMMAND, std::uint64_t(y) * w, line, w, c, at);
+                std::uint64_t ib = 0, r1 = 0;
+                if (cfg_.paths.ddr_stream()) {  // socket ram1 is the stream buffer: the Input Buffer's line FIFO
+                    ib = access(ram1, tlm::TLM_WRITE_COMMAND, level_base + std::uint64_t(y) * w, line, w, c, at);
+                } else {
+                    ib = access(input_buffer, tlm::TLM_WRITE_COMMAND, std::uint64_t(y % 2) * w, line, w, c, at);
+                    r1 = access(ram1, tlm::TLM_WRITE_COMMAND, std::uint64_t(y) * w, line, w, c, at);
+                }
                 chip.input_buffer += ib;
                 chip.ram1 += r1;
                 end = from + period_ * double(ib + r1);
@@ -154,22 +181,19 @@ void DmaModule::execute(BlockCommand& c) {
     } else if (c.op == BlockOp::StoreFeatures) {
         const unsigned bytes = unsigned(c.count) * kFeatureRecordBytes;
         if (bytes == 0) return void(c.bound_by = cfg_.paths.output_l2() ? "l2" : "ddr");
-        records_.resize(bytes);
-        // Each burst's records come from the Output Buffer just before it goes out (the port
-        // reads them in turn), so reading overlaps the bursts already in flight.
-        sc_core::sc_time read_end = start;
         far_name_ = cfg_.paths.output_l2() ? "l2" : "ddr";
-        const sc_core::sc_time last = stream(
-            cfg_.paths.output_l2() ? acp : axi, tlm::TLM_WRITE_COMMAND, c.address, bytes, bytes, 1, records_.data(), c,
-            [&](std::size_t offset, unsigned n) {
-                read_end += period_ * double(access(output_buffer, tlm::TLM_READ_COMMAND, offset,
-                                                    records_.data() + offset, n, c, offset_of(read_end)));
-                return read_end;
-            },
-            [](unsigned, const sc_core::sc_time&) {});
+        const sc_core::sc_time last =
+            write_out(cfg_.paths.output_l2() ? acp : axi, output_buffer, 0, c.address, bytes, records_, c);
         activity_.add(ev_bytes_out_, bytes);
         c.cycles = external(cycles_of(last - start), bytes, {}, cfg_.paths.output_l2() ? stall_l2_ : stall_ddr_, c);
         c.produced = c.count;
+    } else if (c.op == BlockOp::WriteBack && cfg_.paths.ddr_stream()) {  // a resized line to DDR
+        const unsigned w = unsigned(c.width);
+        far_name_ = "ddr";
+        const sc_core::sc_time last = write_out(
+            axi, writeback, cfg_.paths.writeback_address(c.row, cfg_.frame_max_width), c.address, w, line_, c);
+        activity_.add(ev_writeback_bytes_, w);
+        c.cycles = external(cycles_of(last - start), w, {}, stall_ddr_, c);
     } else {
         c.error = true;
     }

@@ -7,7 +7,10 @@
 // BusMaster. A LoadFrame with count > 0 takes lines [row, row + count) only (input.path =
 // camera_stream: the Control Unit asks for each line as extraction needs it, and the camera's
 // stream answers when the line has arrived). With output.path=l2 the records leave through the
-// ACP-like port (`acp`) into the ARM's L2 cache instead of the bus.
+// ACP-like port (`acp`) into the ARM's L2 cache instead of the bus. With input.path =
+// ddr_stream there is no RAM1: a LoadFrame's lines (of any level) go into the Input Buffer's
+// line FIFO only (socket ram1, bound to the stream buffer), and a WriteBack takes a resized
+// line from the write-back buffer to DDR, where it is the next level's stream.
 #pragma once
 #include <vector>
 
@@ -21,6 +24,7 @@ public:
     BusMaster axi;  // its socket binds to the interconnect
     BusMaster acp;  // binds to the L2 cache's accelerator coherency port
     MemorySocket input_buffer, ram1, output_buffer;
+    OptionalMemorySocket writeback;  // input.path=ddr_stream: the write-back buffer
 
     DmaModule(sc_core::sc_module_name name, const AccelConfig& cfg);
     HardwareCost cost() const override;
@@ -37,6 +41,11 @@ private:
                             unsigned line_bytes, unsigned lines, std::uint8_t* data, BlockCommand& c, Ready ready,
                             OnLine on_line);
 
+    // Writes `bytes` from on-chip memory `from` (at `from_base`) to `address` over `port`;
+    // returns when the last burst completed.
+    template <class Socket>
+    sc_core::sc_time write_out(BusMaster& port, Socket& from, std::uint64_t from_base, std::uint64_t address,
+                               unsigned bytes, std::vector<std::uint8_t>& buffer, BlockCommand& c);
     struct Slot {
         tlm::tlm_generic_payload gp;
         bool busy = false;
@@ -55,11 +64,12 @@ private:
     // c.bound_by to what set the command's end and returns its cycles.
     std::uint64_t external(std::uint64_t bus_and_far, unsigned length, const OnChip& chip, std::size_t far,
                            BlockCommand& c);
-    // A frame's lines and a level's records, apart: one buffer for both was regrown and
-    // zero-filled to the frame's size at every LOAD_FRAME.
-    std::vector<std::uint8_t> frame_, records_;
-    std::size_t ev_bursts_, ev_bytes_in_, ev_bytes_out_, stall_ddr_, stall_ram1_, stall_input_buffer_, stall_camera_,
-        stall_l2_;
+    // A frame's lines, a level's records and a written-back line, apart: one buffer for all was
+    // regrown and zero-filled to the frame's size at every LOAD_FRAME.
+    std::vector<std::uint8_t> frame_, records_, line_;
+    std::size_t ev_writeback_bytes_ = 0;  // ddr_stream only
+    std::size_t stall_ram1_ = 0;
+    std::size_t ev_bursts_, ev_bytes_in_, ev_bytes_out_, stall_ddr_, stall_input_buffer_, stall_camera_, stall_l2_;
     const char* far_name_ = "ddr";  // the far end of the current command
 };
 

@@ -21,7 +21,7 @@ FeatureDetectionModule::FeatureDetectionModule(sc_core::sc_module_name name, con
     ev_features_ = activity_.declare("features");
     ev_dropped_ = activity_.declare("features_dropped");
     ev_moment_px_ = activity_.declare("moment_macs");
-    stall_ram1_ = declare_stall("ram1_port");
+    stall_ram1_ = declare_stall(cfg.level_memory());
     stall_ram3_ = declare_stall("ram3_port");
     // Declared only with a queue, so a design without one reports what it always did.
     if (cfg.feature_detection.score_queue()) {
@@ -30,6 +30,10 @@ FeatureDetectionModule::FeatureDetectionModule(sc_core::sc_module_name name, con
         ev_queued_ = activity_.declare("scored_candidates");
         stall_scorer_ = declare_stall("fast_scorer");
     }
+    // ddr_stream: a line still on its way (the DDR, the bus or the Input Buffer's write port
+    // late; the last is the level-memory cause), or not yet fetched: the Input Buffer was full.
+    if (cfg.paths.ddr_stream())
+        for (const char* cause : {"ddr", "bus", "stream_buffer"}) declare_stall(cause);
     if (cfg.feature_detection.fast_rtl()) fast_rtl_ = std::make_unique<FastRtl>();
     if (cfg.feature_detection.moments_rtl())
         moments_rtl_ = std::make_unique<MomentsRtl>(cfg.feature_detection.moments_cycles_per_feature);
@@ -140,7 +144,7 @@ void FeatureDetectionModule::detect_row(BlockCommand& c) {
         compute = std::max(compute, moments_cycles);
     }
     c.cycles = bounded(compute, mem1 + mem3, mem1 >= mem3 ? stall_ram1_ : stall_ram3_);
-    c.bound_by = c.cycles > compute ? (mem1 >= mem3 ? "ram1_port" : "ram3_port") : "detection";
+    c.bound_by = c.cycles > compute ? (mem1 >= mem3 ? cfg_.level_memory() : "ram3_port") : "detection";
 }
 
 }  // namespace orbvp

@@ -14,10 +14,14 @@ GaussianModule::GaussianModule(sc_core::sc_module_name name, const AccelConfig& 
       image_ram("image_ram"),
       filter_(cfg.orb.gaussian_kernel) {
     ev_pixels_ = activity_.declare("pixels");
-    stall_ram1_ = declare_stall("ram1_port");
+    stall_ram1_ = declare_stall(cfg.level_memory());
     // The Control Unit's holds of the synchronized stages (see LevelExtraction).
     for (const char* cause : {"descriptor_hold", "detection", "output_buffer"}) declare_stall(cause);
     if (cfg.descriptor.decoupled()) declare_stall("descriptor_queue");  // the decoupled descriptor's queue is full
+    // ddr_stream: a line still on its way (the DDR, the bus or the Input Buffer's write port
+    // late; the last is the level-memory cause), or not yet fetched: the Input Buffer was full.
+    if (cfg.paths.ddr_stream())
+        for (const char* cause : {"ddr", "bus", "stream_buffer"}) declare_stall(cause);
 }
 
 void GaussianModule::execute(BlockCommand& c) {
@@ -70,7 +74,7 @@ void GaussianModule::shift_row(BlockCommand& c) {
         access(image_ram, tlm::TLM_WRITE_COMMAND, std::uint64_t(y) * width_, smoothed_.data(), unsigned(width_), c, at);
     }
     c.cycles = bounded(compute, mem, stall_ram1_);
-    c.bound_by = c.cycles > compute ? "ram1_port" : "gaussian";
+    c.bound_by = c.cycles > compute ? cfg_.level_memory() : "gaussian";
 }
 
 }  // namespace orbvp

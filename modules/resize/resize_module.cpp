@@ -10,10 +10,11 @@ namespace orbvp {
 HardwareCost ResizeModule::cost() const { return resize_cost(cfg_); }
 
 ResizeModule::ResizeModule(sc_core::sc_module_name name, const AccelConfig& cfg)
-    : AcceleratorBlock(name, cfg), ram1("ram1") {
+    : AcceleratorBlock(name, cfg), ram1("ram1"), writeback("writeback") {
     ev_pixels_ = activity_.declare("pixels_out");
     ev_lines_read_ = activity_.declare("lines_read");
-    stall_ram1_ = declare_stall("ram1_port");
+    stall_ram1_ = declare_stall(cfg.level_memory());
+    if (cfg.paths.ddr_stream()) declare_stall("writeback_buffer");  // the DMA has not yet written a slot's line
 }
 
 void ResizeModule::execute(BlockCommand& c) {
@@ -49,12 +50,17 @@ void ResizeModule::execute(BlockCommand& c) {
         const std::uint8_t* r0 = get(t.index0, t.index1);
         const std::uint8_t* r1 = get(t.index1, t.index0);
         r.output_row(dy, r0, r1, out.data());
-        mem += access(ram1, tlm::TLM_WRITE_COMMAND, dst_base + std::uint64_t(dy) * dst.width, out.data(),
-                      unsigned(dst.width), c, period_ * double(c.cycles + mem));
+        const sc_core::sc_time out_at = period_ * double(c.cycles + mem);
+        if (cfg_.paths.ddr_stream())
+            mem += access(writeback, tlm::TLM_WRITE_COMMAND, cfg_.paths.writeback_address(dy, cfg_.frame_max_width),
+                          out.data(), unsigned(dst.width), c, out_at);
+        else
+            mem += access(ram1, tlm::TLM_WRITE_COMMAND, dst_base + std::uint64_t(dy) * dst.width, out.data(),
+                          unsigned(dst.width), c, out_at);
         activity_.add(ev_pixels_, std::uint64_t(dst.width));
         c.cycles += bounded(std::uint64_t(cfg_.streaming_row_cycles(dst.width)), mem, stall_ram1_);
     }
-    c.bound_by = bound_name("resize", "ram1_port");
+    c.bound_by = bound_name("resize", cfg_.level_memory());
     c.width = dst.width;
     c.height = dst.height;
 }

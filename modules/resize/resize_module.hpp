@@ -2,6 +2,9 @@
 // time, keeping the two source lines it interpolates between. A command builds the whole level,
 // or (count > 0) output lines [row, row + count): the overlapped schedule hands it a few lines
 // at a time while another level is extracted; the line registers carry over between them.
+// With input.path = ddr_stream it reads the level's stream (socket ram1 is the stream buffer)
+// and writes each output line into the write-back buffer (socket writeback), from which the
+// DMA takes it to DDR.
 #pragma once
 #include <vector>
 
@@ -12,6 +15,7 @@ namespace orbvp {
 class ResizeModule : public AcceleratorBlock {
 public:
     MemorySocket ram1;
+    OptionalMemorySocket writeback;
 
     ResizeModule(sc_core::sc_module_name name, const AccelConfig& cfg);
     HardwareCost cost() const override;

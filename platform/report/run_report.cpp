@@ -69,9 +69,11 @@ nlohmann::json run_report(const RunFacts& f) {
         modules[b->basename()]["stall_cycles"] = b->stall_cycles();
         modules[b->basename()]["stall_cycles_by_cause"] = causes;
     }
-    modules["ram1"]["ports"] = orb.ram1_ports.ports();
-    modules["ram1"]["port_conflicts"] = orb.ram1_ports.conflicts();
-    modules["ram1"]["port_conflict_cycles"] = orb.ram1_ports.conflict_cycles();
+    if (orb.ram1_ports) {  // none with input.path=ddr_stream
+        modules["ram1"]["ports"] = orb.ram1_ports->ports();
+        modules["ram1"]["port_conflicts"] = orb.ram1_ports->conflicts();
+        modules["ram1"]["port_conflict_cycles"] = orb.ram1_ports->conflict_cycles();
+    }
     modules["control_unit"]["commands"] = orb.control_unit.commands_executed();
     modules["control_unit"]["hold_cycles"] = orb.control_unit.hold_cycles();
     modules["control_unit"]["detection_wait_cycles"] = orb.control_unit.detection_wait_cycles();

@@ -27,6 +27,7 @@ Soc::Soc(sc_core::sc_module_name name, const SocConfig& c, FrameSequence frames)
     // camera_stream: the frame is the camera's stream window, not DDR.
     if (c.accel.paths.camera_stream())
         orb.control_unit.set_frame_window(SocConfig::kCameraStreamBase, 2 * c.frame_buffer_bytes());
+    if (c.accel.paths.ddr_stream()) orb.control_unit.set_level_store(c.level_store(), c.accel.level_store_bytes());
     tlm_utils::tlm_quantumkeeper::set_global_quantum(sc_core::sc_time(c.timing_quantum_ns, sc_core::SC_NS));
     // Binding order numbers the ports (see initiator_names() and the regions below).
     link(cpu0.bus, bus.targets_in, "cpu0_to_axi");

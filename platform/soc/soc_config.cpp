@@ -55,11 +55,22 @@ void check_alternatives(const ParamSet& p, const SocConfig& c) {
             inconsistent(p, output,
                          "l2 is where the accelerator's DMA writes its records; with "
                          "extractor.engine=arm there are none (use output.path=ddr)");
-        if (a.schedule.overlapped())
+        if (a.schedule.overlapped() || a.schedule.streamed())
             inconsistent(p, schedule,
-                         "overlapped schedules the accelerator's commands; with "
-                         "extractor.engine=arm it runs none (use sequential)");
+                         std::string(a.schedule.overlapped() ? "overlapped" : "streamed") +
+                             " schedules the accelerator's commands; with "
+                             "extractor.engine=arm it runs none (use sequential)");
+        if (a.paths.ddr_stream())
+            inconsistent(p, input,
+                         "ddr_stream feeds the accelerator's Input Buffer; with extractor.engine=arm "
+                         "the ARM reads the frame from DDR (use input.path=ddr)");
     }
+    // Without RAM1 every level must come through DDR, and a level goes through DDR only when
+    // nothing holds it on chip: the two choices come together.
+    if (a.schedule.streamed() && !a.paths.ddr_stream())
+        inconsistent(p, schedule, "streamed takes every level from DDR, with no RAM1: it needs input.path=ddr_stream");
+    if (a.paths.ddr_stream() && !a.schedule.streamed())
+        inconsistent(p, input, "ddr_stream has no RAM1 to hold a level for RESIZE: it needs schedule.levels=streamed");
     if (a.schedule.overlapped() && a.orb.pyramid_levels < 2)
         inconsistent(p, schedule, "overlapped runs RESIZE k+1 beside EXTRACT k: it needs pyramid.levels >= 2");
     const std::uint64_t out_bytes = std::uint64_t(c.output_capacity()) * 48;
@@ -151,11 +162,15 @@ SocConfig SocConfig::from(const ParamSet& p) {
     check_alternatives(p, c);
     c.traffic.region_base = c.traffic_buffer();
     const std::uint64_t needed =
-        c.traffic_buffer() - c.ddr_base + (c.traffic.bytes_per_s > 0 ? c.traffic.region_bytes() : 0);
+        c.accel.paths.ddr_stream()
+            ? c.level_store() + c.accel.level_store_bytes() - c.ddr_base
+            : c.traffic_buffer() - c.ddr_base + (c.traffic.bytes_per_s > 0 ? c.traffic.region_bytes() : 0);
     if (needed > c.ddr_bytes())
-        throw p.invalid(key_of(&SocConfig::ddr_size_mb), "at least " + std::to_string((needed >> 20) + 1) +
-                                                             " MB: two frame buffers, the output buffer and the "
-                                                             "background traffic region");
+        throw p.invalid(key_of(&SocConfig::ddr_size_mb),
+                        "at least " + std::to_string((needed >> 20) + 1) +
+                            " MB: two frame buffers, the output buffer, the "
+                            "background traffic region" +
+                            (c.accel.paths.ddr_stream() ? " and the streamed levels" : ""));
     return c;
 }
 

@@ -63,6 +63,10 @@ struct SocConfig {
         return (output_buffer() + std::uint64_t(output_capacity()) * 48 + 4095) / 4096 * 4096;
     }
 
+    // input.path=ddr_stream: levels 1.. of the frame being streamed, after the background
+    // region (4 KiB aligned), laid out as AccelConfig::level_store_offset says.
+    std::uint64_t level_store() const { return (traffic_buffer() + traffic.region_bytes() + 4095) / 4096 * 4096; }
+
     // Throws ParamError, before a simulation, when a width x height frame cannot finish within
     // driver.irq_timeout_ms: every frame would time out, and one stopped by SOFT_RESET amid a
     // command of hundreds of milliseconds outlasts the driver's wait for it.

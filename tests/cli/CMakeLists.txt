@@ -73,6 +73,8 @@ orbvp_add_test(test_faults SOURCES test_faults.cpp LIBS orbvp_platform)
 orbvp_add_test(test_timing_cli SOURCES test_timing_cli.cpp LIBS orbvp_platform)
 
 orbvp_add_test(test_alternatives_cli SOURCES test_alternatives_cli.cpp LIBS orbvp_platform)
+# Levels streamed through DDR (input.path=ddr_stream, schedule.levels=streamed).
+orbvp_add_test(test_streamed_cli SOURCES test_streamed_cli.cpp LIBS orbvp_platform)
 
 # orbvp run's input and output paths: frames decoded ahead, byte-identical outputs, gnuplot failures.
 orbvp_add_test(test_run_io SOURCES test_run_io.cpp LIBS orbvp_platform nlohmann_json::nlohmann_json)

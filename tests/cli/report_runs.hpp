@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <map>
 #include <string>
@@ -60,6 +61,25 @@ inline std::string extract_features(const ScratchDir& scratch, int index, const 
         scratch);
     BOOST_TEST_REQUIRE(r.code == 0, r.output());
     return slurp(out);
+}
+
+// Writes a one-frame scenario with `parameters` (YAML lines under parameters:, from line 5) and
+// runs it: it must be refused before simulating (exit 2, nothing written), naming the file's
+// line, the key and why.
+inline void refused_before_simulating(const ScratchDir& scratch, const std::string& name, const std::string& parameters,
+                                      int line, const std::string& key, const std::string& why) {
+    namespace fs = std::filesystem;
+    const std::string sc = scratch / (name + ".yaml");
+    std::ofstream(sc) << "frames:\n  folder: " << fs::absolute("scenarios/frames/tum_fr3_office").string()
+                      << "\n  count: 1\nparameters:\n"
+                      << parameters;
+    const std::string out = scratch / ("out_" + name);
+    const auto r = run_program(ORBVP_BIN, "run " + sc + " -o " + out, scratch);
+    BOOST_TEST(r.code == 2, r.output());
+    BOOST_TEST(r.err.find(sc + ":" + std::to_string(line)) != std::string::npos, r.err);
+    BOOST_TEST(r.err.find(key) != std::string::npos, r.err);
+    BOOST_TEST(r.err.find(why) != std::string::npos, r.err);
+    BOOST_TEST(!fs::exists(out));
 }
 
 inline double stall(const ReportRun& r, const std::string& block, const std::string& cause) {

@@ -27,8 +27,6 @@ const orbvp::test::ScratchDir& tmp() {
     return t;
 }
 
-orbvp::test::CliRun orbvp_cli(const std::string& args) { return orbvp::test::run_program(ORBVP_BIN, args, tmp()); }
-
 std::string frames_folder() { return fs::absolute("scenarios/frames/tum_fr3_office").string(); }
 
 // Two real VGA frames of the default scenario's sequence.
@@ -47,19 +45,9 @@ void same_features(const Run& a, const Run& b) {
     for (int i = 0; i < 2; ++i) BOOST_TEST(features(a, i) == features(b, i), "frame " << i);
 }
 
-// Writes a scenario with `parameters` (YAML lines under parameters:) and runs it: must be
-// refused before simulating, naming the file's line and the key.
 void refused(const std::string& name, const std::string& parameters, int line, const std::string& key,
              const std::string& why) {
-    const std::string sc = tmp() / (name + ".yaml");
-    std::ofstream(sc) << "frames:\n  folder: " << frames_folder() << "\n  count: 1\nparameters:\n" << parameters;
-    const std::string out = tmp() / ("out_" + name);
-    const auto r = orbvp_cli("run " + sc + " -o " + out);
-    BOOST_TEST(r.code == 2, r.output());
-    BOOST_TEST(r.err.find(sc + ":" + std::to_string(line)) != std::string::npos, r.err);
-    BOOST_TEST(r.err.find(key) != std::string::npos, r.err);
-    BOOST_TEST(r.err.find(why) != std::string::npos, r.err);
-    BOOST_TEST(!fs::exists(out));
+    orbvp::test::refused_before_simulating(tmp(), name, parameters, line, key, why);
 }
 
 }  // namespace

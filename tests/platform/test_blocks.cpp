@@ -58,7 +58,7 @@ Frame& frame_run() {
 
 GrayImage ram1_level(AccelBench& b, int k, int w, int h) {
     GrayImage g(w, h);
-    std::memcpy(g.pixels.data(), b.orb.ram1.data() + b.cfg.ram1_offset(k), g.pixels.size());
+    std::memcpy(g.pixels.data(), b.orb.ram1->data() + b.cfg.ram1_offset(k), g.pixels.size());
     return g;
 }
 

@@ -168,6 +168,20 @@ BOOST_AUTO_TEST_CASE(grid_and_random_points) {
     BOOST_TEST(pts[0].values[2].second != pts[1].values[2].second);
 }
 
+BOOST_AUTO_TEST_CASE(streamed_levels_keys_are_accepted) {
+    // The streamed structure's keys: fixed in `set`, its FIFO depth swept.
+    const SweepSpec s = load_sweep_spec(write_spec("streamed.yaml",
+                                                   "set: {input.path: ddr_stream, schedule.levels: streamed}\ngrid:\n  "
+                                                   "stream.buffer_lines: [4, 8]\n"
+                                                   "  stream.writeback_lines: [1, 2]\n"));
+    const auto pts = s.points();
+    BOOST_REQUIRE(pts.size() == 4u);
+    BOOST_TEST(pts[0].sets().front() == "input.path=ddr_stream");
+    BOOST_TEST(pts[3].values[0].second == "8");
+    BOOST_CHECK_THROW(load_sweep_spec(write_spec("streamed_bad.yaml", "grid:\n  stream.buffer_lines: [2]\n")),
+                      ParamError);
+}
+
 BOOST_AUTO_TEST_CASE(pareto_front) {
     SweepSpec s;
     auto rec = [](double latency, double energy, bool ok = true) {

@@ -1,0 +1,142 @@
+// Levels streamed through DDR (`input.path=ddr_stream`, `schedule.levels=streamed`) on real
+// frames: the features stay the reference model's in LT and AT; LOAD_FRAME and RAM1 are gone,
+// the DDR carries each upper level twice more (written back, read again); `orbvp explain` names
+// the DDR when the bus cannot keep up; a deeper Input Buffer never slows a frame; and the two
+// keys are refused apart, or with the ARM extracting, before simulating.
+#define BOOST_TEST_MODULE test_streamed_cli
+#include "tlm/testing/sc_test_main.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include "tests/cli/cli_support.hpp"
+#include "tests/cli/report_runs.hpp"
+
+using orbvp::test::features;
+using orbvp::test::stall;
+using Run = orbvp::test::ReportRun;
+
+namespace {
+
+const orbvp::test::ScratchDir& tmp() {
+    static const orbvp::test::ScratchDir t("streamed_cli");
+    return t;
+}
+
+const std::string& scenario() {
+    static const std::string p = orbvp::test::tum_scenario(tmp(), "two.yaml", "two", 2);
+    return p;
+}
+
+const Run& run_with(const std::string& sets) { return orbvp::test::run_once(tmp(), scenario(), sets); }
+
+const std::string kStreamed = "--set input.path=ddr_stream --set schedule.levels=streamed";
+
+double cycles(const nlohmann::json& command) {
+    return command["end_cycle"].get<double>() - command["start_cycle"].get<double>();
+}
+
+void refused(const std::string& name, const std::string& parameters, int line, const std::string& key,
+             const std::string& why) {
+    orbvp::test::refused_before_simulating(tmp(), name, parameters, line, key, why);
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(streamed_features_are_the_models_in_lt_and_at) {
+    for (const std::string style : {"", " --set timing.style=at"}) {
+        const Run& r = run_with(kStreamed + style);
+        for (int f = 0; f < 2; ++f) {
+            const std::string hw = features(r, f);
+            BOOST_TEST(hw.size() > 5000u);
+            BOOST_TEST(hw == orbvp::test::extract_features(tmp(), f, ""), style << " frame " << f);
+        }
+    }
+    // AT drags the decoupled timelines to each DMA transfer's time a little.
+    BOOST_TEST(run_with(kStreamed + " --set timing.style=at").latency() == run_with(kStreamed).latency(),
+               boost::test_tools::tolerance(0.02));
+}
+
+BOOST_AUTO_TEST_CASE(streamed_removes_load_frame_and_ram1) {
+    const Run& ddr = run_with("");
+    const Run& st = run_with(kStreamed);
+    for (int f = 0; f < 2; ++f) {
+        const auto &load = st.command(f, 0), &ex0 = st.command(f, 1), &rs1 = st.command(f, 2), &ex1 = st.command(f, 3);
+        BOOST_TEST(load["command"] == "LOAD_FRAME");
+        BOOST_TEST(cycles(load) < 10);  // only armed: EXTRACT 0 streams the frame
+        BOOST_TEST(cycles(ddr.command(f, 0)) > 50000);
+        BOOST_TEST(ex0["start_cycle"].get<double>() < 10);
+        // RESIZE 1 runs beside EXTRACT 0 and level 1 is in DDR before EXTRACT 1 streams it.
+        BOOST_TEST(rs1["command"] == "RESIZE");
+        BOOST_TEST(rs1["start_cycle"].get<double>() <= ex0["start_cycle"].get<double>() + 10);
+        BOOST_TEST(rs1["end_cycle"].get<double>() <= ex1["start_cycle"].get<double>() + 1000);
+    }
+    // What LOAD_FRAME and RESIZE 1 took is (nearly) gone: at least 80 % of it.
+    const double saved_ms = (cycles(ddr.command(0, 0)) + cycles(ddr.command(0, 2))) / 203e3;
+    BOOST_TEST(st.latency() < ddr.latency() - 0.8 * saved_ms);
+    // No RAM1: its block RAM leaves the total; the Input Buffer's FIFO and the write-back
+    // buffer are a few lines; the DMA's stream logic and the tags are a few hundred registers.
+    const auto &rd = ddr.report["resources"], &rs = st.report["resources"];
+    BOOST_TEST(!rs["blocks"].contains("ram1"));
+    BOOST_TEST(!st.report["modules"].contains("ram1"));
+    BOOST_TEST(rs["blocks"]["writeback_buffer"]["bram_bytes"] == 2 * 640);
+    BOOST_TEST(rs["blocks"]["input_buffer"]["bram_bytes"] == 8 * 640);
+    BOOST_TEST(rs["total"]["bram_bytes"].get<double>() == rd["total"]["bram_bytes"].get<double>() -
+                                                              rd["blocks"]["ram1"]["bram_bytes"].get<double>() +
+                                                              (8 - 2) * 640 + 2 * 640);
+    BOOST_TEST(st.registers() > ddr.registers());
+    BOOST_TEST(st.registers() < ddr.registers() + 1000);
+    // The DDR carries level 1 (533 x 400) once more each way a frame: written back, read again.
+    const double level1 = 533.0 * 400;
+    BOOST_TEST(st.report["memory"]["ddr_read_bytes"].get<double>() ==
+               ddr.report["memory"]["ddr_read_bytes"].get<double>() + 2 * level1);
+    BOOST_TEST(st.report["memory"]["ddr_write_bytes"].get<double>() ==
+               ddr.report["memory"]["ddr_write_bytes"].get<double>() + 2 * level1);
+    BOOST_TEST(st.report["modules"]["dma"]["activity"]["writeback_bytes"].get<double>() == 2 * level1);
+    BOOST_TEST(st.energy() < ddr.energy());  // at full rate: the shorter frame's static energy
+}
+
+BOOST_AUTO_TEST_CASE(explain_names_the_bus_when_it_cannot_keep_up) {
+    // At 10 MHz the bus moves 80 MB/s: a VGA line in 8 us, slower than FAST takes it (3.2 us).
+    const Run& slow = run_with(kStreamed + " --set bus.clock_hz=10e6");
+    BOOST_TEST(slow.command(0, 1)["bound_by"] == "bus");
+    BOOST_TEST(stall(slow, "feature_detection", "bus") > 100 * stall(run_with(kStreamed), "feature_detection", "bus"));
+    BOOST_TEST(stall(slow, "resize", "writeback_buffer") > 0);
+    const auto r = orbvp::test::run_program(ORBVP_BIN, "explain " + slow.dir, tmp());
+    BOOST_TEST(r.code == 0, r.output());
+    BOOST_TEST(r.out.find("| EXTRACT 0 |") != std::string::npos, r.out);
+    BOOST_TEST(r.out.find("| bus |") != std::string::npos, r.out);
+    BOOST_TEST(r.out.find("| feature_detection | bus |") != std::string::npos, r.out);
+    BOOST_TEST(r.out.find("| resize | writeback_buffer |") != std::string::npos, r.out);
+    // With byte-wide RAM ports the DMA's writes into the Input Buffer make lines late too.
+    const Run& narrow = run_with(kStreamed + " --set ram.port_bytes=1");
+    BOOST_TEST(stall(narrow, "feature_detection", "input_buffer") >
+               10 * stall(run_with(kStreamed), "feature_detection", "input_buffer") + 100000);
+}
+
+BOOST_AUTO_TEST_CASE(a_deeper_input_buffer_never_slows_a_frame) {
+    const Run& four = run_with(kStreamed + " --set stream.buffer_lines=4");
+    const Run& eight = run_with(kStreamed);
+    const Run& deep = run_with(kStreamed + " --set stream.buffer_lines=32");
+    BOOST_TEST(eight.latency() <= four.latency());
+    BOOST_TEST(deep.latency() <= eight.latency());
+    BOOST_TEST(features(four, 0) == features(deep, 0));
+}
+
+BOOST_AUTO_TEST_CASE(streamed_without_ddr_stream_is_refused) {
+    refused("st_ram1", "  schedule.levels: streamed\n", 5, "schedule.levels", "input.path=ddr_stream");
+}
+
+BOOST_AUTO_TEST_CASE(ddr_stream_without_streamed_is_refused) {
+    refused("st_seq", "  input.path: ddr_stream\n  schedule.levels: overlapped\n", 5, "input.path",
+            "schedule.levels=streamed");
+}
+
+BOOST_AUTO_TEST_CASE(streamed_without_the_accelerator_is_refused) {
+    refused("st_arm", "  extractor.engine: arm\n  schedule.levels: streamed\n  input.path: ddr_stream\n", 6,
+            "schedule.levels", "extractor.engine=arm");
+}
+
+BOOST_AUTO_TEST_CASE(an_input_buffer_too_small_for_the_stream_is_refused) {
+    refused("st_small", "  input.path: ddr_stream\n  schedule.levels: streamed\n  stream.buffer_lines: 3\n", 7,
+            "stream.buffer_lines", "4");
+}
