@@ -71,6 +71,10 @@ void check_alternatives(const ParamSet& p, const SocConfig& c) {
         inconsistent(p, schedule, "streamed takes every level from DDR, with no RAM1: it needs input.path=ddr_stream");
     if (a.paths.ddr_stream() && !a.schedule.streamed())
         inconsistent(p, input, "ddr_stream has no RAM1 to hold a level for RESIZE: it needs schedule.levels=streamed");
+    if (a.schedule.streamed() && c.sw.driver_per_level)
+        inconsistent(p, key_of(&sw::SoftwareConfig::driver_per_level),
+                     "per_level starts each level with RESIZE k, which streamed runs only beside EXTRACT k-1, "
+                     "from its stream (use driver.mode=command_list)");
     if (a.schedule.overlapped() && a.orb.pyramid_levels < 2)
         inconsistent(p, schedule, "overlapped runs RESIZE k+1 beside EXTRACT k: it needs pyramid.levels >= 2");
     const std::uint64_t out_bytes = std::uint64_t(c.output_capacity()) * 48;

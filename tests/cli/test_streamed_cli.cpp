@@ -136,6 +136,11 @@ BOOST_AUTO_TEST_CASE(streamed_without_the_accelerator_is_refused) {
             "schedule.levels", "extractor.engine=arm");
 }
 
+BOOST_AUTO_TEST_CASE(streamed_driven_level_by_level_is_refused) {
+    refused("st_per_level", "  input.path: ddr_stream\n  schedule.levels: streamed\n  driver.mode: per_level\n", 7,
+            "driver.mode", "driver.mode=command_list");
+}
+
 BOOST_AUTO_TEST_CASE(an_input_buffer_too_small_for_the_stream_is_refused) {
     refused("st_small", "  input.path: ddr_stream\n  schedule.levels: streamed\n  stream.buffer_lines: 3\n", 7,
             "stream.buffer_lines", "4");
