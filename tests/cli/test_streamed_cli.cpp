@@ -1,10 +1,14 @@
 // Levels streamed through DDR (`input.path=ddr_stream`, `schedule.levels=streamed`) on real
 // frames: the features stay the reference model's in LT and AT; LOAD_FRAME and RAM1 are gone,
 // the DDR carries each upper level twice more (written back, read again); `orbvp explain` names
-// the DDR when the bus cannot keep up; a deeper Input Buffer never slows a frame; and the two
-// keys are refused apart, or with the ARM extracting, before simulating.
+// the bus when it cannot keep up; a deeper Input Buffer never slows a frame; and the two
+// keys are refused apart, with the ARM extracting or level by level, before simulating; the
+// bundled scenarios/streamed.yaml is argued and runs.
 #define BOOST_TEST_MODULE test_streamed_cli
 #include "tlm/testing/sc_test_main.hpp"
+
+#include <fstream>
+#include <regex>
 
 #include <nlohmann/json.hpp>
 
@@ -120,6 +124,38 @@ BOOST_AUTO_TEST_CASE(a_deeper_input_buffer_never_slows_a_frame) {
     BOOST_TEST(eight.latency() <= four.latency());
     BOOST_TEST(deep.latency() <= eight.latency());
     BOOST_TEST(features(four, 0) == features(deep, 0));
+}
+
+// scenarios/streamed.yaml: every parameter argued in a comment (a source or an assumption); it
+// runs with the reference model's features and beats the paper's structure at the same frames.
+BOOST_AUTO_TEST_CASE(streamed_scenario_is_argued_and_runs) {
+    std::ifstream in("scenarios/streamed.yaml");
+    BOOST_TEST_REQUIRE(bool(in));
+    static const std::regex source("paper|Vitis Vision|Stratix V|eSLAM|TUM|OpenCV|assumption");
+    bool in_parameters = false;
+    int keys = 0;
+    for (std::string line; std::getline(in, line);) {
+        if (line.rfind("parameters:", 0) == 0) in_parameters = true;
+        if (!in_parameters || line.rfind("  ", 0) != 0) continue;
+        ++keys;
+        const auto hash = line.find('#');
+        BOOST_TEST_REQUIRE(hash != std::string::npos, line << ": no comment");
+        BOOST_TEST(std::regex_search(line.substr(hash), source), line);
+    }
+    BOOST_TEST(keys >= 15);
+    const Run& streamed = orbvp::test::run_once(tmp(), "scenarios/streamed.yaml", "--set frames.count=1");
+    const Run& paper = orbvp::test::run_once(tmp(), "scenarios/fang2017.yaml", "--set frames.count=1");
+    BOOST_TEST(streamed.report.at("frames").at(0).at("status") == "ok");
+    std::string sets;
+    for (const char* k :
+         {"pyramid.levels", "pyramid.scale", "fast.threshold", "orientation.word_length", "descriptor.rotation"}) {
+        const nlohmann::json& v = streamed.report.at("parameters").at(k);
+        sets += std::string(" --set ") + k + "=" + (v.is_string() ? v.get<std::string>() : v.dump());
+    }
+    BOOST_TEST(features(streamed, 0) == orbvp::test::extract_features(tmp(), 0, sets));
+    BOOST_TEST(streamed.latency() < 0.5 * paper.latency());
+    BOOST_TEST(streamed.report.at("resources").at("total").at("bram_bytes").get<double>() <
+               0.3 * paper.report.at("resources").at("total").at("bram_bytes").get<double>());
 }
 
 BOOST_AUTO_TEST_CASE(streamed_without_ddr_stream_is_refused) {
