@@ -1,6 +1,7 @@
 #include "platform/trace/timeline_plot.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 
 #include "platform/host/gnuplot.hpp"
@@ -66,12 +67,22 @@ std::optional<std::string> timeline_gnuplot_script(const std::vector<RecordedFra
             boxes.push_back({ms(u.start), ms(u.end), row, (command_of(u.start) - 1) % 8 + 1});
         }
     };
-    for (const TraceRecorder::Block& b : rec.blocks()) {
+    // The frame's spans of a block's or line buffer's records (of its holds alone: `holds`).
+    auto frame_spans = [&](const TraceRecorder::Block& b, bool holds) {
         std::vector<TraceSpan> spans;
         for (const BlockRecord& x : b.records)
-            if (x.span.start >= lo && x.span.start <= hi) spans.push_back(x.span);
-        busy_row(b.name, std::move(spans));
-    }
+            if ((!holds || x.hold) && x.span.start >= lo && x.span.start <= hi) spans.push_back(x.span);
+        return spans;
+    };
+    for (const TraceRecorder::Block& b : rec.blocks()) busy_row(b.name, frame_spans(b, false));
+    // A line buffer held (HOLD set while a block works on its window) is where the stream waits.
+    for (const TraceRecorder::Block& b : rec.line_buffers())
+        if (std::vector<TraceSpan> holds = frame_spans(b, true); !holds.empty()) {
+            std::string name = b.name;  // the paper's LB1, LB2, LB3
+            std::transform(name.begin(), name.end(), name.begin(),
+                           [](unsigned char ch) { return char(std::toupper(ch)); });
+            busy_row(name + " held", std::move(holds));
+        }
     for (std::size_t p = 0; p < rec.bus().size(); ++p) {
         std::vector<TraceSpan> spans;
         for (const BusRun& x : rec.bus()[p])

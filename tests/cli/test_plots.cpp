@@ -81,7 +81,7 @@ BOOST_AUTO_TEST_CASE(a_runs_timeline_and_power) {
     const fs::path out = tmp().dir / "run";
     const auto r = orbvp::test::run_program(ORBVP_BIN, "run " + scenario + " -q -o " + out.string(), tmp());
     BOOST_TEST_REQUIRE(r.code == 0, r.output());
-    drawn(out / "timeline.png", 1200, 480);
+    drawn(out / "timeline.png", 1200, 548);  // 12 rows: 2 of them LB2 and LB3 held
     drawn(out / "power.png", 1100, 560);
     // The blocks in their colours on the grey base: bands across the plot between the frames,
     // not split by the static power.
