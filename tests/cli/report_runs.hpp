@@ -8,6 +8,7 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <regex>
 #include <string>
 
 #include <boost/test/unit_test.hpp>
@@ -38,6 +39,34 @@ inline const ReportRun& run_once(const ScratchDir& scratch, const std::string& s
     BOOST_TEST_REQUIRE(cli.code == 0, cli.output());
     r.report = nlohmann::json::parse(slurp(r.dir + "/report.json"));
     return runs.emplace(scenario + "\n" + sets, std::move(r)).first->second;
+}
+
+// A suite's runs of two real VGA frames of the bundled TUM sequence, in a scratch folder of its
+// own: with(sets) is run_once's report of the two frames with those `--set`s.
+struct TwoFrameRuns {
+    explicit TwoFrameRuns(const std::string& name)
+        : scratch(name), scenario(tum_scenario(scratch, "two.yaml", "two", 2)) {}
+    const ReportRun& with(const std::string& sets) const { return run_once(scratch, scenario, sets); }
+    const ScratchDir scratch;
+    const std::string scenario;
+};
+
+// Every line under `parameters:` of a scenario file carries a comment that `source` matches (a
+// publication, a datasheet, a design, or "assumption"): how many such lines there are.
+inline int argued_parameters(const std::string& file, const std::regex& source) {
+    std::ifstream in(file);
+    BOOST_TEST_REQUIRE(bool(in), file);
+    bool in_parameters = false;
+    int keys = 0;
+    for (std::string line; std::getline(in, line);) {
+        if (line.rfind("parameters:", 0) == 0) in_parameters = true;
+        if (!in_parameters || line.rfind("  ", 0) != 0) continue;
+        ++keys;
+        const auto hash = line.find('#');
+        BOOST_TEST_REQUIRE(hash != std::string::npos, line << ": no comment");
+        BOOST_TEST(std::regex_search(line.substr(hash), source), line);
+    }
+    return keys;
 }
 
 inline std::string features(const ReportRun& r, int frame) {

@@ -15,17 +15,10 @@ using Run = orbvp::test::ReportRun;
 
 namespace {
 
-const orbvp::test::ScratchDir& tmp() {
-    static const orbvp::test::ScratchDir t("decoupled_cli");
-    return t;
+const orbvp::test::TwoFrameRuns& suite() {
+    static const orbvp::test::TwoFrameRuns s("decoupled_cli");
+    return s;
 }
-
-const std::string& scenario() {
-    static const std::string p = orbvp::test::tum_scenario(tmp(), "two.yaml", "two", 2);
-    return p;
-}
-
-const Run& run_with(const std::string& sets) { return orbvp::test::run_once(tmp(), scenario(), sets); }
 
 double frame_ms(const Run& r, int f) { return r.report["frames"][f]["latency_ms"].get<double>(); }
 
@@ -35,8 +28,8 @@ BOOST_AUTO_TEST_CASE(never_slower_than_synchronized_same_features) {
     for (const std::string engine :
          {"", " --set descriptor.tests_per_cycle=1", " --set descriptor.engines=2",
           " --set descriptor.tests_per_cycle=1 --set descriptor.queue_depth=1", " --set timing.style=at"}) {
-        const Run& sync = run_with(engine);
-        const Run& dec = run_with("--set descriptor.buffering=decoupled" + engine);
+        const Run& sync = suite().with(engine);
+        const Run& dec = suite().with("--set descriptor.buffering=decoupled" + engine);
         for (int f = 0; f < 2; ++f) {
             BOOST_TEST(features(dec, f) == features(sync, f), engine << " frame " << f);
             BOOST_TEST(frame_ms(dec, f) <= frame_ms(sync, f), engine << " frame " << f);
@@ -44,16 +37,17 @@ BOOST_AUTO_TEST_CASE(never_slower_than_synchronized_same_features) {
     }
     // With one test a cycle the descriptor bounds the synchronized stream; decoupled hides most of it.
     const std::string slow = " --set descriptor.tests_per_cycle=1";
-    BOOST_TEST(run_with("--set descriptor.buffering=decoupled" + slow).latency() < 0.95 * run_with(slow).latency());
+    BOOST_TEST(suite().with("--set descriptor.buffering=decoupled" + slow).latency() <
+               0.95 * suite().with(slow).latency());
 }
 
 BOOST_AUTO_TEST_CASE(a_full_queue_is_the_new_stall_cause) {
-    const Run& q1 = run_with(
+    const Run& q1 = suite().with(
         "--set descriptor.buffering=decoupled --set descriptor.tests_per_cycle=1 --set descriptor.queue_depth=1");
     BOOST_TEST(orbvp::test::stall(q1, "gaussian", "descriptor_queue") > 0);
     BOOST_TEST(q1.report["buffering"]["descriptor.buffering"] == "decoupled");
     BOOST_TEST(q1.report["resources"]["blocks"]["patch_buffer"]["bram_bytes"].get<double>() > 0);
-    const auto r = orbvp::test::run_program(ORBVP_BIN, "explain " + q1.dir, tmp());
+    const auto r = orbvp::test::run_program(ORBVP_BIN, "explain " + q1.dir, suite().scratch);
     BOOST_TEST(r.code == 0, r.output());
     BOOST_TEST(r.out.find("| gaussian | descriptor_queue |") != std::string::npos, r.out);
 }

@@ -16,17 +16,10 @@ using Run = orbvp::test::ReportRun;
 
 namespace {
 
-const orbvp::test::ScratchDir& tmp() {
-    static const orbvp::test::ScratchDir t("driver_mode_cli");
-    return t;
+const orbvp::test::TwoFrameRuns& suite() {
+    static const orbvp::test::TwoFrameRuns s("driver_mode_cli");
+    return s;
 }
-
-const std::string& scenario() {
-    static const std::string p = orbvp::test::tum_scenario(tmp(), "two.yaml", "two", 2);
-    return p;
-}
-
-const Run& run_with(const std::string& sets) { return orbvp::test::run_once(tmp(), scenario(), sets); }
 
 double frame_ms(const Run& r, int f) { return r.report.at("frames").at(f).at("latency_ms").get<double>(); }
 
@@ -34,8 +27,8 @@ double frame_ms(const Run& r, int f) { return r.report.at("frames").at(f).at("la
 
 BOOST_AUTO_TEST_CASE(per_level_same_features_never_faster) {
     for (const std::string style : {"", " --set timing.style=at"}) {
-        const Run& list = run_with(style);
-        const Run& per_level = run_with("--set driver.mode=per_level" + style);
+        const Run& list = suite().with(style);
+        const Run& per_level = suite().with("--set driver.mode=per_level" + style);
         for (int f = 0; f < 2; ++f) {
             BOOST_TEST(features(per_level, f) == features(list, f), style << " frame " << f);
             BOOST_TEST(frame_ms(per_level, f) > frame_ms(list, f), style << " frame " << f);
@@ -55,9 +48,9 @@ BOOST_AUTO_TEST_CASE(per_level_same_features_never_faster) {
 }
 
 BOOST_AUTO_TEST_CASE(explain_shows_the_software_share) {
-    const Run& per_level = run_with("--set driver.mode=per_level");
+    const Run& per_level = suite().with("--set driver.mode=per_level");
     BOOST_TEST(per_level.report.at("parameters").at("driver.mode") == "per_level");
-    const auto r = orbvp::test::run_program(ORBVP_BIN, "explain " + per_level.dir, tmp());
+    const auto r = orbvp::test::run_program(ORBVP_BIN, "explain " + per_level.dir, suite().scratch);
     BOOST_TEST(r.code == 0, r.output());
     BOOST_TEST(r.out.find("| DRIVER 1 |") != std::string::npos, r.out);
     BOOST_TEST(r.out.find("| software |") != std::string::npos, r.out);
@@ -67,23 +60,11 @@ BOOST_AUTO_TEST_CASE(explain_shows_the_software_share) {
 // runs like the other bundled scenarios (the reference model's features, bit for bit, none
 // dropped), with one level and the per-level driver, and is smaller than the paper's design.
 BOOST_AUTO_TEST_CASE(minimal_scenario_is_argued_and_runs) {
-    std::ifstream in("scenarios/minimal.yaml");
-    BOOST_TEST_REQUIRE(bool(in));
     static const std::regex source("paper|Vitis Vision|Stratix V|Table I|Yosys|TUM|assumption");
-    bool in_parameters = false;
-    int keys = 0;
-    for (std::string line; std::getline(in, line);) {
-        if (line.rfind("parameters:", 0) == 0) in_parameters = true;
-        if (!in_parameters || line.rfind("  ", 0) != 0) continue;
-        ++keys;
-        const auto hash = line.find('#');
-        BOOST_TEST_REQUIRE(hash != std::string::npos, line << ": no comment");
-        BOOST_TEST(std::regex_search(line.substr(hash), source), line);
-    }
-    BOOST_TEST(keys >= 15);
+    BOOST_TEST(orbvp::test::argued_parameters("scenarios/minimal.yaml", source) >= 15);
 
-    const Run& minimal = orbvp::test::run_once(tmp(), "scenarios/minimal.yaml", "--set frames.count=1");
-    const Run& paper = orbvp::test::run_once(tmp(), "scenarios/fang2017.yaml", "--set frames.count=1");
+    const Run& minimal = orbvp::test::run_once(suite().scratch, "scenarios/minimal.yaml", "--set frames.count=1");
+    const Run& paper = orbvp::test::run_once(suite().scratch, "scenarios/fang2017.yaml", "--set frames.count=1");
     const nlohmann::json& frame = minimal.report.at("frames").at(0);
     BOOST_TEST(frame.at("status") == "ok");
     BOOST_TEST(frame.at("features_per_level").size() == 1u);
@@ -95,7 +76,7 @@ BOOST_AUTO_TEST_CASE(minimal_scenario_is_argued_and_runs) {
         const nlohmann::json& v = minimal.report.at("parameters").at(k);
         sets += std::string(" --set ") + k + "=" + (v.is_string() ? v.get<std::string>() : v.dump());
     }
-    const std::string model = orbvp::test::extract_features(tmp(), 0, sets);
+    const std::string model = orbvp::test::extract_features(suite().scratch, 0, sets);
     BOOST_TEST(features(minimal, 0) == model);
     for (const char* r : {"aluts", "registers", "bram_bytes"})
         BOOST_TEST(minimal.report.at("resources").at("total").at(r).get<double>() <

@@ -20,17 +20,10 @@ using Run = orbvp::test::ReportRun;
 
 namespace {
 
-const orbvp::test::ScratchDir& tmp() {
-    static const orbvp::test::ScratchDir t("rs_brief_cli");
-    return t;
+const orbvp::test::TwoFrameRuns& suite() {
+    static const orbvp::test::TwoFrameRuns s("rs_brief_cli");
+    return s;
 }
-
-const std::string& scenario() {
-    static const std::string p = orbvp::test::tum_scenario(tmp(), "two.yaml", "two", 2);
-    return p;
-}
-
-const Run& run_with(const std::string& sets) { return orbvp::test::run_once(tmp(), scenario(), sets); }
 
 const char* kRs = "--set descriptor.rotation=rs_brief";
 
@@ -42,16 +35,16 @@ BOOST_AUTO_TEST_CASE(platform_describes_what_the_model_describes) {
     for (const std::string more : {"", " --set timing.style=at", " --set descriptor.buffering=whole_image",
                                    " --set descriptor.tests_per_cycle=8"})
         for (int f = 0; f < 2; ++f) {
-            const std::string hw = features(run_with(kRs + more), f);
+            const std::string hw = features(suite().with(kRs + more), f);
             BOOST_TEST(hw.size() > 5000u);
-            BOOST_TEST(hw == orbvp::test::extract_features(tmp(), f, kRs), more << " frame " << f);
+            BOOST_TEST(hw == orbvp::test::extract_features(suite().scratch, f, kRs), more << " frame " << f);
         }
-    BOOST_TEST(features(run_with(kRs), 0) != features(run_with(""), 0));  // other bits than steered BRIEF's
+    BOOST_TEST(features(suite().with(kRs), 0) != features(suite().with(""), 0));  // other bits than steered BRIEF's
 }
 
 BOOST_AUTO_TEST_CASE(resources_from_its_parts) {
-    const Run& steered = run_with("");
-    const Run& rs = run_with(kRs);
+    const Run& steered = suite().with("");
+    const Run& rs = suite().with(kRs);
     const auto& descriptor = rs.report["resources"]["blocks"]["descriptor"];
     for (const char* part : {"engines", "angle_bin", "bit_rotator", "descriptor_register"})
         BOOST_TEST(descriptor.at("parts").contains(part), part);
@@ -66,9 +59,10 @@ BOOST_AUTO_TEST_CASE(resources_from_its_parts) {
 }
 
 BOOST_AUTO_TEST_CASE(rtl_engine_refused) {
-    const std::string out = tmp() / "out_rtl";
+    const std::string out = suite().scratch / "out_rtl";
     const auto r = orbvp::test::run_program(
-        ORBVP_BIN, "run " + scenario() + " -o " + out + " " + kRs + " --set descriptor.impl=rtl", tmp());
+        ORBVP_BIN, "run " + suite().scenario + " -o " + out + " " + kRs + " --set descriptor.impl=rtl",
+        suite().scratch);
     BOOST_TEST(r.code == 2, r.output());
     BOOST_TEST(r.err.find("descriptor.impl") != std::string::npos, r.err);
     BOOST_TEST(r.err.find("rs_brief") != std::string::npos, r.err);

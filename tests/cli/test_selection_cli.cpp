@@ -19,17 +19,10 @@ using Run = orbvp::test::ReportRun;
 
 namespace {
 
-const orbvp::test::ScratchDir& tmp() {
-    static const orbvp::test::ScratchDir t("selection_cli");
-    return t;
+const orbvp::test::TwoFrameRuns& suite() {
+    static const orbvp::test::TwoFrameRuns s("selection_cli");
+    return s;
 }
-
-const std::string& scenario() {
-    static const std::string p = orbvp::test::tum_scenario(tmp(), "two.yaml", "two", 2);
-    return p;
-}
-
-const Run& run_with(const std::string& sets) { return orbvp::test::run_once(tmp(), scenario(), sets); }
 
 // `orbvp extract` of the scenario's frame `index` with `sets`: the reference model's CSV.
 
@@ -42,22 +35,22 @@ BOOST_AUTO_TEST_CASE(platform_selects_what_the_model_selects) {
                                   "--set features.selection=grid --set features.grid.cell_px=40 "
                                   "--set features.grid.per_cell=3"})
         for (const std::string style : {"", " --set timing.style=at"}) {
-            const Run& r = run_with(sel + kWhole + style);
+            const Run& r = suite().with(sel + kWhole + style);
             for (int f = 0; f < 2; ++f) {
-                const std::string hw = features(r, f), model = orbvp::test::extract_features(tmp(), f, sel);
+                const std::string hw = features(r, f), model = orbvp::test::extract_features(suite().scratch, f, sel);
                 BOOST_TEST(hw.size() > 5000u);
                 BOOST_TEST(hw == model, sel << style << " frame " << f);
             }
         }
     // And different from raster's (the selection did something).
-    BOOST_TEST(features(run_with(kWhole), 0) !=
-               features(run_with(std::string("--set features.selection=top_n") + kWhole), 0));
+    BOOST_TEST(features(suite().with(kWhole), 0) !=
+               features(suite().with(std::string("--set features.selection=top_n") + kWhole), 0));
 }
 
 BOOST_AUTO_TEST_CASE(selection_block_has_resources_busy_cycles_and_a_share) {
-    const Run& raster = run_with(kWhole);
-    const Run& top = run_with(std::string("--set features.selection=top_n") + kWhole);
-    const Run& grid = run_with(std::string("--set features.selection=grid") + kWhole);
+    const Run& raster = suite().with(kWhole);
+    const Run& top = suite().with(std::string("--set features.selection=top_n") + kWhole);
+    const Run& grid = suite().with(std::string("--set features.selection=grid") + kWhole);
     BOOST_TEST(!raster.report["resources"]["blocks"].contains("feature_selection"));
     BOOST_TEST(!raster.report["modules"].contains("feature_selection"));
     for (const Run* r : {&top, &grid}) {
@@ -73,11 +66,11 @@ BOOST_AUTO_TEST_CASE(selection_block_has_resources_busy_cycles_and_a_share) {
 }
 
 BOOST_AUTO_TEST_CASE(synchronized_descriptor_refused) {
-    const std::string sc = tmp() / "sync.yaml";
+    const std::string sc = suite().scratch / "sync.yaml";
     std::ofstream(sc) << "frames:\n  folder: " << fs::absolute("scenarios/frames/tum_fr3_office").string()
                       << "\n  count: 1\nparameters:\n  features.selection: grid\n";
-    const std::string out = tmp() / "out_sync";
-    const auto r = orbvp::test::run_program(ORBVP_BIN, "run " + sc + " -o " + out, tmp());
+    const std::string out = suite().scratch / "out_sync";
+    const auto r = orbvp::test::run_program(ORBVP_BIN, "run " + sc + " -o " + out, suite().scratch);
     BOOST_TEST(r.code == 2, r.output());
     BOOST_TEST(r.err.find(sc + ":5") != std::string::npos, r.err);
     BOOST_TEST(r.err.find("features.selection") != std::string::npos, r.err);

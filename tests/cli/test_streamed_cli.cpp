@@ -21,17 +21,10 @@ using Run = orbvp::test::ReportRun;
 
 namespace {
 
-const orbvp::test::ScratchDir& tmp() {
-    static const orbvp::test::ScratchDir t("streamed_cli");
-    return t;
+const orbvp::test::TwoFrameRuns& suite() {
+    static const orbvp::test::TwoFrameRuns s("streamed_cli");
+    return s;
 }
-
-const std::string& scenario() {
-    static const std::string p = orbvp::test::tum_scenario(tmp(), "two.yaml", "two", 2);
-    return p;
-}
-
-const Run& run_with(const std::string& sets) { return orbvp::test::run_once(tmp(), scenario(), sets); }
 
 const std::string kStreamed = "--set input.path=ddr_stream --set schedule.levels=streamed";
 
@@ -41,28 +34,28 @@ double cycles(const nlohmann::json& command) {
 
 void refused(const std::string& name, const std::string& parameters, int line, const std::string& key,
              const std::string& why) {
-    orbvp::test::refused_before_simulating(tmp(), name, parameters, line, key, why);
+    orbvp::test::refused_before_simulating(suite().scratch, name, parameters, line, key, why);
 }
 
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(streamed_features_are_the_models_in_lt_and_at) {
     for (const std::string style : {"", " --set timing.style=at"}) {
-        const Run& r = run_with(kStreamed + style);
+        const Run& r = suite().with(kStreamed + style);
         for (int f = 0; f < 2; ++f) {
             const std::string hw = features(r, f);
             BOOST_TEST(hw.size() > 5000u);
-            BOOST_TEST(hw == orbvp::test::extract_features(tmp(), f, ""), style << " frame " << f);
+            BOOST_TEST(hw == orbvp::test::extract_features(suite().scratch, f, ""), style << " frame " << f);
         }
     }
     // AT drags the decoupled timelines to each DMA transfer's time a little.
-    BOOST_TEST(run_with(kStreamed + " --set timing.style=at").latency() == run_with(kStreamed).latency(),
+    BOOST_TEST(suite().with(kStreamed + " --set timing.style=at").latency() == suite().with(kStreamed).latency(),
                boost::test_tools::tolerance(0.02));
 }
 
 BOOST_AUTO_TEST_CASE(streamed_removes_load_frame_and_ram1) {
-    const Run& ddr = run_with("");
-    const Run& st = run_with(kStreamed);
+    const Run& ddr = suite().with("");
+    const Run& st = suite().with(kStreamed);
     for (int f = 0; f < 2; ++f) {
         const auto &load = st.command(f, 0), &ex0 = st.command(f, 1), &rs1 = st.command(f, 2), &ex1 = st.command(f, 3);
         BOOST_TEST(load["command"] == "LOAD_FRAME");
@@ -101,26 +94,27 @@ BOOST_AUTO_TEST_CASE(streamed_removes_load_frame_and_ram1) {
 
 BOOST_AUTO_TEST_CASE(explain_names_the_bus_when_it_cannot_keep_up) {
     // At 10 MHz the bus moves 80 MB/s: a VGA line in 8 us, slower than FAST takes it (3.2 us).
-    const Run& slow = run_with(kStreamed + " --set bus.clock_hz=10e6");
+    const Run& slow = suite().with(kStreamed + " --set bus.clock_hz=10e6");
     BOOST_TEST(slow.command(0, 1)["bound_by"] == "bus");
-    BOOST_TEST(stall(slow, "feature_detection", "bus") > 100 * stall(run_with(kStreamed), "feature_detection", "bus"));
+    BOOST_TEST(stall(slow, "feature_detection", "bus") >
+               100 * stall(suite().with(kStreamed), "feature_detection", "bus"));
     BOOST_TEST(stall(slow, "resize", "writeback_buffer") > 0);
-    const auto r = orbvp::test::run_program(ORBVP_BIN, "explain " + slow.dir, tmp());
+    const auto r = orbvp::test::run_program(ORBVP_BIN, "explain " + slow.dir, suite().scratch);
     BOOST_TEST(r.code == 0, r.output());
     BOOST_TEST(r.out.find("| EXTRACT 0 |") != std::string::npos, r.out);
     BOOST_TEST(r.out.find("| bus |") != std::string::npos, r.out);
     BOOST_TEST(r.out.find("| feature_detection | bus |") != std::string::npos, r.out);
     BOOST_TEST(r.out.find("| resize | writeback_buffer |") != std::string::npos, r.out);
     // With byte-wide RAM ports the DMA's writes into the Input Buffer make lines late too.
-    const Run& narrow = run_with(kStreamed + " --set ram.port_bytes=1");
+    const Run& narrow = suite().with(kStreamed + " --set ram.port_bytes=1");
     BOOST_TEST(stall(narrow, "feature_detection", "input_buffer") >
-               10 * stall(run_with(kStreamed), "feature_detection", "input_buffer") + 100000);
+               10 * stall(suite().with(kStreamed), "feature_detection", "input_buffer") + 100000);
 }
 
 BOOST_AUTO_TEST_CASE(a_deeper_input_buffer_never_slows_a_frame) {
-    const Run& four = run_with(kStreamed + " --set stream.buffer_lines=4");
-    const Run& eight = run_with(kStreamed);
-    const Run& deep = run_with(kStreamed + " --set stream.buffer_lines=32");
+    const Run& four = suite().with(kStreamed + " --set stream.buffer_lines=4");
+    const Run& eight = suite().with(kStreamed);
+    const Run& deep = suite().with(kStreamed + " --set stream.buffer_lines=32");
     BOOST_TEST(eight.latency() <= four.latency());
     BOOST_TEST(deep.latency() <= eight.latency());
     BOOST_TEST(features(four, 0) == features(deep, 0));
@@ -129,22 +123,10 @@ BOOST_AUTO_TEST_CASE(a_deeper_input_buffer_never_slows_a_frame) {
 // scenarios/streamed.yaml: every parameter argued in a comment (a source or an assumption); it
 // runs with the reference model's features and beats the paper's structure at the same frames.
 BOOST_AUTO_TEST_CASE(streamed_scenario_is_argued_and_runs) {
-    std::ifstream in("scenarios/streamed.yaml");
-    BOOST_TEST_REQUIRE(bool(in));
     static const std::regex source("paper|Vitis Vision|Stratix V|eSLAM|TUM|OpenCV|assumption");
-    bool in_parameters = false;
-    int keys = 0;
-    for (std::string line; std::getline(in, line);) {
-        if (line.rfind("parameters:", 0) == 0) in_parameters = true;
-        if (!in_parameters || line.rfind("  ", 0) != 0) continue;
-        ++keys;
-        const auto hash = line.find('#');
-        BOOST_TEST_REQUIRE(hash != std::string::npos, line << ": no comment");
-        BOOST_TEST(std::regex_search(line.substr(hash), source), line);
-    }
-    BOOST_TEST(keys >= 15);
-    const Run& streamed = orbvp::test::run_once(tmp(), "scenarios/streamed.yaml", "--set frames.count=1");
-    const Run& paper = orbvp::test::run_once(tmp(), "scenarios/fang2017.yaml", "--set frames.count=1");
+    BOOST_TEST(orbvp::test::argued_parameters("scenarios/streamed.yaml", source) >= 15);
+    const Run& streamed = orbvp::test::run_once(suite().scratch, "scenarios/streamed.yaml", "--set frames.count=1");
+    const Run& paper = orbvp::test::run_once(suite().scratch, "scenarios/fang2017.yaml", "--set frames.count=1");
     BOOST_TEST(streamed.report.at("frames").at(0).at("status") == "ok");
     std::string sets;
     for (const char* k :
@@ -152,7 +134,7 @@ BOOST_AUTO_TEST_CASE(streamed_scenario_is_argued_and_runs) {
         const nlohmann::json& v = streamed.report.at("parameters").at(k);
         sets += std::string(" --set ") + k + "=" + (v.is_string() ? v.get<std::string>() : v.dump());
     }
-    BOOST_TEST(features(streamed, 0) == orbvp::test::extract_features(tmp(), 0, sets));
+    BOOST_TEST(features(streamed, 0) == orbvp::test::extract_features(suite().scratch, 0, sets));
     BOOST_TEST(streamed.latency() < 0.5 * paper.latency());
     BOOST_TEST(streamed.report.at("resources").at("total").at("bram_bytes").get<double>() <
                0.3 * paper.report.at("resources").at("total").at("bram_bytes").get<double>());
