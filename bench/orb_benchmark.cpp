@@ -231,8 +231,13 @@ int main(int argc, char** argv) {
         for (std::size_t i = 0; i < frames.size(); ++i)
             list << features[i] << " " << std::filesystem::absolute(frames[i].path).string() << "\n";
     }
-    std::vector<PlatformRun> runs, at_runs;
+    std::vector<PlatformRun> runs, at_runs, alone_runs, at_alone_runs;
     std::vector<WholeProcess> cv_runs;
+    // The simulation alone: report.json only (no trace recorded, no gnuplot drawing beside it),
+    // frames from a cache the first repetition fills.
+    const std::vector<std::string> alone{"--outputs", "report", "--frame-cache", tmp + "/frame-cache"};
+    std::vector<std::string> at_alone = alone;
+    at_alone.insert(at_alone.end(), {"--set", "timing.style=at"});
     double cv_decode = 0;  // ms per frame OpenCV's process spent in cv::imread
     // Five of each, alternated so all meet the same machine; the first pays for cold caches.
     for (int r = 0; r < 5; ++r) {
@@ -241,8 +246,16 @@ int main(int argc, char** argv) {
             std::fprintf(stderr, "orbvp_bench: orbvp run on %s failed (see %s/run.log)\n", dir.c_str(), tmp.c_str());
             return 1;
         }
+        PlatformRun run_alone, at_run_alone;
+        if (!orbvp_run(tmp, alone, n, run_alone) || !orbvp_run(tmp, at_alone, n, at_run_alone)) {
+            std::fprintf(stderr, "orbvp_bench: orbvp run --outputs report on %s failed (see %s/run.log)\n", dir.c_str(),
+                         tmp.c_str());
+            return 1;
+        }
         runs.push_back(run);
         at_runs.push_back(at);
+        alone_runs.push_back(run_alone);
+        at_alone_runs.push_back(at_run_alone);
         WholeProcess cv;
         if (!whole_process({OPENCV_PROCESS_BIN, tmp + "/frames.txt", tmp + "/cv_out"}, tmp + "/cv.log", n, cv)) {
             std::fprintf(stderr, "orbvp_bench: %s failed (see %s/cv.log)\n", OPENCV_PROCESS_BIN, tmp.c_str());
@@ -274,17 +287,24 @@ int main(int argc, char** argv) {
         frames.size(), best.sim, sim_med, best.sim / opencv_stream, sim_med / opencv_stream);
     std::printf(
         "orbvp run, simulation without decoding the frame files: %.2f ms per frame, best of 5 (median %.2f); "
-        "ratio to OpenCV ORB's stream %.2f (median %.2f; target <= 2)\n",
+        "ratio to OpenCV ORB's stream %.2f (median %.2f; target <= 1.5)\n",
         best.sim_without_decode, sim_nd_med, best.sim_without_decode / opencv_stream, sim_nd_med / opencv_stream);
     std::printf("orbvp run, whole process: %.2f ms wall per frame, best of 5; ratio to OpenCV ORB's stream %.2f\n",
                 best.whole.wall, best.whole.wall / opencv_stream);
-    double at_best = at_runs.front().sim_without_decode;
-    for (const PlatformRun& r : at_runs) at_best = std::min(at_best, r.sim_without_decode);
-    const double at_med = med([](const PlatformRun& r) { return r.sim_without_decode; }, at_runs);
-    std::printf(
-        "orbvp run, approximately timed (timing.style=at), simulation without decoding: %.2f ms per frame, best of "
-        "5 (median %.2f); ratio to OpenCV ORB's stream %.2f (median %.2f; target <= 3)\n",
-        at_best, at_med, at_best / opencv_stream, at_med / opencv_stream);
+    // Best and median of the simulation without decoding over a set of runs, against OpenCV's stream.
+    auto simulation_row = [&](const char* what, const std::vector<PlatformRun>& v, double target) {
+        double b = v.front().sim_without_decode;
+        for (const PlatformRun& r : v) b = std::min(b, r.sim_without_decode);
+        const double m = med([](const PlatformRun& r) { return r.sim_without_decode; }, v);
+        std::printf(
+            "%s: %.2f ms per frame, best of 5 (median %.2f); ratio to OpenCV ORB's stream %.2f (median %.2f; "
+            "target <= %g)\n",
+            what, b, m, b / opencv_stream, m / opencv_stream, target);
+    };
+    simulation_row("orbvp run, approximately timed (timing.style=at), simulation without decoding", at_runs, 3);
+    simulation_row("orbvp run --outputs report, frames cached (the simulation alone: no trace, no gnuplot beside it)",
+                   alone_runs, 1.5);
+    simulation_row("the same, approximately timed", at_alone_runs, 3);
     // Like for like: both whole processes, medians of the five runs.
     const double wall = med([](const PlatformRun& r) { return r.whole.wall; }, runs);
     const double cpu = med([](const PlatformRun& r) { return r.whole.cpu; }, runs);
