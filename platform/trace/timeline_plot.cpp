@@ -98,14 +98,18 @@ std::optional<std::string> timeline_gnuplot_script(const std::vector<RecordedFra
     gp +=
         "set xlabel 'time from START (ms)'\nset grid xtics\nset style fill solid 0.9 noborder\nset key outside right "
         "top\n";
-    gp += fmt("set xrange [0:%.6f]\nset yrange [%d.5:-0.5]\nset ytics (",
-              std::max((r.tracked_s - t0) * 1e3, ms(hi)) * 1.01, nrows - 1);
+    const double x_max_ms = std::max((r.tracked_s - t0) * 1e3, ms(hi)) * 1.01;
+    // A box is at least a pixel wide (the plot is about 800 of the picture's 1200): a register
+    // poll or one feature's orientation would otherwise leave its row blank.
+    const double min_ms = x_max_ms / 800;
+    gp += fmt("set xrange [0:%.6f]\nset yrange [%d.5:-0.5]\nset ytics (", x_max_ms, nrows - 1);
     for (int i = 0; i < nrows; ++i) gp += (i ? ", '" : "'") + gnuplot_text(rows[i]) + "' " + std::to_string(i);
     gp += ")\n";
     for (int k = 0; k < 8; ++k) gp += "set linetype " + std::to_string(k + 1) + " lc rgb '" + kColours[k] + "'\n";
     gp += "set linetype 9 lc rgb '#bbbbbb'\nset linetype 10 lc rgb '#17becf'\nset linetype 11 lc rgb '#bcbd22'\n";
     gp += "$boxes << EOD\n";
-    for (const Box& b : boxes) gp += fmt("%.6f %.6f %d %d\n", b.lo_ms, std::max(b.hi_ms, b.lo_ms), b.row, b.colour);
+    for (const Box& b : boxes)
+        gp += fmt("%.6f %.6f %d %d\n", b.lo_ms, std::max(b.hi_ms, b.lo_ms + min_ms), b.row, b.colour);
     gp += "EOD\nplot $boxes using (($1+$2)/2):3:(($2-$1)/2):(0.38):4 with boxxyerror lc variable notitle";
     for (std::size_t k = 0; k < n && k < 8; ++k) {
         const CommandRecord& c = timelines[frame].commands[k];
