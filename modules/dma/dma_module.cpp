@@ -59,7 +59,9 @@ std::uint64_t DmaModule::external(std::uint64_t bus_and_far, unsigned length, co
     // path is their chain. Their excess over the bursts is shared between the Input Buffer and
     // RAM1 as their write cycles are.
     const std::uint64_t excess = chip.span - bus_and_far, written = chip.input_buffer + chip.ram1;
-    const std::uint64_t ram1 = written ? excess * chip.ram1 / written : excess;
+    // With no write cycles counted the excess was RAM1's, where there is one; ddr_stream has none
+    // (its stall_ram1_ is undeclared, so nothing may be added to it).
+    const std::uint64_t ram1 = written ? excess * chip.ram1 / written : cfg_.paths.ddr_stream() ? 0 : excess;
     if (ram1) stalls_.add(stall_ram1_, ram1);
     stalls_.add(stall_input_buffer_, excess - ram1);
     // Both write ram.port_bytes a cycle; RAM1 is named when its port conflicts make it longer.
